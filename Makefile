@@ -1,0 +1,99 @@
+# Float Station: `make run` (station on the simulated float at http://127.0.0.1:8000) and
+# `make test` (everything). Both install what they need: system packages via apt when missing,
+# the Python venv in .venv, the dashboard's npm packages, and the CMake build in build/.
+SHELL := /bin/bash
+.DEFAULT_GOAL := run
+
+VENV   := .venv
+PY     := $(VENV)/bin/python
+BUILD  := build
+SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+APT    := DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get
+NINJA  := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
+JOBS   ?= 2
+
+CXX_SOURCES = $(shell git ls-files -co --exclude-standard 'firmware/*.h' 'firmware/*.cpp' 'bench/*.h' 'bench/*.cpp' 2>/dev/null)
+PY_PATHS    = server tests $(wildcard bench/*.py)
+
+.PHONY: run serve setup system-deps venv web-deps build test test-cpp test-py lint format \
+        bench bench-control bench-station bench-sim faults chromium clean
+
+## ---- setup ---------------------------------------------------------------------------------
+# Debian packages the host build needs; installed only when missing.
+system-deps:
+	@missing=""; \
+	[ -f /usr/include/gtest/gtest.h ] || missing="$$missing libgtest-dev"; \
+	[ -f /usr/include/nlohmann/json.hpp ] || missing="$$missing nlohmann-json3-dev"; \
+	command -v cmake >/dev/null || missing="$$missing cmake"; \
+	command -v ninja >/dev/null || missing="$$missing ninja-build"; \
+	if [ -n "$$missing" ]; then echo "installing:$$missing"; $(APT) update -qq && $(APT) install -y -qq $$missing; fi
+
+$(VENV)/.installed: pyproject.toml
+	python3 -m venv $(VENV)
+	$(VENV)/bin/pip install -q --upgrade pip
+	$(VENV)/bin/pip install -q -e '.[dev]'
+	touch $@
+
+venv: $(VENV)/.installed
+
+web/node_modules/.installed: web/package.json web/package-lock.json
+	npm ci --prefix web --no-audit --no-fund --loglevel=error
+	touch $@
+
+web-deps: web/node_modules/.installed
+
+build: system-deps
+	cmake -S . -B $(BUILD) $(NINJA) -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	cmake --build $(BUILD) -j$(JOBS)
+
+setup: system-deps venv web-deps build
+
+# Debian's Chromium for the browser tests (Playwright drives it; no browser download).
+chromium:
+	@command -v chromium >/dev/null || { echo "installing chromium"; $(APT) update -qq && $(APT) install -y -qq chromium; }
+
+## ---- run -------------------------------------------------------------------------------------
+run: setup
+	$(VENV)/bin/float-station serve
+
+serve: run
+
+## ---- test ------------------------------------------------------------------------------------
+test: setup chromium lint test-cpp test-py
+
+test-cpp: build
+	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+test-py: venv web-deps build chromium
+	$(VENV)/bin/pytest -q
+
+lint: venv
+	$(VENV)/bin/ruff check $(PY_PATHS)
+	$(VENV)/bin/ruff format --check $(PY_PATHS)
+	$(VENV)/bin/clang-format --dry-run --Werror $(CXX_SOURCES)
+	@# The portable core never includes a board header.
+	@if grep -rlE '#include\s*[<"]Arduino\.h' firmware/lib --include='*.h' --include='*.cpp' | grep -v '^firmware/lib/esp32/'; then \
+	  echo "error: Arduino.h included outside firmware/lib/esp32"; exit 1; fi
+
+format: venv
+	$(VENV)/bin/ruff format $(PY_PATHS)
+	$(VENV)/bin/ruff check --fix $(PY_PATHS)
+	$(VENV)/bin/clang-format -i $(CXX_SOURCES)
+
+## ---- benchmarks (tables on stdout, JSON in bench/out/) ---------------------------------------
+bench: bench-sim bench-station bench-control
+
+bench-control: build
+	mkdir -p bench/out
+	$(BUILD)/bench-control --floats 200 --json bench/out/control.json
+
+bench-station: setup
+	mkdir -p bench/out
+	$(PY) bench/station_bench.py --json bench/out/station.json
+
+bench-sim: build
+	mkdir -p bench/out
+	$(PY) bench/sim_bench.py --json bench/out/sim.json
+
+clean:
+	rm -rf $(BUILD) bench/out artifacts

@@ -1,0 +1,44 @@
+// ESPA's application: the command cycle, the mission and the bench services, as one non-blocking
+// state machine ticked with the current time. It reaches hardware only through FloatHardware.
+#pragma once
+
+#include <cstdint>
+
+#include "hal/clock.h"
+#include "hal/console.h"
+#include "hal/led.h"
+#include "hal/radio.h"
+#include "hal/sensors.h"
+#include "hal/stepper.h"
+#include "hal/storage.h"
+
+namespace fs::espa {
+
+struct FloatHardware {
+  hal::Radio& radio;
+  hal::Stepper& stepper;
+  hal::PressureSensor& pressure;
+  hal::RangeSensor& range;
+  hal::Battery& battery;
+  hal::FileStore& files;
+  hal::KeyValueStore& settings;
+  hal::RgbLed& led;
+  hal::Console& console;  // ESPA's own USB serial (bench commands, logs)
+};
+
+class FloatApp {
+ public:
+  explicit FloatApp(const FloatHardware& hw);
+  ~FloatApp();
+  FloatApp(const FloatApp&) = delete;
+  FloatApp& operator=(const FloatApp&) = delete;
+
+  void begin(uint32_t now_ms);  // boot: mount state, start homing
+  void tick(uint32_t now_ms);   // returns at once; call every few milliseconds
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+}  // namespace fs::espa

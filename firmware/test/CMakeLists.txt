@@ -1,0 +1,9 @@
+# GoogleTest suites of the portable core: every firmware/test/*_test.cpp joins one executable.
+find_package(GTest REQUIRED)
+file(GLOB CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+file(GLOB CORE_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_executable(core_tests ${CORE_TEST_SOURCES} ${CORE_TEST_SUPPORT})
+target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(core_tests PRIVATE float_core GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 30)
