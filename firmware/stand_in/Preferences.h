@@ -1,0 +1,19 @@
+// Stand-in: arduino-esp32 Preferences (libraries/Preferences), the NVS blob calls.
+#pragma once
+
+#include "Arduino.h"
+
+class Preferences {
+ public:
+  Preferences();
+  ~Preferences();
+  bool begin(const char* name, bool readOnly = false, const char* partition_label = nullptr);
+  void end();
+  bool clear();
+  bool remove(const char* key);
+  bool isKey(const char* key);
+  size_t putBytes(const char* key, const void* value, size_t len);
+  size_t getBytesLength(const char* key);
+  size_t getBytes(const char* key, void* buf, size_t maxLen);
+  size_t freeEntries();
+};
