@@ -23,3 +23,4 @@ add_subdirectory(firmware/lib)        # float_core: protocol, bridge, float_app,
 add_subdirectory(firmware/sim)        # float-sim (build/float-sim)
 add_subdirectory(firmware/test)       # GoogleTest suites under ctest
 add_subdirectory(firmware/esp32check) # ESP32 adapters and mains compiled against stand-in headers
+add_subdirectory(bench/control)      # control_bench: Monte-Carlo of the depth controllers (make bench-control)

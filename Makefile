@@ -13,7 +13,7 @@ NINJA  := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
 JOBS   ?= 2
 
 CXX_SOURCES = $(shell git ls-files -co --exclude-standard 'firmware/*.h' 'firmware/*.cpp' 'bench/*.h' 'bench/*.cpp' 2>/dev/null)
-PY_PATHS    = server tests $(wildcard bench/*.py)
+PY_PATHS    = server tests tools bench
 
 .PHONY: run serve setup system-deps venv web-deps build test test-cpp test-py lint format \
         bench bench-control bench-station bench-sim faults chromium clean
@@ -85,7 +85,7 @@ bench: bench-sim bench-station bench-control
 
 bench-control: build
 	mkdir -p bench/out
-	$(BUILD)/bench-control --floats 200 --json bench/out/control.json
+	$(BUILD)/bench/control/control_bench --floats 200 --out bench/out/control.json
 
 bench-station: setup
 	mkdir -p bench/out

@@ -1,0 +1,56 @@
+// The cascade depth controller (physics.md §5): an EKF on [depth, velocity, neutral point], a
+// saturated velocity guidance v_ref = v_max tanh(e / delta) that starts braking about delta before the
+// target, a model-inverting inner loop slew-limited to the stepper's stroke rate, an independent
+// ice-ceiling supervisor, and a slow-sink fail-safe when the depth goes invalid. Fixed memory: all
+// state lives in the object, nothing is allocated after construction.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "control/cascade_params.h"
+#include "control/depth_controller.h"
+#include "control/estimator.h"
+#include "control/supervisor.h"
+
+namespace fs::control {
+
+class CascadeController : public DepthController {
+ public:
+  explicit CascadeController(const CascadeParams& params = CascadeParams{});
+
+  const char* name() const override { return "cascade"; }
+  void reset(const ControlInput& in) override;
+  float update(const ControlInput& in) override;
+
+  // Replaces the whole parameter set if valid; otherwise keeps the old one and returns the reason.
+  const char* setParams(const CascadeParams& params, char* error, std::size_t size);
+  // Sets one parameter by name (PARAMS-style command); nullptr on success, else the reason.
+  const char* setParam(const char* name, float value, char* error, std::size_t size);
+  const CascadeParams& params() const { return params_; }
+
+  const DepthEstimator& estimator() const { return estimator_; }
+  const IceCeilingSupervisor& supervisor() const { return supervisor_; }
+  IceCeilingSupervisor& supervisor() { return supervisor_; }
+  bool failsafe() const { return failsafe_; }
+  uint32_t failsafeEntries() const { return failsafe_entries_; }
+  float velocityReference() const { return v_ref_; }
+
+ private:
+  void applyParams();
+  float dtSince(float now_s);
+
+  CascadeParams params_;
+  DepthEstimator estimator_;
+  IceCeilingSupervisor supervisor_;
+  float last_now_s_ = 0.0f;
+  bool has_time_ = false;
+  float last_u_actual_ = 0.0f;
+  float last_cmd_ = 0.0f;
+  float last_valid_s_ = 0.0f;
+  float v_ref_ = 0.0f;
+  bool failsafe_ = false;
+  uint32_t failsafe_entries_ = 0;
+};
+
+}  // namespace fs::control

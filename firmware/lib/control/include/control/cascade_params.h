@@ -1,0 +1,62 @@
+// Runtime parameters of the cascade depth controller, as one flat table so a PARAMS-style command
+// can set any of them by name with range checking (CTRL_SET <name> <value>, CTRL_GET).
+#pragma once
+
+#include <cstddef>
+
+namespace fs::control {
+
+struct CascadeParams {
+  // Plant model (physics.md §2.1; defaults: 2 x 60 mL syringes, 4.7 kg float).
+  float kb_mps2 = 0.070f;
+  float drag_per_m = 0.65f;
+  float stroke_s = 15.7f;  // full syringe stroke at the stepper's speed: slew limit of u
+  // Estimator.
+  float depth_sigma_m = 0.003f;
+  float accel_sigma = 0.001f;
+  float neutral_walk = 0.006f;
+  float neutral_initial = 0.5f;
+  float neutral_initial_sigma = 0.3f;
+  float freeze_top_m = 0.30f;
+  float latency_s = 0.10f;  // state forecast before the guidance uses it
+  // Guidance and inner loop (physics.md §5.2–5.3). Tuned with bench/control over 200 floats: v_max
+  // 0.15 at lambda 0.25 already trips the supervisor on slow-stroke floats.
+  float v_max_mps = 0.13f;
+  float lambda_per_s = 0.25f;  // braking starts about v_max / lambda before the target
+  float kw_per_s = 0.30f;
+  // A slower stroke brakes later (stopping distance grows with stroke time, physics.md §7.2): above
+  // this stroke time the cruise speed shrinks as sqrt(stroke_ref_s / stroke_s).
+  float stroke_ref_s = 15.7f;
+  float u_min = 0.0f;
+  float u_max = 1.0f;
+  // Fail-safe on invalid depth: slightly heavy, a slow sink (never u = 0 under ice).
+  float failsafe_heavy = 0.05f;
+  float depth_timeout_s = 0.5f;
+  // Ice-ceiling supervisor.
+  float supervisor_enabled = 1.0f;  // 1 on, 0 off (bench comparisons only)
+  float ice_top_m = 0.0f;
+  float ice_margin_m = 0.15f;
+  float arm_top_m = 0.25f;
+  float guard_authority = 0.8f;
+  float guard_rise_authority = 1.2f;
+  float guard_drag = 0.5f;
+  float guard_neutral_margin = 0.02f;
+  float guard_stroke_factor = 1.1f;
+};
+
+struct CascadeParamSpec {
+  const char* name;
+  float CascadeParams::* field;
+  float min;
+  float max;
+};
+
+// All parameters with their valid ranges, in a fixed order (for CTRL_GET listings).
+const CascadeParamSpec* cascadeParamSpecs(std::size_t& count);
+const CascadeParamSpec* findCascadeParam(const char* name);
+
+// nullptr when every field is inside its range and the set is consistent; otherwise a message
+// naming the first offending field and its valid range. `buffer` holds the message.
+const char* validateCascadeParams(const CascadeParams& params, char* buffer, std::size_t size);
+
+}  // namespace fs::control

@@ -1,0 +1,54 @@
+// Extended Kalman filter on x = [depth, vertical velocity, neutral point] of the float, fed with the
+// measured bottom depth and the believed syringe position. The neutral point b is the syringe fraction
+// at which the float neither rises nor sinks; learning it online is what lets one controller fly
+// floats of different trim, air content and temperature (physics.md §5.1). Fixed memory, float math.
+#pragma once
+
+namespace fs::control {
+
+struct EstimatorParams {
+  float kb_mps2 = 0.070f;        // acceleration per full stroke away from neutral
+  float drag_per_m = 0.65f;      // quadratic drag c in z'' = kb (u - b) - c |v| v
+  float depth_sigma_m = 0.003f;  // measurement noise of one depth sample
+  float accel_sigma = 0.001f;    // unmodelled acceleration, m/s^2 per sqrt(Hz)
+  float neutral_walk = 0.006f;   // drift of the neutral point, stroke per sqrt(s)
+  float neutral_initial = 0.5f;  // first guess of b before anything is learned
+  float neutral_initial_sigma = 0.3f;
+  float freeze_top_m = 0.30f;    // no neutral learning while the top is shallower (emergence)
+  float float_length_m = 0.60f;  // bottom minus top
+};
+
+class DepthEstimator {
+ public:
+  explicit DepthEstimator(const EstimatorParams& params = EstimatorParams{});
+
+  void setParams(const EstimatorParams& params) { params_ = params; }
+  const EstimatorParams& params() const { return params_; }
+
+  // Starts from a measured depth, at rest, with the configured first guess of the neutral point.
+  void initialise(float depth_bottom_m);
+  // Re-centres depth and velocity on a measurement but keeps the learned neutral point.
+  void relocate(float depth_bottom_m);
+  bool initialised() const { return initialised_; }
+
+  // Propagates the model over dt seconds with the syringe at u (believed position).
+  void predict(float dt_s, float u);
+  // Joseph-form update with one bottom-depth sample. Returns the innovation.
+  float correct(float depth_bottom_m);
+  // Depth and velocity `horizon_s` ahead with the syringe held at u (latency compensation).
+  void forecast(float horizon_s, float u, float& depth_bottom_m, float& velocity_mps) const;
+
+  float depth() const { return x_[0]; }  // bottom, positive down
+  float velocity() const { return x_[1]; }
+  float neutral() const { return x_[2]; }
+  float neutralSigma() const;
+  float depthSigma() const;
+
+ private:
+  EstimatorParams params_;
+  float x_[3] = {0.0f, 0.0f, 0.5f};
+  float p_[3][3] = {};
+  bool initialised_ = false;
+};
+
+}  // namespace fs::control

@@ -1,0 +1,158 @@
+#include "control/cascade_controller.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "config.h"
+
+namespace fs::control {
+
+namespace {
+
+float clampf(float v, float lo, float hi) {
+  return v < lo ? lo : (v > hi ? hi : v);
+}
+
+}  // namespace
+
+CascadeController::CascadeController(const CascadeParams& params) : params_(params) {
+  applyParams();
+}
+
+void CascadeController::applyParams() {
+  EstimatorParams e;
+  e.kb_mps2 = params_.kb_mps2;
+  e.drag_per_m = params_.drag_per_m;
+  e.depth_sigma_m = params_.depth_sigma_m;
+  e.accel_sigma = params_.accel_sigma;
+  e.neutral_walk = params_.neutral_walk;
+  e.neutral_initial = params_.neutral_initial;
+  e.neutral_initial_sigma = params_.neutral_initial_sigma;
+  e.freeze_top_m = params_.freeze_top_m;
+  e.float_length_m = static_cast<float>(config::FLOAT_LENGTH_M);
+  estimator_.setParams(e);
+
+  SupervisorParams s;
+  s.estimator = e;
+  s.enabled = params_.supervisor_enabled != 0.0f;
+  s.ice_top_m = params_.ice_top_m;
+  s.margin_m = params_.ice_margin_m;
+  s.arm_top_m = params_.arm_top_m;
+  s.authority_factor = params_.guard_authority;
+  s.rise_authority_factor = params_.guard_rise_authority;
+  s.drag_factor = params_.guard_drag;
+  s.neutral_margin = params_.guard_neutral_margin;
+  s.stroke_s = params_.stroke_s * params_.guard_stroke_factor;
+  supervisor_.setParams(s);
+}
+
+const char* CascadeController::setParams(const CascadeParams& params, char* error, std::size_t size) {
+  const char* why = validateCascadeParams(params, error, size);
+  if (why != nullptr) return why;
+  params_ = params;
+  applyParams();
+  return nullptr;
+}
+
+const char* CascadeController::setParam(const char* name, float value, char* error, std::size_t size) {
+  const CascadeParamSpec* spec = findCascadeParam(name);
+  if (spec == nullptr) {
+    std::snprintf(error, size,
+                  "unknown controller parameter \"%s\"; valid names: see CTRL_GET (cascadeParamSpecs)",
+                  name == nullptr ? "" : name);
+    return error;
+  }
+  CascadeParams next = params_;
+  next.*spec->field = value;
+  return setParams(next, error, size);
+}
+
+float CascadeController::dtSince(float now_s) {
+  const float nominal = config::PID_PERIOD_MS * 1e-3f;
+  const float dt = has_time_ ? now_s - last_now_s_ : nominal;
+  last_now_s_ = now_s;
+  has_time_ = true;
+  // A stalled or jumping clock must not blow up the model; use the nominal tick instead.
+  return (dt > 0.0f && dt <= 1.0f) ? dt : nominal;
+}
+
+void CascadeController::reset(const ControlInput& in) {
+  // A new phase keeps what was learned about the float (neutral point); only the command history
+  // restarts from where the syringe really is.
+  if (in.depth_valid) {
+    if (!estimator_.initialised()) {
+      estimator_.initialise(in.depth_bottom_m);
+    } else if (std::fabs(in.depth_bottom_m - estimator_.depth()) > 0.5f) {
+      estimator_.relocate(in.depth_bottom_m);
+    }
+    last_valid_s_ = in.now_s;
+  }
+  last_cmd_ = in.u_actual;
+  last_u_actual_ = in.u_actual;
+  if (!has_time_) {
+    last_now_s_ = in.now_s;
+    has_time_ = true;
+    last_valid_s_ = in.now_s;
+  }
+}
+
+float CascadeController::update(const ControlInput& in) {
+  const bool first = !has_time_;
+  const float dt = dtSince(in.now_s);
+  if (first) {
+    last_cmd_ = in.u_actual;
+    last_u_actual_ = in.u_actual;
+    last_valid_s_ = in.now_s;
+  }
+  estimator_.predict(dt, 0.5f * (last_u_actual_ + in.u_actual));
+  last_u_actual_ = in.u_actual;
+
+  if (in.depth_valid) {
+    last_valid_s_ = in.now_s;
+    if (!estimator_.initialised()) {
+      estimator_.initialise(in.depth_bottom_m);
+    } else if (std::fabs(in.depth_bottom_m - estimator_.depth()) > 1.0f) {
+      // Far outside anything the model allows: trust the sensor, keep the neutral point.
+      estimator_.relocate(in.depth_bottom_m);
+    } else {
+      estimator_.correct(in.depth_bottom_m);
+    }
+  }
+
+  const CascadeParams& p = params_;
+  const bool stale = !estimator_.initialised() || (in.now_s - last_valid_s_) > p.depth_timeout_s;
+  float u_target;
+  if (stale) {
+    // Under ice the safe direction is down: a little heavier than the learned neutral point.
+    if (!failsafe_) ++failsafe_entries_;
+    failsafe_ = true;
+    const float b = estimator_.initialised() ? estimator_.neutral() : p.neutral_initial;
+    u_target = clampf(b + p.failsafe_heavy, p.u_min, p.u_max);
+    v_ref_ = 0.0f;
+  } else {
+    failsafe_ = false;
+    float z = 0.0f;
+    float v = 0.0f;
+    estimator_.forecast(p.latency_s, in.u_actual, z, v);
+    const float slow = p.stroke_s > p.stroke_ref_s ? std::sqrt(p.stroke_ref_s / p.stroke_s) : 1.0f;
+    const float v_max = p.v_max_mps * slow;
+    const float delta = v_max / p.lambda_per_s;
+    const float e = in.target_bottom_m - z;  // positive: the float must go down
+    const float th = std::tanh(e / delta);
+    v_ref_ = v_max * th;
+    // d(v_ref)/dt along the trajectory (e' = -v): feed-forward of the braking profile.
+    const float dv_ref = -p.lambda_per_s * (1.0f - th * th) * v;
+    const float a_ref = p.kw_per_s * (v_ref_ - v) + dv_ref;
+    u_target = estimator_.neutral() + (a_ref + p.drag_per_m * std::fabs(v) * v) / p.kb_mps2;
+    u_target = clampf(u_target, p.u_min, p.u_max);
+  }
+
+  // The stepper moves at most one stroke per stroke_s: a command beyond that only winds up.
+  const float step = dt / p.stroke_s;
+  const float u_cmd = clampf(u_target, last_cmd_ - step, last_cmd_ + step);
+  // The slew base is what was really sent, so a supervisor override hands back without a jump.
+  last_cmd_ = supervisor_.update(in, clampf(u_cmd, p.u_min, p.u_max));
+  return last_cmd_;
+}
+
+}  // namespace fs::control

@@ -1,0 +1,78 @@
+#include "control/cascade_params.h"
+
+#include <cstdio>
+#include <cstring>
+
+namespace fs::control {
+
+namespace {
+
+constexpr CascadeParamSpec kSpecs[] = {
+    {"kb_mps2", &CascadeParams::kb_mps2, 0.005f, 1.0f},
+    {"drag_per_m", &CascadeParams::drag_per_m, 0.0f, 5.0f},
+    {"stroke_s", &CascadeParams::stroke_s, 2.0f, 120.0f},
+    {"depth_sigma_m", &CascadeParams::depth_sigma_m, 0.0002f, 0.1f},
+    {"accel_sigma", &CascadeParams::accel_sigma, 0.0001f, 1.0f},
+    {"neutral_walk", &CascadeParams::neutral_walk, 0.0f, 0.05f},
+    {"neutral_initial", &CascadeParams::neutral_initial, 0.0f, 1.0f},
+    {"neutral_initial_sigma", &CascadeParams::neutral_initial_sigma, 0.001f, 1.0f},
+    {"freeze_top_m", &CascadeParams::freeze_top_m, 0.0f, 2.0f},
+    {"latency_s", &CascadeParams::latency_s, 0.0f, 1.0f},
+    {"v_max_mps", &CascadeParams::v_max_mps, 0.01f, 0.6f},
+    {"lambda_per_s", &CascadeParams::lambda_per_s, 0.01f, 2.0f},
+    {"kw_per_s", &CascadeParams::kw_per_s, 0.01f, 5.0f},
+    {"stroke_ref_s", &CascadeParams::stroke_ref_s, 2.0f, 120.0f},
+    {"u_min", &CascadeParams::u_min, 0.0f, 1.0f},
+    {"u_max", &CascadeParams::u_max, 0.0f, 1.0f},
+    {"failsafe_heavy", &CascadeParams::failsafe_heavy, 0.005f, 0.5f},
+    {"depth_timeout_s", &CascadeParams::depth_timeout_s, 0.05f, 10.0f},
+    {"supervisor_enabled", &CascadeParams::supervisor_enabled, 0.0f, 1.0f},
+    {"ice_top_m", &CascadeParams::ice_top_m, -1.0f, 3.0f},
+    {"ice_margin_m", &CascadeParams::ice_margin_m, 0.0f, 1.0f},
+    {"arm_top_m", &CascadeParams::arm_top_m, 0.0f, 3.0f},
+    {"guard_authority", &CascadeParams::guard_authority, 0.1f, 2.0f},
+    {"guard_rise_authority", &CascadeParams::guard_rise_authority, 0.5f, 5.0f},
+    {"guard_drag", &CascadeParams::guard_drag, 0.0f, 2.0f},
+    {"guard_neutral_margin", &CascadeParams::guard_neutral_margin, 0.0f, 0.5f},
+    {"guard_stroke_factor", &CascadeParams::guard_stroke_factor, 0.5f, 5.0f},
+};
+
+}  // namespace
+
+const CascadeParamSpec* cascadeParamSpecs(std::size_t& count) {
+  count = sizeof(kSpecs) / sizeof(kSpecs[0]);
+  return kSpecs;
+}
+
+const CascadeParamSpec* findCascadeParam(const char* name) {
+  if (name == nullptr) return nullptr;
+  for (const CascadeParamSpec& spec : kSpecs) {
+    if (std::strcmp(spec.name, name) == 0) return &spec;
+  }
+  return nullptr;
+}
+
+const char* validateCascadeParams(const CascadeParams& params, char* buffer, std::size_t size) {
+  for (const CascadeParamSpec& spec : kSpecs) {
+    const float value = params.*spec.field;
+    // Written so that NaN fails too.
+    if (!(value >= spec.min && value <= spec.max)) {
+      std::snprintf(buffer, size, "%s=%g out of range: valid %g..%g", spec.name, static_cast<double>(value),
+                    static_cast<double>(spec.min), static_cast<double>(spec.max));
+      return buffer;
+    }
+  }
+  if (!(params.u_min < params.u_max)) {
+    std::snprintf(buffer, size, "u_min=%g must be below u_max=%g", static_cast<double>(params.u_min),
+                  static_cast<double>(params.u_max));
+    return buffer;
+  }
+  if (params.supervisor_enabled != 0.0f && params.supervisor_enabled != 1.0f) {
+    std::snprintf(buffer, size, "supervisor_enabled=%g: valid 0 (off) or 1 (on)",
+                  static_cast<double>(params.supervisor_enabled));
+    return buffer;
+  }
+  return nullptr;
+}
+
+}  // namespace fs::control

@@ -1,0 +1,68 @@
+// The cascade controller runs in fixed memory: not one heap allocation after construction, through
+// phases, fail-safe, supervisor overrides and parameter changes. Counts every operator new of this
+// test binary (the only replacement of the global operators in core_tests).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "control/cascade_controller.h"
+#include "support/control_plant.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  return operator new(size);
+}
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+
+namespace {
+
+TEST(CascadeMemory, NoAllocationAfterConstruction) {
+  fs::test::PlantParams p;
+  fs::test::trimMassForNeutral(p, 0.5, 1.5);
+  fs::test::ControlPlant plant(p, 0.0);
+  fs::control::CascadeController c;
+  char err[96];
+
+  const long before = g_allocations.load();
+  c.reset(fs::test::firmwareInput(plant, 2.5f));
+  for (int k = 0; k < 2400; ++k) {  // 120 s
+    if (k == 800) c.reset(fs::test::firmwareInput(plant, 1.0f));
+    if (k == 1200) c.setParam("v_max_mps", 0.4f, err, sizeof err);  // provoke the supervisor
+    if (k == 1200) c.setParam("no_such_param", 1.0f, err, sizeof err);
+    plant.setSensorFailed(k >= 2000 && k < 2100);  // fail-safe path
+    fs::test::controlTick(plant, c, k < 800 ? 2.5f : 1.0f);
+  }
+  const long after = g_allocations.load();
+  EXPECT_EQ(after - before, 0);
+  EXPECT_GT(c.failsafeEntries(), 0u);
+}
+
+TEST(CascadeMemory, TheCounterSeesAllocations) {
+  const long before = g_allocations.load();
+  int* leak_check = new int(3);
+  EXPECT_EQ(g_allocations.load() - before, 1);
+  delete leak_check;
+}
+
+}  // namespace

@@ -1,0 +1,67 @@
+// The neutral-point estimate converges from a wrong first guess while the cascade holds depth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "control/cascade_controller.h"
+#include "support/control_plant.h"
+
+namespace {
+
+using fs::control::CascadeController;
+using fs::control::CascadeParams;
+using fs::control::ControlInput;
+using fs::test::ControlPlant;
+using fs::test::PlantParams;
+
+using fs::test::controlTick;
+using fs::test::firmwareInput;
+
+TEST(EstimatorConvergence, LearnsTheNeutralPointFromAWrongGuessWithinOneMinute) {
+  PlantParams p;
+  p.seed = 7;
+  p.air0_m3 = 5e-6;
+  fs::test::trimMassForNeutral(p, 0.62, 1.5);  // float needs 62 % of the stroke to be neutral
+  ControlPlant plant(p, 1.5);                  // already under water, at rest, syringe empty
+  CascadeParams params;
+  params.neutral_initial = 0.35f;  // 10 mL wrong
+  CascadeController c(params);
+  const float target = 1.5f + static_cast<float>(p.length_m);
+  for (int k = 0; k < 4; ++k) plant.step(0.002);
+  c.reset(firmwareInput(plant, target));
+  ASSERT_NEAR(c.estimator().neutral(), 0.35f, 1e-6f);
+
+  double converged_at = -1.0;
+  while (plant.time() < 120.0) {
+    controlTick(plant, c, target);
+    const double truth = plant.neutralU(plant.topDepth());
+    if (std::fabs(c.estimator().neutral() - truth) < 0.01) {
+      if (converged_at < 0.0) converged_at = plant.time();
+    } else {
+      converged_at = -1.0;  // must stay converged
+    }
+  }
+  ASSERT_GE(converged_at, 0.0) << "neutral estimate " << c.estimator().neutral() << " vs true "
+                               << plant.neutralU(plant.topDepth());
+  EXPECT_LT(converged_at, 60.0);
+  // And the hold is on target once it knows the float.
+  EXPECT_NEAR(plant.bottomDepth(), target, 0.03);
+}
+
+TEST(EstimatorConvergence, TracksAThermalDriftOfThreeMillilitres) {
+  PlantParams p;
+  p.seed = 3;
+  p.thermal_m3 = -3e-6;  // the float gets heavier as the hull cools
+  p.thermal_tau_s = 120.0;
+  fs::test::trimMassForNeutral(p, 0.5, 1.5);
+  ControlPlant plant(p, 1.5);
+  CascadeController c;
+  const float target = 2.1f;
+  for (int k = 0; k < 4; ++k) plant.step(0.002);
+  c.reset(firmwareInput(plant, target));
+  while (plant.time() < 300.0) controlTick(plant, c, target);
+  EXPECT_NEAR(c.estimator().neutral(), plant.neutralU(plant.topDepth()), 0.01);
+  EXPECT_NEAR(plant.bottomDepth(), target, 0.03);
+}
+
+}  // namespace
