@@ -1,0 +1,60 @@
+# float-sim: the firmware core (FloatApp + BridgeApp) on simulated hardware in a simulated pool.
+#   float_sim_models  plant, actuator, sensors, virtual radio, devices, judge, scenarios (no firmware)
+#   float_sim_world   World (both apps wired to the models) + headless mission runner and report
+#   float-sim         the executable (build/float-sim): interactive pty/TCP or headless `run`
+#   sim_tests         GoogleTest suite under ctest
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(float_sim_models STATIC
+  world/src/actuator.cpp
+  world/src/devices.cpp
+  world/src/judge.cpp
+  world/src/params.cpp
+  world/src/plant.cpp
+  world/src/radio.cpp
+  world/src/scenario.cpp
+  world/src/sensors.cpp)
+target_include_directories(float_sim_models PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/world/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/../include
+  ${CMAKE_CURRENT_SOURCE_DIR}/../lib/hal/include)
+target_link_libraries(float_sim_models PUBLIC nlohmann_json::nlohmann_json)
+
+# The World needs the firmware applications; until their sources exist only the models are built.
+file(GLOB SIM_FLOAT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/../lib/float_app/src/*.cpp)
+file(GLOB SIM_BRIDGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/../lib/bridge/src/*.cpp)
+option(FLOAT_SIM_MODELS_ONLY "Build only the float-sim models (no firmware apps)" OFF)
+if(SIM_FLOAT_APP_SOURCES AND SIM_BRIDGE_SOURCES AND NOT FLOAT_SIM_MODELS_ONLY)
+  set(FLOAT_SIM_WORLD ON)
+  add_library(float_sim_world STATIC
+    world/src/world.cpp
+    world/src/mission_run.cpp
+    world/src/report.cpp
+    world/src/station.cpp)
+  target_link_libraries(float_sim_world PUBLIC float_sim_models float_core)
+
+  add_executable(float-sim
+    app/main.cpp
+    app/cli.cpp
+    app/interactive.cpp
+    app/serial_ports.cpp)
+  target_link_libraries(float-sim PRIVATE float_sim_world)
+  set_target_properties(float-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+else()
+  set(FLOAT_SIM_WORLD OFF)
+  message(STATUS "float-sim: FloatApp/BridgeApp sources not there yet; building float_sim_models only")
+endif()
+
+find_package(GTest REQUIRED)
+file(GLOB SIM_MODEL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/models/*_test.cpp)
+add_executable(sim_tests ${SIM_MODEL_TESTS})
+target_link_libraries(sim_tests PRIVATE float_sim_models GTest::gtest GTest::gtest_main)
+if(FLOAT_SIM_WORLD)
+  file(GLOB SIM_WORLD_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/world/*_test.cpp)
+  target_sources(sim_tests PRIVATE ${SIM_WORLD_TESTS})
+  target_link_libraries(sim_tests PRIVATE float_sim_world)
+  target_compile_definitions(sim_tests PRIVATE FLOAT_SIM_BINARY="$<TARGET_FILE:float-sim>"
+                                               FLOAT_SIM_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
+endif()
+include(GoogleTest)
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "sim.")

@@ -1,0 +1,112 @@
+#include "cli.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+namespace fs::sim {
+
+const char* usageText() {
+  return R"(float-sim: the Float Station firmware (ESPA + ESPB) on a simulated float, pool, ice sheet and radio.
+
+Interactive (the station's embedded default):
+  float-sim [--speed N] [--tcp-port P] [--espa-tcp-port Q] [--data-dir DIR] [--exit-with-parent]
+            [scenario options]
+    ESPB's USB serial appears as a pseudo-terminal and on TCP 127.0.0.1:P (pyserial
+    socket://127.0.0.1:P). Prints one JSON line on stdout when ready:
+    {"event":"ready","pty":"/dev/pts/N","tcp_port":P,"speed":N,"data_dir":"..."}; logs go to stderr.
+    --espa-tcp-port Q also serves ESPA's own USB serial (bench commands such as PARAMS) on
+    127.0.0.1:Q (0 = any free port; the ready line then carries "espa_tcp_port").
+    --csv FILE writes the ground-truth trace (10 Hz) to FILE when it exits.
+Headless mission:
+  float-sim run [--scenario FILE] [--go] [--report FILE] [--csv FILE|none] [scenario options]
+    Flies as fast as the CPU allows, prints the JSON report (or writes it to FILE) and writes the
+    ground-truth CSV (default ./float-sim-truth.csv).
+Other:
+  float-sim --print-protocol     the command table as JSON
+  float-sim --list-params        every scenario parameter with its value
+Scenario options (later ones win):
+  --scenario FILE                JSON scenario (see firmware/sim/scenarios/)
+  --seed N                       random seed (same seed, same run, bit for bit)
+  --set PATH=VALUE               any parameter, e.g. --set hull.air_volume_m3=5e-6
+  --fault KIND@AT_S[:DURATION_S[:VALUE]]
+                                 kinds: link_drop, serial_close, espa_reset, pressure_stick,
+                                 lose_steps (VALUE steps), battery_sag (VALUE volts)
+  --quiet                        no event log on stderr
+)";
+}
+
+namespace {
+
+std::string need(int argc, char** argv, int& i) {
+  const std::string flag = argv[i];
+  if (i + 1 >= argc) throw ScenarioError(flag + " needs a value (see --help)");
+  return argv[++i];
+}
+
+double number(const std::string& flag, const std::string& text, double lo, double hi) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi)
+    throw ScenarioError(flag + " '" + text + "': expected a number in [" + std::to_string(lo) + ", " +
+                        std::to_string(hi) + "]");
+  return v;
+}
+
+}  // namespace
+
+CliOptions parseCli(int argc, char** argv) {
+  CliOptions o;
+  int i = 1;
+  if (argc > 1 && std::string(argv[1]) == "run") {
+    o.mode = CliOptions::Mode::Run;
+    i = 2;
+  }
+  for (; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      o.mode = CliOptions::Mode::Help;
+    } else if (a == "--print-protocol") {
+      o.mode = CliOptions::Mode::PrintProtocol;
+    } else if (a == "--list-params") {
+      o.mode = CliOptions::Mode::ListParams;
+    } else if (a == "--scenario") {
+      loadScenarioFile(o.scenario, need(argc, argv, i));
+    } else if (a == "--seed") {
+      const std::string v = need(argc, argv, i);
+      char* end = nullptr;
+      const unsigned long long seed = std::strtoull(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || v[0] == '-')
+        throw ScenarioError("--seed '" + v + "': expected a non-negative integer");
+      o.scenario.sim.seed = seed;
+    } else if (a == "--set") {
+      applyOverride(o.scenario, need(argc, argv, i));
+    } else if (a == "--fault") {
+      o.scenario.sim.faults.push_back(parseFaultSpec(need(argc, argv, i)));
+    } else if (a == "--data-dir") {
+      o.data_dir = need(argc, argv, i);
+    } else if (a == "--quiet") {
+      o.quiet = true;
+    } else if (a == "--speed" && o.mode != CliOptions::Mode::Run) {
+      o.speed = number(a, need(argc, argv, i), 0.01, 100000.0);
+    } else if (a == "--tcp-port" && o.mode != CliOptions::Mode::Run) {
+      o.tcp_port = static_cast<int>(number(a, need(argc, argv, i), 0, 65535));
+    } else if (a == "--espa-tcp-port" && o.mode != CliOptions::Mode::Run) {
+      o.espa_tcp_port = static_cast<int>(number(a, need(argc, argv, i), 0, 65535));
+    } else if (a == "--exit-with-parent" && o.mode != CliOptions::Mode::Run) {
+      o.exit_with_parent = true;
+    } else if (a == "--go" && o.mode == CliOptions::Mode::Run) {
+      o.go = true;
+    } else if (a == "--report" && o.mode == CliOptions::Mode::Run) {
+      o.report_path = need(argc, argv, i);
+    } else if (a == "--csv") {
+      o.csv_path = need(argc, argv, i);
+      o.csv_given = true;
+    } else {
+      throw ScenarioError("unknown or misplaced argument '" + a + "' (see float-sim --help)");
+    }
+  }
+  return o;
+}
+
+}  // namespace fs::sim

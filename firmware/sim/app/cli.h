@@ -1,0 +1,32 @@
+// float-sim's command line.
+#pragma once
+
+#include <string>
+
+#include "sim/scenario.h"
+
+namespace fs::sim {
+
+struct CliOptions {
+  enum class Mode { Interactive, Run, PrintProtocol, ListParams, Help } mode = Mode::Interactive;
+  Scenario scenario;
+  // interactive
+  double speed = 1.0;
+  int tcp_port = 0;
+  int espa_tcp_port = -1;  // >= 0: ESPA's own USB serial (bench commands) on TCP too
+  bool exit_with_parent = false;
+  // both
+  std::string data_dir;
+  bool quiet = false;
+  // run
+  bool go = false;
+  std::string report_path;                       // empty: stdout
+  std::string csv_path = "float-sim-truth.csv";  // run: always (unless "none"); interactive: only if given
+  bool csv_given = false;
+};
+
+// Throws ScenarioError with a message naming the bad argument and what is valid.
+CliOptions parseCli(int argc, char** argv);
+const char* usageText();
+
+}  // namespace fs::sim

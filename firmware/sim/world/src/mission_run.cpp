@@ -1,0 +1,208 @@
+#include "sim/mission_run.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "config.h"
+
+namespace fs::sim {
+
+namespace {
+
+namespace fsys = std::filesystem;
+using nlohmann::json;
+
+std::string makeTempDir() {
+  std::string tmpl = (fsys::temp_directory_path() / "float-sim-XXXXXX").string();
+  if (!mkdtemp(tmpl.data())) return "";
+  return tmpl;
+}
+
+int countFlashRows(const std::string& data_dir) {
+  DirFileStore files((fsys::path(data_dir) / "flash").string());
+  std::string text;
+  char buf[4096];
+  for (size_t off = 0;;) {
+    const size_t n = files.read(config::FLASH_LOG_PATH, off, buf, sizeof buf);
+    if (n == 0) break;
+    text.append(buf, n);
+    off += n;
+  }
+  int rows = 0;
+  size_t start = 0;
+  for (size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1) {
+    const std::string line = text.substr(start, nl - start);
+    if (!line.empty() && line.rfind("company_number", 0) != 0) ++rows;
+  }
+  return rows;
+}
+
+double truthAt(const std::vector<TruthSample>& trace, double t_s, bool bottom) {
+  if (trace.empty()) return 0.0;
+  auto it = std::lower_bound(trace.begin(), trace.end(), t_s,
+                             [](const TruthSample& s, double t) { return s.t_s < t; });
+  if (it == trace.end()) --it;
+  return bottom ? it->bottom_m : it->top_m;
+}
+
+void collectPackets(const VirtualStation& station, MissionResult& r) {
+  r.packets.live = static_cast<int>(station.livePackets().size());
+  r.packets.pre_descent = !station.preDescentPacket().empty();
+  r.packets.stop_data = station.stopDataSeen();
+  r.mission_start_s = r.go_accepted_s;
+  if (r.packets.pre_descent) {
+    const json pre = json::parse(station.preDescentPacket(), nullptr, false);
+    if (pre.is_object() && pre.contains("time_s") && pre["time_s"].is_number())
+      r.mission_start_s = station.preDescentRxS() - pre["time_s"].get<double>();
+  }
+  std::map<uint64_t, bool> seen;
+  for (const std::string& text : station.downloaded()) {
+    const json j = json::parse(text, nullptr, false);
+    if (!j.is_object()) continue;
+    const uint64_t seq = j.value("seq", uint64_t{0});
+    if (seen.count(seq)) {
+      ++r.packets.duplicates;
+      continue;
+    }
+    seen[seq] = true;
+    ReportedRecord rec;
+    rec.profile_id = j.value("profile_id", 0);
+    rec.time_s = j.value("time_s", 0.0);
+    rec.depth_m = j.value("depth_m", 0.0);
+    rec.ref = j.value("ref", std::string("top"));
+    rec.phase = j.value("phase", std::string());
+    rec.kind = j.value("kind", std::string());
+    rec.sim_t_s = r.mission_start_s + rec.time_s;
+    rec.true_depth_m = truthAt(r.trace, rec.sim_t_s, rec.ref == "bottom");
+    r.reported.push_back(rec);
+    if (rec.kind == "judge") ++r.packets.judge;
+  }
+  std::stable_sort(r.reported.begin(), r.reported.end(),
+                   [](const ReportedRecord& a, const ReportedRecord& b) { return a.sim_t_s < b.sim_t_s; });
+  r.packets.downloaded = static_cast<int>(r.reported.size());
+}
+
+// Seven consecutive judge packets of the profile inside the band, in the hold's reference frame.
+bool recordsShowHold(const MissionResult& r, int profile, bool deep, const JudgeRules& rules) {
+  int run = 0;
+  for (const ReportedRecord& rec : r.reported) {
+    if (rec.kind != "judge" || rec.profile_id != profile) continue;
+    const bool right_ref = rec.ref == (deep ? "bottom" : "top");
+    const double target = deep ? rules.deep_target_bottom_m : rules.shallow_target_top_m;
+    const bool in = right_ref && std::fabs(rec.depth_m - target) <= rules.tolerance_m;
+    run = in ? run + 1 : 0;
+    if (run >= 7) return true;
+  }
+  return false;
+}
+
+void judgeRequirements(MissionResult& r, const JudgeRules& rules) {
+  auto add = [&](std::string name, bool pass, std::string detail) {
+    r.requirements.push_back({std::move(name), pass, std::move(detail)});
+  };
+  int complete = 0;
+  for (const ProfileResult& p : r.profiles) complete += (p.deep_hold && p.shallow_hold) ? 1 : 0;
+  add("profiles_completed", complete >= rules.profiles,
+      std::to_string(complete) + " of " + std::to_string(rules.profiles) +
+          " profiles with both holds (ground truth)");
+  for (int k = 1; k <= rules.profiles; ++k) {
+    const ProfileResult* p = nullptr;
+    for (const ProfileResult& q : r.profiles)
+      if (q.profile == k) p = &q;
+    const std::string pre = "profile" + std::to_string(k) + "_";
+    add(pre + "deep_hold", p && p->deep_hold, "bottom within 2.5 +- 0.33 m for 30 s (ground truth)");
+    add(pre + "shallow_hold", p && p->shallow_hold, "top within 0.40 +- 0.33 m for 30 s (ground truth)");
+    int ice = 0;
+    if (p) {
+      const double end = p->end_s >= 0.0 ? p->end_s : r.sim_time_s;
+      for (const ContactEvent& c : r.contacts)
+        if (c.surface == ContactSurface::Ice && c.start_s >= p->start_s && c.start_s <= end) ++ice;
+    }
+    const bool clean = p && !p->surface_breach && ice == 0;
+    char detail[160];
+    std::snprintf(detail, sizeof detail, "%d ice contacts, shallowest top %.3f m", ice,
+                  p ? p->min_top_m : 0.0);
+    add(pre + "no_surface_or_ice", clean, detail);
+    add(pre + "records_show_deep_hold", recordsShowHold(r, k, true, rules),
+        "7 consecutive downloaded judge packets in band, bottom reference");
+    add(pre + "records_show_shallow_hold", recordsShowHold(r, k, false, rules),
+        "7 consecutive downloaded judge packets in band, top reference");
+  }
+  add("pre_descent_packet", r.packets.pre_descent, "received at the station before the first descent");
+  const int counted = r.packets.judge > 0 ? r.packets.judge : r.packets.downloaded;
+  add("min_20_packets", counted >= config::MIN_JUDGE_PACKETS,
+      std::to_string(counted) + (r.packets.judge > 0 ? " judge packets downloaded" : " records downloaded"));
+  add("data_recovered", r.packets.stop_data,
+      r.packets.stop_data ? "LISTENING ended with STOP_DATA" : "no STOP_DATA");
+  r.pass = std::all_of(r.requirements.begin(), r.requirements.end(),
+                       [](const RequirementResult& q) { return q.pass; });
+}
+
+}  // namespace
+
+MissionResult runMission(const Scenario& scenario, const MissionOptions& options) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const bool temp = options.data_dir.empty();
+  const std::string data_dir = temp ? makeTempDir() : options.data_dir;
+  MissionResult r;
+  r.scenario_json = scenarioToJson(scenario);
+  r.seed = scenario.sim.seed;
+  {
+    WorldOptions wo;
+    wo.data_dir = data_dir;
+    wo.record_trace = true;  // the report maps records onto the truth; CSV rows come from it too
+    wo.log = options.log;
+    wo.log_espa_console = static_cast<bool>(options.log);
+    World world(scenario.sim, wo);
+    VirtualStation station(scenario.run, options.send_go);
+    world.begin();
+    double settle_until = -1.0;
+    while (true) {
+      world.step();
+      station.poll(world.nowS(), world.stationPort());
+      if (station.finished() && settle_until < 0.0) settle_until = world.nowS() + scenario.run.settle_s;
+      if (settle_until >= 0.0 && world.nowS() >= settle_until) break;
+    }
+    r.sim_time_s = world.nowS();
+    r.gave_up = station.giveUpReason();
+    r.setup_replies = station.setupReplies();
+    r.go_accepted_s = station.goAcceptedS();
+    r.back_with_data_s = station.backWithDataS();
+    r.download_done_s = station.downloadDoneS();
+    r.holds = world.judge().holds();
+    r.profiles = world.judge().profiles();
+    r.contacts = world.plant().contacts();
+    r.faults = world.faults();
+    r.link = world.link().stats();
+    r.espa_boots = world.espaBoots();
+    r.final_step_error = world.stepper().position() -
+                         std::llround(world.stepper().truePositionMm() * scenario.sim.actuator.steps_per_mm);
+    r.missed_steps = world.stepper().missedSteps();
+    r.blocked_steps = world.stepper().blockedSteps();
+    r.trace = world.trace();
+    r.lines = station.lines();
+    collectPackets(station, r);
+    if (r.go_accepted_s >= 0.0) {
+      double end = r.back_with_data_s;
+      if (end < 0.0 && !r.profiles.empty() && r.profiles.back().end_s >= 0.0) end = r.profiles.back().end_s;
+      if (end < 0.0) end = r.sim_time_s;
+      r.mission_time_s = end - r.go_accepted_s;
+    }
+    judgeRequirements(r, world.judge().rules());
+  }
+  r.packets.flash_rows = countFlashRows(data_dir);
+  if (temp && !data_dir.empty()) {
+    std::error_code ec;
+    fsys::remove_all(data_dir, ec);
+  }
+  if (!options.record_trace) r.trace.clear();
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return r;
+}
+
+}  // namespace fs::sim
