@@ -37,6 +37,12 @@ enum class Cmd : uint8_t {
   PidHold = 16,
   PidStep = 17,
   SurfaceOffset = 18,
+  // Extensions (append-only).
+  ProfileSet = 19,
+  ProfileGet = 20,
+  TimeSync = 21,
+  CompanySet = 22,
+  ControllerSet = 23,
 };
 
 // Reply strings (exact, from the seed).
@@ -46,8 +52,10 @@ inline constexpr const char* kStopData = "STOP_DATA";
 // Prefix of ESPB's explicit error lines on USB (the reference dropped bad lines silently).
 inline constexpr const char* kErrPrefix = "ERR ";
 
-// How a parameter travels: as f32 in payload.f[slot], as i32 in payload.i[slot], or as u16 freq.
-enum class ParamKind : uint8_t { F32, I32, U16 };
+// How a parameter travels: as f32 in payload.f[slot], as i32 in payload.i[slot], as u16 in
+// payload.u16[slot], as u64 in payload.u64[slot] (TIME_SYNC), or as a short token in payload.text
+// (COMPANY_SET; min/max are then its length bounds, characters A-Z a-z 0-9 _ -).
+enum class ParamKind : uint8_t { F32, I32, U16, U64, Text };
 
 struct ParamSpec {
   const char* name;
@@ -152,6 +160,44 @@ inline constexpr CommandSpec kCommands[] = {
      1,
      {{"m", ParamKind::F32, 0, 0.0, 1.0, "m"}},
      "Set how far below the waterline the top of the float rests when floating"},
+    // ---- Extensions (append-only, numbers 19+) ----
+    {"PROFILE_SET",
+     Cmd::ProfileSet,
+     "PROFILE_SET_RECVD",
+     7,
+     {{"count", ParamKind::I32, 0, 1.0, 10.0, ""},
+      {"deep_bottom_m", ParamKind::F32, 1, 0.3, 5.0, "m"},
+      {"shallow_top_m", ParamKind::F32, 2, 0.0, 3.0, "m"},
+      {"tolerance_m", ParamKind::F32, 3, 0.005, 1.0, "m"},
+      {"hold_s", ParamKind::F32, 4, 1.0, 600.0, "s"},
+      {"descent_timeout_s", ParamKind::F32, 5, 5.0, 900.0, "s"},
+      {"ascent_timeout_s", ParamKind::F32, 6, 5.0, 900.0, "s"}},
+     "Set the mission profile (persisted); the shallow band must lie above the deep band"},
+    {"PROFILE_GET",
+     Cmd::ProfileGet,
+     "PROFILE_GET_RECVD",
+     0,
+     {},
+     "Send the mission profile, company number and surface offset as one JSON packet"},
+    {"TIME_SYNC",
+     Cmd::TimeSync,
+     "TIME_SYNC_RECVD",
+     1,
+     {{"unix_ms", ParamKind::U64, 0, 1577836800000.0, 4102444800000.0, "ms"}},
+     "Set the float's UTC clock (packets then carry UTC)"},
+    {"COMPANY_SET",
+     Cmd::CompanySet,
+     "COMPANY_SET_RECVD",
+     1,
+     {{"company", ParamKind::Text, 0, 1.0, 15.0, ""}},
+     "Set the MATE company number carried in every packet (persisted)"},
+    {"CONTROLLER_SET",
+     Cmd::ControllerSet,
+     "CONTROLLER_SET_RECVD",
+     1,
+     {{"name", ParamKind::Text, 0, 1.0, 15.0, ""}},
+     "Choose the depth controller for GO and the bench commands: pid (the seed's, default) or cascade "
+     "(persisted)"},
 };
 
 inline constexpr size_t kCommandCount = sizeof(kCommands) / sizeof(kCommands[0]);

@@ -7,6 +7,7 @@
 #include "hal/clock.h"
 #include "hal/console.h"
 #include "hal/led.h"
+#include "hal/ota.h"
 #include "hal/radio.h"
 #include "hal/sensors.h"
 #include "hal/stepper.h"
@@ -23,7 +24,8 @@ struct FloatHardware {
   hal::FileStore& files;
   hal::KeyValueStore& settings;
   hal::RgbLed& led;
-  hal::Console& console;  // ESPA's own USB serial (bench commands, logs)
+  hal::Console& console;          // ESPA's own USB serial (bench commands, logs)
+  hal::OtaPortal* ota = nullptr;  // TRY_UPLOAD's service window; nullptr: TRY_UPLOAD is refused
 };
 
 class FloatApp {

@@ -1,0 +1,279 @@
+// ESPB: USB serial lines <-> ESP-NOW frames, with a STATUS cache driven only by ESPA's frames.
+//
+// USB line grammar (both directions; every line ESPB prints ends with "\r\n"):
+//
+//   station -> ESPB   one command per line, ending "\n" or "\r" ("\r\n" is fine):
+//     line    := ws* NAME (ws+ PARAM)* ws*        ws = space or tab; at most 95 characters
+//     NAME    := a command of the table in float_common.h (exact, case-sensitive) | "STATUS"
+//     PARAM   := f32 (finite decimal) | i32 | u16 | u64 (decimal integers in their type's range)
+//              | text (1..15 of A-Z a-z 0-9 _ -), exactly as many as the table lists
+//     empty lines are ignored.
+//
+//   ESPB -> station
+//     <ACK>                     an acceptance ACK verbatim, e.g. GO_RECVD (once per command)
+//     {...}                     a JSON packet verbatim (record replay, live, pre-descent, profile)
+//     STOP_DATA                 end of a LISTENING replay
+//     FLOAT_IDLE | FLOAT_IDLE_W_DATA
+//                               once each time the cached state changes to idle (completion);
+//                               the 500 ms heartbeats themselves are not forwarded
+//     <STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>
+//                               the answer to STATUS, after the command-0 probe's delivery result
+//     ERR <reason>              ESPB rejected the line: unknown command, parameter count or
+//                               syntax, line too long; or `ERR link: <NAME> not delivered to the
+//                               float` after 100 ms of retries; or `ERR busy: ...` (queue full)
+//     ERR float: <reason>       ESPA rejected a command, e.g. `ERR float: SYRINGE_SET u=1.5
+//                               outside [0, 1]` or `ERR float: TRY_UPLOAD not available ...`
+//     # <text>                  a log line (ESPA's log frames, ESPB's own notes); not a reply
+//
+// Cached state: heartbeat -> 0 (CONNECTED) or 1 (CONNECTED_W_DATA) from its has-data flag; ACK or
+// data -> 2 (EXECUTING_CMD); log frames -> 2 only when flagged executing; errors leave it. Auto mode
+// and battery come from every frame's fields, RSSI from the radio (ESPA's frames only). CONN comes
+// from the delivery result of the last frame ESPB sent (the STATUS probe or a command).
+#include "bridge/bridge_app.h"
+
+#include <cstdio>
+#include <cstring>
+
+#include "config.h"
+#include "float_common.h"
+#include "protocol/command_line.h"
+#include "protocol/frames.h"
+#include "protocol/line_assembler.h"
+#include "protocol/status_line.h"
+
+namespace fs::espb {
+namespace {
+
+constexpr int kQueueCap = 4;
+constexpr uint32_t kBlinkHalfPeriodMs = 75;  // LED_ERROR: very fast blink
+
+struct Outgoing {
+  CommandFrame frame;
+  bool probe;
+  char name[24];
+};
+
+}  // namespace
+
+struct BridgeApp::Impl {
+  explicit Impl(const BridgeHardware& h) : hw(h) {}
+
+  BridgeHardware hw;
+  protocol::LineAssembler lines;
+  protocol::BridgeStatus status;
+  uint16_t next_seq = 1;
+
+  Outgoing queue[kQueueCap] = {};
+  int queue_head = 0;
+  int queue_count = 0;
+
+  bool in_flight = false;
+  Outgoing current = {};
+  uint32_t first_send_ms = 0;
+  bool attempt_queued = false;
+
+  bool have_last_ack = false;
+  uint16_t last_ack_seq = 0;
+
+  FloatLEDState led_state = LED_OFF;
+
+  void printLine(const char* text) {
+    hw.usb.write(text, std::strlen(text));
+    hw.usb.write("\r\n", 2);
+  }
+
+  void printf2(const char* a, const char* b) {
+    hw.usb.write(a, std::strlen(a));
+    printLine(b);
+  }
+
+  // STATUS probes go ahead of queued commands so the answer comes within one retry window.
+  void enqueue(const Outgoing& out) {
+    if (queue_count >= kQueueCap) {
+      char msg[96];
+      std::snprintf(msg, sizeof msg, "ERR busy: bridge queue full, %s dropped", out.name);
+      printLine(msg);
+      return;
+    }
+    if (out.probe) {
+      queue_head = (queue_head + kQueueCap - 1) % kQueueCap;
+      queue[queue_head] = out;
+    } else {
+      queue[(queue_head + queue_count) % kQueueCap] = out;
+    }
+    ++queue_count;
+  }
+
+  void handleLine(const char* text, size_t len) {
+    const protocol::ParsedLine parsed = protocol::parseCommandLine(text, len);
+    switch (parsed.kind) {
+      case protocol::LineKind::Empty:
+        return;
+      case protocol::LineKind::Error:
+        printf2(kErrPrefix, parsed.error);
+        return;
+      case protocol::LineKind::Status: {
+        Outgoing out{};
+        out.frame = protocol::makeProbe();
+        out.probe = true;
+        std::snprintf(out.name, sizeof out.name, "%s", protocol::kStatusCommand);
+        enqueue(out);
+        return;
+      }
+      case protocol::LineKind::Command: {
+        Outgoing out{};
+        out.frame = parsed.frame;
+        out.frame.seq = next_seq;
+        next_seq = static_cast<uint16_t>(next_seq + 1);
+        if (next_seq == 0) next_seq = 1;  // 0 is the probe's
+        out.probe = false;
+        std::snprintf(out.name, sizeof out.name, "%s", parsed.spec->name);
+        enqueue(out);
+        return;
+      }
+    }
+  }
+
+  void readUsb() {
+    char buf[64];
+    for (;;) {
+      const size_t n = hw.usb.read(buf, sizeof buf);
+      if (n == 0) return;
+      for (size_t i = 0; i < n; ++i) {
+        if (lines.push(buf[i])) handleLine(lines.line(), lines.length());
+      }
+    }
+  }
+
+  void attempt() {
+    attempt_queued = hw.radio.send(reinterpret_cast<const uint8_t*>(&current.frame), sizeof current.frame);
+  }
+
+  void finish(bool delivered, uint32_t now_ms) {
+    in_flight = false;
+    status.conn_ok = delivered;
+    led_state = delivered ? LED_IDLE : LED_ERROR;
+    (void)now_ms;
+    if (current.probe) {
+      printStatus();
+    } else if (!delivered) {
+      char msg[96];
+      std::snprintf(msg, sizeof msg, "ERR link: %s not delivered to the float", current.name);
+      printLine(msg);
+    }
+  }
+
+  void printStatus() {
+    status.rssi_dbm = hw.radio.lastRssi();
+    char line[128];
+    protocol::formatStatusLine(status, line, sizeof line);
+    printLine(line);
+  }
+
+  void driveSend(uint32_t now_ms) {
+    if (!in_flight) {
+      if (queue_count == 0) return;
+      current = queue[queue_head];
+      queue_head = (queue_head + 1) % kQueueCap;
+      --queue_count;
+      in_flight = true;
+      first_send_ms = now_ms;
+      attempt();
+      return;
+    }
+    const hal::SendResult result = attempt_queued ? hw.radio.sendResult() : hal::SendResult::Failed;
+    if (result == hal::SendResult::Delivered) {
+      finish(true, now_ms);
+      return;
+    }
+    const bool window_open = now_ms - first_send_ms < config::ESPB_FORWARD_RETRY_MS;
+    if (!window_open) {
+      finish(false, now_ms);
+      return;
+    }
+    if (result == hal::SendResult::Failed || result == hal::SendResult::Idle) attempt();  // same seq
+  }
+
+  void handleFrame(const ReplyFrame& f) {
+    status.battery_mv = f.battery_mv;
+    status.auto_mode = (f.flags & kFlagAutoMode) != 0;
+    switch (static_cast<ReplyKind>(f.kind)) {
+      case ReplyKind::Heartbeat: {
+        const int idle_state = (f.flags & kFlagHasData) != 0 ? 1 : 0;
+        if (status.state_number != idle_state) printLine(idle_state == 1 ? kFloatIdleWithData : kFloatIdle);
+        status.state_number = idle_state;
+        return;
+      }
+      case ReplyKind::Ack:
+        status.state_number = 2;
+        if (have_last_ack && f.seq == last_ack_seq) return;  // ESPA re-acknowledged a retried frame
+        have_last_ack = true;
+        last_ack_seq = f.seq;
+        printLine(f.text);
+        return;
+      case ReplyKind::Data:
+        status.state_number = 2;
+        printLine(f.text);
+        return;
+      case ReplyKind::Log:
+        if ((f.flags & kFlagExecuting) != 0) status.state_number = 2;
+        printf2("# ", f.text);
+        return;
+      case ReplyKind::Error:
+        printf2("ERR float: ", f.text);
+        return;
+    }
+  }
+
+  void readRadio() {
+    uint8_t buf[256];
+    for (;;) {
+      const size_t n = hw.radio.receive(buf, sizeof buf);
+      if (n == 0) return;
+      ReplyFrame frame;
+      if (!decodeReplyFrame(buf, n, frame)) {
+        char msg[80];
+        std::snprintf(msg, sizeof msg, "# dropped a malformed frame from the float (%zu bytes)", n);
+        printLine(msg);
+        continue;
+      }
+      handleFrame(frame);
+    }
+  }
+
+  void driveLed(uint32_t now_ms) {
+    switch (led_state) {
+      case LED_IDLE:
+        hw.led.set(true);
+        return;
+      case LED_ERROR:
+        hw.led.set((now_ms / kBlinkHalfPeriodMs) % 2 == 0);
+        return;
+      case LED_OFF:
+        hw.led.set(false);
+        return;
+    }
+  }
+};
+
+BridgeApp::BridgeApp(const BridgeHardware& hw) : impl_(new Impl(hw)) {}
+BridgeApp::~BridgeApp() {
+  delete impl_;
+}
+
+void BridgeApp::begin(uint32_t now_ms) {
+  char line[48];
+  std::snprintf(line, sizeof line, "# ESPB bridge ready (protocol %u)",
+                static_cast<unsigned>(kProtocolVersion));
+  impl_->printLine(line);
+  impl_->driveLed(now_ms);
+}
+
+void BridgeApp::tick(uint32_t now_ms) {
+  impl_->readRadio();
+  impl_->readUsb();
+  impl_->driveSend(now_ms);
+  impl_->driveLed(now_ms);
+}
+
+}  // namespace fs::espb

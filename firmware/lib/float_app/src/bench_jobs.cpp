@@ -1,0 +1,148 @@
+#include "bench_jobs.h"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "config.h"
+
+namespace fs::espa {
+
+// ---- TEST_STEPS ----
+
+void TestStepsJob::start(const CommandFrame& cmd, uint32_t now_ms) {
+  const int32_t n = cmd.payload.i[0];
+  start_ms_ = now_ms;
+  from_ = ctx_.motion.position();
+  const uint32_t speed = ctx_.settings.test_freq_hz;
+  const double nominal_ms = std::fabs(static_cast<double>(n)) * 1000.0 / speed;
+  timeout_ms_ = static_cast<uint32_t>(2.0 * nominal_ms) + 2000;
+  refused_ = !ctx_.motion.moveRelative(n, speed);
+  if (refused_) {
+    ctx_.event("TEST_STEPS %ld refused: beyond the syringe's extension limit", static_cast<long>(n));
+  } else {
+    ctx_.event("TEST_STEPS %ld at %u steps/s from pos %ld", static_cast<long>(n),
+               static_cast<unsigned>(speed), static_cast<long>(from_));
+  }
+}
+
+bool TestStepsJob::tick(uint32_t now_ms) {
+  if (refused_) return true;
+  if (ctx_.guard_event != GuardEvent::None) {
+    ctx_.event("TEST_STEPS stopped by the TOF guard (%s) at pos %ld tof=%dmm",
+               ctx_.guard_event == GuardEvent::TooFar ? "above safe range: emergency" : "extension limit",
+               static_cast<long>(ctx_.motion.position()), ctx_.motion.lastTofMm());
+    ctx_.motion.stop();
+    return true;
+  }
+  if (!ctx_.motion.moving()) {
+    ctx_.motion.stop();
+    ctx_.event("TEST_STEPS done: pos %ld (moved %ld) tof=%dmm", static_cast<long>(ctx_.motion.position()),
+               static_cast<long>(ctx_.motion.position() - from_), ctx_.motion.lastTofMm());
+    return true;
+  }
+  if (now_ms - start_ms_ > timeout_ms_) {
+    ctx_.motion.emergencyStop("movement timeout");
+    ctx_.event("TEST_STEPS timeout after %lu ms at pos %ld: emergency stop",
+               static_cast<unsigned long>(timeout_ms_), static_cast<long>(ctx_.motion.position()));
+    return true;
+  }
+  return false;
+}
+
+void TestStepsJob::abort(uint32_t) {}
+
+// ---- SYRINGE_SET ----
+
+void SyringeSetJob::start(const CommandFrame& cmd, uint32_t now_ms) {
+  const float u = cmd.payload.f[0];
+  const float dur = cmd.payload.f[1];
+  start_ms_ = now_ms;
+  dur_ms_ = static_cast<uint32_t>(dur * 1000.0f);
+  next_log_ms_ = now_ms;
+  ctx_.motion.useMissionSpeed();
+  ctx_.motion.moveToU(u);
+  ctx_.bench(true, "SYRINGE_SET u=%.4f target_steps=%ld dur=%.1fs", static_cast<double>(u),
+             static_cast<long>(config::uToMotorPos(u)), static_cast<double>(dur));
+  ctx_.bench(true, "t_ms,depth_m,motor_pos");
+}
+
+bool SyringeSetJob::tick(uint32_t now_ms) {
+  if (ctx_.guard_event == GuardEvent::TooFar) {
+    ctx_.bench(true, "aborted: TOF above safe range (emergency stop)");
+    return true;
+  }
+  if (static_cast<int32_t>(now_ms - next_log_ms_) >= 0) {
+    next_log_ms_ += kLogPeriodMs;
+    const DepthReading& d = ctx_.depth.latest();
+    ctx_.bench(true, "%lu,%.3f,%ld", static_cast<unsigned long>(now_ms - start_ms_),
+               static_cast<double>(d.bottom_m), static_cast<long>(ctx_.motion.position()));
+  }
+  if (now_ms - start_ms_ >= dur_ms_) {
+    ctx_.motion.stop();
+    ctx_.bench(true, "done");
+    return true;
+  }
+  return false;
+}
+
+void SyringeSetJob::abort(uint32_t) {
+  ctx_.bench(true, "aborted by STOP");
+}
+
+// ---- PID_HOLD / PID_STEP ----
+
+void PidBenchJob::start(const CommandFrame& cmd, uint32_t now_ms) {
+  target_ = cmd.payload.f[0];
+  dur_ms_ = step_ ? kStepDurationMs : static_cast<uint32_t>(cmd.payload.f[1] * 1000.0f);
+  log_period_ms_ = step_ ? 100 : 200;
+  start_ms_ = now_ms;
+  next_log_ms_ = now_ms;
+  next_control_ms_ = now_ms;
+  last_u_ = -1.0f;
+  ctx_.motion.useMissionSpeed();
+  const DepthReading& d = ctx_.depth.latest();
+  ctx_.controller().reset(control::ControlInput{static_cast<float>(now_ms) / 1000.0f, d.bottom_m, d.valid,
+                                                target_, ctx_.motion.uActual()});
+  const control::PidParams& p = ctx_.pid.params();
+  ctx_.bench(
+      true, "%s depth=%.3f m (bottom) dur=%.1fs controller=%s kp=%.4f ki=%.4f kd=%.4f period=%u alpha_d=%.3f",
+      name(), static_cast<double>(target_), static_cast<double>(dur_ms_) / 1000.0, ctx_.controller().name(),
+      static_cast<double>(p.kp), static_cast<double>(p.ki), static_cast<double>(p.kd),
+      static_cast<unsigned>(p.period_ms), static_cast<double>(p.alpha_d));
+  ctx_.bench(true, "t_ms,depth_m,target_m,error_m,u_norm,motor_pos");
+}
+
+bool PidBenchJob::tick(uint32_t now_ms) {
+  if (ctx_.guard_event == GuardEvent::TooFar) {
+    ctx_.bench(true, "aborted: TOF above safe range (emergency stop)");
+    return true;
+  }
+  const DepthReading& d = ctx_.depth.latest();
+  if (static_cast<int32_t>(now_ms - next_control_ms_) >= 0) {
+    next_control_ms_ = now_ms + ctx_.pid.params().period_ms;
+    const float u = ctx_.controller().update(control::ControlInput{
+        static_cast<float>(now_ms) / 1000.0f, d.bottom_m, d.valid, target_, ctx_.motion.uActual()});
+    if (last_u_ < 0.0f || std::fabs(u - last_u_) >= 0.001f) {
+      if (ctx_.motion.moveToU(u)) last_u_ = u;
+    }
+  }
+  if (static_cast<int32_t>(now_ms - next_log_ms_) >= 0) {
+    next_log_ms_ += log_period_ms_;
+    ctx_.bench(true, "%lu,%.3f,%.3f,%.3f,%.4f,%ld", static_cast<unsigned long>(now_ms - start_ms_),
+               static_cast<double>(d.bottom_m), static_cast<double>(target_),
+               static_cast<double>(target_ - d.bottom_m), static_cast<double>(last_u_ < 0 ? 0 : last_u_),
+               static_cast<long>(ctx_.motion.position()));
+  }
+  if (now_ms - start_ms_ >= dur_ms_) {
+    ctx_.motion.stop();
+    ctx_.bench(true, "done");
+    return true;
+  }
+  return false;
+}
+
+void PidBenchJob::abort(uint32_t) {
+  ctx_.bench(true, "aborted by STOP");
+}
+
+}  // namespace fs::espa

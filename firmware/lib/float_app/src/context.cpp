@@ -1,0 +1,88 @@
+#include "context.h"
+
+#include <cstdio>
+#include <cstring>
+
+#include "config.h"
+#include "protocol/frames.h"
+
+namespace fs::espa {
+
+Context::Context(const FloatHardware& h)
+    : hw(h),
+      link(h.radio),
+      depth(h.pressure),
+      motion(h.stepper, h.range),
+      log(h.files, h.settings, config::FLASH_LOG_PATH),
+      pid(control::defaultPidParams()) {}
+
+bool Context::selectController(const char* name) {
+  if (std::strcmp(name, "pid") == 0) {
+    controller_ = &pid;
+  } else if (std::strcmp(name, "cascade") == 0) {
+    controller_ = &cascade;
+  } else {
+    return false;
+  }
+  std::snprintf(settings.controller, sizeof settings.controller, "%s", name);
+  return true;
+}
+
+uint8_t Context::flags() const {
+  uint8_t f = 0;
+  if (settings.auto_mode) f |= kFlagAutoMode;
+  if (log.hasUnsentData()) f |= kFlagHasData;
+  if (executing) f |= kFlagExecuting;
+  return f;
+}
+
+ReplyFrame Context::frame(ReplyKind kind, uint16_t seq, const char* text) const {
+  return protocol::makeReply(kind, seq, battery_mv, flags(), text);
+}
+
+uint32_t Context::sendData(const char* text, uint32_t retry_window_ms) {
+  return link.send(frame(ReplyKind::Data, 0, text), retry_window_ms, false);
+}
+
+void Context::consoleLine(const char* text) {
+  hw.console.write(text, std::strlen(text));
+  hw.console.write("\r\n", 2);
+}
+
+void Context::vlog(bool radio, const char* fmt, va_list args) {
+  char text[kReplyTextLen];
+  std::vsnprintf(text, sizeof text, fmt, args);
+  char line[kReplyTextLen + 4];
+  std::snprintf(line, sizeof line, "# %s", text);
+  consoleLine(line);
+  if (radio) link.send(frame(ReplyKind::Log, 0, text), 0, false);  // dropped when the queue is full
+}
+
+void Context::event(const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  vlog(true, fmt, args);
+  va_end(args);
+}
+
+void Context::bench(bool forward, const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  vlog(forward || settings.debug, fmt, args);
+  va_end(args);
+}
+
+void Context::timeText(char* out, unsigned cap) const {
+  const uint64_t utc = settings.utcMs(now_ms);
+  if (utc != 0) {
+    const uint64_t s = (utc / 1000) % 86400;
+    std::snprintf(out, cap, "%u:%02u:%02u UTC", static_cast<unsigned>(s / 3600),
+                  static_cast<unsigned>(s / 60 % 60), static_cast<unsigned>(s % 60));
+  } else {
+    const uint32_t s = now_ms / 1000;
+    std::snprintf(out, cap, "%u:%02u:%02u FLOAT", static_cast<unsigned>(s / 3600),
+                  static_cast<unsigned>(s / 60 % 60), static_cast<unsigned>(s % 60));
+  }
+}
+
+}  // namespace fs::espa

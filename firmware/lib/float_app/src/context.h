@@ -1,0 +1,63 @@
+// What ESPA's jobs share: the hardware, the radio link, sensors, motion, the log and settings,
+// plus the reporting helpers. One instance, owned by FloatApp; no globals.
+#pragma once
+
+#include <cstdarg>
+#include <cstdint>
+
+#include "control/cascade_controller.h"
+#include "control/pid.h"
+#include "depth_sensor.h"
+#include "float_app/float_app.h"
+#include "mission_log/mission_log.h"
+#include "motion/motion.h"
+#include "radio_link.h"
+#include "settings.h"
+
+namespace fs::espa {
+
+class Context {
+ public:
+  explicit Context(const FloatHardware& hw);
+
+  FloatHardware hw;
+  RadioLink link;
+  DepthSensor depth;
+  Motion motion;
+  mission_log::MissionLog log;
+  Settings settings;
+  control::PidController pid;
+  control::CascadeController cascade;
+
+  uint16_t battery_mv = 0;
+  bool executing = false;
+  uint32_t now_ms = 0;                        // time of the current tick
+  GuardEvent guard_event = GuardEvent::None;  // the TOF guard's verdict of this tick
+
+  // The depth controller used by the mission and the bench commands (the seed PID by default).
+  control::DepthController& controller() { return *controller_; }
+  void setController(control::DepthController* c) { controller_ = c != nullptr ? c : &pid; }
+  // By name ("pid", "cascade"); false for an unknown name.
+  bool selectController(const char* name);
+  bool usingCascade() const { return controller_ == &cascade; }
+
+  uint8_t flags() const;
+  ReplyFrame frame(ReplyKind kind, uint16_t seq, const char* text) const;
+
+  // A data packet (JSON or STOP_DATA) that the caller tracks; 0 when the queue is full.
+  uint32_t sendData(const char* text, uint32_t retry_window_ms);
+  // An event: always on the console and, best effort, as a Log frame to the station.
+  void event(const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+  // Verbose output (bench logs): console always, radio only in debug mode... or when `forward`.
+  void bench(bool forward, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
+  void consoleLine(const char* text);
+
+  // Time text for packets: "H:MM:SS UTC" when synced, else "H:MM:SS FLOAT" (time since boot).
+  void timeText(char* out, unsigned cap) const;
+
+ private:
+  void vlog(bool radio, const char* fmt, va_list args);
+  control::DepthController* controller_ = &cascade;
+};
+
+}  // namespace fs::espa

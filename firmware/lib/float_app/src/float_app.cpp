@@ -1,0 +1,651 @@
+// ESPA's command cycle (seed "command cycle", without the reference's blocking loops):
+//
+//   Idle --command--> validate --bad--> Error frame ("ERR float: ..." at the station), stay Idle
+//                        |ok
+//                        v
+//   AwaitingAck: ACK sent, commit only when the radio reports it Delivered within 1000 ms
+//                        | delivered                     \ not delivered: not committed, logged
+//                        v                                 -> Idle
+//   Executing: the job ticks until done -> Idle (heartbeat at once, then every 500 ms)
+//
+// - Command 0 (ESPB's STATUS probe) is dropped on receipt: it never touches command state.
+// - While awaiting or executing, other commands are ignored (logged); STOP is honoured at any
+//   moment: the job is aborted, the emergency stop latched, STOP_RECVD sent, back to Idle.
+// - A retried frame (same seq and command as the one being handled, or handled in the last
+//   kDuplicateWindowMs) is re-acknowledged while it is pending or running, never executed twice.
+// - LISTENING and SEND_PACKAGE have no separate ACK: the data is the reply, so they commit at once.
+// - Commands typed on ESPA's own console commit at once (the ACK is printed there).
+// - Auto Mode: when armed and the link is confirmed lost (LinkWatch debounce), a mission of at most
+//   two profiles starts without an ACK; it appends to the log, never wiping unsent data. One auto
+//   mission per arming: re-armed by SWITCH_AUTO_MODE (on) or CLEAR_SD.
+#include "float_app/float_app.h"
+
+#include <cstdio>
+#include <cstring>
+
+#include "balance_job.h"
+#include "bench_jobs.h"
+#include "config.h"
+#include "context.h"
+#include "float_common.h"
+#include "homing_job.h"
+#include "led_state.h"
+#include "link_watch.h"
+#include "mission_job.h"
+#include "ota_job.h"
+#include "packets.h"
+#include "protocol/command_line.h"
+#include "protocol/line_assembler.h"
+#include "protocol/params.h"
+#include "replay_job.h"
+
+namespace fs::espa {
+namespace {
+
+constexpr uint32_t kDuplicateWindowMs = 2000;
+constexpr uint32_t kBatteryPeriodMs = 1000;
+
+enum class Cycle : uint8_t { Booting, Idle, AwaitingAck, Executing };
+
+// Commands whose reply is data: no ACK, committed on receipt.
+bool replyIsData(Cmd c) {
+  return c == Cmd::Listening || c == Cmd::SendPackage;
+}
+
+bool needsMotion(Cmd c) {
+  return c == Cmd::Go || c == Cmd::TestSteps || c == Cmd::SyringeSet || c == Cmd::PidHold ||
+         c == Cmd::PidStep;
+}
+
+float f32(const CommandFrame& f, int slot) {
+  return f.payload.f[slot];
+}
+
+}  // namespace
+
+struct FloatApp::Impl {
+  explicit Impl(const FloatHardware& hw)
+      : ctx(hw),
+        mission(ctx),
+        replay(ctx),
+        homing(ctx),
+        balance(ctx),
+        test_steps(ctx),
+        syringe(ctx),
+        pid_hold(ctx, false),
+        pid_step(ctx, true),
+        ota(ctx) {}
+
+  Context ctx;
+  MissionJob mission;
+  ReplayJob replay;
+  HomingJob homing;
+  BalanceJob balance;
+  TestStepsJob test_steps;
+  SyringeSetJob syringe;
+  PidBenchJob pid_hold;
+  PidBenchJob pid_step;
+  OtaJob ota;
+  Job* job = nullptr;
+
+  Cycle cycle = Cycle::Booting;
+  bool boot_zeroing = true;
+
+  CommandFrame active{};
+  const CommandSpec* active_spec = nullptr;
+  uint32_t ack_ticket = 0;
+  uint32_t ack_sent_ms = 0;
+
+  bool have_last = false;
+  uint16_t last_seq = 0;
+  uint8_t last_cmd = 0;
+  uint32_t last_rx_ms = 0;
+
+  uint32_t next_heartbeat_ms = 0;
+  uint32_t hb_ticket = 0;
+  LinkWatch link_watch;
+  bool auto_mission_done = false;
+
+  uint32_t last_battery_ms = 0;
+  bool battery_read = false;
+  protocol::LineAssembler console_lines;
+
+  // ---- replies ----
+  void sendAck(const char* text, uint16_t seq, uint8_t flags_override, bool use_override) {
+    ReplyFrame f = ctx.frame(ReplyKind::Ack, seq, text);
+    f.flags |= kFlagExecuting;
+    if (use_override) f.flags = flags_override;
+    ack_ticket = ctx.link.send(f, config::ACK_DELIVERY_TIMEOUT_MS, true);
+  }
+
+  void sendError(const char* text, bool from_console) {
+    char line[protocol::kErrorLen + 8];
+    std::snprintf(line, sizeof line, "ERR %s", text);
+    ctx.consoleLine(line);
+    if (!from_console) ctx.link.send(ctx.frame(ReplyKind::Error, 0, text), 300, true);
+  }
+
+  // The periodic heartbeat yields to a busy queue; the one that announces completion does not.
+  void sendHeartbeat(bool completion = false) {
+    const bool data = ctx.log.hasUnsentData();
+    if (!completion && ctx.link.queued() >= 4) return;
+    hb_ticket =
+        ctx.link.send(ctx.frame(ReplyKind::Heartbeat, 0, data ? kFloatIdleWithData : kFloatIdle), 0, false);
+  }
+
+  void enterIdle(uint32_t now_ms) {
+    cycle = Cycle::Idle;
+    job = nullptr;
+    active_spec = nullptr;
+    ctx.executing = false;
+    mission.setAuto(false);
+    sendHeartbeat(true);
+    next_heartbeat_ms = now_ms + config::HEARTBEAT_PERIOD_MS;
+  }
+
+  // ---- commands ----
+  bool isDuplicate(const CommandFrame& f, uint32_t now_ms) const {
+    return have_last && f.seq != 0 && f.seq == last_seq && f.command == last_cmd &&
+           now_ms - last_rx_ms < kDuplicateWindowMs;
+  }
+
+  void remember(const CommandFrame& f, uint32_t now_ms) {
+    if (f.seq == 0) return;  // console commands carry no seq
+    have_last = true;
+    last_seq = f.seq;
+    last_cmd = f.command;
+    last_rx_ms = now_ms;
+  }
+
+  const char* stateText() const {
+    switch (cycle) {
+      case Cycle::Booting:
+        return "booting";
+      case Cycle::AwaitingAck:
+        return "awaiting the ACK of";
+      case Cycle::Executing:
+        return "executing";
+      case Cycle::Idle:
+        return "idle";
+    }
+    return "?";
+  }
+
+  void handleStop(const CommandFrame& f, const CommandSpec& spec, uint32_t now_ms, bool from_console) {
+    const bool dup = isDuplicate(f, now_ms);
+    remember(f, now_ms);
+    const char* was =
+        job != nullptr ? job->name() : (active_spec != nullptr ? active_spec->name : stateText());
+    if (job != nullptr) job->abort(now_ms);
+    job = nullptr;
+    ctx.motion.emergencyStop("remote stop");
+    if (from_console) {
+      ctx.consoleLine(spec.ack);
+    } else {
+      sendAck(spec.ack, f.seq, 0, false);
+    }
+    if (!dup)
+      ctx.event("STOP: emergency stop latched (was %s); motion blocked until HOME_MOTOR or BALANCE", was);
+    ack_ticket = 0;  // STOP is not gated on delivery: it has already happened
+    enterIdle(now_ms);
+  }
+
+  void handleCommand(const CommandFrame& f, uint32_t now_ms, bool from_console) {
+    if (f.command == static_cast<uint8_t>(Cmd::Probe)) return;  // link probe: never touches state
+    const CommandSpec* spec = findCommand(static_cast<Cmd>(f.command));
+    if (spec == nullptr) {
+      char msg[64];
+      std::snprintf(msg, sizeof msg, "unknown command number %u", static_cast<unsigned>(f.command));
+      sendError(msg, from_console);
+      return;
+    }
+    if (spec->number == Cmd::Stop) {
+      handleStop(f, *spec, now_ms, from_console);
+      return;
+    }
+    if (cycle != Cycle::Idle) {
+      const bool same =
+          active_spec != nullptr && f.seq != 0 && f.seq == active.seq && f.command == active.command;
+      if (same) {
+        if (!replyIsData(spec->number)) sendAck(spec->ack, f.seq, 0, false);
+        if (cycle == Cycle::Executing) ack_ticket = 0;
+        ctx.event("retried %s (seq %u) re-acknowledged, not executed again", spec->name,
+                  static_cast<unsigned>(f.seq));
+        return;
+      }
+      const char* what = job != nullptr ? job->name() : (active_spec != nullptr ? active_spec->name : "");
+      ctx.event("busy: ignored %s while %s %s", spec->name, stateText(), what);
+      return;
+    }
+    if (isDuplicate(f, now_ms)) {
+      ctx.event("retried %s (seq %u) already handled, ignored", spec->name, static_cast<unsigned>(f.seq));
+      return;
+    }
+    remember(f, now_ms);
+    char err[200];
+    if (!protocol::checkParamRanges(f, *spec, err, sizeof err) || !precondition(*spec, f, err, sizeof err)) {
+      sendError(err, from_console);
+      return;
+    }
+    active = f;
+    active_spec = spec;
+    ctx.executing = true;
+    if (from_console) {
+      if (!replyIsData(spec->number)) ctx.consoleLine(spec->ack);
+      commit(now_ms);
+      return;
+    }
+    if (replyIsData(spec->number)) {
+      commit(now_ms);
+      return;
+    }
+    cycle = Cycle::AwaitingAck;
+    ack_sent_ms = now_ms;
+    if (spec->number == Cmd::SwitchAutoMode) {
+      // The ACK carries the Auto Mode state it commits, so ESPB's mirror is right at once.
+      sendAck(spec->ack, f.seq, static_cast<uint8_t>((ctx.flags() ^ kFlagAutoMode) | kFlagExecuting), true);
+    } else {
+      sendAck(spec->ack, f.seq, 0, false);
+    }
+  }
+
+  bool precondition(const CommandSpec& spec, const CommandFrame& f, char* err, size_t cap) {
+    if (needsMotion(spec.number)) {
+      if (!ctx.motion.homed()) {
+        std::snprintf(err, cap, "%s refused: the syringe is not homed; send HOME_MOTOR first", spec.name);
+        return false;
+      }
+      if (ctx.motion.latched()) {
+        std::snprintf(err, cap, "%s refused: emergency stop latched (%s); send HOME_MOTOR first", spec.name,
+                      ctx.motion.latchReason());
+        return false;
+      }
+    }
+    switch (spec.number) {
+      case Cmd::Balance:
+        if (!ctx.motion.homed()) {
+          std::snprintf(err, cap, "BALANCE refused: Balance: homing required (send HOME_MOTOR first)");
+          return false;
+        }
+        return true;
+      case Cmd::TryUpload:
+        if (ctx.hw.ota == nullptr) {
+          std::snprintf(err, cap, "TRY_UPLOAD not available: this build has no OTA portal");
+          return false;
+        }
+        return true;
+      case Cmd::ControllerSet: {
+        char name[16];
+        protocol::paramText(f, spec.params[0], name, sizeof name);
+        if (std::strcmp(name, "pid") != 0 && std::strcmp(name, "cascade") != 0) {
+          std::snprintf(err, cap, "CONTROLLER_SET name=\"%s\" unknown (valid: pid, cascade)", name);
+          return false;
+        }
+        return true;
+      }
+      case Cmd::ProfileSet: {
+        const MissionProfile p = profileFrom(f);
+        const char* why = checkProfile(p);
+        if (why[0] != '\0') {
+          std::snprintf(err, cap, "PROFILE_SET refused: %s", why);
+          return false;
+        }
+        return true;
+      }
+      default:
+        return true;
+    }
+  }
+
+  static MissionProfile profileFrom(const CommandFrame& f) {
+    return MissionProfile{f.payload.i[0], f32(f, 1), f32(f, 2), f32(f, 3), f32(f, 4), f32(f, 5), f32(f, 6)};
+  }
+
+  // The ACK was delivered (or the reply is data): the command is committed.
+  void commit(uint32_t now_ms) {
+    cycle = Cycle::Executing;
+    const CommandFrame& f = active;
+    switch (active_spec->number) {
+      case Cmd::Go:
+        mission.setAuto(false);
+        startJob(mission, now_ms);
+        return;
+      case Cmd::Listening:
+        startJob(replay, now_ms);
+        return;
+      case Cmd::HomeMotor:
+        startJob(homing, now_ms);
+        return;
+      case Cmd::Balance:
+        startJob(balance, now_ms);
+        return;
+      case Cmd::TestSteps:
+        startJob(test_steps, now_ms);
+        return;
+      case Cmd::SyringeSet:
+        startJob(syringe, now_ms);
+        return;
+      case Cmd::PidHold:
+        startJob(pid_hold, now_ms);
+        return;
+      case Cmd::PidStep:
+        startJob(pid_step, now_ms);
+        return;
+      case Cmd::TryUpload:
+        startJob(ota, now_ms);
+        return;
+      default:
+        applyInstant(f);
+        enterIdle(now_ms);
+        return;
+    }
+  }
+
+  void applyInstant(const CommandFrame& f) {
+    switch (active_spec->number) {
+      case Cmd::ClearSd:
+        ctx.log.clear();
+        auto_mission_done = false;
+        ctx.event("CLEAR_SD: flash log %s cleared (this firmware has no legacy EEPROM buffer)",
+                  ctx.log.path());
+        return;
+      case Cmd::SwitchAutoMode:
+        ctx.settings.auto_mode = !ctx.settings.auto_mode;
+        if (ctx.settings.auto_mode) auto_mission_done = false;
+        link_watch.reset();
+        ctx.event("Auto Mode %s (a mission starts after %lu s without link, at most %d profiles)",
+                  ctx.settings.auto_mode ? "on" : "off",
+                  static_cast<unsigned long>(LinkWatch::kLossMs / 1000), MissionJob::kAutoMaxProfiles);
+        return;
+      case Cmd::SendPackage: {
+        char json[kReplyTextLen];
+        formatLivePacket(ctx, "live", json, sizeof json);
+        ctx.sendData(json, 300);
+        return;
+      }
+      case Cmd::Params:
+        ctx.pid.setGains(f32(f, 0), f32(f, 1), f32(f, 2));
+        ctx.event("PID gains kp=%.4f ki=%.4f kd=%.4f", static_cast<double>(f32(f, 0)),
+                  static_cast<double>(f32(f, 1)), static_cast<double>(f32(f, 2)));
+        return;
+      case Cmd::TestFreq: {
+        const uint32_t asked = f.payload.u16[0];
+        uint32_t hz = asked < config::TEST_FREQ_MIN ? config::TEST_FREQ_MIN : asked;
+        if (hz > config::TEST_FREQ_MAX) hz = config::TEST_FREQ_MAX;
+        ctx.settings.test_freq_hz = static_cast<uint16_t>(hz);
+        if (hz != asked) {
+          ctx.event("TEST_FREQ %lu clamped to %lu steps/s (valid %lu..%lu)",
+                    static_cast<unsigned long>(asked), static_cast<unsigned long>(hz),
+                    static_cast<unsigned long>(config::TEST_FREQ_MIN),
+                    static_cast<unsigned long>(config::TEST_FREQ_MAX));
+        } else {
+          ctx.event("TEST_FREQ %lu steps/s", static_cast<unsigned long>(hz));
+        }
+        return;
+      }
+      case Cmd::Debug:
+        ctx.settings.debug = !ctx.settings.debug;
+        ctx.event("debug forwarding %s", ctx.settings.debug ? "on" : "off");
+        return;
+      case Cmd::ParamsExt:
+        ctx.pid.setExt(static_cast<uint16_t>(f32(f, 0) + 0.5f), f32(f, 1));
+        ctx.event("PID period %u ms, alpha_d %.3f", static_cast<unsigned>(ctx.pid.params().period_ms),
+                  static_cast<double>(f32(f, 1)));
+        return;
+      case Cmd::SurfaceOffset:
+        ctx.settings.surface_offset_m = f32(f, 0);
+        ctx.event("Surface target offset set to %.3f m (until reboot)", static_cast<double>(f32(f, 0)));
+        return;
+      case Cmd::ProfileSet: {
+        ctx.settings.profile = profileFrom(f);
+        const bool saved = ctx.settings.saveProfile(ctx.hw.settings);
+        ctx.event(
+            "Profile config %s: %ld profile(s), deep %.3f m bottom, shallow %.3f m top, tol %.3f, hold %.1f "
+            "s, "
+            "timeouts %.0f/%.0f s",
+            saved ? "saved" : "set (NOT persisted)", static_cast<long>(ctx.settings.profile.count),
+            static_cast<double>(ctx.settings.profile.deep_bottom_m),
+            static_cast<double>(ctx.settings.profile.shallow_top_m),
+            static_cast<double>(ctx.settings.profile.tolerance_m),
+            static_cast<double>(ctx.settings.profile.hold_s),
+            static_cast<double>(ctx.settings.profile.descent_timeout_s),
+            static_cast<double>(ctx.settings.profile.ascent_timeout_s));
+        return;
+      }
+      case Cmd::ProfileGet: {
+        const MissionProfile& p = ctx.settings.profile;
+        char json[320];  // ~215 characters in practice; the frame holds 239
+        std::snprintf(
+            json, sizeof json,
+            "{\"type\":\"profile\",\"count\":%ld,\"deep_bottom_m\":%.3f,\"shallow_top_m\":%.3f,"
+            "\"tolerance_m\":%.3f,\"hold_s\":%.1f,\"descent_timeout_s\":%.1f,\"ascent_timeout_s\":%.1f,"
+            "\"surface_offset_m\":%.3f,\"company_number\":\"%s\",\"float_length_m\":%.3f}",
+            static_cast<long>(p.count), static_cast<double>(p.deep_bottom_m),
+            static_cast<double>(p.shallow_top_m), static_cast<double>(p.tolerance_m),
+            static_cast<double>(p.hold_s), static_cast<double>(p.descent_timeout_s),
+            static_cast<double>(p.ascent_timeout_s), static_cast<double>(ctx.settings.surface_offset_m),
+            ctx.settings.company, config::FLOAT_LENGTH_M);
+        ctx.sendData(json, 300);
+        return;
+      }
+      case Cmd::TimeSync: {
+        uint64_t unix_ms = 0;
+        std::memcpy(&unix_ms, &f.payload, sizeof unix_ms);
+        ctx.settings.time_synced = true;
+        ctx.settings.sync_unix_ms = unix_ms;
+        ctx.settings.sync_local_ms = ctx.now_ms;
+        char t[24];
+        ctx.timeText(t, sizeof t);
+        ctx.event("TIME_SYNC: %s (unix_ms %llu)", t, static_cast<unsigned long long>(unix_ms));
+        return;
+      }
+      case Cmd::ControllerSet: {
+        char name[16];
+        protocol::paramText(f, active_spec->params[0], name, sizeof name);
+        ctx.selectController(name);
+        const bool saved = ctx.settings.saveController(ctx.hw.settings);
+        ctx.event("depth controller %s%s", ctx.controller().name(), saved ? " (saved)" : " (NOT persisted)");
+        return;
+      }
+      case Cmd::CompanySet: {
+        protocol::paramText(f, active_spec->params[0], ctx.settings.company, sizeof ctx.settings.company);
+        const bool saved = ctx.settings.saveCompany(ctx.hw.settings);
+        ctx.event("company number %s%s", ctx.settings.company, saved ? " (saved)" : " (NOT persisted)");
+        return;
+      }
+      default:
+        return;
+    }
+  }
+
+  void startJob(Job& j, uint32_t now_ms) {
+    job = &j;
+    job->start(active, now_ms);
+  }
+
+  void startAutoMission(uint32_t now_ms) {
+    auto_mission_done = true;
+    if (!ctx.motion.motionAllowed()) {
+      ctx.event("Auto Mode: link lost but motion is blocked (%s): no mission",
+                ctx.motion.homed() ? ctx.motion.latchReason() : "not homed");
+      return;
+    }
+    ctx.event("Auto Mode: no link for %lu s (%d heartbeats failed): mission starts without an ACK",
+              static_cast<unsigned long>(LinkWatch::kLossMs / 1000), link_watch.misses());
+    active = CommandFrame{};
+    active.version = kProtocolVersion;
+    active.command = static_cast<uint8_t>(Cmd::Go);
+    active_spec = findCommand(Cmd::Go);
+    ctx.executing = true;
+    cycle = Cycle::Executing;
+    mission.setAuto(true);
+    startJob(mission, now_ms);
+  }
+
+  // ---- ticking ----
+  void receive(uint32_t now_ms) {
+    uint8_t buf[64];
+    for (;;) {
+      const size_t n = ctx.hw.radio.receive(buf, sizeof buf);
+      if (n == 0) return;
+      CommandFrame f;
+      if (!decodeCommandFrame(buf, n, f)) {
+        char line[80];
+        std::snprintf(line, sizeof line, "# dropped a malformed command frame (%zu bytes)", n);
+        ctx.consoleLine(line);
+        continue;
+      }
+      link_watch.delivered();  // ESPB reached us: the link is up
+      handleCommand(f, now_ms, false);
+    }
+  }
+
+  void readConsole(uint32_t now_ms) {
+    char buf[32];
+    for (;;) {
+      const size_t n = ctx.hw.console.read(buf, sizeof buf);
+      if (n == 0) return;
+      for (size_t i = 0; i < n; ++i) {
+        if (!console_lines.push(buf[i])) continue;
+        const protocol::ParsedLine p =
+            protocol::parseCommandLine(console_lines.line(), console_lines.length());
+        if (p.kind == protocol::LineKind::Error) {
+          sendError(p.error, true);
+        } else if (p.kind == protocol::LineKind::Status) {
+          char line[160];
+          std::snprintf(
+              line, sizeof line,
+              "# ESPA %s%s%s | homed %s | latched %s | u %.3f | bottom %.2f m | log %lu rows%s", stateText(),
+              active_spec != nullptr ? " " : "", active_spec != nullptr ? active_spec->name : "",
+              ctx.motion.homed() ? "yes" : "no", ctx.motion.latched() ? ctx.motion.latchReason() : "no",
+              static_cast<double>(ctx.motion.uActual()), static_cast<double>(ctx.depth.latest().bottom_m),
+              static_cast<unsigned long>(ctx.log.recordCount()), ctx.log.hasUnsentData() ? " unsent" : "");
+          ctx.consoleLine(line);
+        } else if (p.kind == protocol::LineKind::Command) {
+          handleCommand(p.frame, now_ms, true);
+        }
+      }
+    }
+  }
+
+  void readBattery(uint32_t now_ms) {
+    if (battery_read && now_ms - last_battery_ms < kBatteryPeriodMs) return;
+    battery_read = true;
+    last_battery_ms = now_ms;
+    uint16_t mv = 0;
+    if (ctx.hw.battery.readMillivolts(mv)) ctx.battery_mv = mv;
+  }
+
+  void watchHeartbeat() {
+    if (hb_ticket == 0) return;
+    const TxStatus s = ctx.link.status(hb_ticket);
+    if (s == TxStatus::Pending) return;
+    if (s == TxStatus::Delivered) {
+      link_watch.delivered();
+    } else {
+      link_watch.failed(ctx.now_ms);
+    }
+    hb_ticket = 0;
+  }
+
+  LEDState ledState() const {
+    if (cycle == Cycle::Booting) return boot_zeroing ? LEDState::INIT : LEDState::HOMING;
+    if (job == &ota) return LEDState::OTA_MODE;
+    if (job == &homing) return LEDState::HOMING;
+    if (cycle == Cycle::AwaitingAck) return LEDState::COMMUNICATION;
+    if (job == &mission) {
+      return mission.sequencer().phase() == mission::Phase::SurfaceWait ? LEDState::PROFILE
+                                                                        : LEDState::PID_CONTROL;
+    }
+    if (job == &pid_hold || job == &pid_step) return LEDState::PID_CONTROL;
+    if (job == &balance || job == &test_steps || job == &syringe) return LEDState::MOTOR_MOVING;
+    if (job != nullptr) return LEDState::COMMUNICATION;
+    if (ctx.motion.latched() || !ctx.motion.homed()) return LEDState::ERROR;
+    if (ctx.battery_mv != 0 && ctx.battery_mv < config::BATT_THRESH_MV) return LEDState::LOW_BATTERY;
+    if (ctx.log.hasUnsentData()) return LEDState::IDLE_WITH_DATA;
+    if (ctx.settings.auto_mode) return LEDState::AUTO_MODE;
+    return LEDState::IDLE;
+  }
+
+  void tick(uint32_t now_ms) {
+    ctx.now_ms = now_ms;
+    readBattery(now_ms);
+    ctx.depth.update(now_ms);
+    ctx.guard_event = ctx.motion.tick(now_ms);
+    if (ctx.guard_event == GuardEvent::TooFar) {
+      ctx.event("emergency stop: %s", ctx.motion.latchReason());
+    }
+    receive(now_ms);
+    readConsole(now_ms);
+
+    switch (cycle) {
+      case Cycle::Booting:
+        if (boot_zeroing) {
+          if (!ctx.depth.zeroing()) {
+            boot_zeroing = false;
+            ctx.event("boot: surface zero %.1f mbar%s", static_cast<double>(ctx.depth.zeroMbar()),
+                      ctx.depth.zeroFromDefault() ? " (no valid pressure: default)" : "");
+            homing.start(active, now_ms);
+          }
+        } else if (homing.tick(now_ms)) {
+          enterIdle(now_ms);
+        }
+        break;
+      case Cycle::Idle:
+        watchHeartbeat();
+        if (ctx.settings.auto_mode && link_watch.lost() && !auto_mission_done) {
+          startAutoMission(now_ms);
+          break;
+        }
+        if (static_cast<int32_t>(now_ms - next_heartbeat_ms) >= 0) {
+          sendHeartbeat();
+          next_heartbeat_ms = now_ms + config::HEARTBEAT_PERIOD_MS;
+        }
+        break;
+      case Cycle::AwaitingAck: {
+        const TxStatus s = ctx.link.status(ack_ticket);
+        if (s == TxStatus::Delivered) {
+          commit(now_ms);
+        } else if (s != TxStatus::Pending || now_ms - ack_sent_ms > config::ACK_DELIVERY_TIMEOUT_MS) {
+          ctx.event("%s not committed: its ACK was not delivered within %lu ms", active_spec->name,
+                    static_cast<unsigned long>(config::ACK_DELIVERY_TIMEOUT_MS));
+          enterIdle(now_ms);
+        }
+        break;
+      }
+      case Cycle::Executing:
+        if (job != nullptr && job->tick(now_ms)) enterIdle(now_ms);
+        break;
+    }
+    const Rgb c = ledColour(ledState(), now_ms);
+    ctx.hw.led.set(c.r, c.g, c.b);
+    ctx.link.tick(now_ms);
+  }
+};
+
+FloatApp::FloatApp(const FloatHardware& hw) : impl_(new Impl(hw)) {}
+FloatApp::~FloatApp() {
+  delete impl_;
+}
+
+void FloatApp::begin(uint32_t now_ms) {
+  Context& ctx = impl_->ctx;
+  ctx.now_ms = now_ms;
+  ctx.settings.load(ctx.hw.settings);
+  if (!ctx.selectController(ctx.settings.controller)) ctx.selectController("pid");
+  ctx.log.begin();
+  ctx.motion.begin();
+  ctx.depth.beginZeroing(now_ms);
+  ctx.event("ESPA boot: protocol %u, company %s, controller %s, log %lu record(s)%s%s",
+            static_cast<unsigned>(kProtocolVersion), ctx.settings.company, ctx.controller().name(),
+            static_cast<unsigned long>(ctx.log.recordCount()), ctx.log.hasUnsentData() ? ", unsent data" : "",
+            ctx.log.tornRows() > 0 ? ", torn row skipped" : "");
+  impl_->cycle = Cycle::Booting;
+  ctx.executing = true;
+}
+
+void FloatApp::tick(uint32_t now_ms) {
+  impl_->tick(now_ms);
+}
+
+}  // namespace fs::espa

@@ -1,0 +1,21 @@
+// HOME_MOTOR and the boot homing: runs Motion's two-phase homing and reports the outcome.
+#pragma once
+
+#include "context.h"
+#include "job.h"
+
+namespace fs::espa {
+
+class HomingJob final : public Job {
+ public:
+  explicit HomingJob(Context& ctx) : ctx_(ctx) {}
+  const char* name() const override { return "HOME_MOTOR"; }
+  void start(const CommandFrame& cmd, uint32_t now_ms) override;
+  bool tick(uint32_t now_ms) override;
+  void abort(uint32_t now_ms) override;
+
+ private:
+  Context& ctx_;
+};
+
+}  // namespace fs::espa

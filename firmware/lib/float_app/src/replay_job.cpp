@@ -1,0 +1,69 @@
+#include "replay_job.h"
+
+#include <cstdio>
+
+#include "mission_log/record.h"
+
+namespace fs::espa {
+
+void ReplayJob::start(const CommandFrame&, uint32_t now_ms) {
+  reader_.rewind();
+  ticket_ = 0;
+  sending_stop_ = false;
+  last_seq_ = 0;
+  sent_ = 0;
+  waiting_gap_ = false;
+  sendNext(now_ms);
+}
+
+bool ReplayJob::sendNext(uint32_t now_ms) {
+  mission_log::Record r;
+  while (reader_.next(r)) {
+    if (r.seq > last_seq_) last_seq_ = r.seq;
+    if (r.kind == mission_log::RecordKind::Sample) continue;
+    if (mission_log::formatJson(r, text_, sizeof text_) == 0) continue;
+    ticket_ = ctx_.sendData(text_, kPacketRetryMs);
+    last_send_ms_ = now_ms;
+    ++sent_;
+    return true;
+  }
+  sending_stop_ = true;
+  std::snprintf(text_, sizeof text_, "%s", kStopData);
+  ticket_ = ctx_.sendData(text_, kPacketRetryMs);
+  return true;
+}
+
+bool ReplayJob::tick(uint32_t now_ms) {
+  if (waiting_gap_) {
+    if (now_ms - last_send_ms_ < kMinGapMs) return false;
+    waiting_gap_ = false;
+    sendNext(now_ms);
+    return false;
+  }
+  if (ticket_ == 0) {  // the radio queue was full: try the same packet again
+    ticket_ = ctx_.sendData(text_, kPacketRetryMs);
+    return false;
+  }
+  const TxStatus s = ctx_.link.status(ticket_);
+  if (s == TxStatus::Pending) return false;
+  if (s != TxStatus::Delivered) {
+    ctx_.event("LISTENING aborted: packet %lu not delivered; data kept, send LISTENING again",
+               static_cast<unsigned long>(sent_));
+    return true;
+  }
+  if (sending_stop_) {
+    if (reader_.skipped() > 0) {
+      ctx_.event("LISTENING skipped %lu unreadable row(s) (torn or damaged)",
+                 static_cast<unsigned long>(reader_.skipped()));
+    }
+    ctx_.log.markDownloaded(last_seq_);
+    ctx_.event("LISTENING complete: %lu packet(s), log marked downloaded", static_cast<unsigned long>(sent_));
+    return true;
+  }
+  waiting_gap_ = true;
+  return false;
+}
+
+void ReplayJob::abort(uint32_t) {}
+
+}  // namespace fs::espa

@@ -1,0 +1,38 @@
+// LISTENING: replays the mission log as JSON data packets (pre-descent, judge and event rows; the
+// 1 Hz samples stay in the CSV), then STOP_DATA. Each packet is retried for up to 300 ms and the
+// next one waits for its delivery; a packet that cannot be delivered ends the replay without
+// STOP_DATA, logged, and has-data stays set. Only a complete replay whose STOP_DATA was delivered
+// marks the log downloaded.
+#pragma once
+
+#include "context.h"
+#include "job.h"
+
+namespace fs::espa {
+
+class ReplayJob final : public Job {
+ public:
+  explicit ReplayJob(Context& ctx) : ctx_(ctx), reader_(ctx.log) {}
+  const char* name() const override { return "LISTENING"; }
+  void start(const CommandFrame& cmd, uint32_t now_ms) override;
+  bool tick(uint32_t now_ms) override;
+  void abort(uint32_t now_ms) override;
+
+  static constexpr uint32_t kPacketRetryMs = 300;
+  static constexpr uint32_t kMinGapMs = 20;  // lets ESPB's 115200-baud USB keep up
+
+ private:
+  bool sendNext(uint32_t now_ms);
+
+  Context& ctx_;
+  mission_log::MissionLog::Reader reader_;
+  uint32_t ticket_ = 0;
+  bool sending_stop_ = false;
+  uint32_t last_seq_ = 0;
+  uint32_t sent_ = 0;
+  uint32_t last_send_ms_ = 0;
+  bool waiting_gap_ = false;
+  char text_[kReplyTextLen] = {};  // the packet in flight (resent when the queue was full)
+};
+
+}  // namespace fs::espa

@@ -1,0 +1,89 @@
+#include "settings.h"
+
+#include <cstdio>
+#include <cstring>
+
+#include "config.h"
+
+namespace fs::espa {
+namespace {
+constexpr const char* kProfileKey = "profile";
+constexpr const char* kCompanyKey = "company";
+constexpr const char* kControllerKey = "controller";
+constexpr uint32_t kProfileMagic = 0x50464C31;  // "PFL1"
+
+struct StoredProfile {
+  uint32_t magic;
+  MissionProfile profile;
+};
+}  // namespace
+
+MissionProfile defaultProfile() {
+  return MissionProfile{config::PROFILE_COUNT,
+                        static_cast<float>(config::DEEP_TARGET_BOTTOM_M),
+                        static_cast<float>(config::SHALLOW_TARGET_TOP_M),
+                        static_cast<float>(config::DEPTH_TOLERANCE_M),
+                        static_cast<float>(config::HOLD_S),
+                        static_cast<float>(config::DESCENT_TIMEOUT_S),
+                        static_cast<float>(config::ASCENT_TIMEOUT_S)};
+}
+
+const char* checkProfile(const MissionProfile& p) {
+  if (p.count < 1 || p.count > 10) return "count must be 1..10";
+  if (!(p.tolerance_m > 0.0f)) return "tolerance must be positive";
+  if (!(p.hold_s > 0.0f)) return "hold must be positive";
+  // The shallow band (top reference) must lie wholly above the deep band (bottom reference).
+  const float shallow_bottom = p.shallow_top_m + static_cast<float>(config::FLOAT_LENGTH_M);
+  if (shallow_bottom + p.tolerance_m >= p.deep_bottom_m - p.tolerance_m) {
+    return "shallow band overlaps the deep band (shallow_top_m + float length + 2 tolerance must be below "
+           "deep_bottom_m)";
+  }
+  if (p.descent_timeout_s <= p.hold_s || p.ascent_timeout_s <= p.hold_s) return "timeouts must exceed hold_s";
+  return "";
+}
+
+Settings::Settings() {
+  std::snprintf(company, sizeof company, "%s", config::COMPANY_NUMBER);
+  surface_offset_m = static_cast<float>(config::SURFACE_TARGET_OFFSET_M);
+  test_freq_hz = static_cast<uint16_t>(config::TEST_FREQ_MAX);
+}
+
+void Settings::load(hal::KeyValueStore& kv) {
+  StoredProfile sp{};
+  if (kv.get(kProfileKey, &sp, sizeof sp) == sizeof sp && sp.magic == kProfileMagic &&
+      checkProfile(sp.profile)[0] == '\0') {
+    profile = sp.profile;
+  }
+  char c[sizeof company] = {};
+  const size_t n = kv.get(kCompanyKey, c, sizeof c - 1);
+  if (n > 0 && n < sizeof company) {
+    c[n] = '\0';
+    std::snprintf(company, sizeof company, "%s", c);
+  }
+  char k[sizeof controller] = {};
+  const size_t m = kv.get(kControllerKey, k, sizeof k - 1);
+  if (m > 0 && m < sizeof controller) {
+    k[m] = '\0';
+    std::snprintf(controller, sizeof controller, "%s", k);
+  }
+}
+
+bool Settings::saveProfile(hal::KeyValueStore& kv) const {
+  const StoredProfile sp{kProfileMagic, profile};
+  return kv.put(kProfileKey, &sp, sizeof sp);
+}
+
+bool Settings::saveController(hal::KeyValueStore& kv) const {
+  return kv.put(kControllerKey, controller, std::strlen(controller));
+}
+
+bool Settings::saveCompany(hal::KeyValueStore& kv) const {
+  return kv.put(kCompanyKey, company, std::strlen(company));
+}
+
+uint64_t Settings::utcMs(uint32_t now_ms) const {
+  if (!time_synced) return 0;
+  return sync_unix_ms + static_cast<uint32_t>(now_ms - sync_local_ms);
+}
+
+}  // namespace fs::espa

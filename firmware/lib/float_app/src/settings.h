@@ -1,0 +1,50 @@
+// ESPA's runtime settings. The mission profile and the company number persist in the key-value
+// store (NVS); PID gains, the test speed and the surface offset are RAM-only like the seed's
+// ("persists until the next reboot"); Auto Mode is off at every boot so a reboot on deck never
+// arms an autonomous dive.
+#pragma once
+
+#include <cstdint>
+
+#include "hal/storage.h"
+
+namespace fs::espa {
+
+struct MissionProfile {
+  int32_t count;
+  float deep_bottom_m;  // deep hold target, bottom of the float
+  float shallow_top_m;  // shallow hold target, top of the float
+  float tolerance_m;
+  float hold_s;
+  float descent_timeout_s;  // descent + deep hold
+  float ascent_timeout_s;   // ascent + shallow hold
+};
+
+MissionProfile defaultProfile();
+// Empty string when valid, else why not (e.g. the shallow band overlaps the deep band).
+const char* checkProfile(const MissionProfile& p);
+
+struct Settings {
+  MissionProfile profile = defaultProfile();
+  char company[16] = {};
+  // The seed PID cannot leave the surface unless its neutral guess is trimmed per float (physics.md
+  // section 4); the cascade estimates the neutral point itself, so it flies by default.
+  char controller[16] = "cascade";
+  float surface_offset_m = 0;
+  uint16_t test_freq_hz = 0;
+  bool auto_mode = false;
+  bool debug = false;
+  bool time_synced = false;
+  uint64_t sync_unix_ms = 0;
+  uint32_t sync_local_ms = 0;
+
+  Settings();
+  void load(hal::KeyValueStore& kv);
+  bool saveProfile(hal::KeyValueStore& kv) const;
+  bool saveCompany(hal::KeyValueStore& kv) const;
+  bool saveController(hal::KeyValueStore& kv) const;
+  // UTC now in ms, or 0 when never synced.
+  uint64_t utcMs(uint32_t now_ms) const;
+};
+
+}  // namespace fs::espa

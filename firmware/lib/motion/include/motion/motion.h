@@ -1,0 +1,89 @@
+// The syringe: homing, guarded moves and the emergency latch, all non-blocking.
+//
+// Homing (two phases, seed thresholds): phase 1 extends toward the TOF until it reads below
+// TOF_HOMING_APPROACH_MM on 2 consecutive samples; phase 2 retracts until it reads above
+// TOF_HOMING_THRESHOLD on 2 consecutive samples; that point is position 0. Each phase fails after
+// 30 s or when the move ends without the reading; failure latches the emergency stop.
+//
+// TOF guard (every guarded move, sampled every 50 ms): out of [TOF_SAFE_RANGE_MIN_MM,
+// TOF_SAFE_RANGE_MAX_MM] on TOF_CONFIRM_SAMPLES consecutive valid samples (invalid samples neither
+// count nor reset). Too close = the mechanical extension limit: clean stop, and targets further out
+// than that point are refused until the next homing. Too far = lost steps or wrong direction:
+// emergency stop.
+#pragma once
+
+#include <cstdint>
+
+#include "hal/sensors.h"
+#include "hal/stepper.h"
+
+namespace fs::espa {
+
+enum class HomingStatus : uint8_t { Idle, Running, Done, Failed };
+enum class GuardEvent : uint8_t { None, TooClose, TooFar };
+
+class Motion {
+ public:
+  Motion(hal::Stepper& stepper, hal::RangeSensor& range) : stepper_(stepper), range_(range) {}
+
+  static constexpr uint32_t kTofPeriodMs = 50;
+  static constexpr uint32_t kHomingPhaseTimeoutMs = 30000;
+  static constexpr uint32_t kHomingSettleMs = 200;
+  static constexpr int kHomingConfirm = 2;
+
+  void begin();
+
+  bool homed() const { return homed_; }
+  bool latched() const { return latched_; }
+  const char* latchReason() const { return latch_reason_; }
+  void clearLatch() { latched_ = false; }
+  // Motion commands need a known position and no latched emergency.
+  bool motionAllowed() const { return homed_ && !latched_; }
+
+  void startHoming(uint32_t now_ms);
+  HomingStatus homingStatus() const { return homing_; }
+  const char* homingDetail() const { return homing_detail_; }
+
+  // Guarded moves; false when refused (not homed, latched, or beyond the extension block).
+  bool moveToU(float u);
+  bool moveRelative(int32_t steps, uint32_t speed_hz);
+  void useMissionSpeed();
+  void stop();                             // clean stop, outputs off
+  void emergencyStop(const char* reason);  // latch + stop + outputs off
+
+  // Call every tick: runs homing and the TOF guard. Returns a guard event the caller reports.
+  GuardEvent tick(uint32_t now_ms);
+
+  bool moving() const { return stepper_.isRunning(); }
+  float uActual() const;
+  int32_t position() const { return stepper_.position(); }
+  int lastTofMm() const { return last_tof_mm_; }
+
+ private:
+  enum class Phase : uint8_t { None, Approach, Settle, Release, Finish };
+  void homingTick(uint32_t now_ms, bool have_sample, uint16_t mm);
+  void failHoming(const char* detail);
+  GuardEvent guard(uint16_t mm);
+  int32_t extendSign() const;
+
+  hal::Stepper& stepper_;
+  hal::RangeSensor& range_;
+  bool homed_ = false;
+  bool latched_ = false;
+  char latch_reason_[48] = {};
+  HomingStatus homing_ = HomingStatus::Idle;
+  Phase phase_ = Phase::None;
+  uint32_t phase_start_ms_ = 0;
+  int confirm_ = 0;
+  char homing_detail_[48] = {};
+  uint32_t last_tof_ms_ = 0;
+  bool tof_sampled_ = false;
+  int last_tof_mm_ = -1;
+  int close_count_ = 0;
+  int far_count_ = 0;
+  bool extend_blocked_ = false;
+  int32_t extend_block_pos_ = 0;
+  bool guarded_move_ = false;
+};
+
+}  // namespace fs::espa

@@ -1,0 +1,219 @@
+// ESPB's BridgeApp against a fake radio and USB: lines -> frames, STATUS from the probe's delivery,
+// link errors, cached state from ESPA's frames only, idle forwarded once per change.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "bridge/bridge_app.h"
+#include "float_common.h"
+#include "protocol/frames.h"
+#include "support/fakes.h"
+
+namespace fs {
+namespace {
+
+using test::FakeRadio;
+
+class BridgeTest : public ::testing::Test {
+ protected:
+  FakeRadio radio;
+  test::FakeConsole usb;
+  test::FakeStatusLed led;
+  espb::BridgeApp app{espb::BridgeHardware{radio, usb, led}};
+  uint32_t now = 0;
+
+  void SetUp() override {
+    app.begin(now);
+    usb.takeLines();
+  }
+  void run(uint32_t ms, uint32_t step = 1) {
+    for (uint32_t t = 0; t < ms; t += step) {
+      now += step;
+      app.tick(now);
+    }
+  }
+  std::vector<std::string> send(const std::string& line, uint32_t ms = 5) {
+    usb.input += line;
+    run(ms);
+    return usb.takeLines();
+  }
+  void fromFloat(ReplyKind kind, const char* text, uint8_t flags = 0, uint16_t seq = 0, uint16_t mv = 12450) {
+    ReplyFrame f = protocol::makeReply(kind, seq, mv, flags, text);
+    const uint8_t* b = reinterpret_cast<const uint8_t*>(&f);
+    radio.inbox.emplace_back(b, b + sizeof f);
+  }
+  CommandFrame lastSent() const {
+    CommandFrame f{};
+    EXPECT_FALSE(radio.sent.empty());
+    if (!radio.sent.empty()) {
+      EXPECT_TRUE(decodeCommandFrame(radio.sent.back().data(), radio.sent.back().size(), f));
+    }
+    return f;
+  }
+};
+
+TEST_F(BridgeTest, BootStatusIsUnknownAndProbeDeliveryGivesConnOk) {
+  radio.mode = FakeRadio::Mode::Fail;
+  auto lines = send("STATUS\r\n", 150);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0], "UNKNOWN | AUTO_MODE_NO | CONN_LOST | BATTERY: 0 | RSSI: 0");
+  // The probe is command 0 with seq 0, retried within the 100 ms window.
+  EXPECT_GT(radio.sent.size(), 1u);
+  const CommandFrame probe = lastSent();
+  EXPECT_EQ(probe.command, 0);
+  EXPECT_EQ(probe.seq, 0);
+
+  radio.mode = FakeRadio::Mode::Deliver;
+  radio.rssi = -63;
+  lines = send("STATUS\n");
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0], "UNKNOWN | AUTO_MODE_NO | CONN_OK | BATTERY: 0 | RSSI: -63");
+}
+
+TEST_F(BridgeTest, StatusIsAnsweredWithin100msWhenTheRadioNeverReports) {
+  radio.mode = FakeRadio::Mode::Hold;
+  usb.input += "STATUS\n";
+  run(99);
+  EXPECT_TRUE(usb.takeLines().empty());
+  run(3);
+  const auto lines = usb.takeLines();
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0], "UNKNOWN | AUTO_MODE_NO | CONN_LOST | BATTERY: 0 | RSSI: 0");
+}
+
+TEST_F(BridgeTest, ForwardsCommandsWithIncrementingSeqAndParameters) {
+  EXPECT_TRUE(send("GO\n").empty());
+  CommandFrame f = lastSent();
+  EXPECT_EQ(f.command, 1);
+  EXPECT_EQ(f.seq, 1);
+  send("SYRINGE_SET 0.25 12\n");
+  f = lastSent();
+  EXPECT_EQ(f.command, 15);
+  EXPECT_EQ(f.seq, 2);
+  EXPECT_FLOAT_EQ(f.payload.f[0], 0.25f);
+  EXPECT_FLOAT_EQ(f.payload.f[1], 12.0f);
+}
+
+TEST_F(BridgeTest, RetriesAFailedForwardWithTheSameSeqThenReportsTheLinkError) {
+  radio.mode = FakeRadio::Mode::Fail;
+  const auto lines = send("GO\n", 150);
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0], "ERR link: GO not delivered to the float");
+  ASSERT_GT(radio.sent.size(), 2u);
+  for (const auto& raw : radio.sent) {
+    CommandFrame f{};
+    ASSERT_TRUE(decodeCommandFrame(raw.data(), raw.size(), f));
+    EXPECT_EQ(f.seq, 1);
+  }
+  // Delivered on a retry: no error line.
+  int attempts = 0;
+  radio.mode = FakeRadio::Mode::Deliver;
+  radio.deliver_if = [&](const std::vector<uint8_t>&) { return ++attempts >= 3; };
+  EXPECT_TRUE(send("GO\n", 150).empty());
+  EXPECT_EQ(attempts, 3);
+}
+
+TEST_F(BridgeTest, MalformedLinesGetAnErrorLineAndSendNothing) {
+  auto lines = send("FOO\n");
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0].rfind("ERR unknown command \"FOO\" (valid: GO, LISTENING, ", 0), 0u) << lines[0];
+  lines = send("TEST_FREQ\n");
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0], "ERR TEST_FREQ needs 1 parameter: freq (u16 0..65535)");
+  lines = send(std::string(120, 'A') + "\n");
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0], "ERR line too long (120 characters, max 95)");
+  EXPECT_TRUE(send("\r\n\r\n").empty());
+  EXPECT_TRUE(radio.sent.empty());
+}
+
+TEST_F(BridgeTest, OneFrameInFlightAndQueuedCommandsFollowInOrder) {
+  radio.mode = FakeRadio::Mode::Hold;
+  usb.input += "GO\n";
+  run(1);
+  usb.input += "CLEAR_SD\nSTATUS\n";
+  run(1);
+  EXPECT_EQ(radio.sent.size(), 1u);
+  radio.result = hal::SendResult::Delivered;
+  radio.mode = FakeRadio::Mode::Deliver;
+  run(5);
+  ASSERT_EQ(radio.sent.size(), 3u);
+  CommandFrame f{};
+  ASSERT_TRUE(decodeCommandFrame(radio.sent[1].data(), radio.sent[1].size(), f));
+  EXPECT_EQ(f.command, 0) << "the STATUS probe overtakes queued commands";
+  ASSERT_TRUE(decodeCommandFrame(radio.sent[2].data(), radio.sent[2].size(), f));
+  EXPECT_EQ(f.command, 4);
+  EXPECT_EQ(f.seq, 2);
+  const auto lines = usb.takeLines();
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0].rfind("UNKNOWN | ", 0), 0u);
+}
+
+TEST_F(BridgeTest, CachedStateFollowsOnlyTheFloatsFrames) {
+  fromFloat(ReplyKind::Heartbeat, kFloatIdle);
+  run(2);
+  EXPECT_EQ(usb.takeLines(), std::vector<std::string>{"FLOAT_IDLE"});
+  fromFloat(ReplyKind::Heartbeat, kFloatIdle);
+  run(2);
+  EXPECT_TRUE(usb.takeLines().empty()) << "repeated heartbeats are not forwarded";
+
+  send("GO\n");  // sending a command does not change the cached state
+  auto lines = send("STATUS\n");
+  EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0");
+
+  fromFloat(ReplyKind::Ack, "GO_RECVD", kFlagExecuting, 1);
+  fromFloat(ReplyKind::Ack, "GO_RECVD", kFlagExecuting, 1);  // re-acknowledged retry
+  fromFloat(ReplyKind::Data, "{\"type\":\"pre_descent\"}", kFlagExecuting);
+  fromFloat(ReplyKind::Log, "EX01 0:00:12 FLOAT 101.3 kpa 0.00 meters", kFlagExecuting);
+  run(2);
+  lines = usb.takeLines();
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "GO_RECVD");
+  EXPECT_EQ(lines[1], "{\"type\":\"pre_descent\"}");
+  EXPECT_EQ(lines[2], "# EX01 0:00:12 FLOAT 101.3 kpa 0.00 meters");
+  lines = send("STATUS\n");
+  EXPECT_EQ(lines.back(), "EXECUTING_CMD | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0");
+
+  fromFloat(ReplyKind::Heartbeat, kFloatIdleWithData, kFlagHasData | kFlagAutoMode, 0, 12001);
+  run(2);
+  EXPECT_EQ(usb.takeLines(), std::vector<std::string>{"FLOAT_IDLE_W_DATA"});
+  lines = send("STATUS\n");
+  EXPECT_EQ(lines.back(), "CONNECTED_W_DATA | AUTO_MODE_YES | CONN_OK | BATTERY: 12001 | RSSI: 0");
+
+  fromFloat(ReplyKind::Error, "SYRINGE_SET u=1.5 outside [0, 1]", kFlagHasData | kFlagAutoMode);
+  run(2);
+  EXPECT_EQ(usb.takeLines(), std::vector<std::string>{"ERR float: SYRINGE_SET u=1.5 outside [0, 1]"});
+  lines = send("STATUS\n");
+  EXPECT_EQ(lines.back().rfind("CONNECTED_W_DATA | ", 0), 0u) << "a rejection leaves the state";
+}
+
+TEST_F(BridgeTest, DropsMalformedFramesFromTheFloat) {
+  radio.inbox.push_back(std::vector<uint8_t>(250, 1));
+  run(2);
+  const auto lines = usb.takeLines();
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0].rfind("# dropped a malformed frame", 0), 0u);
+  EXPECT_EQ(send("STATUS\n").back().rfind("UNKNOWN | ", 0), 0u);
+}
+
+TEST_F(BridgeTest, LedIsSolidAfterDeliveryAndBlinksAfterAFailure) {
+  run(2);
+  EXPECT_FALSE(led.on);
+  send("STATUS\n");
+  EXPECT_TRUE(led.on);
+  radio.mode = FakeRadio::Mode::Fail;
+  send("STATUS\n", 150);
+  int changes = 0;
+  bool last = led.on;
+  for (int i = 0; i < 400; ++i) {
+    run(1);
+    if (led.on != last) ++changes;
+    last = led.on;
+  }
+  EXPECT_GE(changes, 4);
+}
+
+}  // namespace
+}  // namespace fs

@@ -1,0 +1,114 @@
+// ESPB's BridgeApp and ESPA's FloatApp joined by fake radios: the exact USB lines the station sees
+// for STATUS, GO, a rejected parameter, completion and LISTENING.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "bridge/bridge_app.h"
+#include "support/float_rig.h"
+#include "support/pool_plant.h"
+
+namespace fs {
+namespace {
+
+class LinkTest : public ::testing::Test {
+ protected:
+  test::FloatRig rig;
+  test::FakeRadio espb_radio;
+  test::FakeConsole usb;
+  test::FakeStatusLed led;
+  espb::BridgeApp bridge{espb::BridgeHardware{espb_radio, usb, led}};
+  std::vector<std::string> lines;
+
+  void SetUp() override {
+    rig.radio.peer = &espb_radio;
+    espb_radio.peer = &rig.radio;
+    bridge.begin(0);
+    rig.before_tick = [this](test::FloatRig& r) {
+      bridge.tick(r.now);
+      for (auto& l : usb.takeLines()) lines.push_back(l);
+    };
+    rig.boot();
+    rig.run(50);  // the bridge prints the first heartbeat's FLOAT_IDLE
+  }
+  void send(const std::string& line, uint32_t ms = 200) {
+    usb.input += line + "\r\n";
+    rig.run(ms);
+  }
+  int count(const std::string& line) const {
+    int n = 0;
+    for (const auto& l : lines) n += l == line ? 1 : 0;
+    return n;
+  }
+  int countPrefix(const std::string& p) const {
+    int n = 0;
+    for (const auto& l : lines) n += l.rfind(p, 0) == 0 ? 1 : 0;
+    return n;
+  }
+  bool waitFor(const std::string& line, uint32_t max_ms) {
+    return rig.runUntil([&] { return count(line) > 0; }, max_ms);
+  }
+};
+
+TEST_F(LinkTest, TheStationSeesTheDocumentedLines) {
+  EXPECT_EQ(lines.front(), "# ESPB bridge ready (protocol 1)");
+  EXPECT_EQ(count("FLOAT_IDLE"), 1);
+  send("STATUS");
+  EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0");
+
+  send("SYRINGE_SET 1.5 10");
+  EXPECT_EQ(lines.back(), "ERR float: SYRINGE_SET u=1.5 outside [0, 1]");
+  send("FOO");
+  EXPECT_EQ(lines.back().rfind("ERR unknown command \"FOO\"", 0), 0u);
+
+  send("GO");
+  EXPECT_EQ(count("GO_RECVD"), 1);
+  EXPECT_EQ(countPrefix("{\"type\":\"pre_descent\",\"company_number\":\"EX01\""), 1);
+  EXPECT_EQ(countPrefix("# EX01 0:00:"), 1);
+  send("STATUS");
+  EXPECT_EQ(lines.back(), "EXECUTING_CMD | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0");
+  send("CLEAR_SD");
+  EXPECT_EQ(countPrefix("# busy: ignored CLEAR_SD while executing GO"), 1);
+
+  ASSERT_TRUE(waitFor("FLOAT_IDLE_W_DATA", 20 * 60 * 1000));
+  rig.run(5000);
+  EXPECT_EQ(count("FLOAT_IDLE_W_DATA"), 1) << "heartbeats are not forwarded, only the change";
+  send("STATUS");
+  EXPECT_EQ(lines.back(), "CONNECTED_W_DATA | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0");
+
+  const size_t from = lines.size();
+  send("LISTENING");
+  ASSERT_TRUE(waitFor("STOP_DATA", 60000));
+  ASSERT_TRUE(rig.runUntil([&] { return count("FLOAT_IDLE") == 2; }, 5000));
+  int records = 0;
+  for (size_t i = from; i < lines.size(); ++i)
+    records += lines[i].rfind("{\"company_number\":", 0) == 0 ? 1 : 0;
+  EXPECT_GE(records, 20);
+  send("STATUS");
+  EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0");
+}
+
+TEST_F(LinkTest, StopDuringHomingLatchesAndIsReported) {
+  send("HOME_MOTOR", 2000);
+  EXPECT_EQ(count("HOME_RECVD"), 1);
+  send("STOP");
+  EXPECT_EQ(count("STOP_RECVD"), 1);
+  EXPECT_EQ(countPrefix("# STOP: emergency stop latched (was HOME_MOTOR)"), 1);
+  EXPECT_EQ(countPrefix("# homing:aborted by STOP"), 1);
+  EXPECT_FALSE(rig.stepper.isRunning());
+  send("GO");
+  EXPECT_EQ(lines.back(), "ERR float: GO refused: the syringe is not homed; send HOME_MOTOR first");
+}
+
+TEST_F(LinkTest, ALinkFailureIsAnErrorLineAndNothingRuns) {
+  rig.radio.mode = test::FakeRadio::Mode::Fail;   // ESPA cannot answer...
+  espb_radio.mode = test::FakeRadio::Mode::Fail;  // ...and ESPB cannot reach it
+  send("GO", 300);
+  EXPECT_EQ(lines.back(), "ERR link: GO not delivered to the float");
+  send("STATUS", 300);
+  EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_LOST | BATTERY: 12450 | RSSI: 0");
+}
+
+}  // namespace
+}  // namespace fs
