@@ -202,8 +202,7 @@ int main(int argc, char** argv) {
   std::vector<Run> runs;
   if (fs::bench::firmwareSequencerAvailable()) {
     runs.emplace_back("firmware_sequencer",
-                      "firmware sequencer (lib/mission): hold timer from the first in-band sample, as judged",
-                      true);
+                      "firmware sequencer (lib/mission): hold timer from capture (6 cm), as flown", true);
   }
   char capture_title[160];
   std::snprintf(capture_title, sizeof capture_title,

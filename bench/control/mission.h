@@ -54,7 +54,7 @@ MissionResult flyMission(BenchPlant& plant, fs::control::DepthController& contro
                          const MissionRules& rules = MissionRules{});
 
 // The same mission sequenced by the firmware's own fs::mission::Sequencer (lib/mission), as ESPA
-// runs it: holds counted from the first in-band sample (MATE rule), 7 judge rows per hold. Stops at
+// runs it: holds counted from capture within 6 cm, as the firmware does, 7 judge rows per hold. Stops at
 // the end of the last shallow hold (the recovery wait is not flown). Returns false when the
 // sequencer is not part of this build.
 bool firmwareSequencerAvailable();
