@@ -1,0 +1,132 @@
+"""The FastAPI app: routers under /api/v1, error shapes, the dashboard at /."""
+
+from __future__ import annotations
+
+import mimetypes
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
+from typing import Any
+
+from fastapi import FastAPI, Request
+from fastapi.encoders import jsonable_encoder
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import FileResponse, HTMLResponse, JSONResponse
+from fastapi.staticfiles import StaticFiles
+
+from .api import commands, missions, status, ws
+from .errors import StationError
+from .hub import Hub
+from .protocol import COMMANDS_BY_NAME, ParamError, describe_range
+from .settings import Settings
+from .station import Station
+from .store import Store
+
+API = "/api/v1"
+
+
+def create_app(settings: Settings) -> FastAPI:
+    @asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        store = Store(settings.db_path)
+        station = Station(settings, store, Hub())
+        app.state.station = station
+        try:
+            await station.start()
+            yield
+        finally:
+            await station.stop()
+            store.close()
+
+    app = FastAPI(
+        title="Float Station",
+        version="1",
+        summary="Control station of the MATE ROV 2026 profiling float: ESPB's serial port as REST + WS",
+        lifespan=lifespan,
+    )
+    for r in (commands.router, status.router, missions.router, ws.router):
+        app.include_router(r, prefix=API)
+
+    @app.exception_handler(StationError)
+    async def station_error(_: Request, exc: StationError) -> JSONResponse:
+        return JSONResponse(
+            {"detail": exc.detail, **jsonable_encoder(exc.extra)}, status_code=exc.status_code
+        )
+
+    @app.exception_handler(ParamError)
+    async def param_error(_: Request, exc: ParamError) -> JSONResponse:
+        return JSONResponse({"detail": str(exc), "parameter": exc.param}, status_code=422)
+
+    @app.exception_handler(RequestValidationError)
+    async def validation_error(request: Request, exc: RequestValidationError) -> JSONResponse:
+        errors = jsonable_encoder(exc.errors())
+        detail = _human(request.url.path, errors)
+        for e in errors:  # echo a bad input back as text: not a megabyte of it, nor a NaN JSON cannot carry
+            if "input" in e:
+                e["input"] = _short(e["input"], 200)
+        return JSONResponse({"detail": detail, "errors": errors}, status_code=422)
+
+    _mount_web(app, settings)
+    return app
+
+
+def _human(path: str, errors: list[dict[str, Any]]) -> str:
+    """One readable sentence per error, naming the parameter and, for commands, its valid range."""
+    name = path.rstrip("/").rsplit("/", 1)[-1]
+    spec = COMMANDS_BY_NAME.get(name) if path.startswith(f"{API}/commands/") else None
+    msgs = []
+    for e in errors:
+        loc = [str(x) for x in e.get("loc", ()) if x not in ("body", "query", "path")]
+        got = f"; got {_short(e['input'])}" if "input" in e and e.get("type") != "missing" else ""
+        if spec is not None:
+            params = {p.name: p for p in spec.params}
+            pname = loc[-1] if loc else ""
+            if pname in params:
+                what = "is missing" if e.get("type") == "missing" else "must be"
+                rng = describe_range(params[pname])
+                msgs.append(
+                    f"{spec.name}: parameter {pname} {what}"
+                    + (f"; it must be {rng}" if what == "is missing" else f" {rng}{got}")
+                )
+                continue
+            if e.get("type") == "extra_forbidden":
+                valid = ", ".join(params) or "none"
+                msgs.append(f"{spec.name}: unknown parameter {pname} (valid parameters: {valid})")
+                continue
+            if loc == ["params"] and e.get("type") == "missing":
+                need = ", ".join(f"{p.name} ({describe_range(p)})" for p in spec.params)
+                msgs.append(f'{spec.name}: body {{"params": {{...}}}} is required with {need}')
+                continue
+        msgs.append(f"{'.'.join(loc) or 'request'}: {e.get('msg', 'invalid')}{got}")
+    return "; ".join(msgs)
+
+
+def _short(value: Any, limit: int = 80) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _mount_web(app: FastAPI, settings: Settings) -> None:
+    """The dashboard and its vendored Chart.js, served from the repo (the pool deck is offline)."""
+    web = settings.web_dir
+    mimetypes.add_type("text/javascript", ".js")  # ES modules; some systems map .js elsewhere
+    vendor = {
+        "/vendor/chart.js": web / "node_modules/chart.js/dist/chart.umd.js",
+        "/vendor/chartjs-plugin-annotation.js": web
+        / "node_modules/chartjs-plugin-annotation/dist/chartjs-plugin-annotation.min.js",
+    }
+    for route, path in vendor.items():
+        if path.is_file():
+
+            def serve(p: Any = path) -> FileResponse:
+                return FileResponse(p, media_type="text/javascript")
+
+            app.add_api_route(route, serve, methods=["GET", "HEAD"], include_in_schema=False)
+    if (web / "index.html").is_file():
+        app.mount("/", StaticFiles(directory=web, html=True), name="web")
+    else:
+
+        @app.get("/", include_in_schema=False)
+        def no_dashboard() -> HTMLResponse:
+            return HTMLResponse(
+                f"<p>Float Station API is running; no dashboard in {web}. See <a href='/docs'>/docs</a>.</p>"
+            )

@@ -1,0 +1,172 @@
+"""`float-station`: serve (the default) and script-friendly subcommands against a running station."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import os
+import sys
+from pathlib import Path
+from typing import Any
+
+from .settings import Settings
+
+DEFAULT_URL = os.environ.get("FLOAT_STATION_URL", "http://127.0.0.1:8000")
+
+
+def _parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="float-station", description=__doc__)
+    sub = ap.add_subparsers(dest="cmd")
+
+    serve = sub.add_parser("serve", help="run the station (embedded float-sim unless --port is given)")
+    _serve_args(serve)
+    _serve_args(ap)  # `float-station` alone = `float-station serve`
+
+    def client(name: str, help_: str) -> argparse.ArgumentParser:
+        p = sub.add_parser(name, help=help_)
+        p.add_argument("--url", default=DEFAULT_URL, help=f"station base URL (default {DEFAULT_URL})")
+        return p
+
+    send = client("send", "send a command, e.g. `send GO` or `send SYRINGE_SET u=0.5 dur_s=10`")
+    send.add_argument("name")
+    send.add_argument("params", nargs="*", metavar="NAME=VALUE")
+    st = client("status", "print the station status")
+    st.add_argument("--refresh", action="store_true", help="ask ESPB for a fresh STATUS first")
+    dl = client("download", "send LISTENING and wait until the mission is stored")
+    dl.add_argument("--timeout", type=float, default=300.0)
+    client("missions", "list stored missions")
+    ex = client("export", "write a mission as CSV (default) or JSON")
+    ex.add_argument("id", type=int)
+    ex.add_argument("--format", choices=("csv", "json"), default="csv")
+    ex.add_argument("-o", "--output", type=Path, help="file to write (default: stdout)")
+    return ap
+
+
+def _serve_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--port", help="ESPB serial port: /dev/ttyUSB0, /dev/serial/by-id/..., socket://host:port")
+    p.add_argument(
+        "--sim-binary", type=Path, help="float-sim to start when no --port (default build/float-sim)"
+    )
+    p.add_argument("--sim-speed", type=float, default=1.0, help="run the embedded float-sim N x faster")
+    p.add_argument(
+        "--sim-data-dir", type=Path, help="float-sim's flash and NVS (default: var/sim next to the db)"
+    )
+    p.add_argument("--host", default="127.0.0.1")
+    p.add_argument("--http-port", type=int, default=8000)
+    p.add_argument(
+        "--db", type=Path, help="SQLite database (default var/station.sqlite3, env FLOAT_STATION_DB)"
+    )
+    p.add_argument("--ack-timeout", type=float, default=3.0, help="seconds to wait for a command's ACK")
+    p.add_argument("--status-poll", type=float, default=3.0, help="STATUS poll period in seconds")
+    p.add_argument("--log-level", default="info")
+
+
+def serve(args: argparse.Namespace) -> int:
+    import uvicorn
+
+    from .app import create_app
+    from .sim_process import SimProcess
+
+    settings = Settings(
+        port=args.port,
+        sim_speed=args.sim_speed,
+        host=args.host,
+        http_port=args.http_port,
+        ack_timeout_s=args.ack_timeout,
+        status_poll_s=args.status_poll,
+    )
+    if args.sim_binary:
+        settings.sim_binary = args.sim_binary
+    if args.db:
+        settings.db_path = args.db
+    if args.sim_data_dir:
+        settings.sim_data_dir = args.sim_data_dir
+    if settings.embedded_sim:
+        probe = SimProcess(settings.sim_binary)
+        if not probe.binary.is_file():
+            print(
+                f"float-station: float-sim not found at {probe.binary}; run `make build` first "
+                "(or --sim-binary PATH / FLOAT_SIM=PATH), or --port for a real ESPB",
+                file=sys.stderr,
+            )
+            return 2
+    logging.basicConfig(level=args.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
+    where = settings.port or f"embedded float-sim ({settings.sim_binary}, speed {settings.sim_speed:g}x)"
+    print(f"Float Station on http://{settings.host}:{settings.http_port}  ESPB: {where}", flush=True)
+    # No per-message deflate: the dashboard is on loopback or the deck LAN, and compressing every small
+    # event costs more CPU than the bytes saved when 50 clients listen.
+    uvicorn.run(
+        create_app(settings),
+        host=settings.host,
+        port=settings.http_port,
+        log_level=args.log_level,
+        ws_per_message_deflate=False,
+    )
+    return 0
+
+
+def _request(method: str, url: str, **kw: Any) -> Any:
+    import httpx
+
+    try:
+        r = httpx.request(method, url, timeout=kw.pop("timeout", 30.0), **kw)
+    except httpx.HTTPError as exc:
+        raise SystemExit(f"float-station: cannot reach the station at {url}: {exc}") from exc
+    if r.status_code >= 400:
+        try:
+            detail = r.json().get("detail", r.text)
+        except ValueError:
+            detail = r.text
+        raise SystemExit(f"float-station: HTTP {r.status_code}: {detail}")
+    return r
+
+
+def client(args: argparse.Namespace) -> int:
+    base = args.url.rstrip("/") + "/api/v1"
+    if args.cmd == "send":
+        params = {}
+        for item in args.params:
+            key, sep, value = item.partition("=")
+            if not sep:
+                raise SystemExit(f"float-station: parameter {item!r} must be NAME=VALUE")
+            params[key] = value  # as typed: the station converts by the table and names a bad one
+        r = _request("POST", f"{base}/commands/{args.name}", json={"params": params})
+        body = r.json()
+        print(f"{body['command']}: {body['ack']} ({body['elapsed_ms']} ms)")
+    elif args.cmd == "status":
+        r = _request("GET", f"{base}/status", params={"refresh": "true"} if args.refresh else None)
+        print(json.dumps(r.json(), indent=2))
+    elif args.cmd == "download":
+        r = _request(
+            "POST", f"{base}/missions/download", params={"timeout_s": args.timeout}, timeout=args.timeout + 10
+        )
+        m = r.json()
+        verdict = "PASS" if m.get("mate_pass") else "FAIL"
+        print(
+            f"mission {m['id']}: {m['record_count']} records, MATE {verdict}"
+            + (" (already stored)" if m.get("duplicate") else "")
+        )
+    elif args.cmd == "missions":
+        for m in _request("GET", f"{base}/missions").json():
+            verdict = "PASS" if m.get("mate_pass") else "FAIL"
+            done = "complete" if m["complete"] else "incomplete"
+            print(f"{m['id']}\t{m['record_count']} records\t{done}\tMATE {verdict}")
+    elif args.cmd == "export":
+        r = _request("GET", f"{base}/missions/{args.id}.{args.format}")
+        if args.output:
+            args.output.write_bytes(r.content)
+        else:
+            sys.stdout.buffer.write(r.content)
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    if args.cmd in (None, "serve"):
+        return serve(args)
+    return client(args)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

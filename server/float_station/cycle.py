@@ -1,0 +1,245 @@
+"""The command cycle as the spec's sequence diagrams describe it from the Control Station's side.
+
+One command at a time: sent -> awaiting its acceptance ACK -> executing -> done on FLOAT_IDLE /
+FLOAT_IDLE_W_DATA. No ACK in time, a wrong ACK or an ``ERR`` line -> failed, not committed. Only STOP
+may be sent while another command executes (the float polls it even mid-mission); it takes over the
+cycle once STOP_RECVD arrives.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import re
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from enum import StrEnum
+from typing import Any
+
+from .protocol import (
+    AckLine,
+    CommandSpec,
+    ErrorLine,
+    IdleLine,
+    Line,
+    LogLine,
+    PacketLine,
+    StatusLine,
+    StopDataLine,
+)
+
+STOP = "STOP"
+_FLOAT_BUSY = re.compile(r"^# busy: ignored (?P<name>\S+)")
+_NOT_COMMITTED = re.compile(r"^# (?P<name>\S+) not committed")
+
+
+class Phase(StrEnum):
+    AWAITING_ACK = "awaiting_ack"
+    EXECUTING = "executing"
+    DONE = "done"
+    FAILED = "failed"
+
+
+class Busy(RuntimeError):
+    """A command is in flight; ``str()`` says which and why the new one must wait."""
+
+
+@dataclass
+class InFlight:
+    spec: CommandSpec
+    line: str
+    sent_at: float
+    phase: Phase = Phase.AWAITING_ACK
+    ack: str | None = None
+    accepted_at: float | None = None
+    ended_at: float | None = None
+    reason: str | None = None
+    # timeout, wrong_ack, busy, link; from ERR lines: refused (ERR float:), not_delivered (ERR link:),
+    # bridge_busy (ERR busy:), error (any other ERR)
+    failure: str | None = None
+    # Resolved when the command is accepted or fails before acceptance.
+    settled: asyncio.Future[InFlight] = field(
+        default_factory=lambda: asyncio.get_running_loop().create_future()
+    )
+    # Resolved when the command is done (idle) or failed.
+    finished: asyncio.Future[InFlight] = field(
+        default_factory=lambda: asyncio.get_running_loop().create_future()
+    )
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "name": self.spec.name,
+            "line": self.line,
+            "phase": str(self.phase),
+            "ack": self.ack,
+            "started_at": self.sent_at,
+            "accepted_at": self.accepted_at,
+            "ended_at": self.ended_at,
+            "reason": self.reason,
+            "failure": self.failure,
+        }
+
+
+Emit = Callable[[dict[str, Any]], None]
+
+
+class CommandCycle:
+    def __init__(self, emit: Emit, clock: Callable[[], float] = time.time) -> None:
+        self._emit = emit
+        self._clock = clock
+        self.current: InFlight | None = None
+        self._interrupted: InFlight | None = None  # the command a pending STOP would end
+        self.last: InFlight | None = None
+
+    # ---- sending ----------------------------------------------------------------------------------
+
+    def busy_reason(self, spec: CommandSpec) -> str | None:
+        cur = self.current
+        if cur is None:
+            return None
+        age = self._clock() - cur.sent_at
+        if cur.phase is Phase.AWAITING_ACK:
+            return (
+                f"{cur.spec.name} is awaiting its acceptance reply ({_expected(cur.spec)}) since {age:.1f} s;"
+                " one command at a time"
+            )
+        if spec.name == STOP and cur.spec.name != STOP:
+            return None
+        return (
+            f"{cur.spec.name} is executing (accepted with {cur.ack}); wait for FLOAT_IDLE / "
+            "FLOAT_IDLE_W_DATA" + ("" if cur.spec.name == STOP else " or send STOP")
+        )
+
+    def begin(self, spec: CommandSpec, line: str) -> InFlight:
+        reason = self.busy_reason(spec)
+        if reason is not None:
+            raise Busy(reason)
+        if self.current is not None:  # STOP over an executing command
+            self._interrupted = self.current
+        self.current = InFlight(spec, line, self._clock())
+        self._publish(self.current)
+        return self.current
+
+    def ack_timed_out(self, inflight: InFlight, timeout_s: float) -> None:
+        if inflight is self.current and inflight.phase is Phase.AWAITING_ACK:
+            self._fail(
+                inflight, f"no {_expected(inflight.spec)} within {timeout_s:g} s: not committed", "timeout"
+            )
+
+    def send_failed(self, inflight: InFlight, reason: str) -> None:
+        if inflight is self.current and inflight.phase is Phase.AWAITING_ACK:
+            self._fail(inflight, reason, "link")
+
+    def link_lost(self) -> None:
+        cur = self.current
+        if cur is not None and cur.phase is Phase.AWAITING_ACK:
+            self._fail(cur, "serial link to ESPB lost before the acceptance reply: not committed", "link")
+
+    # ---- receiving --------------------------------------------------------------------------------
+
+    def on_line(self, ev: Line) -> None:
+        cur = self.current
+        if cur is None:
+            return
+        if cur.phase is Phase.AWAITING_ACK:
+            self._while_awaiting(cur, ev)
+        elif cur.phase is Phase.EXECUTING:
+            if isinstance(ev, IdleLine):
+                self._finish(cur, f"float reported {ev.text}")
+            elif (
+                isinstance(ev, StatusLine)
+                and ev.status.idle
+                and ev.status.link == "CONN_OK"
+                and cur.accepted_at is not None
+                and ev.ts > cur.accepted_at
+            ):
+                # ESPB's cached state only returns to idle on an idle message from ESPA, so this
+                # catches an idle line lost while the serial link was down.
+                self._finish(cur, f"bridge reports {ev.status.state}")
+
+    def _while_awaiting(self, cur: InFlight, ev: Line) -> None:
+        spec = cur.spec
+        if isinstance(ev, AckLine):
+            if ev.text == spec.ack:
+                self._accept(cur, ev.text, ev.ts)
+            else:
+                self._fail(cur, f"wrong ACK: expected {spec.ack}, got {ev.text}; not committed", "wrong_ack")
+        elif isinstance(ev, ErrorLine):
+            self._fail(cur, f"ESPB answered {ev.text!r}: not committed", _error_kind(ev.text))
+        elif isinstance(ev, LogLine) and (m := _FLOAT_BUSY.match(ev.text)) and m["name"] == spec.name:
+            # ESPA ignores commands while it boots or executes (and says so): fail now, not at timeout.
+            self._fail(cur, f"the float is busy ({ev.text[2:]}): not committed", "busy")
+        elif isinstance(ev, LogLine) and (m := _NOT_COMMITTED.match(ev.text)) and m["name"] == spec.name:
+            self._fail(cur, f"the float reports {ev.text[2:]!r}", "error")
+        elif spec.name == "LISTENING" and isinstance(ev, PacketLine | StopDataLine):
+            self._accept(cur, "STOP_DATA" if isinstance(ev, StopDataLine) else "first data packet", ev.ts)
+        elif spec.name == "SEND_PACKAGE" and isinstance(ev, PacketLine):
+            self._accept(cur, "live packet", ev.ts)
+
+    # ---- transitions ------------------------------------------------------------------------------
+
+    def _accept(self, cur: InFlight, ack: str, ts: float) -> None:
+        cur.phase = Phase.EXECUTING
+        cur.ack = ack
+        cur.accepted_at = ts
+        self._emit({"type": "ack", "command": cur.spec.name, "ack": ack})
+        interrupted, self._interrupted = self._interrupted, None
+        if interrupted is not None:
+            interrupted.phase = Phase.DONE
+            interrupted.ended_at = ts
+            interrupted.reason = "interrupted by STOP"
+            _resolve(interrupted.finished, interrupted)
+            self._publish(interrupted)
+        self._publish(cur)
+        _resolve(cur.settled, cur)
+
+    def _fail(self, cur: InFlight, reason: str, failure: str) -> None:
+        cur.phase = Phase.FAILED
+        cur.reason = reason
+        cur.failure = failure
+        cur.ended_at = self._clock()
+        self._publish(cur)
+        self.last = cur
+        # A failed STOP leaves the command it tried to stop executing.
+        self.current, self._interrupted = self._interrupted, None
+        _resolve(cur.settled, cur)
+        _resolve(cur.finished, cur)
+
+    def _finish(self, cur: InFlight, reason: str) -> None:
+        cur.phase = Phase.DONE
+        cur.reason = reason
+        cur.ended_at = self._clock()
+        _resolve(cur.finished, cur)
+        self._publish(cur)
+        self.last = cur
+        self.current = None
+
+    def _publish(self, cur: InFlight) -> None:
+        ev: dict[str, Any] = {"type": "command", "command": cur.spec.name, "phase": str(cur.phase)}
+        if cur.reason is not None:
+            ev["reason"] = cur.reason
+        self._emit(ev)
+
+
+def _error_kind(text: str) -> str:
+    for prefix, kind in (
+        ("ERR float:", "refused"),
+        ("ERR link:", "not_delivered"),
+        ("ERR busy:", "bridge_busy"),
+    ):
+        if text.startswith(prefix):
+            return kind
+    return "error"
+
+
+def _expected(spec: CommandSpec) -> str:
+    if spec.name == "LISTENING":
+        return "a data packet or STOP_DATA"
+    if spec.name == "SEND_PACKAGE":
+        return "a live packet"
+    return spec.ack
+
+
+def _resolve(fut: asyncio.Future[InFlight], value: InFlight) -> None:
+    if not fut.done():
+        fut.set_result(value)

@@ -1,0 +1,41 @@
+"""Mission exports: the spec's CSV columns in order, and the whole mission as JSON."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+from typing import Any
+
+# The flash CSV's columns (spec: company number, profile id, time, pressure, judge/reference depth,
+# phase, raw sensor depth). Keys a record carries beyond these follow, in first-seen order.
+SPEC_COLUMNS = (
+    "company_number",
+    "profile_id",
+    "time_s",
+    "pressure_kpa",
+    "depth_m",
+    "phase",
+    "sensor_depth_m",
+)
+
+
+def _exact(raw: str) -> dict[str, Any]:
+    """The packet with numbers kept as the float wrote them (``35.00`` stays ``35.00``)."""
+    return json.loads(raw, parse_float=str, parse_int=str)
+
+
+def mission_csv(records: list[dict[str, Any]]) -> str:
+    rows = [_exact(r["raw"]) for r in records]
+    extra: list[str] = []
+    for row in rows:
+        for key in row:
+            if key not in SPEC_COLUMNS and key not in extra:
+                extra.append(key)
+    columns = list(SPEC_COLUMNS) + extra
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\r\n")  # RFC 4180, like the float's own CSV
+    writer.writerow(columns)
+    for row in rows:
+        writer.writerow(["" if row.get(c) is None else row[c] for c in columns])
+    return out.getvalue()

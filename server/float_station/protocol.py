@@ -1,0 +1,425 @@
+"""ESPB's USB line grammar: the command table and lines <-> typed events.
+
+The table mirrors ``kCommands`` in firmware/include/float_common.h (once per language);
+tests/integration/test_protocol_table.py compares the two through ``float-sim --print-protocol``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+import struct
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+ParamKind = Literal["f32", "i32", "u16", "u64", "text"]
+TEXT_RE = re.compile(r"^[A-Za-z0-9_-]+$")  # text parameters: one token ESPB can carry
+
+FLOAT_IDLE = "FLOAT_IDLE"
+FLOAT_IDLE_W_DATA = "FLOAT_IDLE_W_DATA"
+STOP_DATA = "STOP_DATA"
+ERR_PREFIX = "ERR "
+LOG_PREFIX = "# "
+STATUS_REQUEST = "STATUS"
+MAX_LINE = 95  # ESPB's USB line limit (characters, without the newline)
+# Pseudo-ACKs of the two commands whose reply is data (never seen on the wire).
+ACK_IS_DATA = "DATA_OR_STOP_DATA"
+ACK_IS_LIVE_PACKET = "JSON_LIVE_PACKET"
+
+
+@dataclass(frozen=True)
+class ParamSpec:
+    name: str
+    kind: ParamKind
+    min: float
+    max: float
+    unit: str = ""
+
+
+@dataclass(frozen=True)
+class CommandSpec:
+    name: str
+    number: int
+    ack: str
+    params: tuple[ParamSpec, ...] = ()
+    effect: str = ""
+
+    @property
+    def ack_is_data(self) -> bool:
+        return self.ack in (ACK_IS_DATA, ACK_IS_LIVE_PACKET)
+
+
+_I32 = (-2147483648.0, 2147483647.0)
+
+COMMANDS: tuple[CommandSpec, ...] = (
+    CommandSpec("GO", 1, "GO_RECVD", (), "Run the two MATE vertical profiles (pre-descent packet first)"),
+    CommandSpec("LISTENING", 2, ACK_IS_DATA, (), "Replay the flash log as JSON data packets, then STOP_DATA"),
+    CommandSpec(
+        "BALANCE", 3, "CMD3_RECVD", (), "Purge air: cycle the syringe until the float sinks (needs homing)"
+    ),
+    CommandSpec("CLEAR_SD", 4, "CMD4_RECVD", (), "Clear the flash CSV log and the legacy buffer"),
+    CommandSpec("SWITCH_AUTO_MODE", 5, "SWITCH_AM_RECVD", (), "Toggle Auto Mode"),
+    CommandSpec("SEND_PACKAGE", 6, ACK_IS_LIVE_PACKET, (), "Send one live JSON snapshot"),
+    CommandSpec(
+        "TRY_UPLOAD", 7, "TRY_UPLOAD_RECVD", (), "Open the 5-minute OTA access point, then restore ESP-NOW"
+    ),
+    CommandSpec(
+        "PARAMS",
+        8,
+        "CHNG_PARMS_RECVD",
+        (
+            ParamSpec("kp", "f32", 0.0, 100.0, "1/m"),
+            ParamSpec("ki", "f32", 0.0, 100.0, "1/(m*s)"),
+            ParamSpec("kd", "f32", 0.0, 100.0, "s/m"),
+        ),
+        "Set the PID gains (travel fraction per metre)",
+    ),
+    CommandSpec(
+        "TEST_FREQ",
+        9,
+        "TEST_FREQ_RECVD",
+        (ParamSpec("freq", "u16", 0.0, 65535.0, "steps/s"),),
+        "Set the test-move speed, clamped to 10..1200 steps/s",
+    ),
+    CommandSpec(
+        "TEST_STEPS",
+        10,
+        "TEST_STEPS_RECVD",
+        (ParamSpec("n", "i32", *_I32, "steps"),),
+        "Move the motor by n relative steps at the test speed",
+    ),
+    CommandSpec("DEBUG", 11, "DEBUG_MODE_RECVD", (), "Toggle debug forwarding"),
+    CommandSpec("HOME_MOTOR", 12, "HOME_RECVD", (), "Run TOF homing"),
+    CommandSpec("STOP", 13, "STOP_RECVD", (), "Emergency stop: motor stopped, outputs off, back to idle"),
+    CommandSpec(
+        "PARAMS_EXT",
+        14,
+        "CHNG_PID_EXT_RECVD",
+        (ParamSpec("period_ms", "f32", 20.0, 500.0, "ms"), ParamSpec("alpha_d", "f32", 0.05, 1.0, "")),
+        "Set the PID tick period and derivative filter coefficient",
+    ),
+    CommandSpec(
+        "SYRINGE_SET",
+        15,
+        "SYRINGE_SET_RECVD",
+        (ParamSpec("u", "f32", 0.0, 1.0, ""), ParamSpec("dur_s", "f32", 0.5, 300.0, "s")),
+        "Bench: drive the syringe to u for dur_s seconds, logging depth (no PID)",
+    ),
+    CommandSpec(
+        "PID_HOLD",
+        16,
+        "PID_HOLD_RECVD",
+        (ParamSpec("depth_m", "f32", 0.1, 5.0, "m"), ParamSpec("dur_s", "f32", 1.0, 600.0, "s")),
+        "Bench: hold depth_m (bottom reference) for dur_s seconds with the PID, logging at 5 Hz",
+    ),
+    CommandSpec(
+        "PID_STEP",
+        17,
+        "PID_STEP_RECVD",
+        (ParamSpec("depth_m", "f32", 0.1, 5.0, "m"),),
+        "Bench: PID step response to depth_m for up to 60 s, logging at 10 Hz",
+    ),
+    CommandSpec(
+        "SURFACE_OFFSET",
+        18,
+        "SURFACE_OFF_RECVD",
+        (ParamSpec("m", "f32", 0.0, 1.0, "m"),),
+        "Set how far below the waterline the top of the float rests when floating",
+    ),
+    # Extensions (append-only, float_common.h).
+    CommandSpec(
+        "PROFILE_SET",
+        19,
+        "PROFILE_SET_RECVD",
+        (
+            ParamSpec("count", "i32", 1.0, 10.0, ""),
+            ParamSpec("deep_bottom_m", "f32", 0.3, 5.0, "m"),
+            ParamSpec("shallow_top_m", "f32", 0.0, 3.0, "m"),
+            ParamSpec("tolerance_m", "f32", 0.005, 1.0, "m"),
+            ParamSpec("hold_s", "f32", 1.0, 600.0, "s"),
+            ParamSpec("descent_timeout_s", "f32", 5.0, 900.0, "s"),
+            ParamSpec("ascent_timeout_s", "f32", 5.0, 900.0, "s"),
+        ),
+        "Set the mission profile (persisted); the shallow band must lie above the deep band",
+    ),
+    CommandSpec(
+        "PROFILE_GET",
+        20,
+        "PROFILE_GET_RECVD",
+        (),
+        "Send the mission profile, company number and surface offset as one JSON packet",
+    ),
+    CommandSpec(
+        "TIME_SYNC",
+        21,
+        "TIME_SYNC_RECVD",
+        (ParamSpec("unix_ms", "u64", 1577836800000.0, 4102444800000.0, "ms"),),
+        "Set the float's UTC clock (packets then carry UTC)",
+    ),
+    CommandSpec(
+        "COMPANY_SET",
+        22,
+        "COMPANY_SET_RECVD",
+        (ParamSpec("company", "text", 1.0, 15.0, ""),),
+        "Set the MATE company number carried in every packet (persisted)",
+    ),
+    CommandSpec(
+        "CONTROLLER_SET",
+        23,
+        "CONTROLLER_SET_RECVD",
+        (ParamSpec("name", "text", 1.0, 15.0, ""),),
+        "Choose the depth controller for GO and the bench commands: pid (the seed's, default) or cascade"
+        " (persisted)",
+    ),
+)
+
+COMMANDS_BY_NAME: dict[str, CommandSpec] = {c.name: c for c in COMMANDS}
+ACKS: dict[str, CommandSpec] = {c.ack: c for c in COMMANDS if not c.ack_is_data}
+
+
+class ParamError(ValueError):
+    """A command parameter is missing, of the wrong type, or out of range."""
+
+    def __init__(self, command: str, param: str, message: str) -> None:
+        super().__init__(message)
+        self.command = command
+        self.param = param
+
+
+def describe_range(p: ParamSpec) -> str:
+    def fmt(v: float) -> str:
+        return str(int(v)) if p.kind != "f32" or float(v).is_integer() else f"{v:g}"
+
+    if p.kind == "text":
+        return f"text of {int(p.min)}..{int(p.max)} characters from A-Z a-z 0-9 _ -"
+    kind = "a number" if p.kind == "f32" else "an integer"
+    unit = f" {p.unit}" if p.unit else ""
+    return f"{kind} in [{fmt(p.min)}, {fmt(p.max)}]{unit}"
+
+
+def _check_value(spec: CommandSpec, p: ParamSpec, value: Any) -> float | int:
+    bad = ParamError(spec.name, p.name, f"{spec.name}: parameter {p.name} must be {describe_range(p)}")
+    if p.kind == "text":
+        if not isinstance(value, str) or not (p.min <= len(value) <= p.max) or not TEXT_RE.match(value):
+            raise ParamError(spec.name, p.name, f"{bad}; got {value!r}")
+        return value  # type: ignore[return-value]
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ParamError(spec.name, p.name, f"{bad}; got {value!r}")
+    if p.kind == "f32":
+        if not math.isfinite(value):
+            raise ParamError(spec.name, p.name, f"{bad}; got {value!r}")
+    elif isinstance(value, float):
+        if not value.is_integer():
+            raise ParamError(spec.name, p.name, f"{bad}; got {value!r}")
+        value = int(value)
+    if not (p.min <= value <= p.max):
+        raise ParamError(spec.name, p.name, f"{bad}; got {value!r}")
+    return value
+
+
+def _format_value(p: ParamSpec, value: float | int | str) -> str:
+    if p.kind == "text":
+        return str(value)
+    if p.kind == "f32":
+        return f32_text(float(value))
+    return str(int(value))
+
+
+def _f32(v: float) -> float:
+    return struct.unpack("<f", struct.pack("<f", v))[0]
+
+
+def f32_text(v: float) -> str:
+    """The shortest decimal that ESPB's strtof reads back as the same float32 (ESPA stores f32), so
+    lines stay short and the value arrives exactly as the float will hold it."""
+    target = _f32(v)
+    for digits in range(1, 10):
+        shortest = float(f"{target:.{digits}g}")
+        if _f32(shortest) == target:
+            text = repr(shortest)  # plain notation where Python would use it: 30.0, 0.81373066
+            return text[:-2] if text.endswith(".0") else text
+    return f"{target:.9g}"
+
+
+def command_line(spec: CommandSpec, params: dict[str, Any] | None) -> str:
+    """Validate ``params`` against the table and build the USB line, e.g. ``SYRINGE_SET 0.5 10.0``."""
+    params = dict(params or {})
+    unknown = sorted(set(params) - {p.name for p in spec.params})
+    if unknown:
+        valid = ", ".join(p.name for p in spec.params) or "none"
+        raise ParamError(
+            spec.name, unknown[0], f"{spec.name}: unknown parameter {unknown[0]} (valid parameters: {valid})"
+        )
+    tokens = [spec.name]
+    for p in spec.params:
+        if p.name not in params:
+            raise ParamError(
+                spec.name,
+                p.name,
+                f"{spec.name}: parameter {p.name} is missing; it must be {describe_range(p)}",
+            )
+        tokens.append(_format_value(p, _check_value(spec, p, params[p.name])))
+    line = " ".join(tokens)
+    if len(line) > MAX_LINE:
+        raise ParamError(
+            spec.name,
+            spec.params[-1].name if spec.params else "",
+            f"{spec.name}: the line would be {len(line)} characters, ESPB takes at most {MAX_LINE}; "
+            "use fewer significant digits",
+        )
+    return line
+
+
+# ---- lines -> typed events ------------------------------------------------------------------------
+
+BRIDGE_STATES = {
+    "UNKNOWN": -1,
+    "CONNECTED": 0,
+    "CONNECTED_W_DATA": 1,
+    "EXECUTING_CMD": 2,
+    "STATUS_ERROR": None,
+}
+
+_STATUS_RE = re.compile(
+    r"^(?P<state>[A-Z_]+) \| (?P<am>AUTO_MODE_YES|AUTO_MODE_NO) \| (?P<conn>CONN_OK|CONN_LOST)"
+    r" \| BATTERY: (?P<batt>\d+) \| RSSI: (?P<rssi>-?\d+)$"
+)
+
+
+@dataclass(frozen=True)
+class BridgeStatus:
+    """ESPB's cached five-field STATUS reply."""
+
+    state: str
+    state_number: int | None
+    auto_mode: bool
+    link: str  # CONN_OK or CONN_LOST
+    battery_mv: int
+    rssi_dbm: int
+    line: str
+    received_at: float
+
+    @property
+    def idle(self) -> bool:
+        return self.state in ("CONNECTED", "CONNECTED_W_DATA")
+
+    def as_dict(self) -> dict[str, Any]:
+        return {
+            "state": self.state,
+            "state_number": self.state_number,
+            "auto_mode": self.auto_mode,
+            "link": self.link,
+            "battery_mv": self.battery_mv,
+            "rssi_dbm": self.rssi_dbm,
+            "line": self.line,
+            "received_at": self.received_at,
+        }
+
+
+@dataclass(frozen=True)
+class Line:
+    """Base of every event parsed from one received line."""
+
+    text: str
+    ts: float
+
+
+@dataclass(frozen=True)
+class StatusLine(Line):
+    status: BridgeStatus = field(default=None)  # type: ignore[assignment]
+
+
+@dataclass(frozen=True)
+class IdleLine(Line):
+    has_data: bool = False
+
+
+@dataclass(frozen=True)
+class AckLine(Line):
+    command: str = ""
+
+
+@dataclass(frozen=True)
+class PacketLine(Line):
+    """A JSON packet from ESPA: a live snapshot, the pre-descent packet or a stored record."""
+
+    packet: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def kind(self) -> str:
+        """``live``, ``predescent``, ``record`` (a flash-log row) or the packet's own ``type``."""
+        p = self.packet
+        typ = str(p.get("type", ""))
+        phase = str(p.get("phase", ""))
+        if typ == "live" or phase == "live":
+            return "live"
+        if typ == "pre_descent" or p.get("kind") == "pre_descent" or phase == "deployed":
+            return "predescent"
+        return typ or "record"
+
+
+@dataclass(frozen=True)
+class StopDataLine(Line):
+    pass
+
+
+@dataclass(frozen=True)
+class ErrorLine(Line):
+    pass
+
+
+@dataclass(frozen=True)
+class LogLine(Line):
+    """A ``# `` log line, or any line the grammar does not know (boot prints): shown, never dropped."""
+
+    known: bool = True
+
+
+def parse_line(text: str, ts: float) -> Line:
+    if text in (FLOAT_IDLE, FLOAT_IDLE_W_DATA):
+        return IdleLine(text, ts, has_data=text == FLOAT_IDLE_W_DATA)
+    if text == STOP_DATA:
+        return StopDataLine(text, ts)
+    if text in ACKS:
+        return AckLine(text, ts, command=ACKS[text].name)
+    if text.startswith(ERR_PREFIX) or text == "ERR":
+        return ErrorLine(text, ts)
+    if text.startswith("{"):
+        try:
+            obj = json.loads(text)
+        except (ValueError, RecursionError):  # not JSON, or nested deeper than the parser goes
+            obj = None
+        if isinstance(obj, dict):
+            return PacketLine(text, ts, packet=obj)
+    m = _STATUS_RE.match(text)
+    if m:
+        state = m["state"]
+        status = BridgeStatus(
+            state=state,
+            state_number=BRIDGE_STATES.get(state),
+            auto_mode=m["am"] == "AUTO_MODE_YES",
+            link=m["conn"],
+            battery_mv=int(m["batt"]),
+            rssi_dbm=int(m["rssi"]),
+            line=text,
+            received_at=ts,
+        )
+        return StatusLine(text, ts, status=status)
+    return LogLine(text, ts, known=text.startswith(LOG_PREFIX) or text == "#")
+
+
+def table_as_json() -> list[dict[str, Any]]:
+    """The command table as served by GET /api/v1/commands (and compared with float-sim's)."""
+    return [
+        {
+            "name": c.name,
+            "number": c.number,
+            "ack": c.ack,
+            "params": [
+                {"name": p.name, "kind": p.kind, "min": p.min, "max": p.max, "unit": p.unit} for p in c.params
+            ],
+            "effect": c.effect,
+        }
+        for c in COMMANDS
+    ]

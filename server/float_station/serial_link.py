@@ -1,0 +1,304 @@
+"""Bytes <-> lines on ESPB's USB serial port (or float-sim's TCP socket), with reconnect.
+
+A reader thread owns all blocking reads and posts received lines to the event loop, so the loop never
+blocks on the port. Writes run in the default executor under a lock. When the port goes away the
+thread keeps looking for it: the configured port first, then its stable /dev/serial/by-id name, then
+any other serial device that answers a STATUS handshake like ESPB (an unplugged ESP32 may come back
+as another /dev/ttyUSB*).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import glob
+import logging
+import os
+import select
+import threading
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import serial
+
+from .protocol import STATUS_REQUEST, StatusLine, parse_line
+
+log = logging.getLogger(__name__)
+
+BAUD = 115200
+MAX_LINE_BYTES = 4096  # longer than any ESPB line; flushed as a line so nothing is silently dropped
+
+# (direction, text, ts) batches, posted to the event loop.
+LineSink = Callable[[list[tuple[str, str, float]]], None]
+StateSink = Callable[[bool, str | None], None]
+
+
+class LinkDown(ConnectionError):
+    """The serial link is down; nothing was sent."""
+
+
+@dataclass
+class PortFinder:
+    """Where to look for ESPB. ``port`` is what the user gave (a device path or a pyserial URL)."""
+
+    port: str
+    by_id_dir: str = "/dev/serial/by-id"
+    scan_globs: Sequence[str] = ("/dev/ttyUSB*", "/dev/ttyACM*")
+    stable_path: str | None = field(default=None)
+
+    @property
+    def is_device(self) -> bool:
+        return "://" not in self.port
+
+    def remember(self, opened: str) -> None:
+        """Note the /dev/serial/by-id name of the device we opened: it survives re-enumeration."""
+        if not self.is_device:
+            return
+        real = os.path.realpath(opened)
+        for link in sorted(glob.glob(os.path.join(self.by_id_dir, "*"))):
+            if os.path.realpath(link) == real:
+                self.stable_path = link
+                return
+
+    def trusted(self, reconnect: bool) -> list[str]:
+        """Ports opened without a handshake: a URL, the user's device at first, and afterwards only
+        its stable by-id name (a re-enumerated /dev/ttyUSB0 may be another device)."""
+        if not self.is_device:
+            return [self.port]
+        if not reconnect:
+            return [self.port]
+        return [self.stable_path] if self.stable_path else []
+
+    def scan(self, reconnect: bool) -> list[str]:
+        """Devices that might be ESPB after a re-plug; each must pass the STATUS handshake."""
+        if not self.is_device or not reconnect:
+            return []
+        seen = {os.path.realpath(p) for p in self.trusted(reconnect) if os.path.exists(p)}
+        out: list[str] = []
+        paths = [self.port, *sorted(glob.glob(os.path.join(self.by_id_dir, "*")))]
+        for pattern in self.scan_globs:
+            paths += sorted(glob.glob(pattern))
+        for p in paths:
+            if not os.path.exists(p):
+                continue
+            real = os.path.realpath(p)
+            if real not in seen:
+                seen.add(real)
+                out.append(p)
+        return out
+
+
+class SerialLink:
+    """Owns the port. ``on_lines`` and ``on_state`` are called on the event loop."""
+
+    def __init__(
+        self,
+        finder: PortFinder,
+        loop: asyncio.AbstractEventLoop,
+        on_lines: LineSink,
+        on_state: StateSink,
+        *,
+        handshake_timeout_s: float = 2.0,
+        retry_min_s: float = 0.2,
+        retry_max_s: float = 2.0,
+    ) -> None:
+        self.finder = finder
+        self._loop = loop
+        self._on_lines = on_lines
+        self._on_state = on_state
+        self._handshake_timeout_s = handshake_timeout_s
+        self._retry = (retry_min_s, retry_max_s)
+        self._serial: serial.SerialBase | None = None
+        self._port: str | None = None
+        self._write_lock = threading.Lock()
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+        self.bytes_rx = 0
+        self._ever_connected = False
+        self.lines_rx = 0
+
+    @property
+    def connected(self) -> bool:
+        return self._serial is not None
+
+    @property
+    def port(self) -> str | None:
+        return self._port
+
+    def start(self) -> None:
+        self._thread = threading.Thread(target=self._run, name="espb-reader", daemon=True)
+        self._thread.start()
+
+    def stop(self) -> None:
+        self._stop.set()
+        s = self._serial
+        if s is not None:
+            with contextlib.suppress(Exception):  # closing a dead port must not mask shutdown
+                s.close()
+        if self._thread is not None:
+            self._thread.join(timeout=3)
+
+    async def write_line(self, text: str) -> float:
+        """Send one line (``\\n`` appended); returns the time it was written."""
+        return await self._loop.run_in_executor(None, self._write_blocking, text)
+
+    # ---- reader thread ----------------------------------------------------------------------------
+
+    def _write_blocking(self, text: str) -> float:
+        with self._write_lock:
+            s = self._serial
+            if s is None:
+                raise LinkDown("serial link to ESPB is down")
+            try:
+                s.write(text.encode() + b"\n")
+                s.flush()
+            except (serial.SerialException, OSError) as exc:
+                raise LinkDown(f"serial write failed: {exc}") from exc
+            ts = time.time()
+        self._post([("tx", text, ts)])
+        return ts
+
+    def _post(self, batch: list[tuple[str, str, float]]) -> None:
+        with contextlib.suppress(RuntimeError):  # the loop closed during shutdown
+            self._loop.call_soon_threadsafe(self._on_lines, batch)
+
+    def _post_state(self, up: bool, port: str | None) -> None:
+        with contextlib.suppress(RuntimeError):
+            self._loop.call_soon_threadsafe(self._on_state, up, port)
+
+    def _open(self, port: str) -> serial.SerialBase:
+        # Non-blocking reads: the thread waits in select() and then takes whatever has arrived, so a
+        # line is posted as soon as its newline is in (no read-size or timeout latency).
+        s = serial.serial_for_url(port, baudrate=BAUD, timeout=0, do_not_open=True)
+        if isinstance(s, serial.Serial) and hasattr(s, "exclusive"):
+            s.exclusive = True  # one owner of ESPB's port
+        s.open()
+        return s
+
+    def _handshake(self, s: serial.SerialBase) -> list[tuple[str, str, float]] | None:
+        """ESPB answers STATUS with its five-field line; anything else is not ESPB. Returns the lines
+        exchanged (journaled once the port is attached), or None."""
+        seen: list[tuple[str, str, float]] = []
+        buf = b""
+        deadline = time.monotonic() + self._handshake_timeout_s
+        next_probe = 0.0
+        while time.monotonic() < deadline and not self._stop.is_set():
+            if time.monotonic() >= next_probe:
+                s.write(STATUS_REQUEST.encode() + b"\n")
+                seen.append(("tx", STATUS_REQUEST, time.time()))
+                next_probe = time.monotonic() + 0.7
+            buf += _read_available(s, 0.05)
+            *lines, buf = buf.split(b"\n")
+            for raw in lines:
+                text = raw.rstrip(b"\r").decode("utf-8", "replace")
+                if text:
+                    seen.append(("rx", text, time.time()))
+                if isinstance(parse_line(text, 0.0), StatusLine):
+                    return seen
+        return None
+
+    def _connect(self) -> bool:
+        for port in self.finder.trusted(self._ever_connected):
+            try:
+                s = self._open(port)
+            except (serial.SerialException, OSError, ValueError) as exc:
+                log.debug("open %s failed: %s", port, exc)
+                continue
+            self._attach(s, port)
+            return True
+        for port in self.finder.scan(self._ever_connected):
+            try:
+                s = self._open(port)
+            except (serial.SerialException, OSError, ValueError):
+                continue
+            try:
+                exchanged = self._handshake(s)
+            except (serial.SerialException, OSError):
+                exchanged = None
+            if exchanged is not None:
+                log.info("found ESPB on %s by STATUS handshake", port)
+                self._attach(s, port)
+                self._post(exchanged)
+                return True
+            s.close()
+        return False
+
+    def _attach(self, s: serial.SerialBase, port: str) -> None:
+        self.finder.remember(port)
+        self._ever_connected = True
+        with self._write_lock:
+            self._serial = s
+            self._port = port
+        self._post_state(True, port)
+
+    def _detach(self) -> None:
+        with self._write_lock:
+            s, self._serial = self._serial, None
+        if s is not None:
+            with contextlib.suppress(Exception):
+                s.close()
+        self._post_state(False, self._port)
+
+    def _run(self) -> None:
+        while not self._stop.is_set():
+            try:
+                self._serve()
+            except Exception:  # the reader must outlive any surprise; log it and start over
+                log.exception("serial reader failed; reconnecting")
+                if self._serial is not None:
+                    self._detach()
+                self._stop.wait(self._retry[1])
+
+    def _serve(self) -> None:
+        delay = self._retry[0]
+        while not self._stop.is_set():
+            if not self._connect():
+                self._stop.wait(delay)
+                delay = min(delay * 2, self._retry[1])
+                continue
+            delay = self._retry[0]
+            self._read_until_gone()
+            if not self._stop.is_set():
+                self._detach()
+
+    def _read_until_gone(self) -> None:
+        s = self._serial
+        assert s is not None
+        buf = b""
+        while not self._stop.is_set():
+            try:
+                chunk = _read_available(s, 0.1)
+            except (serial.SerialException, OSError, ValueError, AttributeError, TypeError) as exc:
+                # AttributeError/TypeError: pyserial's socket handler once the port is closed under it.
+                log.info("serial link lost on %s: %s", self._port, exc)
+                return
+            if not chunk:
+                continue
+            now = time.time()
+            self.bytes_rx += len(chunk)
+            buf += chunk
+            *lines, buf = buf.split(b"\n")
+            if len(buf) > MAX_LINE_BYTES:
+                lines.append(buf)
+                buf = b""
+            batch = []
+            for raw in lines:
+                text = raw.rstrip(b"\r").decode("utf-8", "replace")
+                if text:
+                    batch.append(("rx", text, now))
+            if batch:
+                self.lines_rx += len(batch)
+                self._post(batch)
+
+
+def _read_available(s: serial.SerialBase, wait_s: float) -> bytes:
+    """Wait up to ``wait_s`` for input, then return all bytes available (b"" if none)."""
+    ready, _, _ = select.select([s.fileno()], [], [], wait_s)
+    if not ready:
+        return b""
+    data = s.read(65536)
+    if not data:
+        # select() said readable but nothing came: the peer is gone (pty master closed).
+        raise serial.SerialException("serial peer disconnected")
+    return data

@@ -1,0 +1,45 @@
+"""One Settings object for the station; the CLI fills it from flags and environment variables."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+REPO_ROOT = Path(__file__).resolve().parents[2]
+
+
+def _default_sim_binary() -> Path:
+    return Path(os.environ.get("FLOAT_SIM") or REPO_ROOT / "build" / "float-sim")
+
+
+def _default_db() -> Path:
+    return Path(os.environ.get("FLOAT_STATION_DB") or REPO_ROOT / "var" / "station.sqlite3")
+
+
+@dataclass
+class Settings:
+    # ESPB: a device path or pyserial URL (socket://host:port); None starts the embedded float-sim.
+    port: str | None = None
+    sim_binary: Path = field(default_factory=_default_sim_binary)
+    sim_speed: float = 1.0
+    sim_data_dir: Path | None = None  # default: next to the database
+    sim_args: tuple[str, ...] = ()
+    host: str = "127.0.0.1"
+    http_port: int = 8000
+    db_path: Path = field(default_factory=_default_db)
+    web_dir: Path = REPO_ROOT / "web"
+    # Command cycle: how long to wait for the acceptance reply before reporting the command failed.
+    # ESPA waits up to 1 s for the ACK's delivery and ESPB retries a forward for 100 ms.
+    ack_timeout_s: float = 3.0
+    status_poll_s: float = 3.0  # the reference GUI polled every 3 s
+    status_timeout_s: float = 2.0
+    download_timeout_s: float = 300.0
+    serial_by_id_dir: str = "/dev/serial/by-id"
+    serial_scan_globs: tuple[str, ...] = ("/dev/ttyUSB*", "/dev/ttyACM*")
+    serial_handshake_s: float = 2.0  # how long a candidate port gets to answer STATUS like ESPB
+    journal_flush_s: float = 0.25
+
+    @property
+    def embedded_sim(self) -> bool:
+        return self.port is None

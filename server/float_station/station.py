@@ -1,0 +1,427 @@
+"""The station: owns the serial link and ties line -> journal -> typed event -> store -> REST/WebSocket.
+
+Everything here runs on the event loop; the serial reader thread only posts lines to it.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import logging
+import time
+from typing import Any
+
+from . import mate
+from .cycle import CommandCycle, InFlight, Phase
+from .download import Download
+from .errors import CommandBusy, LinkIsDown, NoData, NoReply, Rejected, UnknownCommand
+from .hub import Hub
+from .protocol import (
+    COMMANDS_BY_NAME,
+    STATUS_REQUEST,
+    AckLine,
+    BridgeStatus,
+    ErrorLine,
+    IdleLine,
+    Line,
+    LogLine,
+    PacketLine,
+    StatusLine,
+    StopDataLine,
+    command_line,
+    parse_line,
+)
+from .serial_link import LinkDown, PortFinder, SerialLink
+from .settings import Settings
+from .sim_process import SimProcess
+from .store import Store
+
+log = logging.getLogger(__name__)
+
+
+class Station:
+    def __init__(self, settings: Settings, store: Store, hub: Hub, rules: mate.Rules | None = None) -> None:
+        self.settings = settings
+        self.store = store
+        self.hub = hub
+        self.rules = rules or mate.Rules()
+        self.cycle = CommandCycle(self._emit)
+        self.bridge: BridgeStatus | None = None
+        self.float_idle: str | None = None  # last FLOAT_IDLE / FLOAT_IDLE_W_DATA seen
+        self.link: SerialLink | None = None
+        self.sim: SimProcess | None = None
+        self.download: Download | None = None
+        self._last_download: Download | None = None
+        self._live_predescent: tuple[float, str] | None = None
+        self._unsolicited: str | None = None  # float activity this station did not command
+        self._status_waiters: list[asyncio.Future[BridgeStatus]] = []
+        self._tasks: list[asyncio.Task[None]] = []
+        self._probes: set[asyncio.Task[None]] = set()
+        self.lines_rx = 0  # lines received and dispatched (journal, events) since start
+        self.lines_tx = 0
+        self._consistency: dict[str, Any] = {}
+
+    # ---- lifecycle --------------------------------------------------------------------------------
+
+    async def start(self) -> None:
+        loop = asyncio.get_running_loop()
+        s = self.settings
+        port = s.port
+        if port is None:
+            data_dir = s.sim_data_dir or s.db_path.parent / "sim"
+            self.sim = SimProcess(s.sim_binary, speed=s.sim_speed, data_dir=data_dir, extra=s.sim_args)
+            port = await loop.run_in_executor(None, self.sim.start)
+        finder = PortFinder(port, by_id_dir=s.serial_by_id_dir, scan_globs=s.serial_scan_globs)
+        self.link = SerialLink(
+            finder, loop, self._on_lines, self._on_link_state, handshake_timeout_s=s.serial_handshake_s
+        )
+        self.link.start()
+        self._tasks = [
+            asyncio.create_task(self._poll_status(), name="status-poll"),
+            asyncio.create_task(self._flush_journal(), name="journal-flush"),
+        ]
+        if self.sim is not None:
+            self._tasks.append(asyncio.create_task(self._watch_sim(), name="sim-watch"))
+
+    async def stop(self) -> None:
+        for t in self._tasks:
+            t.cancel()
+        for t in self._tasks:
+            with contextlib.suppress(asyncio.CancelledError):
+                await t
+        if self.link is not None:
+            await asyncio.get_running_loop().run_in_executor(None, self.link.stop)
+        if self.download is not None:
+            self._end_download(complete=False)
+        if self.sim is not None:
+            self.sim.stop()
+        self.store.flush()
+
+    async def _poll_status(self) -> None:
+        while True:
+            if self.link is not None and self.link.connected:
+                with contextlib.suppress(LinkDown):
+                    await self.link.write_line(STATUS_REQUEST)
+            await asyncio.sleep(self.settings.status_poll_s)
+
+    async def _watch_sim(self) -> None:
+        """The embedded float-sim is part of the station: if it dies, say so and start it again."""
+        assert self.sim is not None
+        while True:
+            await asyncio.sleep(0.5)
+            proc = self.sim.proc
+            if proc is None or proc.poll() is None:
+                continue
+            self._emit(
+                {
+                    "type": "log",
+                    "text": f"# station: float-sim exited (rc {proc.returncode}); restarting",
+                    "known": True,
+                }
+            )
+            try:
+                url = await asyncio.get_running_loop().run_in_executor(None, self.sim.start)
+            except Exception as exc:  # noqa: BLE001 - keep watching; the message says what failed
+                self._emit(
+                    {"type": "log", "text": f"# station: float-sim restart failed: {exc}", "known": True}
+                )
+                await asyncio.sleep(5)
+                continue
+            if self.link is not None:
+                self.link.finder.port = url
+
+    async def _flush_journal(self) -> None:
+        while True:
+            await asyncio.sleep(self.settings.journal_flush_s)
+            self.store.flush()
+
+    # ---- state ------------------------------------------------------------------------------------
+
+    def serial_state(self) -> dict[str, Any]:
+        link = self.link
+        return {
+            "connected": bool(link and link.connected),
+            "port": link.port if link and link.port else (link.finder.port if link else None),
+            "embedded_sim": self.sim is not None,
+            "lines_rx": self.lines_rx,
+            "lines_tx": self.lines_tx,
+        }
+
+    def status_body(self) -> dict[str, Any]:
+        cur = self.cycle.current
+        last = self.cycle.last
+        return {
+            "bridge": self.bridge.as_dict() if self.bridge else None,
+            "serial": self.serial_state(),
+            "command": cur.as_dict() if cur else None,
+            "last_command": last.as_dict() if last else None,
+            "float_idle": self.float_idle,
+            "consistency": self.consistency(),
+            "download": self.download.progress("running") if self.download else None,
+        }
+
+    def snapshot(self) -> dict[str, Any]:
+        return {"type": "snapshot", **self.status_body()}
+
+    def consistency(self) -> dict[str, Any]:
+        """Whether ESPB's cached state can be trusted, with the reason when not (the seed's Auto Mode
+        warning: a float that auto-commits a profile on connection loss cannot deliver its ACK, so ESPB
+        keeps showing idle while it dives; only CONN_LOST reveals it)."""
+        b = self.bridge
+        reason = None
+        auto_mode_risk = False
+        if b is None:
+            reason = "no STATUS reply from ESPB yet"
+        elif b.state == "UNKNOWN":
+            reason = "ESPB has not heard from the float since it booted"
+        elif b.state == "STATUS_ERROR" or b.state_number is None:
+            reason = f"ESPB reports an invalid state ({b.state})"
+        elif b.link == "CONN_LOST" and b.idle:
+            reason = f"ESPB shows {b.state} but the float link is lost (CONN_LOST): the state may be stale"
+            if b.auto_mode:
+                auto_mode_risk = True
+                reason += (
+                    "; Auto Mode is on, so the float may be running an auto-committed profile whose ACK"
+                    " could not be delivered"
+                )
+        elif b.link == "CONN_LOST":
+            reason = f"float link lost (CONN_LOST); {b.state} is the last state ESPB heard"
+        elif b.state == "EXECUTING_CMD" and self.cycle.current is None:
+            reason = (
+                "the float is executing a command this station did not send (Auto Mode, or a station restart)"
+            )
+        if reason is None and self._unsolicited:
+            reason = self._unsolicited
+        return {"consistent": reason is None, "reason": reason, "auto_mode_risk": auto_mode_risk}
+
+    # ---- events -----------------------------------------------------------------------------------
+
+    def _emit(self, event: dict[str, Any]) -> None:
+        self.hub.publish(event)
+
+    def _on_link_state(self, up: bool, port: str | None) -> None:
+        self._emit({"type": "serial", "connected": up, "port": port})
+        if up:
+            # The STATUS handshake: learn ESPB's state now rather than at the next poll.
+            task = asyncio.get_running_loop().create_task(self._probe())
+            self._probes.add(task)
+            task.add_done_callback(self._probes.discard)
+        else:
+            self.cycle.link_lost()
+        self._check_consistency()
+
+    async def _probe(self) -> None:
+        if self.link is not None:
+            with contextlib.suppress(LinkDown):
+                await self.link.write_line(STATUS_REQUEST)
+
+    def _on_lines(self, batch: list[tuple[str, str, float]]) -> None:
+        for direction, text, ts in batch:
+            if direction == "rx":
+                self.lines_rx += 1
+            else:
+                self.lines_tx += 1
+            self.store.journal(ts, direction, text)
+            self._emit({"type": "line", "direction": direction, "text": text, "ts": ts})
+            if direction == "rx":
+                try:
+                    self._dispatch(parse_line(text, ts))
+                except Exception:  # one bad line must not cost the rest of the batch; it is journaled
+                    log.exception("could not handle line %r", text[:200])
+
+    def _dispatch(self, ev: Line) -> None:
+        cur_before = self.cycle.current
+        if isinstance(ev, StatusLine):
+            self.bridge = ev.status
+            self._emit({"type": "status", "bridge": ev.status.as_dict(), "ts": ev.ts})
+            waiters, self._status_waiters = self._status_waiters, []
+            for w in waiters:
+                if not w.done():
+                    w.set_result(ev.status)
+            if ev.status.idle and ev.status.link == "CONN_OK":
+                self._unsolicited = None
+        elif isinstance(ev, IdleLine):
+            self.float_idle = ev.text
+            self._unsolicited = None
+            self._emit({"type": "idle", "text": ev.text, "has_data": ev.has_data, "ts": ev.ts})
+        elif isinstance(ev, PacketLine):
+            self._on_packet(ev)
+        elif isinstance(ev, StopDataLine):
+            self._emit({"type": "stop_data", "ts": ev.ts})
+        elif isinstance(ev, ErrorLine):
+            self._emit({"type": "error", "text": ev.text, "ts": ev.ts})
+        elif isinstance(ev, LogLine):
+            self._emit({"type": "log", "text": ev.text, "known": ev.known, "ts": ev.ts})
+        elif isinstance(ev, AckLine) and (cur_before is None or cur_before.phase is not Phase.AWAITING_ACK):
+            self._emit(
+                {"type": "ack", "command": ev.command, "ack": ev.text, "unsolicited": True, "ts": ev.ts}
+            )
+        self.cycle.on_line(ev)
+        if isinstance(ev, StopDataLine) and self.download is not None:
+            self._end_download(complete=True)
+        cur = self.cycle.current
+        if self.download is not None and (cur is None or cur.spec.name != "LISTENING"):
+            self._end_download(complete=False)  # LISTENING ended or failed without STOP_DATA
+        self._check_consistency()
+
+    def _on_packet(self, ev: PacketLine) -> None:
+        kind = ev.kind
+        dl = self.download
+        self._emit({"type": "packet", "kind": kind, "packet": ev.packet, "text": ev.text, "ts": ev.ts})
+        if dl is not None:
+            dl.records.append((ev.ts, ev.text))
+            dl.bytes += len(ev.text) + 2
+            if kind == "predescent" and dl.predescent is None:
+                dl.predescent = ev.text
+            self._emit({"type": "record", "seq": len(dl.records) - 1, "packet": ev.packet, "ts": ev.ts})
+            self._emit(dl.progress("running"))
+        elif kind == "predescent":
+            self._live_predescent = (ev.ts, ev.text)
+            cur = self.cycle.current
+            if cur is None or cur.spec.name != "GO":
+                self._unsolicited = "the float started a mission this station did not send (Auto Mode?)"
+
+    def _check_consistency(self) -> None:
+        c = self.consistency()
+        if c != self._consistency:
+            self._consistency = c
+            self._emit({"type": "consistency", **c})
+
+    # ---- downloads --------------------------------------------------------------------------------
+
+    def _end_download(self, *, complete: bool) -> None:
+        dl, self.download = self.download, None
+        if dl is None:
+            return
+        if not dl.records:
+            self._emit(dl.progress("empty" if complete else "failed"))
+            if not dl.done.done():
+                dl.done.set_exception(
+                    NoData("the float has no stored records (STOP_DATA came first)")
+                    if complete
+                    else NoReply("LISTENING ended without any data or STOP_DATA")
+                )
+            return
+        live = self._live_predescent
+        if complete:
+            self._live_predescent = None  # belongs to this mission
+        mission_id, duplicate = self.store.add_mission(
+            started_at=dl.started_at,
+            complete=complete,
+            records=dl.records,
+            predescent=dl.predescent,
+            predescent_live=live[1] if live else None,
+            predescent_live_at=live[0] if live else None,
+            port=self.link.port if self.link else None,
+        )
+        summary = self.mission_summary(mission_id)
+        self._emit(dl.progress("stored" if complete else "incomplete"))
+        self._emit({"type": "mission", "mission": summary, "duplicate": duplicate})
+        if not dl.done.done():
+            dl.done.set_result({**summary, "duplicate": duplicate})
+
+    def mission_summary(self, mission_id: int) -> dict[str, Any]:
+        m = self.store.mission(mission_id)
+        if m is None:
+            raise KeyError(mission_id)
+        v = self.verdict(mission_id)
+        return {**m, "mate_pass": v["pass"]}
+
+    def verdict(self, mission_id: int) -> dict[str, Any]:
+        return mate.verdict([r["packet"] for r in self.store.records(mission_id)], self.rules)
+
+    # ---- commands ---------------------------------------------------------------------------------
+
+    def _link(self) -> SerialLink:
+        if self.link is None or not self.link.connected:
+            raise LinkIsDown("serial link to ESPB is down; nothing was sent")
+        return self.link
+
+    async def send_command(self, name: str, params: dict[str, Any] | None = None) -> dict[str, Any]:
+        spec = COMMANDS_BY_NAME.get(name)
+        if spec is None:
+            raise UnknownCommand(f"unknown command {name!r}; valid commands: {', '.join(COMMANDS_BY_NAME)}")
+        line = command_line(spec, params)  # ParamError -> 422
+        link = self._link()
+        try:
+            inflight = self.cycle.begin(spec, line)
+        except RuntimeError as exc:
+            raise CommandBusy(str(exc)) from exc
+        if spec.name == "LISTENING":
+            self.download = self._last_download = Download(started_at=time.time())
+        try:
+            await link.write_line(line)
+        except LinkDown as exc:
+            self.cycle.send_failed(inflight, f"{exc}; not sent")
+            self._end_download(complete=False)
+            raise LinkIsDown(str(exc), command=inflight.as_dict()) from exc
+        timeout = self.settings.ack_timeout_s
+        try:
+            await asyncio.wait_for(asyncio.shield(inflight.settled), timeout)
+        except TimeoutError:
+            self.cycle.ack_timed_out(inflight, timeout)
+        if self.download is not None and inflight.phase is Phase.FAILED:
+            self._end_download(complete=False)
+        return self._result(inflight)
+
+    def _result(self, inflight: InFlight) -> dict[str, Any]:
+        body = {
+            "command": inflight.spec.name,
+            "line": inflight.line,
+            "ack": inflight.ack,
+            "accepted": inflight.phase in (Phase.EXECUTING, Phase.DONE),
+            "phase": str(inflight.phase),
+            "reason": inflight.reason,
+            "elapsed_ms": round(
+                ((inflight.accepted_at or inflight.ended_at or time.time()) - inflight.sent_at) * 1000
+            ),
+        }
+        if inflight.phase is Phase.FAILED:
+            err = {
+                "timeout": NoReply,
+                "not_delivered": NoReply,
+                "link": LinkIsDown,
+                "bridge_busy": LinkIsDown,
+                "busy": CommandBusy,
+                "refused": CommandBusy,
+            }.get(inflight.failure or "", Rejected)
+            raise err(f"{inflight.spec.name} failed: {inflight.reason}", command=body)
+        return body
+
+    async def refresh_status(self) -> BridgeStatus:
+        """Send STATUS now and wait for ESPB's reply."""
+        link = self._link()
+        fut: asyncio.Future[BridgeStatus] = asyncio.get_running_loop().create_future()
+        self._status_waiters.append(fut)
+        try:
+            await link.write_line(STATUS_REQUEST)
+        except LinkDown as exc:
+            raise LinkIsDown(str(exc)) from exc
+        try:
+            return await asyncio.wait_for(fut, self.settings.status_timeout_s)
+        except TimeoutError as exc:
+            raise NoReply(f"no STATUS reply from ESPB within {self.settings.status_timeout_s:g} s") from exc
+
+    async def download_mission(self, timeout_s: float | None = None, attempts: int = 3) -> dict[str, Any]:
+        """LISTENING, then wait until the replay is stored as a mission and the float is idle again.
+
+        A replay cut short (a packet not delivered: the float keeps its data and says so) is stored as
+        an incomplete mission and LISTENING is sent again, up to ``attempts`` times."""
+        timeout_s = timeout_s or self.settings.download_timeout_s
+        deadline = time.monotonic() + timeout_s
+        for attempt in range(1, attempts + 1):
+            await self.send_command("LISTENING")
+            dl, inflight = self._last_download, self.cycle.current
+            assert dl is not None
+            left = max(0.1, deadline - time.monotonic())
+            try:
+                mission = await asyncio.wait_for(asyncio.shield(dl.done), left)
+            except TimeoutError as exc:
+                raise NoReply(f"download not finished within {timeout_s:g} s") from exc
+            if inflight is not None and inflight.spec.name == "LISTENING":
+                # So that the next command (or attempt) is not refused as busy.
+                with contextlib.suppress(TimeoutError):
+                    await asyncio.wait_for(asyncio.shield(inflight.finished), self.settings.ack_timeout_s)
+            if mission["complete"] or attempt == attempts or time.monotonic() >= deadline:
+                return {**mission, "attempts": attempt}
+        raise AssertionError("unreachable")

@@ -1,0 +1,30 @@
+from __future__ import annotations
+
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+from fake_espb import FakeEspb
+from harness import RunningStation, WsWatcher, make_settings, run_station
+
+
+@pytest.fixture
+def espb() -> Iterator[FakeEspb]:
+    peer = FakeEspb()
+    yield peer
+    peer.close()
+
+
+@pytest.fixture
+def station(tmp_path: Path, espb: FakeEspb) -> Iterator[RunningStation]:
+    with run_station(make_settings(tmp_path, espb.url)) as st:
+        st.wait_status(lambda b: b["serial"]["connected"] and b["bridge"] is not None)
+        yield st
+
+
+@pytest.fixture
+def ws(station: RunningStation) -> Iterator[WsWatcher]:
+    w = WsWatcher(station.ws_url)
+    w.wait_for(lambda e: e["type"] == "snapshot")
+    yield w
+    w.close()
