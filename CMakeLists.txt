@@ -22,5 +22,6 @@ enable_testing()
 add_subdirectory(firmware/lib)        # float_core: protocol, bridge, float_app, control, mission_log
 add_subdirectory(firmware/sim)        # float-sim (build/float-sim)
 add_subdirectory(firmware/test)       # GoogleTest suites under ctest
+add_subdirectory(firmware/fuzz)       # libFuzzer targets (clang, ASan+UBSan) + short seeded ctest runs; -DFLOAT_FUZZ=OFF skips
 add_subdirectory(firmware/esp32check) # ESP32 adapters and mains compiled against stand-in headers
 add_subdirectory(bench/control)      # control_bench: Monte-Carlo of the depth controllers (make bench-control)

@@ -16,7 +16,7 @@ CXX_SOURCES = $(shell git ls-files -co --exclude-standard 'firmware/*.h' 'firmwa
 PY_PATHS    = server tests tools bench
 
 .PHONY: run serve setup system-deps venv web-deps build test test-cpp test-py lint format \
-        bench bench-control bench-station bench-sim faults chromium clean
+        bench bench-control bench-station bench-sim faults fuzz chromium clean
 
 ## ---- setup ---------------------------------------------------------------------------------
 # Debian packages the host build needs; installed only when missing.
@@ -26,6 +26,8 @@ system-deps:
 	[ -f /usr/include/nlohmann/json.hpp ] || missing="$$missing nlohmann-json3-dev"; \
 	command -v cmake >/dev/null || missing="$$missing cmake"; \
 	command -v ninja >/dev/null || missing="$$missing ninja-build"; \
+	command -v clang++ >/dev/null || missing="$$missing clang"; \
+	ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 2>&1 || missing="$$missing libclang-rt-dev"; \
 	if [ -n "$$missing" ]; then echo "installing:$$missing"; $(APT) update -qq && $(APT) install -y -qq $$missing; fi
 
 $(VENV)/.installed: pyproject.toml
@@ -94,6 +96,11 @@ bench-station: setup
 bench-sim: build
 	mkdir -p bench/out
 	$(PY) bench/sim_bench.py --json bench/out/sim.json
+
+# libFuzzer, 1e6 executions per target (a short seeded pass of each runs in `make test`).
+fuzz: build
+	mkdir -p bench/out
+	firmware/fuzz/run_fuzz.sh $(BUILD) 1000000 bench/out/fuzz.json
 
 clean:
 	rm -rf $(BUILD) bench/out artifacts
