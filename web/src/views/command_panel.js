@@ -1,0 +1,221 @@
+// Command panel, built from the station's command table (GET /api/v1/commands): one form per command,
+// parameters as validated inputs with the station's ranges. One command at a time, as the float's
+// command cycle demands; STOP is never disabled.
+
+import { ApiError, api } from "../api.js";
+import { el } from "../format.js";
+
+const PRIMARY = ["GO", "LISTENING", "STOP"];
+const ALWAYS_AVAILABLE = new Set(["STOP"]);
+const CONFIRM = {
+  CLEAR_SD: "Erase the float's flash mission log? Data not yet downloaded with LISTENING is lost.",
+};
+
+// How each failure status reads to someone on the deck (docs/station-api.md).
+const FAILURE = {
+  0: "station unreachable",
+  404: "unknown command",
+  409: "refused, another command is in flight",
+  422: "invalid parameter",
+  502: "ESPB error",
+  503: "serial link down",
+  504: "no ACK in time, not committed",
+};
+
+const INTEGER_KINDS = new Set(["i32", "u16", "u64"]);
+// "text" parameters (COMPANY_SET): min/max bound the length; the float accepts these characters only.
+const TEXT_CHARS = /^[A-Za-z0-9_-]*$/;
+
+/** Checks one parameter value against the station's description; returns [value, error]. */
+export function checkParam(param, raw) {
+  const text = String(raw).trim();
+  if (param.kind === "text") {
+    const range = `${param.min} to ${param.max} characters A-Z a-z 0-9 _ -`;
+    if (text.length < param.min || text.length > param.max) return [null, `${param.name} must be ${range}`];
+    if (!TEXT_CHARS.test(text)) return [null, `${param.name} may contain only ${range.split(" characters ")[1]}`];
+    return [text, null];
+  }
+  const range = `${param.min} to ${param.max}${param.unit ? " " + param.unit : ""}`;
+  if (text === "") return [null, `${param.name} is required (${range})`];
+  const value = Number(text);
+  if (!Number.isFinite(value)) return [null, `${param.name} must be a number (${range})`];
+  if (INTEGER_KINDS.has(param.kind) && !Number.isInteger(value))
+    return [null, `${param.name} must be a whole number (${range})`];
+  if (value < param.min || value > param.max) return [null, `${param.name} must be within ${range}`];
+  return [value, null];
+}
+
+function confirmWith(dialog, text) {
+  return new Promise((resolve) => {
+    dialog.querySelector("#confirm-text").textContent = text;
+    dialog.returnValue = "";
+    dialog.addEventListener("close", () => resolve(dialog.returnValue === "ok"), { once: true });
+    dialog.showModal();
+  });
+}
+
+export function mountCommandPanel(store, root) {
+  const primary = root.querySelector("#primary-commands");
+  const list = document.querySelector("#command-list"); // the setup and bench commands, further down
+  const result = root.querySelector("#command-result");
+  const dialog = document.querySelector("#confirm-dialog");
+  const forms = new Map(); // name -> {form, inputs, error}
+  const sending = new Set(); // commands whose REST call has not answered yet (STOP may join one)
+
+  function showResult(text, tone) {
+    result.textContent = text;
+    result.dataset.tone = tone;
+  }
+
+  async function submit(command, entry) {
+    const params = {};
+    for (const [param, input] of entry.inputs) {
+      const [value, error] = checkParam(param, input.value);
+      input.setAttribute("aria-invalid", error ? "true" : "false");
+      if (error) {
+        entry.error.textContent = error;
+        input.focus();
+        return;
+      }
+      params[param.name] = value;
+    }
+    entry.error.textContent = "";
+    if (CONFIRM[command.name] && !(await confirmWith(dialog, CONFIRM[command.name]))) {
+      showResult(`${command.name} cancelled`, "info");
+      return;
+    }
+    if (busy() && !ALWAYS_AVAILABLE.has(command.name)) {
+      const other = store.state.command?.name ?? [...sending][0];
+      showResult(`${command.name} refused: ${other} is still in flight`, "bad");
+      return;
+    }
+    sending.add(command.name);
+    render(store.state);
+    showResult(`${command.name} sent, waiting for ACK…`, "busy");
+    try {
+      const reply = await api.send(command.name, command.params.length ? params : undefined);
+      const took = typeof reply.elapsed_ms === "number" ? ` (${reply.elapsed_ms} ms)` : "";
+      store.set({ lastResult: { command: command.name, ok: true, text: `${command.name}: ${reply.ack}${took}` } });
+    } catch (err) {
+      const status = err instanceof ApiError ? err.status : 0;
+      const why = FAILURE[status] || `HTTP ${status}`;
+      // The station's message usually names the command already.
+      const text = err.message.startsWith(command.name) ? `${why}: ${err.message}` : `${command.name} ${why}: ${err.message}`;
+      store.set({ lastResult: { command: command.name, ok: false, text } });
+      // A command that reached ESPB and failed (502, 504) is already in the log from the station's
+      // "command failed" event; refusals before sending are not.
+      if (status !== 502 && status !== 504) store.addLog("error", text);
+    } finally {
+      sending.delete(command.name);
+      render(store.state);
+    }
+  }
+
+  function build(command) {
+    const error = el("p", { class: "param-error", role: "alert", id: `error-${command.name}` });
+    const inputs = [];
+    const fields = command.params.map((param) => {
+      const id = `param-${command.name}-${param.name}`;
+      const isText = param.kind === "text";
+      const input = el("input", {
+        id,
+        name: param.name,
+        type: isText ? "text" : "number",
+        inputmode: isText ? undefined : INTEGER_KINDS.has(param.kind) ? "numeric" : "decimal",
+        min: isText ? undefined : param.min,
+        max: isText ? undefined : param.max,
+        minlength: isText ? param.min : undefined,
+        maxlength: isText ? param.max : undefined,
+        step: isText ? undefined : INTEGER_KINDS.has(param.kind) ? "1" : "any",
+        required: true,
+        autocomplete: "off",
+        "aria-describedby": `${id}-range error-${command.name}`,
+      });
+      inputs.push([param, input]);
+      const unit = param.unit ? ` ${param.unit}` : "";
+      const range = isText ? `${param.min}…${param.max} chars` : `${param.min}…${param.max}${unit}`;
+      return el(
+        "label",
+        { class: "param", for: id },
+        el("span", { class: "param-name", text: param.name }),
+        input,
+        el("span", { class: "param-range", id: `${id}-range`, text: range }),
+        // Time sync takes this laptop's clock; typing milliseconds since 1970 by hand helps nobody.
+        param.name === "unix_ms"
+          ? el("button", { type: "button", class: "small", text: "now", onclick: () => (input.value = String(Date.now())) })
+          : null,
+      );
+    });
+    const button = el("button", {
+      type: "submit",
+      class: `command ${command.name === "STOP" ? "danger" : ""} ${command.name === "GO" ? "go" : ""}`,
+      "data-command": command.name,
+      title: command.effect || "",
+      text: command.name,
+    });
+    const form = el(
+      "form",
+      { class: `command-form ${command.params.length > 3 ? "many" : ""}`, "data-command": command.name, novalidate: true },
+      el("div", { class: "command-head" }, button, el("p", { class: "effect", text: command.effect || "" })),
+      fields.length ? el("div", { class: "params" }, ...fields) : null,
+      error,
+    );
+    const entry = { form, inputs, error };
+    form.addEventListener("submit", (ev) => {
+      ev.preventDefault();
+      submit(command, entry);
+    });
+    forms.set(command.name, entry);
+    return form;
+  }
+
+  function busy() {
+    return sending.size > 0 || store.commandBusy();
+  }
+
+  let shown = null;
+
+  function render(state) {
+    if (state.lastResult && state.lastResult !== shown) {
+      shown = state.lastResult;
+      showResult(shown.text, shown.ok ? "ok" : "bad");
+    }
+    const inFlight = busy();
+    for (const [name, entry] of forms) {
+      const locked = inFlight && !ALWAYS_AVAILABLE.has(name);
+      entry.form.classList.toggle("locked", locked);
+      for (const control of entry.form.querySelectorAll("button, input")) control.disabled = locked;
+    }
+    const who = state.command?.name ?? [...sending][0];
+    root.classList.toggle("busy", inFlight);
+    root.dataset.inFlight = inFlight ? who : "";
+    if (inFlight && state.command) {
+      const phase = state.command.phase === "awaiting_ack" ? "awaiting ACK" : "executing";
+      root.querySelector("#command-heading").textContent = `Commands — ${who} ${phase}, others wait for idle`;
+    } else {
+      root.querySelector("#command-heading").textContent = "Commands";
+    }
+  }
+
+  async function load() {
+    try {
+      const commands = await api.commands();
+      store.set({ commands });
+      primary.replaceChildren();
+      list.replaceChildren();
+      forms.clear();
+      for (const name of PRIMARY) {
+        const command = commands.find((c) => c.name === name);
+        if (command) primary.append(build(command));
+      }
+      for (const command of commands) if (!PRIMARY.includes(command.name)) list.append(build(command));
+      render(store.state);
+    } catch (err) {
+      showResult(`could not load the command table: ${err.message}; retrying`, "bad");
+      setTimeout(load, 2000);
+    }
+  }
+
+  store.subscribe(render);
+  load();
+}

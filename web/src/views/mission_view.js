@@ -1,0 +1,290 @@
+// Mission view: the judges' plot (time against depth, downward) of both profiles with the target
+// bands, the surface/ice line, profile boundaries and hold windows; the MATE checklist beside it;
+// the packets table; CSV download, PNG save and the list of stored missions.
+
+import { api } from "../api.js";
+import { el, fixed } from "../format.js";
+import { missionLabel, missionModel } from "../mission_model.js";
+import { chartColors, depthAxis } from "./chart_theme.js";
+
+// A PNG saved from the canvas must not have a transparent background.
+const opaqueBackground = {
+  id: "opaqueBackground",
+  beforeDraw(chart, _args, options) {
+    const { ctx } = chart;
+    ctx.save();
+    ctx.globalCompositeOperation = "destination-over";
+    ctx.fillStyle = options.color || "#fff";
+    ctx.fillRect(0, 0, chart.width, chart.height);
+    ctx.restore();
+  },
+};
+
+function annotations(model, colors) {
+  const { deepTargetBottom: deep, shallowTargetTop: shallow, tolerance: tol } = model.rules;
+  const out = {
+    surface: {
+      type: "line",
+      yMin: 0,
+      yMax: 0,
+      borderColor: colors.surface,
+      borderWidth: 3,
+      label: {
+        display: true,
+        content: "surface / ice underside (0 m)",
+        position: "center",
+        yAdjust: -10,
+        color: colors.text,
+        backgroundColor: "transparent",
+      },
+    },
+    deepBand: {
+      type: "box",
+      yMin: deep - tol,
+      yMax: deep + tol,
+      backgroundColor: colors.deepBand,
+      borderWidth: 0,
+      label: { display: true, content: `${deep} m ±${tol} (bottom of float)`, position: { x: "end", y: "start" }, color: colors.text },
+    },
+    shallowBand: {
+      type: "box",
+      yMin: Math.max(0, shallow - tol),
+      yMax: shallow + tol,
+      backgroundColor: colors.shallowBand,
+      borderWidth: 0,
+      label: { display: true, content: `${shallow} m ±${tol} (top of float)`, position: { x: "end", y: "end" }, color: colors.text },
+    },
+  };
+  for (const b of model.boundaries) {
+    out[`profile${b.id}`] = {
+      type: "line",
+      xMin: b.t,
+      xMax: b.t,
+      borderColor: colors.text,
+      borderDash: [6, 4],
+      borderWidth: 1.5,
+      label: { display: true, content: `profile ${b.id}`, position: "end", color: colors.text, backgroundColor: "transparent" },
+    };
+  }
+  model.holds.forEach((h, i) => {
+    // The window is drawn over its own target band: 7 packets, 30 s, inside the band.
+    const centre = h.kind === "deep_hold" ? deep : shallow;
+    out[`hold${i}`] = {
+      type: "box",
+      xMin: h.start,
+      xMax: h.end,
+      yMin: Math.max(-0.1, centre - tol - 0.08),
+      yMax: centre + tol + 0.08,
+      backgroundColor: colors.hold,
+      borderColor: h.pass ? "rgba(0,0,0,0.6)" : colors.bottom,
+      borderWidth: h.pass ? 1 : 2,
+      borderDash: h.pass ? [] : [4, 3],
+      label: {
+        display: true,
+        content: `${h.pass ? "" : "✖ "}P${h.profile} ${h.kind === "deep_hold" ? "deep" : "shallow"} hold`,
+        position: { x: "center", y: "start" },
+        color: colors.text,
+        font: { size: 10 },
+      },
+    };
+  });
+  return out;
+}
+
+function datasets(model, colors) {
+  const sets = [];
+  const palette = [
+    [colors.top, colors.bottom],
+    [colors.profile2Top, colors.profile2Bottom],
+  ];
+  model.profiles.forEach((p, i) => {
+    const [topColor, bottomColor] = palette[i % palette.length];
+    sets.push({
+      label: `profile ${p.id} · top of float`,
+      data: p.points.map((pt) => ({ x: pt.t, y: pt.top })),
+      borderColor: topColor,
+      backgroundColor: topColor,
+      pointRadius: 2.5,
+      borderWidth: 2,
+    });
+    if (p.points.some((pt) => pt.bottom !== null)) {
+      sets.push({
+        label: `profile ${p.id} · bottom of float`,
+        data: p.points.filter((pt) => pt.bottom !== null).map((pt) => ({ x: pt.t, y: pt.bottom })),
+        borderColor: bottomColor,
+        backgroundColor: bottomColor,
+        borderDash: [5, 3],
+        pointRadius: 2,
+        borderWidth: 2,
+      });
+    }
+  });
+  return sets;
+}
+
+function renderChecklist(root, model) {
+  const verdict = root.querySelector("#verdict");
+  const items = root.querySelector("#checklist-items");
+  const { pass, items: checks } = model.checklist;
+  verdict.textContent = pass === null ? "No verdict from the station for this mission" : pass ? "PASS" : "FAIL";
+  verdict.dataset.tone = pass === null ? "" : pass ? "ok" : "bad";
+  items.replaceChildren(
+    ...checks.map((c) =>
+      el(
+        "li",
+        { class: c.pass ? "check-pass" : "check-fail", "data-pass": String(c.pass) },
+        el("span", { class: "check-mark", "aria-label": c.pass ? "passed" : "failed", text: c.pass ? "✔" : "✖" }),
+        el("span", { class: "check-name", text: c.profile ? `profile ${c.profile}: ${c.name}` : c.name }),
+        c.detail ? el("span", { class: "check-detail", text: c.detail }) : null,
+      ),
+    ),
+  );
+}
+
+function renderPreDescent(root, mission, model) {
+  const line = root.querySelector("#mission-predescent");
+  const p = model.preDescent;
+  line.hidden = !p;
+  if (!p) return;
+  const seen = mission.predescent_received_at
+    ? ` · seen live by the station at ${new Date(mission.predescent_received_at * 1000).toISOString().slice(11, 19)} UTC`
+    : "";
+  line.textContent = `Pre-descent packet: ${p.company_number ?? ""} ${p.time ?? fixed(p.time_s, 2) + " s"} ${fixed(p.pressure_kpa, 1)} kPa ${fixed(p.depth_m, 2)} m${seen}`;
+}
+
+function cell(column, value) {
+  if (typeof value === "number" && !Number.isInteger(value)) return fixed(value, column === "syringe_u" ? 4 : 2);
+  return value === undefined || value === null ? "" : String(value);
+}
+
+function renderTable(root, model) {
+  const table = root.querySelector("#packets-table");
+  table.tHead.replaceChildren(el("tr", {}, ...model.columns.map((c) => el("th", { scope: "col", text: c }))));
+  table.tBodies[0].replaceChildren(
+    ...model.rows.map((row) =>
+      el(
+        "tr",
+        { class: model.holdSeqs.has(row.seq) ? "in-hold" : "" },
+        ...model.columns.map((c) => el("td", { text: cell(c, row.packet[c]) })),
+      ),
+    ),
+  );
+  root.querySelector("#packet-count").textContent = String(model.rows.length);
+}
+
+export function mountMissionView(store, root) {
+  const colors = chartColors();
+  const select = root.querySelector("#mission-select");
+  const csv = root.querySelector("#csv-download");
+  const png = root.querySelector("#png-save");
+  const progress = root.querySelector("#download");
+  const bar = root.querySelector("#download-progress");
+  const count = root.querySelector("#download-count");
+  const label = root.querySelector("#download label");
+
+  const chart = new window.Chart(root.querySelector("#mission-chart"), {
+    type: "line",
+    data: { datasets: [] },
+    plugins: [opaqueBackground],
+    options: {
+      animation: false,
+      maintainAspectRatio: false,
+      parsing: false,
+      scales: {
+        x: {
+          type: "linear",
+          min: 0,
+          title: { display: true, text: "mission time (s)", color: colors.text },
+          ticks: { color: colors.text },
+          grid: { color: colors.grid },
+        },
+        // Show the whole judged water column even before any data: surface to below the deep band.
+        y: depthAxis(colors, { suggestedMin: -0.1, suggestedMax: 3.2 }),
+      },
+      plugins: {
+        legend: { labels: { color: colors.text } },
+        annotation: { annotations: annotations(missionModel({ records: [] }), colors) },
+        opaqueBackground: { color: getComputedStyle(document.documentElement).getPropertyValue("--bg").trim() || "#fff" },
+      },
+    },
+  });
+
+  function show(mission) {
+    const model = missionModel(mission);
+    chart.data.datasets = datasets(model, colors);
+    chart.options.plugins.annotation.annotations = annotations(model, colors);
+    chart.update();
+    renderChecklist(root, model);
+    renderPreDescent(root, mission, model);
+    renderTable(root, model);
+    csv.href = api.missionCsvUrl(model.id);
+    csv.setAttribute("download", `mission-${model.id}.csv`);
+    csv.removeAttribute("aria-disabled");
+    png.disabled = false;
+    root.dataset.missionId = String(model.id);
+    root.dataset.profiles = String(model.profiles.length);
+    store.set({ mission });
+  }
+
+  async function open(id) {
+    try {
+      show(await api.mission(id));
+    } catch (err) {
+      store.addLog("error", `could not load mission ${id}: ${err.message}`);
+    }
+  }
+
+  async function refresh(selectId) {
+    let list;
+    try {
+      list = await api.missions();
+    } catch (err) {
+      store.addLog("error", `could not list the stored missions: ${err.message}`);
+      return;
+    }
+    store.set({ missions: list });
+    select.replaceChildren(...list.map((m) => el("option", { value: m.id, text: missionLabel(m) })));
+    select.disabled = list.length === 0;
+    if (list.length === 0) {
+      select.append(el("option", { text: "none stored yet" }));
+      return;
+    }
+    const target = selectId ?? list.reduce((a, b) => (b.id > a.id ? b : a)).id;
+    select.value = String(target);
+    await open(target);
+  }
+
+  select.addEventListener("change", () => open(select.value));
+  csv.addEventListener("click", (ev) => {
+    if (csv.getAttribute("aria-disabled") === "true") ev.preventDefault();
+  });
+  png.addEventListener("click", () => {
+    const link = el("a", { href: chart.toBase64Image("image/png"), download: `mission-${root.dataset.missionId}.png` });
+    document.body.append(link);
+    link.click();
+    link.remove();
+  });
+
+  store.onMissionStored = (id) => refresh(id);
+  let previousCommand = null;
+  let previousConnection = "connecting";
+  store.subscribe((state) => {
+    // A finished download is a new mission even if the station's "stored" event was missed, and
+    // missions may have been stored while this page was disconnected.
+    if (previousCommand === "LISTENING" && state.command === null) refresh();
+    if (previousConnection === "reconnecting" && state.connection.state === "open") refresh();
+    previousCommand = state.command?.name ?? null;
+    previousConnection = state.connection.state;
+
+    const d = state.download;
+    progress.hidden = !d.active && d.received === 0;
+    // The float does not announce how many records it holds: indeterminate while running, full when done.
+    bar.max = Math.max(d.received, 1);
+    if (d.active) bar.removeAttribute("value");
+    else bar.value = d.state === "stored" ? bar.max : d.received;
+    const done = { stored: "Downloaded", incomplete: "Download incomplete", empty: "No data on the float", failed: "Download failed" };
+    label.textContent = d.active ? "Downloading mission data" : done[d.state] || "Mission data";
+    count.textContent = `${d.received} packets${d.bytes ? `, ${(d.bytes / 1024).toFixed(1)} kB` : ""}`;
+  });
+  refresh();
+}
