@@ -22,9 +22,8 @@ set(FUZZ_CI_RUNS_mission_log 60000)
 # they keep exploring) and its reproducer is an expected failure. Once the owner's fix lands the
 # reproducer's test fails as "unexpectedly passed": remove the name here and it stays as a
 # regression test.
-set(FUZZ_TOLERATE_LIST espb_nul_in_token espb_line_injection espa_text_charset espa_json_injection
-                       espa_echoes_control_chars espa_retry_payload motion_target_overflow log_torn_row
-                       log_float_range)
+# All nine found so far are fixed (fixer helper, 2026-12-13): their reproducers are regression tests.
+set(FUZZ_TOLERATE_LIST)
 
 if(NOT CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   # ---- included from the top-level project -------------------------------------------------------

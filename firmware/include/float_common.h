@@ -43,6 +43,9 @@ enum class Cmd : uint8_t {
   TimeSync = 21,
   CompanySet = 22,
   ControllerSet = 23,
+  ListeningFrom = 24,
+  CascadeSet = 25,
+  CascadeGet = 26,
 };
 
 // Reply strings (exact, from the seed).
@@ -71,7 +74,7 @@ inline constexpr int kMaxParams = 8;
 struct CommandSpec {
   const char* name;  // the GUI / USB string
   Cmd number;
-  const char* ack;  // acceptance reply; for LISTENING and SEND_PACKAGE the data is the reply
+  const char* ack;  // acceptance reply; for LISTENING(_FROM) and SEND_PACKAGE the data is the reply
   uint8_t param_count;
   ParamSpec params[kMaxParams];
   const char* effect;  // one line, for README and /docs
@@ -196,8 +199,27 @@ inline constexpr CommandSpec kCommands[] = {
      "CONTROLLER_SET_RECVD",
      1,
      {{"name", ParamKind::Text, 0, 1.0, 15.0, ""}},
-     "Choose the depth controller for GO and the bench commands: pid (the seed's, default) or cascade "
+     "Choose the depth controller for GO and the bench commands: cascade (default) or pid (the seed's) "
      "(persisted)"},
+    {"LISTENING_FROM",
+     Cmd::ListeningFrom,
+     kAckIsData,
+     1,
+     {{"from_seq", ParamKind::I32, 0, 1.0, 2147483647.0, ""}},
+     "Resume a download: replay the flash log's records with seq >= from_seq, then STOP_DATA"},
+    {"CASCADE_SET",
+     Cmd::CascadeSet,
+     "CASCADE_SET_RECVD",
+     2,
+     {{"name", ParamKind::Text, 0, 1.0, 15.0, ""}, {"value", ParamKind::F32, 4, -1.0e6, 1.0e6, ""}},
+     "Set one cascade-controller parameter by name; the float checks it against that parameter's own "
+     "range (RAM until reboot; CASCADE_GET lists names and ranges)"},
+    {"CASCADE_GET",
+     Cmd::CascadeGet,
+     "CASCADE_GET_RECVD",
+     0,
+     {},
+     "Send every cascade-controller parameter with its value and valid range as JSON packets"},
 };
 
 inline constexpr size_t kCommandCount = sizeof(kCommands) / sizeof(kCommands[0]);

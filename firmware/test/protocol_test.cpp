@@ -98,7 +98,7 @@ TEST(CommandTable, ParameterSlotsOfOneCommandNeverOverlap) {
           size = 8;
           break;
         case ParamKind::Text:
-          size = 32;
+          size = 16;  // 15 characters + NUL per text slot
           break;
       }
       for (size_t b = p.slot * size; b < (p.slot + 1) * size; ++b) {

@@ -10,9 +10,11 @@ from typing import Any
 from fastapi import FastAPI, Request
 from fastapi.encoders import jsonable_encoder
 from fastapi.exceptions import RequestValidationError
+from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import FileResponse, HTMLResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
 
+from . import access
 from .api import commands, missions, status, ws
 from .errors import StationError
 from .hub import Hub
@@ -45,6 +47,27 @@ def create_app(settings: Settings) -> FastAPI:
     )
     for r in (commands.router, status.router, missions.router, ws.router):
         app.include_router(r, prefix=API)
+
+    @app.middleware("http")
+    async def control_access(request: Request, call_next: Any) -> Any:
+        why = access.refusal(
+            settings,
+            request.method,
+            request.url.path,
+            request.client.host if request.client else None,
+            {k.lower(): v for k, v in request.headers.items()},
+        )
+        if why is not None:
+            return JSONResponse({"detail": why[1]}, status_code=why[0])
+        return await call_next(request)
+
+    if settings.cors_origins:  # closed by default: no CORS headers at all
+        app.add_middleware(
+            CORSMiddleware,
+            allow_origins=list(settings.cors_origins),
+            allow_methods=["GET", "POST"],
+            allow_headers=["Authorization", "Content-Type", "X-Float-Token"],
+        )
 
     @app.exception_handler(StationError)
     async def station_error(_: Request, exc: StationError) -> JSONResponse:

@@ -52,7 +52,21 @@ def _serve_args(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--sim-data-dir", type=Path, help="float-sim's flash and NVS (default: var/sim next to the db)"
     )
-    p.add_argument("--host", default="127.0.0.1")
+    p.add_argument(
+        "--host",
+        default="127.0.0.1",
+        help="address to serve on (default loopback only); other hosts need --token for remote commands",
+    )
+    p.add_argument(
+        "--token",
+        help="control token other computers must send to command (default env FLOAT_STATION_TOKEN)",
+    )
+    p.add_argument(
+        "--cors-origin",
+        action="append",
+        default=[],
+        help="an origin allowed to call the API from a browser (repeatable; default none)",
+    )
     p.add_argument("--http-port", type=int, default=8000)
     p.add_argument(
         "--db", type=Path, help="SQLite database (default var/station.sqlite3, env FLOAT_STATION_DB)"
@@ -65,6 +79,7 @@ def _serve_args(p: argparse.ArgumentParser) -> None:
 def serve(args: argparse.Namespace) -> int:
     import uvicorn
 
+    from .access import is_loopback
     from .app import create_app
     from .sim_process import SimProcess
 
@@ -76,6 +91,9 @@ def serve(args: argparse.Namespace) -> int:
         ack_timeout_s=args.ack_timeout,
         status_poll_s=args.status_poll,
     )
+    if args.token:
+        settings.control_token = args.token
+    settings.cors_origins = tuple(args.cors_origin)
     if args.sim_binary:
         settings.sim_binary = args.sim_binary
     if args.db:
@@ -94,6 +112,13 @@ def serve(args: argparse.Namespace) -> int:
     logging.basicConfig(level=args.log_level.upper(), format="%(asctime)s %(name)s %(levelname)s %(message)s")
     where = settings.port or f"embedded float-sim ({settings.sim_binary}, speed {settings.sim_speed:g}x)"
     print(f"Float Station on http://{settings.host}:{settings.http_port}  ESPB: {where}", flush=True)
+    if not is_loopback(settings.host) and not settings.control_token:
+        print(
+            "float-station: serving the network without a control token: other computers can watch, "
+            "not command (set --token or FLOAT_STATION_TOKEN to allow them)",
+            file=sys.stderr,
+            flush=True,
+        )
     # No per-message deflate: the dashboard is on loopback or the deck LAN, and compressing every small
     # event costs more CPU than the bytes saved when 50 clients listen.
     uvicorn.run(
@@ -109,6 +134,9 @@ def serve(args: argparse.Namespace) -> int:
 def _request(method: str, url: str, **kw: Any) -> Any:
     import httpx
 
+    token = os.environ.get("FLOAT_STATION_TOKEN")  # a station serving the LAN wants it for commands
+    if token:
+        kw["headers"] = {**kw.get("headers", {}), "Authorization": f"Bearer {token}"}
     try:
         r = httpx.request(method, url, timeout=kw.pop("timeout", 30.0), **kw)
     except httpx.HTTPError as exc:

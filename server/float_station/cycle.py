@@ -17,6 +17,7 @@ from enum import StrEnum
 from typing import Any
 
 from .protocol import (
+    DOWNLOAD_COMMANDS,
     AckLine,
     CommandSpec,
     ErrorLine,
@@ -171,7 +172,7 @@ class CommandCycle:
             self._fail(cur, f"the float is busy ({ev.text[2:]}): not committed", "busy")
         elif isinstance(ev, LogLine) and (m := _NOT_COMMITTED.match(ev.text)) and m["name"] == spec.name:
             self._fail(cur, f"the float reports {ev.text[2:]!r}", "error")
-        elif spec.name == "LISTENING" and isinstance(ev, PacketLine | StopDataLine):
+        elif spec.name in DOWNLOAD_COMMANDS and isinstance(ev, PacketLine | StopDataLine):
             self._accept(cur, "STOP_DATA" if isinstance(ev, StopDataLine) else "first data packet", ev.ts)
         elif spec.name == "SEND_PACKAGE" and isinstance(ev, PacketLine):
             self._accept(cur, "live packet", ev.ts)
@@ -233,7 +234,7 @@ def _error_kind(text: str) -> str:
 
 
 def _expected(spec: CommandSpec) -> str:
-    if spec.name == "LISTENING":
+    if spec.name in DOWNLOAD_COMMANDS:
         return "a data packet or STOP_DATA"
     if spec.name == "SEND_PACKAGE":
         return "a live packet"

@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import re
 from typing import Any
 
 # The flash CSV's columns (spec: company number, profile id, time, pressure, judge/reference depth,
@@ -37,5 +38,19 @@ def mission_csv(records: list[dict[str, Any]]) -> str:
     writer = csv.writer(out, lineterminator="\r\n")  # RFC 4180, like the float's own CSV
     writer.writerow(columns)
     for row in rows:
-        writer.writerow(["" if row.get(c) is None else row[c] for c in columns])
+        writer.writerow([_safe_cell(row.get(c)) for c in columns])
     return out.getvalue()
+
+
+_FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
+_NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
+
+
+def _safe_cell(value: Any) -> Any:
+    """A cell no spreadsheet runs as a formula: text starting with = + - @ (or a tab / CR) gets a
+    leading quote; numbers stay numbers (``-0.02`` is a depth, not a formula)."""
+    if value is None:
+        return ""
+    if isinstance(value, str) and value.startswith(_FORMULA_START) and not _NUMBER.fullmatch(value):
+        return "'" + value
+    return value

@@ -25,6 +25,8 @@ STATUS_REQUEST = "STATUS"
 MAX_LINE = 95  # ESPB's USB line limit (characters, without the newline)
 # Pseudo-ACKs of the two commands whose reply is data (never seen on the wire).
 ACK_IS_DATA = "DATA_OR_STOP_DATA"
+# The replays: LISTENING (the whole log) and LISTENING_FROM (resume from a record seq).
+DOWNLOAD_COMMANDS = frozenset({"LISTENING", "LISTENING_FROM"})
 ACK_IS_LIVE_PACKET = "JSON_LIVE_PACKET"
 
 
@@ -169,8 +171,30 @@ COMMANDS: tuple[CommandSpec, ...] = (
         23,
         "CONTROLLER_SET_RECVD",
         (ParamSpec("name", "text", 1.0, 15.0, ""),),
-        "Choose the depth controller for GO and the bench commands: pid (the seed's, default) or cascade"
+        "Choose the depth controller for GO and the bench commands: cascade (default) or pid (the seed's)"
         " (persisted)",
+    ),
+    CommandSpec(
+        "LISTENING_FROM",
+        24,
+        ACK_IS_DATA,
+        (ParamSpec("from_seq", "i32", 1.0, 2147483647.0, ""),),
+        "Resume a download: replay the flash log's records with seq >= from_seq, then STOP_DATA",
+    ),
+    CommandSpec(
+        "CASCADE_SET",
+        25,
+        "CASCADE_SET_RECVD",
+        (ParamSpec("name", "text", 1.0, 15.0, ""), ParamSpec("value", "f32", -1.0e6, 1.0e6, "")),
+        "Set one cascade-controller parameter by name; the float checks it against that parameter's own "
+        "range (RAM until reboot; CASCADE_GET lists names and ranges)",
+    ),
+    CommandSpec(
+        "CASCADE_GET",
+        26,
+        "CASCADE_GET_RECVD",
+        (),
+        "Send every cascade-controller parameter with its value and valid range as JSON packets",
     ),
 )
 

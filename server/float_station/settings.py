@@ -39,6 +39,9 @@ class Settings:
     serial_scan_globs: tuple[str, ...] = ("/dev/ttyUSB*", "/dev/ttyACM*")
     serial_handshake_s: float = 2.0  # how long a candidate port gets to answer STATUS like ESPB
     journal_flush_s: float = 0.25
+    # Security (see access.py): the token that lets other computers command; origins allowed by CORS.
+    control_token: str | None = field(default_factory=lambda: os.environ.get("FLOAT_STATION_TOKEN") or None)
+    cors_origins: tuple[str, ...] = ()
 
     @property
     def embedded_sim(self) -> bool:

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import json
 import logging
 import time
 from typing import Any
@@ -18,6 +19,7 @@ from .errors import CommandBusy, LinkIsDown, NoData, NoReply, Rejected, UnknownC
 from .hub import Hub
 from .protocol import (
     COMMANDS_BY_NAME,
+    DOWNLOAD_COMMANDS,
     STATUS_REQUEST,
     AckLine,
     BridgeStatus,
@@ -52,6 +54,7 @@ class Station:
         self.sim: SimProcess | None = None
         self.download: Download | None = None
         self._last_download: Download | None = None
+        self._resume: Download | None = None  # records a LISTENING_FROM continues
         self._live_predescent: tuple[float, str] | None = None
         self._unsolicited: str | None = None  # float activity this station did not command
         self._status_waiters: list[asyncio.Future[BridgeStatus]] = []
@@ -260,7 +263,7 @@ class Station:
         if isinstance(ev, StopDataLine) and self.download is not None:
             self._end_download(complete=True)
         cur = self.cycle.current
-        if self.download is not None and (cur is None or cur.spec.name != "LISTENING"):
+        if self.download is not None and (cur is None or cur.spec.name not in DOWNLOAD_COMMANDS):
             self._end_download(complete=False)  # LISTENING ended or failed without STOP_DATA
         self._check_consistency()
 
@@ -347,8 +350,15 @@ class Station:
             inflight = self.cycle.begin(spec, line)
         except RuntimeError as exc:
             raise CommandBusy(str(exc)) from exc
-        if spec.name == "LISTENING":
-            self.download = self._last_download = Download(started_at=time.time())
+        if spec.name in DOWNLOAD_COMMANDS:
+            # A resumed replay (LISTENING_FROM) continues the records this station already holds.
+            prior, self._resume = self._resume, None
+            self.download = self._last_download = Download(
+                started_at=prior.started_at if prior else time.time(),
+                records=list(prior.records) if prior else [],
+                bytes=prior.bytes if prior else 0,
+                predescent=prior.predescent if prior else None,
+            )
         try:
             await link.write_line(line)
         except LinkDown as exc:
@@ -402,15 +412,40 @@ class Station:
         except TimeoutError as exc:
             raise NoReply(f"no STATUS reply from ESPB within {self.settings.status_timeout_s:g} s") from exc
 
-    async def download_mission(self, timeout_s: float | None = None, attempts: int = 3) -> dict[str, Any]:
+    async def download_mission(self, timeout_s: float | None = None, attempts: int = 8) -> dict[str, Any]:
         """LISTENING, then wait until the replay is stored as a mission and the float is idle again.
 
         A replay cut short (a packet not delivered: the float keeps its data and says so) is stored as
-        an incomplete mission and LISTENING is sent again, up to ``attempts`` times."""
+        an incomplete mission and the download resumes with ``LISTENING_FROM <last seq held + 1>`` for
+        as long as attempts bring new records, giving up after ``attempts`` attempts in a row that
+        brought none (or at the timeout); the complete mission holds the records of every attempt."""
         timeout_s = timeout_s or self.settings.download_timeout_s
         deadline = time.monotonic() + timeout_s
-        for attempt in range(1, attempts + 1):
-            await self.send_command("LISTENING")
+        held: Download | None = None
+        attempt = stalls = 0
+        while True:
+            attempt += 1
+            before = len(held.records) if held is not None else 0
+            next_seq = _next_seq(held) if held is not None else None
+            try:
+                if next_seq is None:
+                    await self.send_command("LISTENING")
+                else:
+                    self._resume = held
+                    try:
+                        await self.send_command("LISTENING_FROM", {"from_seq": next_seq})
+                    finally:
+                        self._resume = None
+            except (NoReply, LinkIsDown, CommandBusy):
+                # Not delivered (radio drop), link down or float busy: the records held so far are kept
+                # and the next attempt asks again from the same seq.
+                stalls += 1
+                if stalls >= attempts or time.monotonic() >= deadline:
+                    if held is not None and held.done.done() and held.done.exception() is None:
+                        return {**held.done.result(), "attempts": attempt}  # the part held, stored
+                    raise
+                await asyncio.sleep(min(1.0, max(0.0, deadline - time.monotonic())))
+                continue
             dl, inflight = self._last_download, self.cycle.current
             assert dl is not None
             left = max(0.1, deadline - time.monotonic())
@@ -418,10 +453,24 @@ class Station:
                 mission = await asyncio.wait_for(asyncio.shield(dl.done), left)
             except TimeoutError as exc:
                 raise NoReply(f"download not finished within {timeout_s:g} s") from exc
-            if inflight is not None and inflight.spec.name == "LISTENING":
+            if inflight is not None and inflight.spec.name in DOWNLOAD_COMMANDS:
                 # So that the next command (or attempt) is not refused as busy.
                 with contextlib.suppress(TimeoutError):
                     await asyncio.wait_for(asyncio.shield(inflight.finished), self.settings.ack_timeout_s)
-            if mission["complete"] or attempt == attempts or time.monotonic() >= deadline:
+            stalls = 0 if len(dl.records) > before else stalls + 1
+            if mission["complete"] or stalls >= attempts or time.monotonic() >= deadline:
                 return {**mission, "attempts": attempt}
-        raise AssertionError("unreachable")
+            held = dl
+
+
+def _next_seq(dl: Download) -> int | None:
+    """The record seq a resumed replay starts at: one past the highest this download holds."""
+    seqs = []
+    for _, text in dl.records:
+        try:
+            seq = json.loads(text).get("seq")
+        except (ValueError, AttributeError):
+            continue
+        if isinstance(seq, int) and not isinstance(seq, bool) and seq > 0:
+            seqs.append(seq)
+    return max(seqs) + 1 if seqs else None

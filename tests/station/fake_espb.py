@@ -5,6 +5,7 @@ then an idle line when the scripted execution ends; LISTENING replays records th
 from __future__ import annotations
 
 import contextlib
+import json
 import queue
 import socket
 import threading
@@ -116,6 +117,10 @@ class FakeEspb:
         if ack == "default":
             if name == "LISTENING":
                 ack, lines = "", [*self.records, "STOP_DATA", *lines]
+            elif name == "LISTENING_FROM":  # like ESPA: only the records with seq >= from_seq
+                from_seq = int(line.split()[1])
+                lines = [*(r for r in self.records if json.loads(r).get("seq", 0) >= from_seq), "STOP_DATA"]
+                ack, lines = "", [*lines, *b.lines]
             elif name == "SEND_PACKAGE":
                 ack = LIVE_PACKET
             else:

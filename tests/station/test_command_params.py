@@ -87,7 +87,7 @@ def test_malformed_json_body_is_422(station: RunningStation) -> None:
 def test_command_table_route(station: RunningStation) -> None:
     table = station.http.get("/commands").json()
     by_name = {c["name"]: c for c in table}
-    assert len(table) == 23 and by_name["GO"]["number"] == 1 and by_name["GO"]["ack"] == "GO_RECVD"
+    assert len(table) == 26 and by_name["GO"]["number"] == 1 and by_name["GO"]["ack"] == "GO_RECVD"
     assert by_name["SYRINGE_SET"]["params"] == [
         {"name": "u", "kind": "f32", "min": 0.0, "max": 1.0, "unit": ""},
         {"name": "dur_s", "kind": "f32", "min": 0.5, "max": 300.0, "unit": "s"},

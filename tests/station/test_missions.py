@@ -97,23 +97,34 @@ def test_same_download_twice_is_not_stored_twice(station: RunningStation, espb: 
     assert len(station.http.get("/missions").json()) == 1
 
 
+def _numbered(records: list[str]) -> list[str]:
+    """Records as ESPA replays them: each with its flash-log seq."""
+    return [json.dumps({**json.loads(r), "seq": i}, separators=(",", ":")) for i, r in enumerate(records, 1)]
+
+
 def test_download_cut_short_is_kept_as_incomplete(station: RunningStation, espb: FakeEspb) -> None:
     # The float goes idle without STOP_DATA (link dropped mid-replay): what arrived is not lost.
-    espb.behaviour["LISTENING"] = Behaviour(ack="", lines=crafted.mission()[:5], idle="FLOAT_IDLE_W_DATA")
+    cut = Behaviour(ack="", lines=_numbered(crafted.mission())[:5], idle="FLOAT_IDLE_W_DATA")
+    espb.behaviour["LISTENING"] = cut
+    espb.behaviour["LISTENING_FROM"] = Behaviour(ack="", lines=[], idle="FLOAT_IDLE_W_DATA")
     r = station.http.post("/missions/download", params={"timeout_s": 10})
     assert r.status_code == 200, r.text
     m = r.json()
     assert m["complete"] is False and m["record_count"] == 5 and m["mate_pass"] is False
-    assert m["attempts"] == 3 and len([x for x in espb.received if x == "LISTENING"]) == 3
+    # every later attempt resumes after the last record held (the float never gets further here)
+    resumed = [x for x in espb.received if x.startswith("LISTENING_FROM ")]
+    # ... until the timeout here (or 8 attempts in a row that bring no new record)
+    assert espb.received.count("LISTENING") == 1 and m["attempts"] == 1 + len(resumed)
+    assert len(resumed) >= 3 and set(resumed) == {"LISTENING_FROM 6"}
     assert len(station.http.get("/missions").json()) == 1  # the same partial replay is kept once
 
 
 def test_download_is_retried_after_an_aborted_replay(station: RunningStation, espb: FakeEspb) -> None:
-    espb.records = crafted.mission()
+    espb.records = _numbered(crafted.mission())
     aborted = Behaviour(
         ack="",
         lines=[
-            *crafted.mission()[:7],
+            *espb.records[:7],
             "# LISTENING aborted: packet 7 not delivered; data kept, send LISTENING again",
         ],
         idle="FLOAT_IDLE_W_DATA",
@@ -121,6 +132,10 @@ def test_download_is_retried_after_an_aborted_replay(station: RunningStation, es
     espb.next_behaviours["LISTENING"] = [aborted]
     m = station.http.post("/missions/download", params={"timeout_s": 10}).json()
     assert m["complete"] is True and m["attempts"] == 2 and m["record_count"] == len(espb.records)
+    # the second attempt asked only for what was missing, and the mission holds each record once
+    assert "LISTENING_FROM 8" in espb.received
+    seqs = [r["packet"]["seq"] for r in station.http.get(f"/missions/{m['id']}").json()["records"]]
+    assert sorted(seqs) == sorted(json.loads(r)["seq"] for r in espb.records) and len(set(seqs)) == len(seqs)
     listing = station.http.get("/missions").json()
     assert [(x["complete"], x["record_count"]) for x in listing] == [(False, 7), (True, len(espb.records))]
 

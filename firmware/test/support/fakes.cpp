@@ -25,8 +25,8 @@ void FakeStepper::advance(uint32_t dt_ms) {
   carry += speed * dt_ms / 1000.0;
   const int32_t steps = static_cast<int32_t>(carry);
   carry -= steps;
-  const int32_t dist = target - pos;
-  if (std::abs(dist) <= steps) {
+  const int64_t dist = static_cast<int64_t>(target) - pos;  // INT32_MIN - pos overflows an i32
+  if ((dist < 0 ? -dist : dist) <= steps) {
     pos = target;
   } else {
     pos += dist > 0 ? steps : -steps;

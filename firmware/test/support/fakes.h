@@ -53,7 +53,7 @@ class FakeRadio : public hal::Radio {
     std::vector<uint8_t> f = inbox.front();
     inbox.pop_front();
     const size_t n = f.size() < cap ? f.size() : cap;
-    std::memcpy(buf, f.data(), n);
+    if (n > 0) std::memcpy(buf, f.data(), n);  // an empty frame has no data() to copy from
     return f.size() <= cap ? f.size() : cap;
   }
   int8_t lastRssi() const override { return rssi; }
@@ -89,7 +89,7 @@ class FakeStepper : public hal::Stepper {
   bool isRunning() const override { return pos != target; }
   int32_t position() const override { return pos; }
   void setPosition(int32_t p) override {
-    offset += pos - p;
+    offset += static_cast<int64_t>(pos) - p;
     pos = p;
     target = p;
   }
@@ -98,10 +98,11 @@ class FakeStepper : public hal::Stepper {
   void advance(uint32_t dt_ms);
   // Physical position = believed position + offset (homing changes the believed zero). The
   // mechanical stops clamp the physical position: driving into them loses steps, as on the float.
-  int32_t offset = 0;
-  int32_t phys_min = -300;
-  int32_t phys_max = config::MOTOR_MAX_STEPS + 300;
-  int32_t physical() const { return pos + offset; }
+  // 64-bit: any i32 target (TEST_STEPS takes one) must not overflow the double.
+  int64_t offset = 0;
+  int64_t phys_min = -300;
+  int64_t phys_max = config::MOTOR_MAX_STEPS + 300;
+  int64_t physical() const { return pos + offset; }
 };
 
 // TOF distance from the physical piston position: 76 mm at the back stop, 1 mm less per mm of

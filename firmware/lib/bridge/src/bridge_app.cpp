@@ -24,6 +24,7 @@
 //     ERR float: <reason>       ESPA rejected a command, e.g. `ERR float: SYRINGE_SET u=1.5
 //                               outside [0, 1]` or `ERR float: TRY_UPLOAD not available ...`
 //     # <text>                  a log line (ESPA's log frames, ESPB's own notes); not a reply
+//   No line ESPB prints holds a control character: any in a frame's text is printed as '?'.
 //
 // Cached state: heartbeat -> 0 (CONNECTED) or 1 (CONNECTED_W_DATA) from its has-data flag; ACK or
 // data -> 2 (EXECUTING_CMD); log frames -> 2 only when flagged executing; errors leave it. Auto mode
@@ -39,6 +40,7 @@
 #include "protocol/command_line.h"
 #include "protocol/frames.h"
 #include "protocol/line_assembler.h"
+#include "protocol/safe_text.h"
 #include "protocol/status_line.h"
 
 namespace fs::espb {
@@ -61,6 +63,10 @@ struct BridgeApp::Impl {
   BridgeHardware hw;
   protocol::LineAssembler lines;
   protocol::BridgeStatus status;
+  // Restarts at 1 on every reset (ESPB's hal has no entropy, and the time of the first line after a
+  // reset is nearly the same every boot). That is safe because ESPA takes a frame for a retry only
+  // when seq, command AND payload all match: a reused seq can only be mistaken for a byte-identical
+  // request, and re-acknowledging that one while it runs is the right answer.
   uint16_t next_seq = 1;
 
   Outgoing queue[kQueueCap] = {};
@@ -77,13 +83,26 @@ struct BridgeApp::Impl {
 
   FloatLEDState led_state = LED_OFF;
 
+  // Every line ends here: a control character inside (from ESPA's frame text or an echoed token)
+  // is printed as '?', so one frame or one request can never forge a second line at the station.
+  void writeText(const char* text) {
+    const char* run = text;
+    for (const char* p = text;; ++p) {
+      if (*p != '\0' && !protocol::isControlChar(*p)) continue;
+      hw.usb.write(run, static_cast<size_t>(p - run));
+      if (*p == '\0') return;
+      hw.usb.write("?", 1);
+      run = p + 1;
+    }
+  }
+
   void printLine(const char* text) {
-    hw.usb.write(text, std::strlen(text));
+    writeText(text);
     hw.usb.write("\r\n", 2);
   }
 
   void printf2(const char* a, const char* b) {
-    hw.usb.write(a, std::strlen(a));
+    writeText(a);
     printLine(b);
   }
 

@@ -97,7 +97,16 @@ bool EspNowRadio::startEspNow() {
   std::memcpy(peer.peer_addr, peer_, sizeof(peer_));
   peer.channel = config::ESPNOW_CHANNEL;
   peer.ifidx = WIFI_IF_STA;
-  peer.encrypt = false;
+#ifdef FS_ESPNOW_LMK
+  // Optional link encryption: the same 16-character key on ESPA and ESPB, from the build (e.g.
+  // PlatformIO build_flags -DFS_ESPNOW_LMK=\"...\" from an uncommitted env file), never from the repo.
+  // Frames from a station without the key are then dropped by the WiFi stack, not just by the MAC check.
+  static_assert(sizeof(FS_ESPNOW_LMK) - 1 == ESP_NOW_KEY_LEN, "FS_ESPNOW_LMK must be 16 characters");
+  std::memcpy(peer.lmk, FS_ESPNOW_LMK, ESP_NOW_KEY_LEN);
+  peer.encrypt = true;
+#else
+  peer.encrypt = false;  // the peer MAC check in onReceive() still drops frames of any other sender
+#endif
   const esp_err_t added = esp_now_add_peer(&peer);
   up_ = added == ESP_OK || added == ESP_ERR_ESPNOW_EXIST;
   return up_;

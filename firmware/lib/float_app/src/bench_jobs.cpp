@@ -14,15 +14,24 @@ void TestStepsJob::start(const CommandFrame& cmd, uint32_t now_ms) {
   start_ms_ = now_ms;
   from_ = ctx_.motion.position();
   const uint32_t speed = ctx_.settings.test_freq_hz;
-  const double nominal_ms = std::fabs(static_cast<double>(n)) * 1000.0 / speed;
+  // Any i32 is accepted; the move stops at the end of the travel instead of running into a stop.
+  const int32_t target = ctx_.motion.relativeTarget(n);
+  const int64_t steps = static_cast<int64_t>(target) - from_;
+  const double nominal_ms = std::fabs(static_cast<double>(steps)) * 1000.0 / speed;
   timeout_ms_ = static_cast<uint32_t>(2.0 * nominal_ms) + 2000;
   refused_ = !ctx_.motion.moveRelative(n, speed);
   if (refused_) {
     ctx_.event("TEST_STEPS %ld refused: beyond the syringe's extension limit", static_cast<long>(n));
-  } else {
-    ctx_.event("TEST_STEPS %ld at %u steps/s from pos %ld", static_cast<long>(n),
-               static_cast<unsigned>(speed), static_cast<long>(from_));
+    return;
   }
+  if (steps != n) {
+    ctx_.event("TEST_STEPS %ld clamped to %lld steps: target pos %ld (travel %ld..%ld)", static_cast<long>(n),
+               static_cast<long long>(steps), static_cast<long>(target),
+               static_cast<long>(config::MOTOR_INVERT_LOGICAL ? -config::MOTOR_MAX_STEPS : 0),
+               static_cast<long>(config::MOTOR_INVERT_LOGICAL ? 0 : config::MOTOR_MAX_STEPS));
+  }
+  ctx_.event("TEST_STEPS %ld at %u steps/s from pos %ld", static_cast<long>(n), static_cast<unsigned>(speed),
+             static_cast<long>(from_));
 }
 
 bool TestStepsJob::tick(uint32_t now_ms) {

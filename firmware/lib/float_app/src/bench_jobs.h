@@ -9,7 +9,8 @@
 namespace fs::espa {
 
 // TEST_STEPS n: a relative move at the TEST_FREQ speed, TOF-guarded, with a timeout of twice the
-// nominal move time plus 2 s (the seed had none).
+// nominal move time plus 2 s (the seed had none). A target beyond the travel is clamped to its end
+// (logged), never wrapped.
 class TestStepsJob final : public Job {
  public:
   explicit TestStepsJob(Context& ctx) : ctx_(ctx) {}

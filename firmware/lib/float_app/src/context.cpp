@@ -5,6 +5,7 @@
 
 #include "config.h"
 #include "protocol/frames.h"
+#include "protocol/safe_text.h"
 
 namespace fs::espa {
 
@@ -52,6 +53,7 @@ void Context::consoleLine(const char* text) {
 void Context::vlog(bool radio, const char* fmt, va_list args) {
   char text[kReplyTextLen];
   std::vsnprintf(text, sizeof text, fmt, args);
+  protocol::replaceControlChars(text);  // events echo received text: keep each one a single line
   char line[kReplyTextLen + 4];
   std::snprintf(line, sizeof line, "# %s", text);
   consoleLine(line);

@@ -11,9 +11,14 @@
 // - Command 0 (ESPB's STATUS probe) is dropped on receipt: it never touches command state.
 // - While awaiting or executing, other commands are ignored (logged); STOP is honoured at any
 //   moment: the job is aborted, the emergency stop latched, STOP_RECVD sent, back to Idle.
-// - A retried frame (same seq and command as the one being handled, or handled in the last
-//   kDuplicateWindowMs) is re-acknowledged while it is pending or running, never executed twice.
-// - LISTENING and SEND_PACKAGE have no separate ACK: the data is the reply, so they commit at once.
+// - A retried frame (the same seq, command AND payload as the one being handled, or handled in the
+//   last kDuplicateWindowMs) is re-acknowledged while it is pending or running, never executed twice.
+//   The payload counts because ESPB restarts its seq at 1 after a reset: a new SYRINGE_SET with a
+//   reused seq is a new command (ignored as busy, or executed when idle), never ACKed as a retry;
+//   one that arrives while the old one still awaits its ACK supersedes it (the old ACK is
+//   cancelled, the old command not committed), so no ACK can be taken for the wrong payload.
+// - LISTENING(_FROM) and SEND_PACKAGE have no separate ACK: the data is the reply, so they commit at
+//   once.
 // - Commands typed on ESPA's own console commit at once (the ACK is printed there).
 // - Auto Mode: when armed and the link is confirmed lost (LinkWatch debounce), a mission of at most
 //   two profiles starts without an ACK; it appends to the log, never wiping unsent data. One auto
@@ -22,6 +27,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <initializer_list>
 
 #include "balance_job.h"
 #include "bench_jobs.h"
@@ -37,6 +43,7 @@
 #include "protocol/command_line.h"
 #include "protocol/line_assembler.h"
 #include "protocol/params.h"
+#include "protocol/safe_text.h"
 #include "replay_job.h"
 
 namespace fs::espa {
@@ -49,7 +56,7 @@ enum class Cycle : uint8_t { Booting, Idle, AwaitingAck, Executing };
 
 // Commands whose reply is data: no ACK, committed on receipt.
 bool replyIsData(Cmd c) {
-  return c == Cmd::Listening || c == Cmd::SendPackage;
+  return c == Cmd::Listening || c == Cmd::ListeningFrom || c == Cmd::SendPackage;
 }
 
 bool needsMotion(Cmd c) {
@@ -97,8 +104,7 @@ struct FloatApp::Impl {
   uint32_t ack_sent_ms = 0;
 
   bool have_last = false;
-  uint16_t last_seq = 0;
-  uint8_t last_cmd = 0;
+  CommandFrame last{};  // the last frame received from ESPB (seq != 0)
   uint32_t last_rx_ms = 0;
 
   uint32_t next_heartbeat_ms = 0;
@@ -121,6 +127,7 @@ struct FloatApp::Impl {
   void sendError(const char* text, bool from_console) {
     char line[protocol::kErrorLen + 8];
     std::snprintf(line, sizeof line, "ERR %s", text);
+    protocol::replaceControlChars(line);
     ctx.consoleLine(line);
     if (!from_console) ctx.link.send(ctx.frame(ReplyKind::Error, 0, text), 300, true);
   }
@@ -144,16 +151,19 @@ struct FloatApp::Impl {
   }
 
   // ---- commands ----
+  // A retry is the same frame byte for byte: seq, command and every parameter.
+  static bool sameFrame(const CommandFrame& a, const CommandFrame& b) {
+    return a.seq != 0 && std::memcmp(&a, &b, sizeof a) == 0;
+  }
+
   bool isDuplicate(const CommandFrame& f, uint32_t now_ms) const {
-    return have_last && f.seq != 0 && f.seq == last_seq && f.command == last_cmd &&
-           now_ms - last_rx_ms < kDuplicateWindowMs;
+    return have_last && sameFrame(f, last) && now_ms - last_rx_ms < kDuplicateWindowMs;
   }
 
   void remember(const CommandFrame& f, uint32_t now_ms) {
     if (f.seq == 0) return;  // console commands carry no seq
     have_last = true;
-    last_seq = f.seq;
-    last_cmd = f.command;
+    last = f;
     last_rx_ms = now_ms;
   }
 
@@ -184,8 +194,10 @@ struct FloatApp::Impl {
     } else {
       sendAck(spec.ack, f.seq, 0, false);
     }
-    if (!dup)
+    if (!dup) {
+      traceCommit(spec, f.seq);
       ctx.event("STOP: emergency stop latched (was %s); motion blocked until HOME_MOTOR or BALANCE", was);
+    }
     ack_ticket = 0;  // STOP is not gated on delivery: it has already happened
     enterIdle(now_ms);
   }
@@ -203,9 +215,19 @@ struct FloatApp::Impl {
       handleStop(f, *spec, now_ms, from_console);
       return;
     }
+    if (cycle == Cycle::AwaitingAck && f.seq == active.seq && f.command == active.command &&
+        !sameFrame(f, active)) {
+      // ESPB restarted and reused the seq: its ACK (still being retried) would be taken for the new
+      // command's. Nobody was told the old one was accepted, so it is dropped uncommitted.
+      ctx.link.cancel(ack_ticket);
+      ctx.event(
+          "%s (seq %u) superseded before its ACK was delivered (a new payload with its seq): not "
+          "committed",
+          active_spec->name, static_cast<unsigned>(f.seq));
+      enterIdle(now_ms);
+    }
     if (cycle != Cycle::Idle) {
-      const bool same =
-          active_spec != nullptr && f.seq != 0 && f.seq == active.seq && f.command == active.command;
+      const bool same = active_spec != nullptr && sameFrame(f, active);
       if (same) {
         if (!replyIsData(spec->number)) sendAck(spec->ack, f.seq, 0, false);
         if (cycle == Cycle::Executing) ack_ticket = 0;
@@ -283,6 +305,24 @@ struct FloatApp::Impl {
         }
         return true;
       }
+      case Cmd::CascadeSet: {
+        // Checked on a copy: nothing changes unless the ACK is delivered and the command commits.
+        char name[16];
+        protocol::paramText(f, spec.params[0], name, sizeof name);
+        const control::CascadeParamSpec* p = control::findCascadeParam(name);
+        if (p == nullptr) {
+          std::snprintf(err, cap, "CASCADE_SET name=\"%s\" unknown (CASCADE_GET lists the names)", name);
+          return false;
+        }
+        control::CascadeParams next = ctx.cascade.params();
+        next.*(p->field) = f32(f, 4);
+        char why[kReplyTextLen];
+        if (control::validateCascadeParams(next, why, sizeof why) != nullptr) {
+          std::snprintf(err, cap, "CASCADE_SET refused: %s", why);
+          return false;
+        }
+        return true;
+      }
       case Cmd::ProfileSet: {
         const MissionProfile p = profileFrom(f);
         const char* why = checkProfile(p);
@@ -301,16 +341,25 @@ struct FloatApp::Impl {
     return MissionProfile{f.payload.i[0], f32(f, 1), f32(f, 2), f32(f, 3), f32(f, 4), f32(f, 5), f32(f, 6)};
   }
 
+  // Console only (no radio traffic): the audit trail that bench/faults.py counts executions with.
+  void traceCommit(const CommandSpec& spec, uint16_t seq) {
+    char trace[48];
+    std::snprintf(trace, sizeof trace, "# commit %s seq %u", spec.name, static_cast<unsigned>(seq));
+    ctx.consoleLine(trace);
+  }
+
   // The ACK was delivered (or the reply is data): the command is committed.
   void commit(uint32_t now_ms) {
     cycle = Cycle::Executing;
     const CommandFrame& f = active;
+    traceCommit(*active_spec, f.seq);
     switch (active_spec->number) {
       case Cmd::Go:
         mission.setAuto(false);
         startJob(mission, now_ms);
         return;
       case Cmd::Listening:
+      case Cmd::ListeningFrom:
         startJob(replay, now_ms);
         return;
       case Cmd::HomeMotor:
@@ -414,17 +463,27 @@ struct FloatApp::Impl {
       }
       case Cmd::ProfileGet: {
         const MissionProfile& p = ctx.settings.profile;
-        char json[320];  // ~215 characters in practice; the frame holds 239
-        std::snprintf(
-            json, sizeof json,
-            "{\"type\":\"profile\",\"count\":%ld,\"deep_bottom_m\":%.3f,\"shallow_top_m\":%.3f,"
-            "\"tolerance_m\":%.3f,\"hold_s\":%.1f,\"descent_timeout_s\":%.1f,\"ascent_timeout_s\":%.1f,"
-            "\"surface_offset_m\":%.3f,\"company_number\":\"%s\",\"float_length_m\":%.3f}",
-            static_cast<long>(p.count), static_cast<double>(p.deep_bottom_m),
-            static_cast<double>(p.shallow_top_m), static_cast<double>(p.tolerance_m),
-            static_cast<double>(p.hold_s), static_cast<double>(p.descent_timeout_s),
-            static_cast<double>(p.ascent_timeout_s), static_cast<double>(ctx.settings.surface_offset_m),
-            ctx.settings.company, config::FLOAT_LENGTH_M);
+        char json[320];                                 // ~230 characters in practice; the frame holds 239
+        char company[2 * sizeof ctx.settings.company];  // validated on set and load; escaped anyway
+        protocol::jsonEscape(ctx.settings.company, company, sizeof company);
+        // A 15-character company with the widest values needs 242: then the build constant
+        // float_length_m is left out rather than the packet cut (which would not be JSON).
+        for (const bool with_length : {true, false}) {
+          char length[32] = "";
+          if (with_length)
+            std::snprintf(length, sizeof length, ",\"float_length_m\":%.3f", config::FLOAT_LENGTH_M);
+          const int n = std::snprintf(
+              json, sizeof json,
+              "{\"type\":\"profile\",\"count\":%ld,\"deep_bottom_m\":%.3f,\"shallow_top_m\":%.3f,"
+              "\"tolerance_m\":%.3f,\"hold_s\":%.1f,\"descent_timeout_s\":%.1f,\"ascent_timeout_s\":%.1f,"
+              "\"surface_offset_m\":%.3f,\"company_number\":\"%s\"%s}",
+              static_cast<long>(p.count), static_cast<double>(p.deep_bottom_m),
+              static_cast<double>(p.shallow_top_m), static_cast<double>(p.tolerance_m),
+              static_cast<double>(p.hold_s), static_cast<double>(p.descent_timeout_s),
+              static_cast<double>(p.ascent_timeout_s), static_cast<double>(ctx.settings.surface_offset_m),
+              company, length);
+          if (n > 0 && static_cast<size_t>(n) < kReplyTextLen) break;
+        }
         ctx.sendData(json, 300);
         return;
       }
@@ -445,6 +504,46 @@ struct FloatApp::Impl {
         ctx.selectController(name);
         const bool saved = ctx.settings.saveController(ctx.hw.settings);
         ctx.event("depth controller %s%s", ctx.controller().name(), saved ? " (saved)" : " (NOT persisted)");
+        return;
+      }
+      case Cmd::CascadeSet: {
+        char name[16];
+        protocol::paramText(f, active_spec->params[0], name, sizeof name);
+        char why[kReplyTextLen];
+        if (ctx.cascade.setParam(name, f32(f, 4), why, sizeof why) != nullptr) {
+          ctx.event("CASCADE_SET %s not applied: %s", name, why);  // validated before the ACK
+        } else {
+          ctx.event("cascade %s=%.6g", name, static_cast<double>(f32(f, 4)));
+        }
+        return;
+      }
+      case Cmd::CascadeGet: {
+        // Data packets (paced and retried like any data) rather than 27 log lines, which would
+        // overflow the radio queue: {"type":"cascade_params","part":k,"params":{"name":[value,min,max],...}}.
+        std::size_t count = 0;
+        const control::CascadeParamSpec* specs = control::cascadeParamSpecs(count);
+        const control::CascadeParams& now = ctx.cascade.params();
+        char json[kReplyTextLen];
+        int part = 0;
+        std::size_t i = 0;
+        while (i < count) {
+          int n = std::snprintf(json, sizeof json, "{\"type\":\"cascade_params\",\"part\":%d,\"params\":{",
+                                ++part);
+          bool first = true;
+          while (i < count) {
+            char entry[96];
+            const int m = std::snprintf(entry, sizeof entry, "%s\"%s\":[%.6g,%.6g,%.6g]", first ? "" : ",",
+                                        specs[i].name, static_cast<double>(now.*(specs[i].field)),
+                                        static_cast<double>(specs[i].min), static_cast<double>(specs[i].max));
+            if (n + m + 3 > static_cast<int>(sizeof json) - 1) break;  // "}}" and the NUL must fit
+            std::memcpy(json + n, entry, static_cast<std::size_t>(m) + 1);
+            n += m;
+            first = false;
+            ++i;
+          }
+          std::snprintf(json + n, sizeof json - static_cast<std::size_t>(n), "}}");
+          ctx.sendData(json, 2000);
+        }
         return;
       }
       case Cmd::CompanySet: {

@@ -128,6 +128,10 @@ bool MissionJob::tick(uint32_t now_ms) {
 
 void MissionJob::finish(uint32_t) {
   ctx_.motion.stop();
+  // A finished mission ends at the surface: empty the syringe so the float rises into radio range for
+  // the download even when the surface wait ended short of it (held near neutral it would stay under).
+  // An aborted one (STOP) leaves the motor stopped and latched.
+  if (!aborted_ && ctx_.motion.moveToU(0.0f)) ctx_.event("recovery: syringe to u=0 so the float surfaces");
   char summary[160];
   int n = std::snprintf(summary, sizeof summary, "mission %s:", aborted_ ? "aborted" : "complete");
   for (int k = 1; k <= plan().count && n > 0 && static_cast<size_t>(n) < sizeof summary; ++k) {

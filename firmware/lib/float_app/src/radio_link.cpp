@@ -28,6 +28,22 @@ TxStatus RadioLink::status(uint32_t ticket) const {
   return result_[slot];
 }
 
+void RadioLink::cancel(uint32_t ticket) {
+  if (status(ticket) != TxStatus::Pending) return;
+  if (in_flight_ && current_.ticket == ticket) {
+    finish(TxStatus::Failed);
+    return;
+  }
+  for (int i = 0; i < count_; ++i) {
+    if (queue_[(head_ + i) % kCap].ticket != ticket) continue;
+    for (int k = i; k + 1 < count_; ++k) queue_[(head_ + k) % kCap] = queue_[(head_ + k + 1) % kCap];
+    --count_;
+    if (i < urgent_) --urgent_;
+    break;
+  }
+  result_[ticket % kResults] = TxStatus::Failed;
+}
+
 void RadioLink::attempt() {
   attempt_queued_ = radio_.send(reinterpret_cast<const uint8_t*>(&current_.frame), sizeof current_.frame);
 }

@@ -22,6 +22,9 @@ class RadioLink {
   // `urgent` frames go ahead of the others. Returns a ticket (never 0), or 0 when the queue is full.
   uint32_t send(const ReplyFrame& frame, uint32_t retry_window_ms, bool urgent);
   TxStatus status(uint32_t ticket) const;
+  // Stops a frame: dropped from the queue, or no further attempts if in flight (one already on the
+  // air may still land). Its status becomes Failed.
+  void cancel(uint32_t ticket);
   void tick(uint32_t now_ms);
   bool idle() const { return !in_flight_ && count_ == 0; }
   int queued() const { return count_ + (in_flight_ ? 1 : 0); }

@@ -6,7 +6,11 @@
 
 namespace fs::espa {
 
-void ReplayJob::start(const CommandFrame&, uint32_t now_ms) {
+void ReplayJob::start(const CommandFrame& cmd, uint32_t now_ms) {
+  // LISTENING_FROM resumes a download: the station already holds every record before from_seq.
+  from_seq_ = cmd.command == static_cast<uint8_t>(Cmd::ListeningFrom) && cmd.payload.i[0] > 0
+                  ? static_cast<uint32_t>(cmd.payload.i[0])
+                  : 0;
   reader_.rewind();
   ticket_ = 0;
   sending_stop_ = false;
@@ -20,8 +24,12 @@ bool ReplayJob::sendNext(uint32_t now_ms) {
   mission_log::Record r;
   while (reader_.next(r)) {
     if (r.seq > last_seq_) last_seq_ = r.seq;
-    if (r.kind == mission_log::RecordKind::Sample) continue;
-    if (mission_log::formatJson(r, text_, sizeof text_) == 0) continue;
+    if (r.kind == mission_log::RecordKind::Sample || r.seq < from_seq_) continue;
+    if (mission_log::formatJson(r, text_, sizeof text_) == 0) {  // never silently: say which one
+      ctx_.event("LISTENING: record seq %lu (%s) fits no packet, left out", static_cast<unsigned long>(r.seq),
+                 mission_log::kindName(r.kind));
+      continue;
+    }
     ticket_ = ctx_.sendData(text_, kPacketRetryMs);
     last_send_ms_ = now_ms;
     ++sent_;
@@ -47,7 +55,7 @@ bool ReplayJob::tick(uint32_t now_ms) {
   const TxStatus s = ctx_.link.status(ticket_);
   if (s == TxStatus::Pending) return false;
   if (s != TxStatus::Delivered) {
-    ctx_.event("LISTENING aborted: packet %lu not delivered; data kept, send LISTENING again",
+    ctx_.event("LISTENING aborted: packet %lu not delivered; data kept, send LISTENING_FROM <next seq> again",
                static_cast<unsigned long>(sent_));
     return true;
   }
@@ -57,7 +65,13 @@ bool ReplayJob::tick(uint32_t now_ms) {
                  static_cast<unsigned long>(reader_.skipped()));
     }
     ctx_.log.markDownloaded(last_seq_);
-    ctx_.event("LISTENING complete: %lu packet(s), log marked downloaded", static_cast<unsigned long>(sent_));
+    if (from_seq_ > 0) {
+      ctx_.event("LISTENING complete from seq %lu: %lu packet(s), log marked downloaded",
+                 static_cast<unsigned long>(from_seq_), static_cast<unsigned long>(sent_));
+    } else {
+      ctx_.event("LISTENING complete: %lu packet(s), log marked downloaded",
+                 static_cast<unsigned long>(sent_));
+    }
     return true;
   }
   waiting_gap_ = true;

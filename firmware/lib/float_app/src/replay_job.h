@@ -2,7 +2,9 @@
 // 1 Hz samples stay in the CSV), then STOP_DATA. Each packet is retried for up to 300 ms and the
 // next one waits for its delivery; a packet that cannot be delivered ends the replay without
 // STOP_DATA, logged, and has-data stays set. Only a complete replay whose STOP_DATA was delivered
-// marks the log downloaded.
+// marks the log downloaded. LISTENING_FROM from_seq replays only the records with seq >= from_seq (the
+// station resumes a download from the last record it holds); its complete replay marks the log
+// downloaded too, since the station holds the rest.
 #pragma once
 
 #include "context.h"
@@ -29,6 +31,7 @@ class ReplayJob final : public Job {
   uint32_t ticket_ = 0;
   bool sending_stop_ = false;
   uint32_t last_seq_ = 0;
+  uint32_t from_seq_ = 0;  // 0 = the whole log
   uint32_t sent_ = 0;
   uint32_t last_send_ms_ = 0;
   bool waiting_gap_ = false;

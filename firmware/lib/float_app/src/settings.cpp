@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "config.h"
+#include "protocol/safe_text.h"
 
 namespace fs::espa {
 namespace {
@@ -56,7 +57,11 @@ void Settings::load(hal::KeyValueStore& kv) {
   }
   char c[sizeof company] = {};
   const size_t n = kv.get(kCompanyKey, c, sizeof c - 1);
-  if (n > 0 && n < sizeof company) {
+  // Stored by an older firmware that did not check the charset: such a name would break every
+  // packet that carries it, so the default stays.
+  bool company_ok = n > 0 && n < sizeof company;
+  for (size_t i = 0; company_ok && i < n; ++i) company_ok = protocol::isTextParamChar(c[i]);
+  if (company_ok) {
     c[n] = '\0';
     std::snprintf(company, sizeof company, "%s", c);
   }

@@ -7,7 +7,8 @@ namespace fs::mission_log {
 namespace {
 
 constexpr const char* kStateKey = "log_state";
-constexpr uint32_t kStateMagic = 0x4D4C4731;  // "MLG1"
+constexpr uint32_t kStateMagic = 0x4D4C4731;    // "MLG1"
+constexpr const char* kTornSeal = "~torn\r\n";  // '~' is no hex digit: the CRC check rejects the row
 
 struct PersistedState {
   uint32_t magic;
@@ -50,13 +51,15 @@ void MissionLog::begin() {
     mission_ = s.mission;
   }
   scan();
-  // A power loss mid-write leaves a row without its line ending: close it so the next append
-  // starts a clean row (the fragment is skipped on replay by its missing CRC).
+  // A power loss mid-write leaves a row without its line ending. It was skipped by the scan, so it
+  // must stay skipped: a bare "\r\n" would revive a row that lacked only that (and its seq would be
+  // reused by the next append). The seal puts a non-hex character into its CRC field, which no
+  // replay accepts, then closes the line so the next append starts a clean row.
   const long size = files_.size(path_);
   if (size > 0) {
     char last = '\n';
     files_.read(path_, static_cast<size_t>(size - 1), &last, 1);
-    if (last != '\n') files_.append(path_, "\r\n", 2);
+    if (last != '\n') files_.append(path_, kTornSeal, std::strlen(kTornSeal));
   }
 }
 

@@ -24,10 +24,29 @@ double finite(float v) {
   return std::isfinite(v) ? static_cast<double>(v) : 0.0;
 }
 
-bool parseFloat(const char* s, float& out) {
+// What a column can hold (record.h): wide margins around anything the float measures, tight
+// enough that every row fits kMaxRowLen and every replay packet fits a frame.
+struct Limit {
+  double lo, hi;
+};
+constexpr Limit kTimeLimit{0.0, kMaxTimeS};
+constexpr Limit kPressureLimit{kMinPressureKpa, kMaxPressureKpa};
+constexpr Limit kDepthLimit{-kMaxAbsDepthM, kMaxAbsDepthM};
+constexpr Limit kSyringeLimit{-kMaxAbsSyringeU, kMaxAbsSyringeU};
+
+// The value as written: finite (NaN is stored as 0) and clamped to its column, so the reader
+// never rejects a row the writer produced.
+double stored(float v, Limit limit) {
+  const double d = finite(v);
+  return d < limit.lo ? limit.lo : (d > limit.hi ? limit.hi : d);
+}
+
+// A value outside its column (1e39 would be read as infinity, 3.9e37 s fits no packet) can only
+// come from damage: the row is rejected, and counted as unreadable by the replay.
+bool parseFloat(const char* s, Limit limit, float& out) {
   char* end = nullptr;
   const double v = std::strtod(s, &end);
-  if (end == s || *end != '\0' || !std::isfinite(v)) return false;
+  if (end == s || *end != '\0' || !std::isfinite(v) || v < limit.lo || v > limit.hi) return false;
   out = static_cast<float>(v);
   return true;
 }
@@ -84,12 +103,14 @@ uint16_t crc16(const char* data, size_t len) {
 }
 
 size_t formatCsvRow(const Record& r, char* buf, size_t cap) {
-  const int n = std::snprintf(buf, cap, "%s,%u,%.2f,%.2f,%.2f,%s,%.2f,%lu,%.4f,%u,%s,%.2f,%.2f,%llu,",
-                              r.company, static_cast<unsigned>(r.profile_id), finite(r.time_s),
-                              finite(r.pressure_kpa), finite(r.depth_m), r.phase, finite(r.sensor_depth_m),
-                              static_cast<unsigned long>(r.seq), finite(r.syringe_u),
-                              static_cast<unsigned>(r.mission), kindName(r.kind), finite(r.depth_top_m),
-                              finite(r.depth_bottom_m), static_cast<unsigned long long>(r.utc_ms));
+  const int n =
+      std::snprintf(buf, cap, "%s,%u,%.2f,%.2f,%.2f,%s,%.2f,%lu,%.4f,%u,%s,%.2f,%.2f,%llu,", r.company,
+                    static_cast<unsigned>(r.profile_id), stored(r.time_s, kTimeLimit),
+                    stored(r.pressure_kpa, kPressureLimit), stored(r.depth_m, kDepthLimit), r.phase,
+                    stored(r.sensor_depth_m, kDepthLimit), static_cast<unsigned long>(r.seq),
+                    stored(r.syringe_u, kSyringeLimit), static_cast<unsigned>(r.mission), kindName(r.kind),
+                    stored(r.depth_top_m, kDepthLimit), stored(r.depth_bottom_m, kDepthLimit),
+                    static_cast<unsigned long long>(r.utc_ms));
   if (n <= 0 || static_cast<size_t>(n) + 7 > cap) return 0;
   const uint16_t crc = crc16(buf, static_cast<size_t>(n));
   const int m = std::snprintf(buf + n, cap - static_cast<size_t>(n), "%04X\r\n", static_cast<unsigned>(crc));
@@ -126,14 +147,15 @@ bool parseCsvRow(const char* line, size_t len, Record& out) {
   setCompany(r, fields[0]);
   if (!parseUnsigned(fields[1], 65535, u)) return false;
   r.profile_id = static_cast<uint16_t>(u);
-  if (!parseFloat(fields[2], r.time_s) || !parseFloat(fields[3], r.pressure_kpa) ||
-      !parseFloat(fields[4], r.depth_m))
+  if (!parseFloat(fields[2], kTimeLimit, r.time_s) ||
+      !parseFloat(fields[3], kPressureLimit, r.pressure_kpa) ||
+      !parseFloat(fields[4], kDepthLimit, r.depth_m))
     return false;
   setPhase(r, fields[5]);
-  if (!parseFloat(fields[6], r.sensor_depth_m)) return false;
+  if (!parseFloat(fields[6], kDepthLimit, r.sensor_depth_m)) return false;
   if (!parseUnsigned(fields[7], 0xFFFFFFFFu, u)) return false;
   r.seq = static_cast<uint32_t>(u);
-  if (!parseFloat(fields[8], r.syringe_u)) return false;
+  if (!parseFloat(fields[8], kSyringeLimit, r.syringe_u)) return false;
   if (!parseUnsigned(fields[9], 65535, u)) return false;
   r.mission = static_cast<uint16_t>(u);
   bool kind_ok = false;
@@ -144,7 +166,9 @@ bool parseCsvRow(const char* line, size_t len, Record& out) {
     }
   }
   if (!kind_ok) return false;
-  if (!parseFloat(fields[11], r.depth_top_m) || !parseFloat(fields[12], r.depth_bottom_m)) return false;
+  if (!parseFloat(fields[11], kDepthLimit, r.depth_top_m) ||
+      !parseFloat(fields[12], kDepthLimit, r.depth_bottom_m))
+    return false;
   if (!parseUnsigned(fields[13], UINT64_MAX, u)) return false;
   r.utc_ms = u;
   out = r;
@@ -153,7 +177,8 @@ bool parseCsvRow(const char* line, size_t len, Record& out) {
 
 namespace {
 
-int formatJsonWith(const Record& r, const char* phase, bool with_utc, bool with_ref, char* buf, size_t cap) {
+int formatJsonWith(const Record& r, const char* phase, bool with_utc, bool with_ref, bool with_diag,
+                   char* buf, size_t cap) {
   char utc[32] = "";
   if (with_utc && r.utc_ms != 0) {
     std::snprintf(utc, sizeof utc, ",\"utc_ms\":%llu", static_cast<unsigned long long>(r.utc_ms));
@@ -162,32 +187,40 @@ int formatJsonWith(const Record& r, const char* phase, bool with_utc, bool with_
   if (with_ref) {
     std::snprintf(ref, sizeof ref, ",\"ref\":\"%s\"", r.depth_m == r.depth_bottom_m ? "bottom" : "top");
   }
-  return std::snprintf(buf, cap,
-                       "{\"company_number\":\"%s\",\"profile_id\":%u,\"time_s\":%.2f,\"pressure_kpa\":%.2f,"
-                       "\"depth_m\":%.2f,\"phase\":\"%s\",\"sensor_depth_m\":%.2f,\"syringe_u\":%.4f,"
-                       "\"seq\":%lu,\"kind\":\"%s\"%s,\"depth_top_m\":%.2f,\"depth_bottom_m\":%.2f%s}",
-                       r.company, static_cast<unsigned>(r.profile_id), finite(r.time_s),
-                       finite(r.pressure_kpa), finite(r.depth_m), phase, finite(r.sensor_depth_m),
-                       finite(r.syringe_u), static_cast<unsigned long>(r.seq), kindName(r.kind), ref,
-                       finite(r.depth_top_m), finite(r.depth_bottom_m), utc);
+  char diag[64] = "";
+  if (with_diag) {
+    std::snprintf(diag, sizeof diag, ",\"sensor_depth_m\":%.2f,\"syringe_u\":%.4f", finite(r.sensor_depth_m),
+                  finite(r.syringe_u));
+  }
+  return std::snprintf(
+      buf, cap,
+      "{\"company_number\":\"%s\",\"profile_id\":%u,\"time_s\":%.2f,\"pressure_kpa\":%.2f,"
+      "\"depth_m\":%.2f,\"phase\":\"%s\"%s,\"seq\":%lu,\"kind\":\"%s\"%s,\"depth_top_m\":%.2f,"
+      "\"depth_bottom_m\":%.2f%s}",
+      r.company, static_cast<unsigned>(r.profile_id), finite(r.time_s), finite(r.pressure_kpa),
+      finite(r.depth_m), phase, diag, static_cast<unsigned long>(r.seq), kindName(r.kind), ref,
+      finite(r.depth_top_m), finite(r.depth_bottom_m), utc);
 }
 
 }  // namespace
 
 size_t formatJson(const Record& r, char* buf, size_t cap) {
   // Fallbacks, least useful first: utc_ms (the pre-descent packet has it), ref (derivable from the
-  // explicit top/bottom depths), then the phase's tail.
-  int n = formatJsonWith(r, r.phase, true, true, buf, cap);
+  // explicit top/bottom depths), then the phase's tail; last, for values near their column limits,
+  // the diagnostics (sensor_depth_m, syringe_u) with the phase's tail again.
+  int n = formatJsonWith(r, r.phase, true, true, true, buf, cap);
   if (n >= 0 && static_cast<size_t>(n) < cap) return static_cast<size_t>(n);
-  n = formatJsonWith(r, r.phase, false, true, buf, cap);
+  n = formatJsonWith(r, r.phase, false, true, true, buf, cap);
   if (n >= 0 && static_cast<size_t>(n) < cap) return static_cast<size_t>(n);
-  char phase[sizeof r.phase];
-  std::snprintf(phase, sizeof phase, "%s", r.phase);
-  for (size_t len = std::strlen(phase);; --len) {
-    phase[len] = '\0';
-    n = formatJsonWith(r, phase, false, false, buf, cap);
-    if (n >= 0 && static_cast<size_t>(n) < cap) return static_cast<size_t>(n);
-    if (len == 0) break;
+  for (const bool with_diag : {true, false}) {
+    char phase[sizeof r.phase];
+    std::snprintf(phase, sizeof phase, "%s", r.phase);
+    for (size_t len = std::strlen(phase);; --len) {
+      phase[len] = '\0';
+      n = formatJsonWith(r, phase, false, false, with_diag, buf, cap);
+      if (n >= 0 && static_cast<size_t>(n) < cap) return static_cast<size_t>(n);
+      if (len == 0) break;
+    }
   }
   if (cap > 0) buf[0] = '\0';
   return 0;

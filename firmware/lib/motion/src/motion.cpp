@@ -160,9 +160,17 @@ bool Motion::moveToU(float u) {
   return true;
 }
 
+int32_t Motion::relativeTarget(int32_t steps) const {
+  // 64-bit: position + any i32 would overflow (and, wrapped, reverse the move into the back stop).
+  const int64_t want = static_cast<int64_t>(stepper_.position()) + steps;
+  const int64_t lo = config::MOTOR_INVERT_LOGICAL ? -int64_t{config::MOTOR_MAX_STEPS} : 0;
+  const int64_t hi = config::MOTOR_INVERT_LOGICAL ? 0 : int64_t{config::MOTOR_MAX_STEPS};
+  return static_cast<int32_t>(want < lo ? lo : (want > hi ? hi : want));
+}
+
 bool Motion::moveRelative(int32_t steps, uint32_t speed_hz) {
   if (!motionAllowed()) return false;
-  int32_t target = stepper_.position() + steps;
+  const int32_t target = relativeTarget(steps);
   if (extend_blocked_ && (target - extend_block_pos_) * extendSign() > 0) return false;
   stepper_.setSpeedHz(speed_hz);
   stepper_.setAcceleration(speed_hz);

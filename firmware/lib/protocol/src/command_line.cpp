@@ -10,6 +10,7 @@
 #include <cstring>
 
 #include "protocol/params.h"
+#include "protocol/safe_text.h"
 
 namespace fs::protocol {
 namespace {
@@ -79,11 +80,33 @@ void typeRange(ParamKind kind, double& lo, double& hi) {
   }
 }
 
+// strchr also finds the terminator, so NUL is excluded explicitly.
 bool allOf(const Token& t, const char* allowed) {
   for (size_t i = 0; i < t.n; ++i) {
-    if (std::strchr(allowed, t.p[i]) == nullptr) return false;
+    if (t.p[i] == '\0' || std::strchr(allowed, t.p[i]) == nullptr) return false;
   }
   return t.n > 0;
+}
+
+bool allTextChars(const Token& t) {
+  for (size_t i = 0; i < t.n; ++i) {
+    if (!isTextParamChar(t.p[i])) return false;
+  }
+  return t.n > 0;
+}
+
+// Separators and line endings are the only control characters a line may hold: anything else
+// (NUL from a USB plug/unplug, ESC, DEL...) would pass into a token or an echoed error.
+bool findControlChar(const char* line, size_t len, size_t& at) {
+  for (size_t i = 0; i < len; ++i) {
+    const char c = line[i];
+    if (c == '\t' || c == '\r' || c == '\n') continue;
+    if (isControlChar(c)) {
+      at = i;
+      return true;
+    }
+  }
+  return false;
 }
 
 // Parses one parameter token into the frame; on failure writes the reason into `err`.
@@ -95,13 +118,13 @@ bool parseParam(const CommandSpec& spec, const ParamSpec& param, const Token& t,
   tok[n] = '\0';
 
   if (param.kind == ParamKind::Text) {
-    const bool charset_ok = allOf(t, "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_-");
+    const bool charset_ok = allTextChars(t);
     if (!charset_ok || static_cast<double>(t.n) < param.min || static_cast<double>(t.n) > param.max) {
       char lo[32], hi[32];
       formatNumber(param.min, lo, sizeof lo);
       formatNumber(param.max, hi, sizeof hi);
-      std::snprintf(err, cap, "%s %s: \"%s\" must be %s..%s characters of A-Z a-z 0-9 _ -", spec.name,
-                    param.name, tok, lo, hi);
+      std::snprintf(err, cap, "%s %s: \"%s\" must be %s..%s characters of %s", spec.name, param.name, tok, lo,
+                    hi, kTextCharsetText);
       return false;
     }
     setTextParam(frame, param, t.p, t.n);
@@ -171,6 +194,15 @@ ParsedLine parseCommandLine(const char* line, size_t len) {
   ParsedLine r;
   if (len > kMaxLineLen) {
     std::snprintf(r.error, sizeof r.error, "line too long (%zu characters, max %zu)", len, kMaxLineLen);
+    return error(r);
+  }
+  size_t bad = 0;
+  if (findControlChar(line, len, bad)) {
+    std::snprintf(
+        r.error, sizeof r.error,
+        "control character 0x%02X at column %zu (valid: printable characters, tokens separated by spaces "
+        "or tabs)",
+        static_cast<unsigned>(static_cast<unsigned char>(line[bad])), bad + 1);
     return error(r);
   }
   Token tokens[kMaxTokens];

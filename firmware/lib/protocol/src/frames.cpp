@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "protocol/safe_text.h"
+
 namespace fs::protocol {
 
 ReplyFrame makeReply(ReplyKind kind, uint16_t seq, uint16_t battery_mv, uint8_t flags, const char* text) {
@@ -15,6 +17,7 @@ ReplyFrame makeReply(ReplyKind kind, uint16_t seq, uint16_t battery_mv, uint8_t 
   if (text != nullptr) {
     const size_t n = std::strlen(text);
     std::memcpy(f.text, text, n < kReplyTextLen - 1 ? n : kReplyTextLen - 1);
+    replaceControlChars(f.text);  // one frame = one line at the station, whatever was echoed into it
   }
   return f;
 }

@@ -7,11 +7,15 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "protocol/safe_text.h"
+
 namespace fs::protocol {
 namespace {
 
 constexpr size_t kPayloadBytes = sizeof(CommandFrame::payload);
-constexpr size_t kTextCap = sizeof(CommandFrame::payload.text);
+// A text parameter fills one 16-byte slot (15 characters + NUL), so numbers can follow it in the
+// same payload (CASCADE_SET name value: text in slot 0, the f32 at f[4]).
+constexpr size_t kTextCap = 16;
 
 template <typename T>
 T load(const CommandFrame& frame, const ParamSpec& param) {
@@ -60,7 +64,7 @@ double paramValue(const CommandFrame& frame, const ParamSpec& param) {
     case ParamKind::U64:
       return static_cast<double>(load<uint64_t>(frame, param));
     case ParamKind::Text: {
-      const char* text = frame.payload.text;
+      const char* text = frame.payload.text + param.slot * kTextCap;
       size_t n = 0;
       while (n < kTextCap && text[n] != '\0') ++n;
       return static_cast<double>(n);
@@ -74,8 +78,9 @@ void paramText(const CommandFrame& frame, const ParamSpec& param, char* out, siz
   out[0] = '\0';
   if (param.kind != ParamKind::Text) return;
   size_t n = 0;
-  while (n + 1 < cap && n < kTextCap && frame.payload.text[n] != '\0') {
-    out[n] = frame.payload.text[n];
+  const char* text = frame.payload.text + param.slot * kTextCap;
+  while (n + 1 < cap && n < kTextCap && text[n] != '\0') {
+    out[n] = text[n];
     ++n;
   }
   out[n] = '\0';
@@ -102,9 +107,10 @@ void setParam(CommandFrame& frame, const ParamSpec& param, double value) {
 
 void setTextParam(CommandFrame& frame, const ParamSpec& param, const char* text, size_t len) {
   if (param.kind != ParamKind::Text) return;
-  std::memset(frame.payload.text, 0, kTextCap);
+  char* slot = frame.payload.text + param.slot * kTextCap;
+  std::memset(slot, 0, kTextCap);
   if (len > kTextCap - 1) len = kTextCap - 1;
-  std::memcpy(frame.payload.text, text, len);
+  std::memcpy(slot, text, len);
 }
 
 void formatNumber(double value, char* out, size_t cap) {
@@ -129,6 +135,29 @@ void formatFloat(float value, char* out, size_t cap) {
   }
 }
 
+namespace {
+
+// ESPB's parser only sends A-Z a-z 0-9 _ -, but a frame need not come from ESPB: anything else would
+// be persisted, then echoed into log lines and JSON. The offending byte is named, never echoed.
+bool checkTextChars(const CommandFrame& frame, const CommandSpec& spec, const ParamSpec& param, char* err,
+                    size_t cap) {
+  const char* text = frame.payload.text;
+  for (size_t i = 0; i < kTextCap && text[i] != '\0'; ++i) {
+    if (isTextParamChar(text[i])) continue;
+    char lo[32], hi[32];
+    formatNumber(param.min, lo, sizeof lo);
+    formatNumber(param.max, hi, sizeof hi);
+    std::snprintf(err, cap,
+                  "%s %s: byte 0x%02X at position %zu is not allowed (valid: %s..%s characters of %s)",
+                  spec.name, param.name, static_cast<unsigned>(static_cast<unsigned char>(text[i])), i + 1,
+                  lo, hi, kTextCharsetText);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool checkParamRanges(const CommandFrame& frame, const CommandSpec& spec, char* err, size_t cap) {
   for (uint8_t i = 0; i < spec.param_count; ++i) {
     const ParamSpec& param = spec.params[i];
@@ -137,6 +166,7 @@ bool checkParamRanges(const CommandFrame& frame, const CommandSpec& spec, char* 
     const bool is_float = param.kind == ParamKind::F32;
     const double lo = is_float ? static_cast<double>(static_cast<float>(param.min)) : param.min;
     const double hi = is_float ? static_cast<double>(static_cast<float>(param.max)) : param.max;
+    if (param.kind == ParamKind::Text && !checkTextChars(frame, spec, param, err, cap)) return false;
     if (std::isfinite(value) && value >= lo && value <= hi) continue;
     char v[32], a[32], b[32];
     if (is_float) {

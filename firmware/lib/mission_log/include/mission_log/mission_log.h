@@ -22,7 +22,8 @@ class MissionLog {
   MissionLog(hal::FileStore& files, hal::KeyValueStore& settings, const char* path);
 
   // Scans the file (last seq, torn tail) and loads the confirmed-download mark. A torn last row is
-  // closed with a line ending so later appends stay whole.
+  // sealed ("~torn\r\n": it stays unreadable, so it is never replayed and its seq never counted) so
+  // later appends stay whole.
   void begin();
 
   // Starts a mission: rotates a fully downloaded file away, writes the header when the file is new,

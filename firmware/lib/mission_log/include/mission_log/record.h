@@ -11,6 +11,8 @@
 // kind        pre_descent | judge (the 5-s packets) | sample (1 Hz) | event (phase outcomes, stops)
 // utc_ms      unix time in ms when TIME_SYNC was received, else 0
 // crc         CRC-16/CCITT-FALSE (hex) of the row text before it: torn or damaged rows are skipped
+// Column limits (below): the writer stores NaN as 0 and clamps to them; the reader rejects a row
+// with a value outside them (damaged), so no stored value is read back as infinity or fits no packet.
 #pragma once
 
 #include <cstddef>
@@ -42,6 +44,12 @@ inline constexpr const char* kCsvHeader =
     "depth_top_m,depth_bottom_m,utc_ms,crc\r\n";
 inline constexpr size_t kMaxRowLen = 200;
 
+inline constexpr double kMaxTimeS = 1e7;  // time_s in [0, 1e7] (the ms clock wraps at 4.3e6 s)
+inline constexpr double kMinPressureKpa = -1e4;
+inline constexpr double kMaxPressureKpa = 1e5;
+inline constexpr double kMaxAbsDepthM = 1e4;   // depth_m, sensor_depth_m, depth_top_m, depth_bottom_m
+inline constexpr double kMaxAbsSyringeU = 10;  // syringe_u (0..1 in the travel)
+
 const char* kindName(RecordKind kind);
 
 // Copies `text` into the record's phase, replacing any character outside [a-z0-9_:.=+-] by '_'.
@@ -55,7 +63,8 @@ size_t formatCsvRow(const Record& r, char* buf, size_t cap);
 bool parseCsvRow(const char* line, size_t len, Record& out);
 // The replay JSON packet: the CSV's fields plus "ref" (the frame of depth_m: "bottom" or "top"), at most
 // cap-1 characters: utc_ms is left out and then the phase shortened when the packet would not fit a
-// ReplyFrame. Returns its length.
+// ReplyFrame (and, for values near their limits, sensor_depth_m and syringe_u). Returns its length
+// (0: it fits no frame of `cap`; a parsed row always fits kReplyTextLen).
 size_t formatJson(const Record& r, char* buf, size_t cap);
 
 uint16_t crc16(const char* data, size_t len);

@@ -46,7 +46,10 @@ class Motion {
 
   // Guarded moves; false when refused (not homed, latched, or beyond the extension block).
   bool moveToU(float u);
+  // Relative moves are clamped to the mechanical travel [0, MOTOR_MAX_STEPS] (negated when
+  // MOTOR_INVERT_LOGICAL): relativeTarget() is where moveRelative(steps) will go.
   bool moveRelative(int32_t steps, uint32_t speed_hz);
+  int32_t relativeTarget(int32_t steps) const;
   void useMissionSpeed();
   void stop();                             // clean stop, outputs off
   void emergencyStop(const char* reason);  // latch + stop + outputs off

@@ -26,7 +26,8 @@ struct ParsedLine {
 // spaces or tabs; the first token is the command name (exact, case-sensitive); the parameter count
 // must match the table; every number must be consumed whole and be finite; u16/i32/u64 are
 // integers within their type's range; text tokens are 1..15 of A-Z a-z 0-9 _ -; STATUS takes no
-// tokens; a line longer than kMaxLineLen characters is rejected.
+// tokens; a line longer than kMaxLineLen characters is rejected, and so is a line holding a control
+// character other than tab, CR or LF (NUL, ESC, DEL...).
 ParsedLine parseCommandLine(const char* line, size_t len);
 
 // "STATUS" is ESPB's own command, answered locally from its cache.

@@ -8,7 +8,8 @@
 
 namespace fs::protocol {
 
-// A reply frame with `text` copied (cut to kReplyTextLen - 1 characters) and NUL-padded.
+// A reply frame with `text` copied (cut to kReplyTextLen - 1 characters, control characters
+// replaced by '?') and NUL-padded.
 ReplyFrame makeReply(ReplyKind kind, uint16_t seq, uint16_t battery_mv, uint8_t flags, const char* text);
 
 // The all-zero command-0 probe that ESPB's STATUS sends to test the link.

@@ -21,8 +21,8 @@ void paramText(const CommandFrame& frame, const ParamSpec& param, char* out, siz
 void setParam(CommandFrame& frame, const ParamSpec& param, double value);
 void setTextParam(CommandFrame& frame, const ParamSpec& param, const char* text, size_t len);
 
-// True when every parameter lies inside the table's [min, max]. Otherwise false and `err` holds
-// e.g. "SYRINGE_SET u=1.5 outside [0, 1]".
+// True when every parameter lies inside the table's [min, max] and every text parameter is made
+// of A-Z a-z 0-9 _ - only. Otherwise false and `err` holds e.g. "SYRINGE_SET u=1.5 outside [0, 1]".
 bool checkParamRanges(const CommandFrame& frame, const CommandSpec& spec, char* err, size_t cap);
 
 // Shortest decimal form that reads back to the same double ("0.05", "1.5", "65535").
