@@ -1,0 +1,62 @@
+"""The station drives a float-sim it did not start, exactly as a real ESPB: over the pty that
+float-sim prints (a serial device path) and over its TCP socket (a pyserial socket:// URL)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+from harness import run_station
+from sim_harness import SIM, SIM_SPEED, needs_sim
+
+from float_station.settings import Settings
+
+pytestmark = [needs_sim, pytest.mark.sim]
+
+
+@pytest.fixture
+def external_sim(tmp_path: Path) -> Iterator[dict]:
+    proc = subprocess.Popen(
+        [
+            str(SIM),
+            "--speed",
+            str(SIM_SPEED),
+            "--tcp-port",
+            "0",
+            "--data-dir",
+            str(tmp_path / "sim"),
+            "--exit-with-parent",
+            "--quiet",
+        ],
+        stdout=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        assert proc.stdout is not None
+        ready = json.loads(proc.stdout.readline())
+        assert ready["event"] == "ready"
+        yield ready
+    finally:
+        proc.terminate()
+        proc.wait(timeout=10)
+
+
+@pytest.mark.parametrize("via", ["pty", "tcp"])
+def test_go_through_an_external_float_sim(external_sim: dict, tmp_path: Path, via: str) -> None:
+    port = external_sim["pty"] if via == "pty" else f"socket://127.0.0.1:{external_sim['tcp_port']}"
+    settings = Settings(port=port, db_path=tmp_path / "station.sqlite3", status_poll_s=0.5)
+    with run_station(settings) as st:
+        body = st.wait_status(
+            lambda b: (
+                b["serial"]["connected"]
+                and (b["bridge"] or {}).get("state") in ("CONNECTED", "CONNECTED_W_DATA")
+            ),
+            timeout=30,
+        )
+        assert body["serial"]["port"] == port
+        r = st.http.post("/commands/GO")
+        assert r.status_code == 200, r.text
+        assert r.json()["ack"] == "GO_RECVD"
