@@ -97,6 +97,12 @@ bench-sim: build
 	mkdir -p bench/out
 	$(PY) bench/sim_bench.py --json bench/out/sim.json
 
+# The fault matrix: link loss, bursts, serial and ESPA faults -> table + bench/out/faults.json
+# (a shortened run is part of `make test` through tests/faults).
+faults: build venv
+	mkdir -p bench/out
+	$(PY) bench/faults.py --json bench/out/faults.json
+
 # libFuzzer, 1e6 executions per target (a short seeded pass of each runs in `make test`).
 fuzz: build
 	mkdir -p bench/out

@@ -4,6 +4,7 @@
 # Arduino core generation, so both ESP-NOW callback signatures (and the LEDC API change) are checked:
 #   esp32check_core2: arduino-esp32 2.0.17 / IDF 4.4 (espressif32@6.13.0, what platformio.ini builds)
 #   esp32check_core3: arduino-esp32 3.3.x  / IDF 5.5 (pioarduino 55.03.x), with OTA credentials set
+#                     and an ESP-NOW encryption key
 #   esp32check_pool:  ESPA's main with -DPOOL_TEST_PROFILE (the espA_pool env), core 2.0.17
 set(FW ${CMAKE_CURRENT_SOURCE_DIR}/..)
 file(GLOB ESP32_ADAPTER_SOURCES CONFIGURE_DEPENDS ${FW}/lib/esp32/src/*.cpp)
@@ -26,7 +27,8 @@ endfunction()
 add_esp32_check(esp32check_core2 4 4 ${ESP32_ADAPTER_SOURCES} ${ESP32_MAINS})
 add_esp32_check(esp32check_core3 5 5 ${ESP32_ADAPTER_SOURCES} ${ESP32_MAINS})
 target_compile_definitions(esp32check_core3 PRIVATE
-  [[FLOAT_AP_SSID="FloatCheck"]] [[FLOAT_AP_PASSWORD="check-only-not-a-secret"]])
+  [[FLOAT_AP_SSID="FloatCheck"]] [[FLOAT_AP_PASSWORD="check-only-not-a-secret"]]
+  [[FS_ESPNOW_LMK="check-only-key16"]])  # compiles the encrypted-peer branch too
 add_esp32_check(esp32check_pool 4 4 ${FW}/src/espA/main.cpp)
 target_compile_definitions(esp32check_pool PRIVATE POOL_TEST_PROFILE)
 

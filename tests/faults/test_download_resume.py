@@ -1,0 +1,109 @@
+"""LISTENING survives drops, end to end: the real station downloads from the real float-sim while the
+radio drops every few seconds; each cut replay resumes with LISTENING_FROM <last seq held + 1> and the
+stored mission holds every record of the float's flash log exactly once."""
+
+from __future__ import annotations
+
+import csv
+import json
+import socket
+import subprocess
+import threading
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import httpx
+import pytest
+import uvicorn
+
+from float_station.app import create_app
+from float_station.settings import Settings
+
+ROOT = Path(__file__).resolve().parents[2]
+SIM = ROOT / "build" / "float-sim"
+SPEED = 40
+# Radio drops of 0.5 s (longer than ESPA's 300 ms packet retry) every 1.5 s of simulated time, from
+# about when the float is back at the surface until long after any download: a whole replay (57
+# packets, ~1.2 s) never fits between two drops, so only resuming can complete the log.
+DROPS = [f"link_drop@{t:.1f}:0.5" for t in (300 + 1.5 * k for k in range(600))]
+
+pytestmark = [pytest.mark.sim, pytest.mark.timeout(120)]
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture
+def rig(tmp_path: Path) -> Iterator[tuple[str, Path]]:
+    if not SIM.exists():
+        pytest.skip("build/float-sim not built (make build)")
+    data = tmp_path / "sim"
+    args = [str(SIM), "--speed", str(SPEED), "--quiet", "--data-dir", str(data)]
+    for d in DROPS:
+        args += ["--fault", d]
+    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    assert proc.stdout is not None
+    ready = json.loads(proc.stdout.readline())
+    settings = Settings(
+        port=f"socket://127.0.0.1:{ready['tcp_port']}",
+        db_path=tmp_path / "station.sqlite3",
+        http_port=_free_port(),
+        status_poll_s=0.5,
+    )
+    server = uvicorn.Server(
+        uvicorn.Config(create_app(settings), host="127.0.0.1", port=settings.http_port, log_level="warning")
+    )
+    thread = threading.Thread(target=server.run, daemon=True)
+    thread.start()
+    while not server.started:
+        time.sleep(0.02)
+    try:
+        yield f"http://127.0.0.1:{settings.http_port}/api/v1", data
+    finally:
+        server.should_exit = True
+        thread.join(timeout=15)
+        proc.terminate()
+        proc.wait(timeout=10)
+
+
+def _wait_state(api: str, prefix: str, timeout_s: float) -> None:
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        bridge = httpx.get(api + "/status", timeout=5).json().get("bridge") or {}
+        if str(bridge.get("state", "")).startswith(prefix):
+            return
+        time.sleep(0.1)
+    raise AssertionError(f"the float never reported {prefix}")
+
+
+def _flash_seqs(data: Path) -> set[int]:
+    with (data / "flash" / "mission" / "current_profile.csv").open(newline="") as f:
+        return {int(r["seq"]) for r in csv.DictReader(f) if r["kind"] in ("pre_descent", "judge", "event")}
+
+
+def test_a_download_cut_by_radio_drops_resumes_until_the_log_is_complete(rig: tuple[str, Path]) -> None:
+    api, data = rig
+    _wait_state(api, "CONNECTED", 30)
+    go = httpx.post(api + "/commands/GO", timeout=10)
+    assert go.status_code == 200, go.text
+    _wait_state(api, "CONNECTED_W_DATA", 60)  # the mission is flown, the float back at the surface
+
+    r = httpx.post(api + "/missions/download", params={"timeout_s": 90}, timeout=100)
+    assert r.status_code == 200, r.text
+    mission = r.json()
+    assert mission["complete"] is True, mission
+    assert mission["attempts"] >= 2, "the drops should have cut at least one replay"
+
+    records = httpx.get(api + f"/missions/{mission['id']}", timeout=10).json()["records"]
+    seqs = [rec["packet"]["seq"] for rec in records]
+    assert len(seqs) == len(set(seqs)), "a record stored twice"
+    assert set(seqs) == _flash_seqs(data), "every replayable flash row, none missing"
+    sent, after = [], 0
+    while page := httpx.get(api + "/journal", params={"after_id": after, "limit": 5000}, timeout=10).json():
+        sent += [e["text"] for e in page if e["direction"] != "rx"]
+        after = page[-1]["id"]
+    assert any(t.startswith("LISTENING_FROM ") for t in sent), "resumed by record range"

@@ -1,0 +1,202 @@
+"""Issue 8 item 6 on the real station (FastAPI + uvicorn) and the real float-sim: loopback by default,
+watch-only for other computers without a control token, the token on REST, the WebSocket open for
+watching, no cross-origin commands, CORS closed, and formula-safe CSV exports."""
+
+from __future__ import annotations
+
+import asyncio
+import csv
+import io
+import json
+import socket
+import subprocess
+import threading
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+import httpx
+import pytest
+import uvicorn
+import websockets
+
+from float_station.app import create_app
+from float_station.cli import _parser as build_parser
+from float_station.export import mission_csv
+from float_station.settings import Settings
+
+ROOT = Path(__file__).resolve().parents[2]
+SIM = ROOT / "build" / "float-sim"
+TOKEN = "t0k3n-for-tests"
+
+
+def _lan_address() -> str | None:
+    """An address of this computer that is not loopback (clients from it are 'other computers')."""
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        try:
+            s.connect(("192.0.2.1", 9))  # no packet is sent: this only picks the outgoing interface
+            addr = s.getsockname()[0]
+        except OSError:
+            return None
+    return None if addr.startswith("127.") else addr
+
+
+LAN = _lan_address()
+needs_lan = pytest.mark.skipif(LAN is None, reason="no non-loopback IPv4 address on this machine")
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def sim() -> Iterator[int]:
+    if not SIM.exists():
+        pytest.skip("build/float-sim not built (make build)")
+    proc = subprocess.Popen(
+        [str(SIM), "--speed", "20", "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True
+    )
+    assert proc.stdout is not None
+    ready = json.loads(proc.stdout.readline())
+    yield ready["tcp_port"]
+    proc.terminate()
+    proc.wait(timeout=10)
+
+
+class Served:
+    def __init__(self, settings: Settings) -> None:
+        settings.http_port = _free_port()
+        self.port = settings.http_port
+        self.server = uvicorn.Server(
+            uvicorn.Config(create_app(settings), host="0.0.0.0", port=self.port, log_level="warning")
+        )
+        self.thread = threading.Thread(target=self.server.run, daemon=True)
+        self.thread.start()
+        deadline = time.monotonic() + 20
+        while not self.server.started:
+            assert time.monotonic() < deadline, "station did not start"
+            time.sleep(0.02)
+
+    def url(self, host: str) -> str:
+        return f"http://{host}:{self.port}/api/v1"
+
+    def wait_float_idle(self) -> None:
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:
+            b = httpx.get(self.url("127.0.0.1") + "/status", timeout=5).json().get("bridge") or {}
+            if str(b.get("state", "")).startswith("CONNECTED"):
+                return
+            time.sleep(0.1)
+        raise AssertionError("the float never reported idle")
+
+    def close(self) -> None:
+        self.server.should_exit = True
+        self.thread.join(timeout=15)
+
+
+def _settings(tmp_path: Path, sim_port: int, token: str | None) -> Settings:
+    return Settings(
+        port=f"socket://127.0.0.1:{sim_port}",
+        host="0.0.0.0",
+        db_path=tmp_path / "station.sqlite3",
+        control_token=token,
+        status_poll_s=0.5,
+    )
+
+
+@pytest.fixture
+def open_lan(tmp_path: Path, sim: int) -> Iterator[Served]:
+    s = Served(_settings(tmp_path, sim, token=None))
+    s.wait_float_idle()
+    yield s
+    s.close()
+
+
+@pytest.fixture
+def token_lan(tmp_path: Path, sim: int) -> Iterator[Served]:
+    s = Served(_settings(tmp_path, sim, token=TOKEN))
+    s.wait_float_idle()
+    yield s
+    s.close()
+
+
+def test_the_station_binds_loopback_by_default(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("FLOAT_STATION_TOKEN", raising=False)
+    assert Settings().host == "127.0.0.1" and Settings().control_token is None
+    args = build_parser().parse_args(["serve"])
+    assert args.host == "127.0.0.1" and args.cors_origin == []
+    monkeypatch.setenv("FLOAT_STATION_TOKEN", "from-env")
+    assert Settings().control_token == "from-env"
+
+
+@needs_lan
+def test_without_a_token_other_computers_watch_but_cannot_command(open_lan: Served) -> None:
+    remote = open_lan.url(LAN)
+    assert httpx.get(remote + "/status", timeout=5).status_code == 200
+    assert httpx.get(remote + "/missions", timeout=5).status_code == 200
+    r = httpx.post(remote + "/commands/DEBUG", timeout=10)
+    assert r.status_code == 403 and "watch but not command" in r.json()["detail"]
+    r = httpx.post(remote + "/missions/download", timeout=10)
+    assert r.status_code == 403
+    # the same command from this computer goes through to the float
+    r = httpx.post(open_lan.url("127.0.0.1") + "/commands/DEBUG", timeout=10)
+    assert r.status_code == 200 and r.json()["ack"] == "DEBUG_MODE_RECVD"
+
+
+@needs_lan
+def test_the_websocket_is_open_for_watching_from_other_computers(open_lan: Served) -> None:
+    async def first_event() -> dict:
+        async with websockets.connect(f"ws://{LAN}:{open_lan.port}/api/v1/ws") as ws:
+            return json.loads(await asyncio.wait_for(ws.recv(), 10))
+
+    assert asyncio.run(first_event())["type"] == "snapshot"
+
+
+@needs_lan
+def test_with_a_token_other_computers_command_only_when_they_present_it(token_lan: Served) -> None:
+    remote = token_lan.url(LAN)
+    r = httpx.post(remote + "/commands/DEBUG", timeout=10)
+    assert r.status_code == 401 and "control token" in r.json()["detail"]
+    r = httpx.post(remote + "/commands/DEBUG", headers={"Authorization": "Bearer wrong"}, timeout=10)
+    assert r.status_code == 401 and "wrong control token" in r.json()["detail"]
+    r = httpx.post(remote + "/commands/DEBUG", headers={"Authorization": f"Bearer {TOKEN}"}, timeout=10)
+    assert r.status_code == 200 and r.json()["ack"] == "DEBUG_MODE_RECVD"
+    r = httpx.post(remote + "/commands/DEBUG", headers={"X-Float-Token": TOKEN}, timeout=10)
+    assert r.status_code == 200
+    assert httpx.get(remote + "/status", timeout=5).status_code == 200  # watching needs no token
+
+
+def test_cross_origin_commands_are_refused_and_cors_is_closed(open_lan: Served) -> None:
+    local = open_lan.url("127.0.0.1")
+    evil = {"Origin": "http://evil.example"}
+    r = httpx.post(local + "/commands/DEBUG", headers=evil, timeout=10)
+    assert r.status_code == 403 and "cross-origin" in r.json()["detail"]
+    r = httpx.get(local + "/status", headers=evil, timeout=5)
+    assert r.status_code == 200 and "access-control-allow-origin" not in r.headers
+    pre = httpx.options(
+        local + "/commands/DEBUG",
+        headers={**evil, "Access-Control-Request-Method": "POST"},
+        timeout=5,
+    )
+    assert "access-control-allow-origin" not in pre.headers
+    # the dashboard's own origin may command
+    own = {"Origin": f"http://127.0.0.1:{open_lan.port}"}
+    r = httpx.post(local + "/commands/DEBUG", headers=own, timeout=10)
+    assert r.status_code == 200
+
+
+def test_csv_export_is_safe_against_formula_injection() -> None:
+    packets = [
+        {"company_number": '=HYPERLINK("http://x")', "profile_id": 1, "time_s": 5.0, "depth_m": -0.02},
+        {"company_number": "-A1", "profile_id": 1, "time_s": 10.0, "depth_m": 2.5, "phase": "@cmd"},
+        {"company_number": "EX01", "profile_id": 2, "time_s": 15.0, "depth_m": -1.5e-3, "phase": "+x"},
+    ]
+    text = mission_csv([{"raw": json.dumps(p)} for p in packets])
+    rows = list(csv.DictReader(io.StringIO(text)))
+    assert rows[0]["company_number"] == '\'=HYPERLINK("http://x")'
+    assert rows[1]["company_number"] == "'-A1" and rows[1]["phase"] == "'@cmd"
+    assert rows[2]["phase"] == "'+x" and rows[2]["company_number"] == "EX01"
+    # numbers stay numbers, negative ones included
+    assert [r["depth_m"] for r in rows] == ["-0.02", "2.5", "-0.0015"]
