@@ -82,10 +82,12 @@ inline constexpr double GRAVITY = 9.80665;
 
 // ---- Mission (MATE 2026 Task 4.1) ---------------------------------------------------------------------
 #ifdef POOL_TEST_PROFILE
+// A 70 cm test pool: with the 0.60 m hull the top can only move between the surface and ~10 cm, so
+// the pool profile is a 6 cm step (the reference's 0.63/0.06 m targets assumed a 0.49 m float).
 inline constexpr int PROFILE_COUNT = 1;
-inline constexpr double DEEP_TARGET_BOTTOM_M = 0.63;
-inline constexpr double SHALLOW_TARGET_TOP_M = 0.06;
-inline constexpr double DEPTH_TOLERANCE_M = 0.025;
+inline constexpr double DEEP_TARGET_BOTTOM_M = 0.68;
+inline constexpr double SHALLOW_TARGET_TOP_M = 0.02;
+inline constexpr double DEPTH_TOLERANCE_M = 0.02;
 inline constexpr double HOLD_S = 8.0;
 inline constexpr double DESCENT_TIMEOUT_S = 45.0;
 inline constexpr double ASCENT_TIMEOUT_S = 45.0;
@@ -100,6 +102,11 @@ inline constexpr double DESCENT_TIMEOUT_S = 180.0;
 inline constexpr double ASCENT_TIMEOUT_S = 120.0;
 inline constexpr uint32_t JUDGE_PACKET_PERIOD_MS = 5000;
 #endif
+// The shallow band (top reference) must lie wholly above the deep band (bottom reference); PROFILE_SET
+// enforces the same rule at runtime.
+static_assert(SHALLOW_TARGET_TOP_M + FLOAT_LENGTH_M + DEPTH_TOLERANCE_M <
+                  DEEP_TARGET_BOTTOM_M - DEPTH_TOLERANCE_M,
+              "mission profile: the shallow band overlaps the deep band for this float length");
 inline constexpr int MIN_JUDGE_PACKETS = 20;
 inline constexpr const char* COMPANY_NUMBER = "EX01";
 
