@@ -500,18 +500,23 @@ def matrix(quick: bool, speed: float) -> list[dict]:
         rows.append(cycle_row(label, sets, seed=31 + j, speed=speed, tours=tours, mission=True))
     # 0.5 s radio drops every 1.5 s from about the float's return: no replay fits between two drops, so
     # only LISTENING_FROM completes the download (and every command of the tour meets drops too)
-    drops = [f"link_drop@{250 + 1.5 * k:.1f}:0.5" for k in range(600)]
-    rows.append(
-        cycle_row(
-            "radio drops 0.5 s every 1.5 s",
-            [],
-            seed=41,
-            speed=speed,
-            tours=tours,
-            mission=True,
-            fault_specs=drops,
+    # Full run only: its schedule is in simulated time while the driver waits in wall time, so how a
+    # drop meets a replay depends on the machine's pace. A replay whose first data packet is lost is
+    # re-run by the retry (idempotent, deduplicated by record seq) and then counts as a duplicate
+    # execution here. tests/faults/test_download_resume.py checks the resume itself.
+    if not quick:
+        drops = [f"link_drop@{250 + 1.5 * k:.1f}:0.5" for k in range(600)]
+        rows.append(
+            cycle_row(
+                "radio drops 0.5 s every 1.5 s",
+                [],
+                seed=41,
+                speed=speed,
+                tours=tours,
+                mission=True,
+                fault_specs=drops,
+            )
         )
-    )
     headless_rows = [
         ("ESPA reset mid-mission", [], "espa_reset@mission"),
         ("serial closed 3 s during download", [], "serial_close@download:3"),

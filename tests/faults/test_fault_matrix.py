@@ -1,7 +1,8 @@
 """The fault matrix's short run (`bench/faults.py --quick`): every command kind under 0 % and 30 % link
-loss, under burst outages and under radio drops every 1.5 s (the download must resume with
-LISTENING_FROM), a mission + download each, and headless missions with an ESPA reset and
-the serial line / radio lost during the download. Against the real float-sim (ESPA + ESPB firmware)."""
+loss and under burst outages, a mission + download each, and headless missions with an ESPA reset
+and the serial line / radio lost during the download. The radio-drops row is in the full run only
+(`make faults`); the resume by record range is tested in test_download_resume.py. Against the real
+float-sim (ESPA + ESPB firmware)."""
 
 from __future__ import annotations
 
@@ -59,14 +60,6 @@ def test_no_record_is_lost_and_every_download_completes(rows: list[dict[str, Any
     assert [(r["fault"], r["records_lost"]) for r in rows if r["records_lost"]] == []
     assert [r["fault"] for r in rows if not r["download_complete"]] == []
     assert all(r["records"] > 0 for r in rows)
-
-
-def test_a_download_cut_by_drops_resumes_by_record_range(rows: list[dict[str, Any]]) -> None:
-    drops = next(r for r in rows if r["fault"].startswith("radio drops"))
-    assert drops["download_complete"] and drops["records_lost"] == 0
-    assert drops["download_lines"][0] == "LISTENING"
-    lines = drops["download_lines"]
-    assert any(line.startswith("LISTENING_FROM ") for line in lines), lines
 
 
 def test_an_espa_reset_mid_mission_keeps_the_log(rows: list[dict[str, Any]]) -> None:

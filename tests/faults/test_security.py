@@ -4,7 +4,6 @@ watching, no cross-origin commands, CORS closed, and formula-safe CSV exports.""
 
 from __future__ import annotations
 
-import asyncio
 import csv
 import io
 import json
@@ -18,7 +17,7 @@ from pathlib import Path
 import httpx
 import pytest
 import uvicorn
-import websockets
+from websockets.sync.client import connect
 
 from float_station.app import create_app
 from float_station.cli import _parser as build_parser
@@ -147,11 +146,9 @@ def test_without_a_token_other_computers_watch_but_cannot_command(open_lan: Serv
 
 @needs_lan
 def test_the_websocket_is_open_for_watching_from_other_computers(open_lan: Served) -> None:
-    async def first_event() -> dict:
-        async with websockets.connect(f"ws://{LAN}:{open_lan.port}/api/v1/ws") as ws:
-            return json.loads(await asyncio.wait_for(ws.recv(), 10))
-
-    assert asyncio.run(first_event())["type"] == "snapshot"
+    # The sync client: other tests (Playwright) may leave an event loop running in this thread.
+    with connect(f"ws://{LAN}:{open_lan.port}/api/v1/ws", open_timeout=10) as ws:
+        assert json.loads(ws.recv(timeout=10))["type"] == "snapshot"
 
 
 @needs_lan
