@@ -36,18 +36,7 @@ class CycleTest : public ::testing::Test {
     const Reply* hb = rig.lastHeartbeat();
     return hb != nullptr && rig.all.back().kind == ReplyKind::Heartbeat;
   }
-  // Runs until the float reports idle after `from` replies.
-  bool runUntilIdle(uint32_t max_ms) {
-    const size_t from = rig.all.size();
-    return rig.runUntil(
-        [&] {
-          for (size_t i = from; i < rig.all.size(); ++i) {
-            if (rig.all[i].kind == ReplyKind::Heartbeat) return true;
-          }
-          return false;
-        },
-        max_ms);
-  }
+  bool runUntilIdle(uint32_t max_ms) { return rig.runUntilIdle(max_ms); }
 };
 
 TEST_F(CycleTest, BootHomesThenSendsIdleHeartbeatsEvery500ms) {

@@ -50,17 +50,7 @@ class FloatMissionTest : public ::testing::Test {
       n += rig.all[i].text.find(part) != std::string::npos ? 1 : 0;
     return n;
   }
-  bool runUntilIdle(uint32_t max_ms) {
-    const size_t from = rig.all.size();
-    return rig.runUntil(
-        [&] {
-          for (size_t i = from; i < rig.all.size(); ++i) {
-            if (rig.all[i].kind == ReplyKind::Heartbeat) return true;
-          }
-          return false;
-        },
-        max_ms);
-  }
+  bool runUntilIdle(uint32_t max_ms) { return rig.runUntilIdle(max_ms); }
   std::vector<Reply> dataSince(size_t from) const {
     std::vector<Reply> out;
     for (size_t i = from; i < rig.all.size(); ++i) {

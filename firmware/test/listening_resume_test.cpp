@@ -26,17 +26,7 @@ class ListeningResumeTest : public ::testing::Test {
     ASSERT_EQ(rig.lastHeartbeat()->text, kFloatIdleWithData);
   }
 
-  bool runUntilIdle(uint32_t max_ms) {
-    const size_t from = rig.all.size();
-    return rig.runUntil(
-        [&] {
-          for (size_t i = from; i < rig.all.size(); ++i) {
-            if (rig.all[i].kind == ReplyKind::Heartbeat) return true;
-          }
-          return false;
-        },
-        max_ms);
-  }
+  bool runUntilIdle(uint32_t max_ms) { return rig.runUntilIdle(max_ms); }
 
   // The record seqs of the data packets after reply `from` (STOP_DATA sets *stop).
   std::vector<long> seqsSince(size_t from, bool* stop = nullptr) const {

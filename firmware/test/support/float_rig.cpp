@@ -107,4 +107,16 @@ const Reply* FloatRig::lastHeartbeat() const {
   return nullptr;
 }
 
+bool FloatRig::runUntilIdle(uint32_t max_ms) {
+  const size_t from = all.size();
+  return runUntil(
+      [&] {
+        for (size_t i = from; i < all.size(); ++i) {
+          if (all[i].kind == ReplyKind::Heartbeat) return true;
+        }
+        return false;
+      },
+      max_ms);
+}
+
 }  // namespace fs::test

@@ -45,6 +45,8 @@ class FloatRig {
   void run(uint32_t ms, uint32_t step = 10);
   // Runs until `pred` holds or `max_ms` passed; returns whether it held.
   bool runUntil(const std::function<bool()>& pred, uint32_t max_ms, uint32_t step = 10);
+  // Runs until the float sends an idle heartbeat after the replies seen so far.
+  bool runUntilIdle(uint32_t max_ms);
 
   // Parses a USB command line as ESPB would and delivers its frame; returns the seq used.
   uint16_t command(const std::string& line);
