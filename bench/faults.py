@@ -97,7 +97,9 @@ class Attempt:
     line: str
     seq: int
     sent_s: float
-    outcome: str = "unanswered"  # committed | failed | unanswered
+    # committed | failed | unanswered (no ACK: the station's ACK timeout reports it failed) |
+    # in_flight (ACK seen, completion never: the station would hold it forever)
+    outcome: str = "unanswered"
     reply: str = ""
 
 
@@ -266,7 +268,7 @@ class CycleDriver:
                 a.reply += " | late " + text  # station already reported the failure
         if a.outcome == "committed" and not no_wait and not data_reply:
             # ACK seen but never the completion: still "in flight" for the station
-            a.outcome = "unanswered" if not self._idle_now() else a.outcome
+            a.outcome = "in_flight" if not self._idle_now() else a.outcome
         return a
 
     def _idle_now(self) -> bool:
@@ -328,11 +330,11 @@ def score(sim: InteractiveSim, drv: CycleDriver) -> dict:
                 committed_once += 1
             elif a.outcome == "committed" and n == 0:
                 lost += 1  # the station holds an ACK for a command the float never ran
-            elif a.outcome == "failed" and n == 0:
-                failed_ok += 1
-            elif a.outcome == "failed" and n >= 1:
+            elif a.outcome in ("failed", "unanswered") and n == 0:
+                failed_ok += 1  # reported failed (ERR / not committed / ACK timeout) and not run
+            elif a.outcome in ("failed", "unanswered") and n >= 1:
                 failed_but_executed += 1
-            elif a.outcome == "unanswered":
+            elif a.outcome == "in_flight":
                 lost += 1
         if executed >= 2 and not any(commits.get(a.seq, 0) >= 2 for a in lg.attempts):
             dup += 1  # a retry after a wrong failure report ran the command again
