@@ -19,6 +19,16 @@ export function chartColors() {
 }
 
 /** Depth grows downward, as the float sees the water column. */
+export function timeAxis(colors, title, extra = {}) {
+  return {
+    type: "linear",
+    title: { display: true, text: title, color: colors.text },
+    ticks: { color: colors.text },
+    grid: { color: colors.grid },
+    ...extra,
+  };
+}
+
 export function depthAxis(colors, extra = {}) {
   return {
     type: "linear",

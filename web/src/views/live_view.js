@@ -2,7 +2,7 @@
 // (the judges check it before the float dives), and the latest bench test's depth log on its own time base.
 
 import { clockTime, el, fixed } from "../format.js";
-import { chartColors, depthAxis } from "./chart_theme.js";
+import { chartColors, depthAxis, timeAxis } from "./chart_theme.js";
 
 function preDescentCard(pre) {
   const p = pre.packet;
@@ -49,14 +49,7 @@ export function mountLiveView(store, root) {
       maintainAspectRatio: false,
       parsing: false,
       scales: {
-        x: {
-          type: "linear",
-          min: 0,
-          suggestedMax: 60,
-          title: { display: true, text: "time (s since first packet)", color: colors.text },
-          ticks: { color: colors.text },
-          grid: { color: colors.grid },
-        },
+        x: timeAxis(colors, "time (s since first packet)", { min: 0, suggestedMax: 60 }),
         y: depthAxis(colors, { suggestedMin: 0, suggestedMax: 3 }),
       },
       plugins: { legend: { labels: { color: colors.text } } },
@@ -78,12 +71,7 @@ export function mountLiveView(store, root) {
       maintainAspectRatio: false,
       parsing: false,
       scales: {
-        x: {
-          type: "linear",
-          title: { display: true, text: "time since the test started (s)", color: colors.text },
-          ticks: { color: colors.text },
-          grid: { color: colors.grid },
-        },
+        x: timeAxis(colors, "time since the test started (s)"),
         y: depthAxis(colors),
       },
       plugins: { legend: { labels: { color: colors.text } } },

@@ -5,7 +5,7 @@
 import { api } from "../api.js";
 import { el, fixed } from "../format.js";
 import { missionLabel, missionModel } from "../mission_model.js";
-import { chartColors, depthAxis } from "./chart_theme.js";
+import { chartColors, depthAxis, timeAxis } from "./chart_theme.js";
 
 // A PNG saved from the canvas must not have a transparent background.
 const opaqueBackground = {
@@ -191,13 +191,7 @@ export function mountMissionView(store, root) {
       maintainAspectRatio: false,
       parsing: false,
       scales: {
-        x: {
-          type: "linear",
-          min: 0,
-          title: { display: true, text: "mission time (s)", color: colors.text },
-          ticks: { color: colors.text },
-          grid: { color: colors.grid },
-        },
+        x: timeAxis(colors, "mission time (s)", { min: 0 }),
         // Show the whole judged water column even before any data: surface to below the deep band.
         y: depthAxis(colors, { suggestedMin: -0.1, suggestedMax: 3.2 }),
       },
