@@ -138,7 +138,13 @@ def test_stable_by_id_name_is_preferred_after_replug(tmp_path: Path) -> None:
         first.unplug()
         stable.unlink()
         st.wait_status(lambda b: not b["serial"]["connected"])
+        # The kernel hands out the lowest free pts number: hold the freed one so the replugged
+        # ESPB really appears under a new /dev/pts/N, as a USB replug under a new ttyUSB would.
+        spacer = os.openpty()
         second = PtyEspb()
         stable.symlink_to(second.path)  # same by-id name, new /dev/pts/N
+        assert second.path != first.path
         body = st.wait_status(lambda b: b["serial"]["connected"], timeout=15)
         assert body["serial"]["port"] == str(stable)
+        for fd in spacer:
+            os.close(fd)
