@@ -130,11 +130,22 @@ class FakePressure : public hal::PressureSensor {
  public:
   float mbar = 1013.25f;
   bool valid = true;
+  // A real Bar02 never repeats a conversion exactly (ESPA takes a frozen value for a stuck sensor):
+  // +/-0.004 mbar of dither, 0.04 mm of water. `stuck` returns the very same value every time.
+  bool stuck = false;  // every read returns the value of the last read before it was set
   bool read(float& p, float& t) override {
-    p = mbar;
+    flip_ = !flip_;
+    if (!stuck) last_ = mbar + (flip_ ? 0.004f : -0.004f);
+    p = last_;
     t = 20.0f;
     return valid;
   }
+
+ private:
+  bool flip_ = false;
+  float last_ = 0;
+
+ public:
   // Sets the pressure so that the float's bottom is at `bottom_m` (surface zero 1013.25 mbar).
   void setBottomDepth(double bottom_m);
   void setTopDepth(double top_m);

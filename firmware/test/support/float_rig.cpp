@@ -22,12 +22,12 @@ void FloatRig::boot(bool expect_idle) {
   }
 }
 
-void FloatRig::reboot() {
+void FloatRig::reboot(bool expect_idle) {
   app.reset();
   radio.inbox.clear();
   all.clear();
   read_index = radio.sent.size();
-  boot();
+  boot(expect_idle);
 }
 
 void FloatRig::run(uint32_t ms, uint32_t step) {

@@ -41,7 +41,7 @@ class FloatRig {
   // Constructs and boots the app (zeroing + homing) and runs until it is idle.
   void boot(bool expect_idle = true);
   // Tears the app down and boots a new one on the same storage (a reboot / power loss).
-  void reboot();
+  void reboot(bool expect_idle = true);
   void run(uint32_t ms, uint32_t step = 10);
   // Runs until `pred` holds or `max_ms` passed; returns whether it held.
   bool runUntil(const std::function<bool()>& pred, uint32_t max_ms, uint32_t step = 10);

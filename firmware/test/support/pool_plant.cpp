@@ -11,7 +11,8 @@ void PoolPlant::step(FloatRig& r) {
   }
   const double dt = (r.now - last_ms) / 1000.0;
   last_ms = r.now;
-  const double u = config::motorPosToU(r.stepper.pos);
+  const double u = config::motorPosToU(physical_u ? static_cast<int32_t>(r.stepper.physical() - home_offset)
+                                                  : r.stepper.pos);
   top_m += gain * (u - u_neutral) * dt;
   if (top_m < 0.0) top_m = 0.0;
   const double max_top = pool_depth_m - config::FLOAT_LENGTH_M;

@@ -144,6 +144,7 @@ float CascadeController::update(const ControlInput& in) {
     const float dv_ref = -p.lambda_per_s * (1.0f - th * th) * v;
     const float a_ref = p.kw_per_s * (v_ref_ - v) + dv_ref;
     u_target = estimator_.neutral() + (a_ref + p.drag_per_m * std::fabs(v) * v) / p.kb_mps2;
+    u_target = std::fmax(u_target, estimator_.neutral() - p.rise_offset_max);
     u_target = clampf(u_target, p.u_min, p.u_max);
   }
 

@@ -24,6 +24,7 @@ constexpr CascadeParamSpec kSpecs[] = {
     {"stroke_ref_s", &CascadeParams::stroke_ref_s, 2.0f, 120.0f},
     {"u_min", &CascadeParams::u_min, 0.0f, 1.0f},
     {"u_max", &CascadeParams::u_max, 0.0f, 1.0f},
+    {"rise_offset_max", &CascadeParams::rise_offset_max, 0.05f, 1.0f},
     {"failsafe_heavy", &CascadeParams::failsafe_heavy, 0.005f, 0.5f},
     {"depth_timeout_s", &CascadeParams::depth_timeout_s, 0.05f, 10.0f},
     {"supervisor_enabled", &CascadeParams::supervisor_enabled, 0.0f, 1.0f},

@@ -22,9 +22,24 @@ void DepthEstimator::initialise(float depth_bottom_m) {
     for (float& e : row) e = 0.0f;
   }
   p_[0][0] = params_.depth_sigma_m * params_.depth_sigma_m;
-  p_[1][1] = 0.05f * 0.05f;
+  p_[1][1] = 0.2f * 0.2f;  // at rest on deck, or still rising after an ESPA reset under water
   p_[2][2] = params_.neutral_initial_sigma * params_.neutral_initial_sigma;
+  if (seeded_) {
+    x_[2] = seed_b_;
+    p_[2][2] = seed_sigma_ * seed_sigma_;
+  }
   initialised_ = true;
+}
+
+void DepthEstimator::seedNeutral(float b, float sigma) {
+  seeded_ = true;
+  seed_b_ = b;
+  seed_sigma_ = sigma;
+  if (initialised_) {
+    x_[2] = b;
+    p_[2][1] = p_[1][2] = p_[2][0] = p_[0][2] = 0.0f;
+    p_[2][2] = sigma * sigma;
+  }
 }
 
 void DepthEstimator::relocate(float depth_bottom_m) {

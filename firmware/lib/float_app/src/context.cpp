@@ -15,7 +15,19 @@ Context::Context(const FloatHardware& h)
       depth(h.pressure),
       motion(h.stepper, h.range),
       log(h.files, h.settings, config::FLASH_LOG_PATH),
-      pid(control::defaultPidParams()) {}
+      pid(control::defaultPidParams()),
+      boot_state(h.settings) {}
+
+float Context::safeSinkU() const {
+  const control::CascadeParams& p = cascade.params();
+  const control::DepthEstimator& e = cascade.estimator();
+  // The heavier of the learned and the configured neutral point: blind, the estimate that drifted
+  // with the failing sensor must not be what lets the float rise.
+  const float learned = e.initialised() ? e.neutral() : p.neutral_initial;
+  const float b = learned > p.neutral_initial ? learned : p.neutral_initial;
+  const float u = b + p.failsafe_heavy;
+  return u < p.u_min ? p.u_min : (u > p.u_max ? p.u_max : u);
+}
 
 bool Context::selectController(const char* name) {
   if (std::strcmp(name, "pid") == 0) {

@@ -5,6 +5,7 @@
 #include <cstdarg>
 #include <cstdint>
 
+#include "boot_state.h"
 #include "control/cascade_controller.h"
 #include "control/pid.h"
 #include "depth_sensor.h"
@@ -12,6 +13,7 @@
 #include "mission_log/mission_log.h"
 #include "motion/motion.h"
 #include "radio_link.h"
+#include "sensor_watch.h"
 #include "settings.h"
 
 namespace fs::espa {
@@ -28,11 +30,14 @@ class Context {
   Settings settings;
   control::PidController pid;
   control::CascadeController cascade;
+  SensorWatch sensors;
+  BootState boot_state;
 
   uint16_t battery_mv = 0;
   bool executing = false;
   uint32_t now_ms = 0;                        // time of the current tick
   GuardEvent guard_event = GuardEvent::None;  // the TOF guard's verdict of this tick
+  SensorEvents sensor_events;                 // sensor health transitions of this tick
 
   // The depth controller used by the mission and the bench commands (the seed PID by default).
   control::DepthController& controller() { return *controller_; }
@@ -40,6 +45,10 @@ class Context {
   // By name ("pid", "cascade"); false for an unknown name.
   bool selectController(const char* name);
   bool usingCascade() const { return controller_ == &cascade; }
+  // The fail-safe syringe position under ice (physics.md 5.5): a little heavier (failsafe_heavy)
+  // than the neutral point, the heavier of the cascade's estimate and its configured
+  // neutral_initial, so the float sinks slowly.
+  float safeSinkU() const;
 
   uint8_t flags() const;
   ReplyFrame frame(ReplyKind kind, uint16_t seq, const char* text) const;

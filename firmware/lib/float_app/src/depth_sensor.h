@@ -1,5 +1,6 @@
 // Bar02 pressure -> depths. The surface zero is the average pressure of the first second after
-// boot (the float is on deck or at the surface then); depth of the port = (P - P0) / (rho g).
+// boot (the float is on deck or at the surface then; after a reset under water the boot restores
+// the stored one instead, boot_state.h); depth of the port = (P - P0) / (rho g).
 // Top and bottom depths follow from the geometry in config.h.
 #pragma once
 
@@ -33,6 +34,11 @@ class DepthSensor {
   const DepthReading& latest() const { return latest_; }
   float zeroMbar() const { return zero_mbar_; }
   bool zeroFromDefault() const { return zero_default_; }
+  // After a reset under water the zero measured at boot is wrong: use the stored surface zero.
+  void useZero(float mbar) {
+    zero_mbar_ = mbar;
+    zero_default_ = false;
+  }
 
  private:
   hal::PressureSensor& sensor_;

@@ -23,6 +23,10 @@
 // - Auto Mode: when armed and the link is confirmed lost (LinkWatch debounce), a mission of at most
 //   two profiles starts without an ACK; it appends to the log, never wiping unsent data. One auto
 //   mission per arming: re-armed by SWITCH_AUTO_MODE (on) or CLEAR_SD.
+// - Boot: one second of surface zeroing, then homing. Unless the pressure shows the float under water
+//   (boot_state.h): then the stored surface zero is kept, the syringe position is taken from the TOF
+//   without a homing stroke (homing ends at u = 0: a blind rise into the ice), and a checkpointed
+//   mission resumes; with none, the float parks slightly heavy on the bottom.
 #include "float_app/float_app.h"
 
 #include <cstdio>
@@ -97,6 +101,9 @@ struct FloatApp::Impl {
 
   Cycle cycle = Cycle::Booting;
   bool boot_zeroing = true;
+  bool underwater_boot = false;
+  bool resume_mission = false;
+  MissionCheckpoint checkpoint;
 
   CommandFrame active{};
   const CommandSpec* active_spec = nullptr;
@@ -581,6 +588,92 @@ struct FloatApp::Impl {
     startJob(mission, now_ms);
   }
 
+  // ---- boot ----
+  // After the zeroing second: at the surface (home as usual) or under water (no homing stroke).
+  void decideBoot(uint32_t now_ms) {
+    const bool in_mission = ctx.boot_state.checkpoint(checkpoint);
+    const float stored = in_mission ? checkpoint.zero_mbar : ctx.boot_state.surfaceZeroMbar();
+    const float measured = ctx.depth.zeroMbar();
+    const bool have_pressure = !ctx.depth.zeroFromDefault();
+    const float excess = measured - stored;
+    underwater_boot =
+        have_pressure && stored > 0 && excess > (in_mission ? kSubmergedInMissionMbar : kSubmergedMbar);
+    if (underwater_boot) {
+      ctx.depth.useZero(stored);
+      resume_mission = in_mission;
+      ctx.event(
+          "boot under water: %.1f mbar is %.0f mbar above the surface zero %.1f (top ~%.2f m)%s: no "
+          "homing stroke (it ends at u=0, a blind rise); syringe position from the TOF",
+          static_cast<double>(measured), static_cast<double>(excess), static_cast<double>(stored),
+          static_cast<double>(excess * 100.0 / (config::WATER_DENSITY_FRESH * config::GRAVITY) -
+                              config::FLOAT_TOP_TO_SENSOR_M),
+          in_mission ? ", mission in flight" : "");
+      ctx.motion.startTofFix(now_ms);
+      return;
+    }
+    if (in_mission) {
+      ctx.event(
+          "mission %u was interrupted by a reset at the surface: not resumed (its rows stay in the log; "
+          "GO starts the next one)",
+          static_cast<unsigned>(checkpoint.mission));
+      ctx.boot_state.clearCheckpoint();
+    }
+    if (have_pressure) ctx.boot_state.saveSurfaceZero(measured);
+    ctx.event("boot: surface zero %.1f mbar%s", static_cast<double>(measured),
+              have_pressure ? "" : " (no valid pressure: default)");
+    homing.start(active, now_ms);
+  }
+
+  void afterUnderwaterFix(uint32_t now_ms) {
+    if (!ctx.motion.homed()) {
+      ctx.event(
+          "boot under water: no TOF reading, syringe position unknown: motion blocked, the syringe "
+          "stays where it is (HOME_MOTOR once on deck)");
+      ctx.boot_state.clearCheckpoint();
+      enterIdle(now_ms);
+      return;
+    }
+    if (resume_mission) {
+      active = CommandFrame{};
+      active.version = kProtocolVersion;
+      active.command = static_cast<uint8_t>(Cmd::Go);
+      active_spec = findCommand(Cmd::Go);
+      ctx.executing = true;
+      cycle = Cycle::Executing;
+      job = &mission;
+      mission.resume(checkpoint, now_ms);
+      return;
+    }
+    const float u = ctx.safeSinkU();
+    ctx.motion.moveToU(u);
+    ctx.event(
+        "boot under water with no mission in flight: safe park, syringe to u=%.2f (slightly heavy): "
+        "the float settles on the bottom",
+        static_cast<double>(u));
+    enterIdle(now_ms);
+  }
+
+  // Transitions outside a mission are reported here; a mission also logs and answers them.
+  void reportSensorEvents() {
+    const SensorEvents& ev = ctx.sensor_events;
+    if (!ev.any()) return;
+    const SensorWatch& w = ctx.sensors;
+    if (ev.depth_lost)
+      ctx.event("Bar02 fault: %s: depth not trusted (in a mission: slow sink, u=%.2f)", w.depthFault(),
+                static_cast<double>(ctx.safeSinkU()));
+    if (ev.depth_back) ctx.event("Bar02 healthy again: depth trusted");
+    if (ev.tof_lost)
+      ctx.event(
+          "TOF lost: %d reads failed in a row; the guard is blind, moves stay within the counted stroke",
+          ctx.motion.tofMisses());
+    if (ev.tof_back) ctx.event("TOF back");
+    if (ev.battery_low)
+      ctx.event("battery low: %u mV below %u mV for %lu s%s", static_cast<unsigned>(w.batteryLowMv()),
+                static_cast<unsigned>(config::BATT_THRESH_MV),
+                static_cast<unsigned long>(SensorWatch::kBatteryLowMs / 1000),
+                job == &mission ? ": mission ends in a safe park" : "");
+  }
+
   // ---- ticking ----
   void receive(uint32_t now_ms) {
     uint8_t buf[64];
@@ -674,6 +767,9 @@ struct FloatApp::Impl {
     if (ctx.guard_event == GuardEvent::TooFar) {
       ctx.event("emergency stop: %s", ctx.motion.latchReason());
     }
+    ctx.sensor_events =
+        ctx.sensors.update(now_ms, ctx.depth.latest(), ctx.motion.tofMisses(), ctx.battery_mv);
+    reportSensorEvents();
     receive(now_ms);
     readConsole(now_ms);
 
@@ -682,12 +778,14 @@ struct FloatApp::Impl {
         if (boot_zeroing) {
           if (!ctx.depth.zeroing()) {
             boot_zeroing = false;
-            ctx.event("boot: surface zero %.1f mbar%s", static_cast<double>(ctx.depth.zeroMbar()),
-                      ctx.depth.zeroFromDefault() ? " (no valid pressure: default)" : "");
-            homing.start(active, now_ms);
+            decideBoot(now_ms);
           }
         } else if (homing.tick(now_ms)) {
-          enterIdle(now_ms);
+          if (underwater_boot) {
+            afterUnderwaterFix(now_ms);
+          } else {
+            enterIdle(now_ms);
+          }
         }
         break;
       case Cycle::Idle:

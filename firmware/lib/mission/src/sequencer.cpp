@@ -62,6 +62,26 @@ HoldOutcome Sequencer::shallowOutcome(int profile) const {
   return profile >= 1 && profile <= kMaxProfiles ? shallow_[profile - 1] : HoldOutcome::Pending;
 }
 
+void Sequencer::resume(const Plan& plan, uint32_t now_ms, int profile, Phase phase, float mission_time_s) {
+  start(plan, now_ms);
+  // Unsigned arithmetic: the clock may start "before" this boot's zero and still count right.
+  start_ms_ = now_ms - static_cast<uint32_t>(mission_time_s > 0.0f ? mission_time_s * 1000.0f : 0.0f);
+  profile_ = profile < 1 ? 1 : (profile > plan_.count ? plan_.count : profile);
+  switch (phase) {
+    case Phase::Ascent:
+    case Phase::ShallowHold:
+      enter(Phase::Ascent, now_ms);
+      break;
+    case Phase::SurfaceWait:
+    case Phase::Done:
+      enter(Phase::SurfaceWait, now_ms);
+      break;
+    default:
+      enter(Phase::Descent, now_ms);
+      break;
+  }
+}
+
 void Sequencer::start(const Plan& plan, uint32_t now_ms) {
   plan_ = plan;
   if (plan_.count < 1) plan_.count = 1;

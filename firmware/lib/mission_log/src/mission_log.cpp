@@ -36,9 +36,13 @@ void MissionLog::scan() {
   torn_rows_ = 0;
   Reader reader(*this);
   Record r;
+  last_time_s_ = 0;
   while (reader.next(r)) {
     ++records_;
-    if (r.seq > last_seq_) last_seq_ = r.seq;
+    if (r.seq > last_seq_) {
+      last_seq_ = r.seq;
+      last_time_s_ = r.time_s;
+    }
   }
   torn_rows_ = reader.skipped();
 }
@@ -68,6 +72,7 @@ uint16_t MissionLog::startMission() {
     files_.rename(path_, prev_path_);
     if (last_seq_ > seq_floor_) seq_floor_ = last_seq_;
     last_seq_ = 0;
+    last_time_s_ = 0;
     records_ = 0;
     torn_rows_ = 0;
   }
@@ -87,6 +92,7 @@ bool MissionLog::append(Record& r) {
   if (files_.size(path_) <= 0) files_.append(path_, kCsvHeader, std::strlen(kCsvHeader));
   if (!files_.append(path_, row, n)) return false;
   last_seq_ = r.seq;
+  last_time_s_ = r.time_s;
   ++records_;
   return true;
 }

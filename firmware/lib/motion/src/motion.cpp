@@ -39,6 +39,46 @@ void Motion::startHoming(uint32_t now_ms) {
   stepper_.moveTo(extendSign() * 2 * config::MOTOR_MAX_STEPS);
 }
 
+void Motion::startTofFix(uint32_t now_ms) {
+  latched_ = false;
+  homed_ = false;
+  extend_blocked_ = false;
+  guarded_move_ = false;
+  homing_ = HomingStatus::Running;
+  phase_ = Phase::TofFix;
+  phase_start_ms_ = now_ms;
+  fix_count_ = 0;
+  std::snprintf(homing_detail_, sizeof homing_detail_, "tof_fix");
+  stepper_.forceStop();
+}
+
+void Motion::tofFixTick(uint32_t now_ms, bool have_sample, uint16_t mm) {
+  if (have_sample && fix_count_ < kFixSamples) {
+    int i = fix_count_++;  // insertion sort: the median needs the samples in order
+    while (i > 0 && fix_mm_[i - 1] > mm) {
+      fix_mm_[i] = fix_mm_[i - 1];
+      --i;
+    }
+    fix_mm_[i] = mm;
+  }
+  if (fix_count_ >= kFixSamples) {
+    const uint16_t median = fix_mm_[kFixSamples / 2];
+    double steps = (static_cast<double>(config::TOF_HOMING_THRESHOLD) - median) * config::STEPS_PER_MM;
+    if (steps < 0) steps = 0;
+    if (steps > config::MOTOR_MAX_STEPS) steps = config::MOTOR_MAX_STEPS;
+    const int32_t pos = extendSign() * static_cast<int32_t>(steps + 0.5);
+    stepper_.setPosition(pos);
+    stepper_.setSpeedHz(config::MOTOR_MAX_SPEED_HZ);
+    homed_ = true;
+    homing_ = HomingStatus::Done;
+    phase_ = Phase::None;
+    std::snprintf(homing_detail_, sizeof homing_detail_, "tof fix pos=%ld tof=%umm", static_cast<long>(pos),
+                  static_cast<unsigned>(median));
+  } else if (now_ms - phase_start_ms_ > kFixTimeoutMs) {
+    failHoming("tof_fix_no_reading");
+  }
+}
+
 void Motion::failHoming(const char* detail) {
   std::snprintf(homing_detail_, sizeof homing_detail_, "%s", detail);
   homing_ = HomingStatus::Failed;
@@ -100,6 +140,7 @@ void Motion::homingTick(uint32_t now_ms, bool have_sample, uint16_t mm) {
       }
       return;
     case Phase::None:
+    case Phase::TofFix:
       return;
   }
 }
@@ -135,10 +176,17 @@ GuardEvent Motion::tick(uint32_t now_ms) {
     if (active && range_.readMm(mm)) {
       have_sample = true;
       last_tof_mm_ = mm;
+      tof_misses_ = 0;
+    } else if (active) {
+      ++tof_misses_;
     }
   }
   if (homing_ == HomingStatus::Running) {
-    homingTick(now_ms, have_sample, mm);
+    if (phase_ == Phase::TofFix) {
+      tofFixTick(now_ms, have_sample, mm);
+    } else {
+      homingTick(now_ms, have_sample, mm);
+    }
     return GuardEvent::None;
   }
   if (guarded_move_ && !stepper_.isRunning()) {

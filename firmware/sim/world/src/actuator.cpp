@@ -129,6 +129,10 @@ void SimTof::advance(double now_s) {
 }
 
 bool SimTof::readMm(uint16_t& distance_mm) {
+  if (failing_) {
+    ++failed_reads_;
+    return false;
+  }
   if (!valid_) return false;
   distance_mm = last_mm_;
   return true;

@@ -23,7 +23,12 @@ std::string makeTempDir() {
   return tmpl;
 }
 
-int countFlashRows(const std::string& data_dir) {
+struct FlashRows {
+  int rows = 0;
+  int replayable = 0;
+};
+
+FlashRows countFlashRows(const std::string& data_dir) {
   DirFileStore files((fsys::path(data_dir) / "flash").string());
   std::string text;
   char buf[4096];
@@ -33,13 +38,20 @@ int countFlashRows(const std::string& data_dir) {
     text.append(buf, n);
     off += n;
   }
-  int rows = 0;
+  FlashRows out;
   size_t start = 0;
   for (size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1) {
     const std::string line = text.substr(start, nl - start);
-    if (!line.empty() && line.rfind("company_number", 0) != 0) ++rows;
+    if (line.empty() || line.rfind("company_number", 0) == 0) continue;
+    ++out.rows;
+    size_t field = 0, at = 0;  // the kind is the 11th column
+    while (field < 10 && (at = line.find(',', at)) != std::string::npos) {
+      ++at;
+      ++field;
+    }
+    if (field == 10 && line.compare(at, 7, "sample,") != 0) ++out.replayable;
   }
-  return rows;
+  return out;
 }
 
 double truthAt(const std::vector<TruthSample>& trace, double t_s, bool bottom) {
@@ -195,7 +207,9 @@ MissionResult runMission(const Scenario& scenario, const MissionOptions& options
     }
     judgeRequirements(r, world.judge().rules());
   }
-  r.packets.flash_rows = countFlashRows(data_dir);
+  const FlashRows flash = countFlashRows(data_dir);
+  r.packets.flash_rows = flash.rows;
+  r.packets.flash_replayable = flash.replayable;
   if (temp && !data_dir.empty()) {
     std::error_code ec;
     fsys::remove_all(data_dir, ec);

@@ -22,13 +22,20 @@ const char* faultName(FaultKind kind) {
       return "lose_steps";
     case FaultKind::BatterySag:
       return "battery_sag";
+    case FaultKind::PressureInvalid:
+      return "pressure_invalid";
+    case FaultKind::TofDropout:
+      return "tof_dropout";
+    case FaultKind::Retrieve:
+      return "retrieve";
   }
   return "?";
 }
 
 bool parseFaultKind(const std::string& name, FaultKind& out) {
   for (FaultKind k : {FaultKind::LinkDrop, FaultKind::SerialClose, FaultKind::EspaReset,
-                      FaultKind::PressureStick, FaultKind::LoseSteps, FaultKind::BatterySag}) {
+                      FaultKind::PressureStick, FaultKind::LoseSteps, FaultKind::BatterySag,
+                      FaultKind::PressureInvalid, FaultKind::TofDropout, FaultKind::Retrieve}) {
     if (name == faultName(k)) {
       out = k;
       return true;

@@ -53,6 +53,13 @@ json faultJson(const FaultRecord& f) {
       j["observed"] = {
           {"min_read_mv", f.started_s >= 0.0 && f.value < 65535.0 ? json(f.value) : json(nullptr)}};
       break;
+    case FaultKind::PressureInvalid:
+    case FaultKind::TofDropout:
+      j["observed"] = {{"failed_reads", f.count}};
+      break;
+    case FaultKind::Retrieve:
+      j["observed"] = json::object();
+      break;
   }
   return j;
 }
@@ -106,6 +113,7 @@ std::string reportJson(const MissionResult& r, bool timing) {
                   {"judge", r.packets.judge},
                   {"duplicates", r.packets.duplicates},
                   {"flash_rows", r.packets.flash_rows},
+                  {"flash_replayable", r.packets.flash_replayable},
                   {"pre_descent", r.packets.pre_descent},
                   {"stop_data", r.packets.stop_data},
                   {"link", linkJson(r.link)}};

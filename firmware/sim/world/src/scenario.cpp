@@ -8,6 +8,9 @@
 namespace fs::sim {
 
 namespace {
+constexpr const char* kFaultKinds =
+    "link_drop, serial_close, espa_reset, pressure_stick, lose_steps, battery_sag, pressure_invalid, "
+    "tof_dropout, retrieve";
 
 using nlohmann::json;
 
@@ -167,9 +170,7 @@ Fault faultFromJson(const json& j, const std::string& origin) {
   for (const auto& [key, v] : j.items()) {
     if (key == "kind") {
       if (!v.is_string() || !parseFaultKind(v.get<std::string>(), f.kind))
-        throw ScenarioError(
-            origin + ": fault kind " + v.dump() +
-            " unknown; valid: link_drop, serial_close, espa_reset, pressure_stick, lose_steps, battery_sag");
+        throw ScenarioError(origin + ": fault kind " + v.dump() + " unknown; valid: " + kFaultKinds);
       have_kind = true;
     } else if (key == "at_s" || key == "duration_s" || key == "value") {
       if (!v.is_number())
@@ -284,8 +285,8 @@ void applyOverride(Scenario& sc, const std::string& assignment) {
 Fault parseFaultSpec(const std::string& spec) {
   const std::string usage =
       "--fault '" + spec +
-      "': expected kind@at_s[:duration_s[:value]], e.g. link_drop@60:20, lose_steps@90::500; kinds: "
-      "link_drop, serial_close, espa_reset, pressure_stick, lose_steps, battery_sag";
+      "': expected kind@at_s[:duration_s[:value]], e.g. link_drop@60:20, lose_steps@90::500; kinds: " +
+      std::string(kFaultKinds);
   const size_t at = spec.find('@');
   if (at == std::string::npos) throw ScenarioError(usage);
   Fault f;

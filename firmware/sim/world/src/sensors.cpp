@@ -36,6 +36,10 @@ void SimBar02::setStuck(bool stuck) {
 }
 
 bool SimBar02::read(float& pressure_mbar, float& temperature_c) {
+  if (failing_) {
+    ++failed_reads_;
+    return false;
+  }
   if (!valid_) return false;
   pressure_mbar = mbar_;
   temperature_c = temp_c_;

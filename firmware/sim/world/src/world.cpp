@@ -220,6 +220,21 @@ void World::startFault(FaultRecord& rec) {
       battery_.setExtraSagV(f.value);
       rec.value = 65535.0;
       break;
+    case FaultKind::PressureInvalid:
+      rec.value = static_cast<double>(bar02_.failedReads());
+      bar02_.setFailing(true);
+      break;
+    case FaultKind::TofDropout:
+      rec.value = static_cast<double>(tof_.failedReads());
+      tof_.setFailing(true);
+      break;
+    case FaultKind::Retrieve:
+      // Out from under the ice through the hole: no ice contact, antenna in the air.
+      plant_.clearIce();
+      plant_.setState(-0.05, 0.0);
+      plant_.setHeld(true);
+      rec.ended_s = nowS();
+      break;
   }
 }
 
@@ -239,15 +254,23 @@ void World::endFault(FaultRecord& rec) {
     case FaultKind::BatterySag:
       battery_.setExtraSagV(0.0);
       break;
+    case FaultKind::PressureInvalid:
+      bar02_.setFailing(false);
+      break;
+    case FaultKind::TofDropout:
+      tof_.setFailing(false);
+      break;
     case FaultKind::EspaReset:
     case FaultKind::LoseSteps:
+    case FaultKind::Retrieve:
       break;
   }
 }
 
 // Observations: link_drop count = attempts lost to the fault; serial_close count = bytes dropped;
 // espa_reset count = ESPA boots so far; pressure_stick count = reads that returned the frozen value;
-// lose_steps count = steps that did not move the piston; battery_sag value = lowest mV the firmware
+// lose_steps count = steps that did not move the piston; pressure_invalid / tof_dropout count = reads
+// that failed; battery_sag value = lowest mV the firmware
 // read during the sag.
 void World::applyFaults() {
   const double t = nowS();
@@ -255,7 +278,8 @@ void World::applyFaults() {
     const Fault& f = rec.fault;
     if (rec.started_s < 0.0 && t >= f.at_s) startFault(rec);
     if (rec.started_s < 0.0) continue;
-    const bool windowed = f.kind != FaultKind::EspaReset && f.kind != FaultKind::LoseSteps;
+    const bool windowed =
+        f.kind != FaultKind::EspaReset && f.kind != FaultKind::LoseSteps && f.kind != FaultKind::Retrieve;
     const bool active = rec.ended_s < 0.0;
     switch (f.kind) {
       case FaultKind::LinkDrop:
@@ -274,7 +298,14 @@ void World::applyFaults() {
         if (active && battery_.lastReadMv() > 0)
           rec.value = std::min(rec.value, static_cast<double>(battery_.lastReadMv()));
         break;
+      case FaultKind::PressureInvalid:
+        if (active) rec.count = bar02_.failedReads() - static_cast<uint64_t>(rec.value);
+        break;
+      case FaultKind::TofDropout:
+        if (active) rec.count = tof_.failedReads() - static_cast<uint64_t>(rec.value);
+        break;
       case FaultKind::EspaReset:
+      case FaultKind::Retrieve:
         break;
     }
     if (windowed && active && f.duration_s > 0.0 && t >= f.at_s + f.duration_s) endFault(rec);

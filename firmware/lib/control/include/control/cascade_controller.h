@@ -30,6 +30,13 @@ class CascadeController : public DepthController {
   const CascadeParams& params() const { return params_; }
 
   const DepthEstimator& estimator() const { return estimator_; }
+  // After an ESPA reset mid-mission: start from the neutral point learned before it (a cold
+  // estimator, unsure of b and of the speed the float still has, overshoots its first legs).
+  void seedNeutral(float b) {
+    estimator_.seedNeutral(b, kSeededNeutralSigma);
+    supervisor_.seedNeutral(b, kSeededNeutralSigma);
+  }
+  static constexpr float kSeededNeutralSigma = 0.03f;
   const IceCeilingSupervisor& supervisor() const { return supervisor_; }
   IceCeilingSupervisor& supervisor() { return supervisor_; }
   bool failsafe() const { return failsafe_; }

@@ -29,6 +29,11 @@ struct CascadeParams {
   float stroke_ref_s = 15.7f;
   float u_min = 0.0f;
   float u_max = 1.0f;
+  // The inner loop asks for at most this much lighter than neutral. Flying a float that is still
+  // sinking up toward a far target, it would otherwise drive the syringe to u = 0 while the stroke
+  // lags; the float then rises faster than it can brake and the ice supervisor takes over, in a
+  // cycle. (Found after an ESPA reset mid-ascent; nominal flights never ask for more, bench-control.)
+  float rise_offset_max = 0.30f;
   // Fail-safe on invalid depth: slightly heavy, a slow sink (never u = 0 under ice).
   float failsafe_heavy = 0.05f;
   float depth_timeout_s = 0.5f;

@@ -30,6 +30,9 @@ class DepthEstimator {
   // Re-centres depth and velocity on a measurement but keeps the learned neutral point.
   void relocate(float depth_bottom_m);
   bool initialised() const { return initialised_; }
+  // What was learned before an ESPA reset: the neutral point with its uncertainty, applied now or
+  // at the next initialise().
+  void seedNeutral(float b, float sigma);
 
   // Propagates the model over dt seconds with the syringe at u (believed position).
   void predict(float dt_s, float u);
@@ -49,6 +52,9 @@ class DepthEstimator {
   float x_[3] = {0.0f, 0.0f, 0.5f};
   float p_[3][3] = {};
   bool initialised_ = false;
+  bool seeded_ = false;
+  float seed_b_ = 0.5f;
+  float seed_sigma_ = 0.3f;
 };
 
 }  // namespace fs::control

@@ -37,6 +37,8 @@ class IceCeilingSupervisor {
   const SupervisorParams& params() const { return params_; }
 
   // Filters a command: returns u_cmd, or 1 (full sink) while intervening.
+  // Carries the neutral point learned before an ESPA reset into the supervisor's own estimator.
+  void seedNeutral(float b, float sigma) { estimator_.seedNeutral(b, sigma); }
   float update(const ControlInput& in, float u_cmd);
   // The float is brought to the surface on purpose (recovery): stay quiet until the next dive.
   void disarm() {

@@ -91,6 +91,10 @@ class Sequencer {
   // One control tick; emits rows into `sink`.
   Command tick(uint32_t now_ms, const Sample& s, RowSink& sink);
   void abort(uint32_t now_ms, RowSink& sink, const char* reason);
+  // Continues a mission after an ESPA reset: profile `profile`, in the leg of `phase` (a hold
+  // restarts as its descent or ascent: the in-band timer did not survive the reset), with the
+  // mission clock at `mission_time_s` (the last logged row). Earlier outcomes are unknown (pending).
+  void resume(const Plan& plan, uint32_t now_ms, int profile, Phase phase, float mission_time_s);
 
   Phase phase() const { return phase_; }
   bool finished() const { return phase_ == Phase::Done || phase_ == Phase::Aborted; }

@@ -35,6 +35,7 @@ class MissionLog {
 
   bool hasUnsentData() const { return last_seq_ > acked_seq_; }
   uint32_t lastSeq() const { return last_seq_; }
+  float lastTimeS() const { return last_time_s_; }  // mission time of the newest record (0: none)
   uint32_t recordCount() const { return records_; }
   uint32_t tornRows() const { return torn_rows_; }
   uint16_t mission() const { return mission_; }
@@ -71,6 +72,7 @@ class MissionLog {
   uint32_t acked_seq_ = 0;  // newest record the station confirmed
   uint32_t seq_floor_ = 0;  // seqs below this were used before a rotation or CLEAR_SD
   uint32_t records_ = 0;
+  float last_time_s_ = 0;
   uint32_t torn_rows_ = 0;
   uint16_t mission_ = 0;
 };

@@ -1,5 +1,10 @@
 // The syringe: homing, guarded moves and the emergency latch, all non-blocking.
 //
+// TOF position fix (after a reset under water, where homing is not allowed: it ends at u = 0 and the
+// float would rise blindly): the syringe does not move; the median of kFixSamples TOF readings gives
+// the position, as homing defines it (TOF_HOMING_THRESHOLD = position 0, 1 mm = STEPS_PER_MM steps).
+// No reading within kFixTimeoutMs: the fix fails and latches like a failed homing.
+//
 // Homing (two phases, seed thresholds): phase 1 extends toward the TOF until it reads below
 // TOF_HOMING_APPROACH_MM on 2 consecutive samples; phase 2 retracts until it reads above
 // TOF_HOMING_THRESHOLD on 2 consecutive samples; that point is position 0. Each phase fails after
@@ -41,6 +46,9 @@ class Motion {
   bool motionAllowed() const { return homed_ && !latched_; }
 
   void startHoming(uint32_t now_ms);
+  void startTofFix(uint32_t now_ms);
+  static constexpr int kFixSamples = 5;
+  static constexpr uint32_t kFixTimeoutMs = 2000;
   HomingStatus homingStatus() const { return homing_; }
   const char* homingDetail() const { return homing_detail_; }
 
@@ -61,11 +69,14 @@ class Motion {
   float uActual() const;
   int32_t position() const { return stepper_.position(); }
   int lastTofMm() const { return last_tof_mm_; }
+  // Failed TOF reads in a row while homing or moving (0 after a good one): the guard is blind.
+  int tofMisses() const { return tof_misses_; }
 
  private:
-  enum class Phase : uint8_t { None, Approach, Settle, Release, Finish };
+  enum class Phase : uint8_t { None, Approach, Settle, Release, Finish, TofFix };
   void homingTick(uint32_t now_ms, bool have_sample, uint16_t mm);
   void failHoming(const char* detail);
+  void tofFixTick(uint32_t now_ms, bool have_sample, uint16_t mm);
   GuardEvent guard(uint16_t mm);
   int32_t extendSign() const;
 
@@ -82,6 +93,9 @@ class Motion {
   uint32_t last_tof_ms_ = 0;
   bool tof_sampled_ = false;
   int last_tof_mm_ = -1;
+  int tof_misses_ = 0;
+  uint16_t fix_mm_[kFixSamples] = {};
+  int fix_count_ = 0;
   int close_count_ = 0;
   int far_count_ = 0;
   bool extend_blocked_ = false;

@@ -70,6 +70,9 @@ class SimTof : public hal::RangeSensor {
   bool readMm(uint16_t& distance_mm) override;
   void advance(double now_s);
   double trueDistanceMm() const;
+  // A fault: every read fails (lost I2C, ranging error) while set.
+  void setFailing(bool failing) { failing_ = failing; }
+  uint64_t failedReads() const { return failed_reads_; }
 
  private:
   ActuatorParams p_;
@@ -78,6 +81,8 @@ class SimTof : public hal::RangeSensor {
   double next_frame_s_ = 0.0;
   bool valid_ = false;
   uint16_t last_mm_ = 0;
+  bool failing_ = false;
+  uint64_t failed_reads_ = 0;
 };
 
 }  // namespace fs::sim

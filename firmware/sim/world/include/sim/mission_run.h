@@ -31,11 +31,12 @@ struct RequirementResult {
 };
 
 struct PacketCounts {
-  int live = 0;        // JSON packets received while the mission ran (pre-descent, live)
-  int downloaded = 0;  // unique records received by LISTENING (by seq)
-  int judge = 0;       // of those, kind "judge" (the 5-s packets)
-  int duplicates = 0;  // repeated seq in the download
-  int flash_rows = 0;  // rows in ESPA's flash CSV at the end (the float's own log)
+  int live = 0;              // JSON packets received while the mission ran (pre-descent, live)
+  int downloaded = 0;        // unique records received by LISTENING (by seq)
+  int judge = 0;             // of those, kind "judge" (the 5-s packets)
+  int duplicates = 0;        // repeated seq in the download
+  int flash_rows = 0;        // rows in ESPA's flash CSV at the end (the float's own log)
+  int flash_replayable = 0;  // of those, the ones LISTENING replays (every kind but "sample")
   bool pre_descent = false;
   bool stop_data = false;
 };

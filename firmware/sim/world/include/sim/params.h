@@ -112,7 +112,17 @@ struct LoopParams {
   double truth_sample_s = 0.1;  // ground-truth trace period (CSV, judge)
 };
 
-enum class FaultKind { LinkDrop, SerialClose, EspaReset, PressureStick, LoseSteps, BatterySag };
+enum class FaultKind {
+  LinkDrop,
+  SerialClose,
+  EspaReset,
+  PressureStick,
+  LoseSteps,
+  BatterySag,
+  PressureInvalid,
+  TofDropout,
+  Retrieve  // the team's ROV brings the float up and holds it at the surface (after a safe park)
+};
 
 struct Fault {
   FaultKind kind = FaultKind::LinkDrop;

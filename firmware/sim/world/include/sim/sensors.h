@@ -11,7 +11,8 @@
 namespace fs::sim {
 
 // MS5837-02BA: conversions at rate_hz; a value sampled at t becomes readable at t + latency_s, with
-// white noise, a fixed bias and 0.01 mbar quantisation. Can be stuck by a fault.
+// white noise, a fixed bias and 0.01 mbar quantisation. Can be stuck (the last value repeats) or
+// failing (every read fails, as on an I2C error or a bad PROM CRC) by a fault.
 class SimBar02 : public hal::PressureSensor {
  public:
   SimBar02(const SimParams& params, Rng rng);
@@ -22,6 +23,8 @@ class SimBar02 : public hal::PressureSensor {
   double truePressureMbar(double top_depth_m) const;
   void setStuck(bool stuck);
   bool stuck() const { return stuck_; }
+  void setFailing(bool failing) { failing_ = failing; }
+  uint64_t failedReads() const { return failed_reads_; }
   // The firmware's view: what the last read() returned, and how many reads saw a frozen value.
   float lastReadMbar() const { return last_read_mbar_; }
   uint64_t reads() const { return reads_; }
@@ -43,6 +46,8 @@ class SimBar02 : public hal::PressureSensor {
   float mbar_ = 0.0f;
   float temp_c_ = 0.0f;
   bool stuck_ = false;
+  bool failing_ = false;
+  uint64_t failed_reads_ = 0;
   float last_read_mbar_ = 0.0f;
   uint64_t reads_ = 0;
   uint64_t stuck_reads_ = 0;
