@@ -248,7 +248,7 @@ static_assert(sizeof(CommandFrame) == 36, "CommandFrame is 36 bytes on the air")
 
 // What an ESPA frame carries.
 enum class ReplyKind : uint8_t {
-  Heartbeat = 1,  // text = FLOAT_IDLE or FLOAT_IDLE_W_DATA
+  Heartbeat = 1,  // text = FLOAT_IDLE or FLOAT_IDLE_W_DATA; seq = the last command decided (see below)
   Ack = 2,        // text = acceptance ACK; seq = the command's seq
   Data = 3,       // text = one JSON packet (record, live, pre-descent) or STOP_DATA
   Log = 4,        // text = a human log line (debug forwarding, bench logs, events)
@@ -259,6 +259,11 @@ enum class ReplyKind : uint8_t {
 inline constexpr uint8_t kFlagAutoMode = 0x01;
 inline constexpr uint8_t kFlagHasData = 0x02;
 inline constexpr uint8_t kFlagExecuting = 0x04;
+// Heartbeats only: the command of the heartbeat's seq was acknowledged but NOT committed (its ACK's
+// delivery was not confirmed to ESPA, though ESPB may have printed it). ESPB turns this into
+// "# NAME not committed", so the station never takes an ACK it saw for a command that ran. Repeated
+// in every heartbeat until the next command, so one lost frame does not lose the notice.
+inline constexpr uint8_t kFlagNotCommitted = 0x08;
 
 inline constexpr size_t kReplyTextLen = 240;
 

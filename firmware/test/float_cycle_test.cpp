@@ -72,13 +72,18 @@ TEST_F(CycleTest, GoIsAcknowledgedCommittedAndEndsIdleWithData) {
 
 TEST_F(CycleTest, NotCommittedWhenTheAckIsNotDelivered) {
   rig.radio.mode = FakeRadio::Mode::Fail;
-  rig.command("GO");
+  const uint16_t seq = rig.command("GO");
   rig.run(1500);
   rig.radio.mode = FakeRadio::Mode::Deliver;
   rig.run(1000);
   EXPECT_FALSE(sawPrefix("{\"type\":\"pre_descent\""));
-  EXPECT_TRUE(sawPrefix("GO not committed: its ACK was not delivered within 1000 ms"));
+  EXPECT_NE(rig.console.output.find("# GO not committed: its ACK was not delivered within 1000 ms"),
+            std::string::npos);
+  // Every heartbeat from now on names the dropped command, so ESPB (which may have printed the ACK)
+  // can say "not committed" even if some heartbeats are lost.
   EXPECT_EQ(rig.lastHeartbeat()->text, kFloatIdle);
+  EXPECT_EQ(rig.lastHeartbeat()->seq, seq);
+  EXPECT_NE(rig.lastHeartbeat()->flags & kFlagNotCommitted, 0);
   EXPECT_EQ(rig.files.size(config::FLASH_LOG_PATH), -1) << "nothing was logged";
 }
 

@@ -110,5 +110,25 @@ TEST_F(LinkTest, ALinkFailureIsAnErrorLineAndNothingRuns) {
   EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_LOST | BATTERY: 12450 | RSSI: 0");
 }
 
+TEST_F(LinkTest, AnAckThatArrivedButWasNeverConfirmedIsReportedNotCommitted) {
+  // ESPB hears ESPA, but ESPA never hears the MAC acks back: it cannot know its ACK arrived, so it
+  // does not run the command, while the station has already seen the ACK.
+  rig.radio.lose_acks = true;
+  const size_t from = lines.size();
+  send("TEST_FREQ 800", 1600);
+  std::vector<std::string> got(lines.begin() + static_cast<long>(from), lines.end());
+  ASSERT_GE(got.size(), 2u);
+  EXPECT_EQ(got[0], "TEST_FREQ_RECVD");
+  EXPECT_EQ(got[1].rfind("# TEST_FREQ not committed", 0), 0u) << got[1];
+  EXPECT_EQ(rig.console.output.find("# commit TEST_FREQ"), std::string::npos) << "it did not run";
+  rig.radio.lose_acks = false;
+  rig.run(3000);  // more heartbeats with the same verdict: the notice is printed once
+  EXPECT_EQ(countPrefix("# TEST_FREQ not committed"), 1);
+  // A command whose ACK is confirmed says nothing of the kind.
+  send("TEST_FREQ 800", 1000);
+  EXPECT_EQ(countPrefix("# TEST_FREQ not committed"), 1);
+  EXPECT_NE(rig.console.output.find("# commit TEST_FREQ"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace fs

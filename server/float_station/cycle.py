@@ -145,7 +145,17 @@ class CommandCycle:
         if cur.phase is Phase.AWAITING_ACK:
             self._while_awaiting(cur, ev)
         elif cur.phase is Phase.EXECUTING:
-            if isinstance(ev, IdleLine):
+            if (
+                isinstance(ev, LogLine)
+                and (m := _NOT_COMMITTED.match(ev.text))
+                and m["name"] == cur.spec.name
+            ):
+                # The ACK reached the station but ESPA never learnt it was delivered, so it did not run
+                # the command; ESPB says so from ESPA's heartbeat (kFlagNotCommitted).
+                self._fail(
+                    cur, f"acknowledged, then the float reports {ev.text[2:]!r}: not run", "not_committed"
+                )
+            elif isinstance(ev, IdleLine):
                 self._finish(cur, f"float reported {ev.text}")
             elif (
                 isinstance(ev, StatusLine)

@@ -219,6 +219,24 @@ def test_not_committed_log_line_is_502(station: RunningStation, espb: FakeEspb) 
     assert r.status_code == 502 and "not delivered within 1000 ms" in r.json()["detail"]
 
 
+def test_not_committed_after_the_ack_fails_the_command(
+    station: RunningStation, espb: FakeEspb, ws: WsWatcher
+) -> None:
+    # ESPB printed the ACK, then learnt from ESPA's heartbeat that ESPA never confirmed its delivery and
+    # did not run the command: the station must not report it done.
+    espb.behaviour["TEST_FREQ"] = Behaviour(
+        lines=["# TEST_FREQ not committed: the float got no delivery report for its ACK"], exec_s=0.3
+    )
+    r = station.http.post("/commands/TEST_FREQ", json={"params": {"freq": 800}})
+    # 200 with the ACK, or already 502 when the notice came in the same read as the ACK.
+    assert r.status_code in (200, 502), r.text
+    ws.wait_for(of_type("ack", command="TEST_FREQ", ack="TEST_FREQ_RECVD"))
+    failed = ws.wait_for(of_type("command", command="TEST_FREQ", phase="failed"))
+    assert "not run" in failed["reason"]
+    last = station.status()["last_command"]
+    assert last["phase"] == "failed" and last["failure"] == "not_committed"
+
+
 def test_other_commands_busy_lines_do_not_fail_this_one(station: RunningStation, espb: FakeEspb) -> None:
     espb.behaviour["GO"] = Behaviour(ack="GO_RECVD", lines=[], ack_delay_s=0.2)
     espb.send("# busy: ignored BALANCE while executing GO")

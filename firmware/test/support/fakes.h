@@ -32,6 +32,9 @@ class FakeRadio : public hal::Radio {
   int8_t rssi = 0;
   // When set, decides per attempt whether it is delivered (overrides mode Deliver/Fail).
   std::function<bool(const std::vector<uint8_t>&)> deliver_if;
+  // A one-way link: delivered frames still reach the peer, but the sender is told they failed (the
+  // receiver's MAC ack is lost, as near the waterline).
+  bool lose_acks = false;
 
   bool send(const uint8_t* data, size_t len) override {
     if (mode == Mode::NotQueued) return false;
@@ -43,7 +46,7 @@ class FakeRadio : public hal::Radio {
       result = hal::SendResult::Pending;
       return true;
     }
-    result = ok ? hal::SendResult::Delivered : hal::SendResult::Failed;
+    result = ok && !lose_acks ? hal::SendResult::Delivered : hal::SendResult::Failed;
     if (ok && peer != nullptr) peer->inbox.push_back(frame);
     return true;
   }

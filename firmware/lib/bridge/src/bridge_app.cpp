@@ -23,7 +23,9 @@
 //                               float` after 100 ms of retries; or `ERR busy: ...` (queue full)
 //     ERR float: <reason>       ESPA rejected a command, e.g. `ERR float: SYRINGE_SET u=1.5
 //                               outside [0, 1]` or `ERR float: TRY_UPLOAD not available ...`
-//     # <text>                  a log line (ESPA's log frames, ESPB's own notes); not a reply
+//     # <text>                  a log line (ESPA's log frames, ESPB's own notes); not a reply,
+//                               except `# NAME not committed: ...`, printed when a heartbeat says the
+//                               command whose ACK was printed did not commit (kFlagNotCommitted)
 //   No line ESPB prints holds a control character: any in a frame's text is printed as '?'.
 //
 // Cached state: heartbeat -> 0 (CONNECTED) or 1 (CONNECTED_W_DATA) from its has-data flag; ACK or
@@ -80,6 +82,12 @@ struct BridgeApp::Impl {
 
   bool have_last_ack = false;
   uint16_t last_ack_seq = 0;
+  // The command whose ACK was printed and whose commit no heartbeat has confirmed yet.
+  bool awaiting_commit = false;
+  uint16_t awaiting_seq = 0;
+  char awaiting_name[24] = {};
+  uint16_t forwarded_seq = 0;  // the last command frame sent to the float, and its name
+  char forwarded_name[24] = {};
 
   FloatLEDState led_state = LED_OFF;
 
@@ -165,6 +173,10 @@ struct BridgeApp::Impl {
   }
 
   void attempt() {
+    if (!current.probe) {
+      forwarded_seq = current.frame.seq;
+      std::snprintf(forwarded_name, sizeof forwarded_name, "%s", current.name);
+    }
     attempt_queued = hw.radio.send(reinterpret_cast<const uint8_t*>(&current.frame), sizeof current.frame);
   }
 
@@ -218,6 +230,17 @@ struct BridgeApp::Impl {
     status.auto_mode = (f.flags & kFlagAutoMode) != 0;
     switch (static_cast<ReplyKind>(f.kind)) {
       case ReplyKind::Heartbeat: {
+        if (awaiting_commit && f.seq == awaiting_seq) {
+          awaiting_commit = false;
+          // ESPA never learnt its ACK arrived, so it did not run the command: say so before the idle
+          // line, in the words the station already reads for a command that did not commit.
+          if ((f.flags & kFlagNotCommitted) != 0) {
+            char msg[96];
+            std::snprintf(msg, sizeof msg, "# %s not committed: the float got no delivery report for its ACK",
+                          awaiting_name);
+            printLine(msg);
+          }
+        }
         const int idle_state = (f.flags & kFlagHasData) != 0 ? 1 : 0;
         if (status.state_number != idle_state) printLine(idle_state == 1 ? kFloatIdleWithData : kFloatIdle);
         status.state_number = idle_state;
@@ -228,6 +251,9 @@ struct BridgeApp::Impl {
         if (have_last_ack && f.seq == last_ack_seq) return;  // ESPA re-acknowledged a retried frame
         have_last_ack = true;
         last_ack_seq = f.seq;
+        awaiting_commit = f.seq == forwarded_seq;  // an ACK of the command ESPB sent last
+        awaiting_seq = f.seq;
+        std::snprintf(awaiting_name, sizeof awaiting_name, "%s", forwarded_name);
         printLine(f.text);
         return;
       case ReplyKind::Data:

@@ -108,6 +108,10 @@ struct FloatApp::Impl {
   CommandFrame active{};
   const CommandSpec* active_spec = nullptr;
   uint32_t ack_ticket = 0;
+  uint32_t first_ack_ticket = 0;  // a retried frame re-sends the ACK: either delivery commits
+  // The last command from ESPB that was committed or dropped (heartbeats carry it, kFlagNotCommitted).
+  uint16_t decided_seq = 0;
+  bool decided_committed = true;
   uint32_t ack_sent_ms = 0;
 
   bool have_last = false;
@@ -143,8 +147,9 @@ struct FloatApp::Impl {
   void sendHeartbeat(bool completion = false) {
     const bool data = ctx.log.hasUnsentData();
     if (!completion && ctx.link.queued() >= 4) return;
-    hb_ticket =
-        ctx.link.send(ctx.frame(ReplyKind::Heartbeat, 0, data ? kFloatIdleWithData : kFloatIdle), 0, false);
+    ReplyFrame f = ctx.frame(ReplyKind::Heartbeat, decided_seq, data ? kFloatIdleWithData : kFloatIdle);
+    if (!decided_committed) f.flags |= kFlagNotCommitted;
+    hb_ticket = ctx.link.send(f, 0, false);
   }
 
   void enterIdle(uint32_t now_ms) {
@@ -203,9 +208,10 @@ struct FloatApp::Impl {
     }
     if (!dup) {
       traceCommit(spec, f.seq);
+      decide(f.seq, true);
       ctx.event("STOP: emergency stop latched (was %s); motion blocked until HOME_MOTOR or BALANCE", was);
     }
-    ack_ticket = 0;  // STOP is not gated on delivery: it has already happened
+    ack_ticket = first_ack_ticket = 0;  // STOP is not gated on delivery: it has already happened
     enterIdle(now_ms);
   }
 
@@ -227,6 +233,7 @@ struct FloatApp::Impl {
       // ESPB restarted and reused the seq: its ACK (still being retried) would be taken for the new
       // command's. Nobody was told the old one was accepted, so it is dropped uncommitted.
       ctx.link.cancel(ack_ticket);
+      ctx.link.cancel(first_ack_ticket);
       ctx.event(
           "%s (seq %u) superseded before its ACK was delivered (a new payload with its seq): not "
           "committed",
@@ -276,6 +283,7 @@ struct FloatApp::Impl {
     } else {
       sendAck(spec->ack, f.seq, 0, false);
     }
+    first_ack_ticket = ack_ticket;
   }
 
   bool precondition(const CommandSpec& spec, const CommandFrame& f, char* err, size_t cap) {
@@ -325,7 +333,8 @@ struct FloatApp::Impl {
         next.*(p->field) = f32(f, 4);
         char why[kReplyTextLen];
         if (control::validateCascadeParams(next, why, sizeof why) != nullptr) {
-          std::snprintf(err, cap, "CASCADE_SET refused: %s", why);
+          // Bounded: an -O3 build (-Werror) proves the reply text cannot hold the longest reason.
+          std::snprintf(err, cap, "CASCADE_SET refused: %.160s", why);
           return false;
         }
         return true;
@@ -349,6 +358,12 @@ struct FloatApp::Impl {
   }
 
   // Console only (no radio traffic): the audit trail that bench/faults.py counts executions with.
+  void decide(uint16_t seq, bool committed) {
+    if (seq == 0) return;  // console commands: ESPB never printed an ACK for them
+    decided_seq = seq;
+    decided_committed = committed;
+  }
+
   void traceCommit(const CommandSpec& spec, uint16_t seq) {
     char trace[48];
     std::snprintf(trace, sizeof trace, "# commit %s seq %u", spec.name, static_cast<unsigned>(seq));
@@ -359,6 +374,7 @@ struct FloatApp::Impl {
   void commit(uint32_t now_ms) {
     cycle = Cycle::Executing;
     const CommandFrame& f = active;
+    decide(f.seq, true);
     traceCommit(*active_spec, f.seq);
     switch (active_spec->number) {
       case Cmd::Go:
@@ -800,12 +816,20 @@ struct FloatApp::Impl {
         }
         break;
       case Cycle::AwaitingAck: {
+        // The first ACK and the latest re-ACK of a retried frame: either one delivered commits.
         const TxStatus s = ctx.link.status(ack_ticket);
-        if (s == TxStatus::Delivered) {
+        const TxStatus s0 = first_ack_ticket != ack_ticket ? ctx.link.status(first_ack_ticket) : s;
+        if (s == TxStatus::Delivered || s0 == TxStatus::Delivered) {
           commit(now_ms);
-        } else if (s != TxStatus::Pending || now_ms - ack_sent_ms > config::ACK_DELIVERY_TIMEOUT_MS) {
-          ctx.event("%s not committed: its ACK was not delivered within %lu ms", active_spec->name,
-                    static_cast<unsigned long>(config::ACK_DELIVERY_TIMEOUT_MS));
+        } else if ((s != TxStatus::Pending && s0 != TxStatus::Pending) ||
+                   now_ms - ack_sent_ms > config::ACK_DELIVERY_TIMEOUT_MS) {
+          // Console only: ESPB may have printed the ACK, so it says "not committed" itself, from the
+          // heartbeats' flag (once, and in step with the ACK it printed).
+          char line[96];
+          std::snprintf(line, sizeof line, "# %s not committed: its ACK was not delivered within %lu ms",
+                        active_spec->name, static_cast<unsigned long>(config::ACK_DELIVERY_TIMEOUT_MS));
+          ctx.consoleLine(line);
+          decide(active.seq, false);
           enterIdle(now_ms);
         }
         break;
