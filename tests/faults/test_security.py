@@ -1,6 +1,7 @@
 """Issue 8 item 6 on the real station (FastAPI + uvicorn) and the real float-sim: loopback by default,
-watch-only for other computers without a control token, the token on REST, the WebSocket open for
-watching, no cross-origin commands, CORS closed, and formula-safe CSV exports."""
+watch-only for other computers without a control token, the token on REST, GET /access telling each
+client which applies to it, the WebSocket open for watching and carrying no commands for anyone, no
+cross-origin commands, CORS closed, and formula-safe CSV exports."""
 
 from __future__ import annotations
 
@@ -163,6 +164,66 @@ def test_with_a_token_other_computers_command_only_when_they_present_it(token_la
     r = httpx.post(remote + "/commands/DEBUG", headers={"X-Float-Token": TOKEN}, timeout=10)
     assert r.status_code == 200
     assert httpx.get(remote + "/status", timeout=5).status_code == 200  # watching needs no token
+
+
+def _access(url: str, token: str | None = None) -> dict[str, object]:
+    headers = {"Authorization": f"Bearer {token}"} if token is not None else {}
+    r = httpx.get(url + "/access", headers=headers, timeout=5)
+    assert r.status_code == 200
+    assert TOKEN not in r.text  # the answer never carries the secret
+    return r.json()
+
+
+@needs_lan
+def test_access_tells_each_client_whether_it_may_command(token_lan: Served) -> None:
+    assert _access(token_lan.url("127.0.0.1"))["control"] == "local"
+    remote = token_lan.url(LAN)
+    watch = _access(remote)
+    assert watch["control"] == "watch-only" and watch["token_accepted"] is True and watch["token"] == "none"
+    assert "control token" in str(watch["detail"])
+    wrong = _access(remote, "not-it")
+    assert wrong["control"] == "watch-only" and wrong["token"] == "wrong"
+    assert "wrong control token" in str(wrong["detail"])
+    right = _access(remote, TOKEN)
+    assert right["control"] == "token" and right["token"] == "right"
+    # what /access said is what a command gets
+    r = httpx.post(remote + "/commands/DEBUG", headers={"X-Float-Token": "not-it"}, timeout=10)
+    assert r.status_code == 401
+
+
+@needs_lan
+def test_access_on_a_lan_station_without_a_token_says_how_to_allow_commands(open_lan: Served) -> None:
+    assert _access(open_lan.url("127.0.0.1"))["control"] == "local"
+    none = _access(open_lan.url(LAN), TOKEN)  # no token can help here
+    assert none["control"] == "watch-only" and none["token_accepted"] is False and none["token"] == "none"
+    assert "--token" in str(none["detail"])
+
+
+def _sent(served: Served, text: str) -> int:
+    """How many times the station wrote TEXT to ESPB (its journal)."""
+    r = httpx.get(served.url("127.0.0.1") + "/journal", params={"limit": 5000}, timeout=10)
+    return sum(1 for j in r.json() if j["direction"] == "tx" and j["text"] == text)
+
+
+@needs_lan
+def test_the_websocket_carries_no_commands_even_with_the_token(token_lan: Served) -> None:
+    """Browsers cannot set headers on a WebSocket, so a token would have to ride in the URL or a
+    message; the station takes commands over REST only and tells a writing client so."""
+    before = _sent(token_lan, "DEBUG")
+    for host in (LAN, "127.0.0.1"):
+        url = f"ws://{host}:{token_lan.port}/api/v1/ws?token={TOKEN}"
+        with connect(url, open_timeout=10, additional_headers={"Authorization": f"Bearer {TOKEN}"}) as ws:
+            assert json.loads(ws.recv(timeout=10))["type"] == "snapshot"
+            ws.send("DEBUG")
+            ws.send(json.dumps({"type": "command", "command": "DEBUG", "token": TOKEN}))
+            ws.send(b"DEBUG\n")
+            while (event := json.loads(ws.recv(timeout=10)))["type"] != "notice":
+                pass
+            assert "only sends events" in event["text"] and "POST /api/v1/commands" in event["text"]
+    # One DEBUG over REST with the token afterwards: it, and only it, reaches ESPB.
+    r = httpx.post(token_lan.url(LAN) + "/commands/DEBUG", headers={"X-Float-Token": TOKEN}, timeout=10)
+    assert r.status_code == 200 and r.json()["ack"] == "DEBUG_MODE_RECVD"
+    assert _sent(token_lan, "DEBUG") == before + 1
 
 
 def test_cross_origin_commands_are_refused_and_cors_is_closed(open_lan: Served) -> None:

@@ -21,8 +21,48 @@ function detailOf(body, status) {
   return `HTTP ${status}`;
 }
 
-async function request(method, path, body) {
+// The control token that lets this browser command a station served on the network (docs/station-api.md,
+// "Access"). Kept in sessionStorage, not localStorage: it survives a reload of this tab (the deck
+// laptop sleeps, the page is reloaded) but ends with the tab, so a judge's or teammate's laptop does
+// not keep the power to command the float after the run, and a station restarted with a new token
+// is met with a fresh prompt rather than a stale token in every tab.
+const TOKEN_KEY = "float-station.control-token";
+let memoryToken = null; // the same token for this page if sessionStorage is unavailable
+
+export const controlToken = {
+  get() {
+    try {
+      return sessionStorage.getItem(TOKEN_KEY) || null;
+    } catch {
+      return null; // storage disabled (private mode settings): commands still work from the station's computer
+    }
+  },
+  /** Keep only a token the station has just accepted (see api.access). */
+  keep(token) {
+    try {
+      sessionStorage.setItem(TOKEN_KEY, token);
+    } catch {
+      // not kept across reloads, but this page still has it
+    }
+    memoryToken = token;
+  },
+  forget() {
+    try {
+      sessionStorage.removeItem(TOKEN_KEY);
+    } catch {
+      // nothing kept
+    }
+    memoryToken = null;
+  },
+};
+
+function currentToken() {
+  return memoryToken ?? controlToken.get();
+}
+
+async function request(method, path, body, token = method === "GET" ? null : currentToken()) {
   const init = { method, headers: {} };
+  if (token) init.headers.Authorization = `Bearer ${token}`;
   if (body !== undefined) {
     init.headers["Content-Type"] = "application/json";
     init.body = JSON.stringify(body);
@@ -50,6 +90,12 @@ async function request(method, path, body) {
 export const api = {
   commands: () => request("GET", "/commands"),
   status: () => request("GET", "/status"),
+  /**
+   * Whether this browser may command: {control: "local" | "token" | "watch-only", token_accepted,
+   * token: "none" | "right" | "wrong", detail}. With `token`, asks as if commanding with it (to check
+   * one before keeping it); without, uses the kept token.
+   */
+  access: (token) => request("GET", "/access", undefined, token ?? currentToken()),
   /** Sends a command; resolves with the acceptance result or rejects with ApiError (409, 422, 504...). */
   send: (name, params) =>
     request("POST", `/commands/${encodeURIComponent(name)}`, params ? { params } : undefined),

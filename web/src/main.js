@@ -2,6 +2,7 @@
 
 import { EventStream } from "./api.js";
 import { Store } from "./store.js";
+import { mountAccessPanel } from "./views/access_panel.js";
 import { mountCommandPanel } from "./views/command_panel.js";
 import { mountEventLog } from "./views/event_log.js";
 import { mountLiveView } from "./views/live_view.js";
@@ -12,6 +13,7 @@ const store = new Store();
 window.floatStation = { store }; // for debugging from the browser console
 
 mountStatusBar(store, document.querySelector("#status-bar"));
+const access = mountAccessPanel(store, document.querySelector("#access"));
 mountCommandPanel(store, document.querySelector("#command-panel"));
 mountEventLog(store, document.querySelector("#event-log"));
 
@@ -38,5 +40,7 @@ new EventStream({
     // Log the edges only; the status bar shows each retry.
     if (state === "reconnecting" && was !== "reconnecting") store.addLog("error", "station connection lost, reconnecting");
     if (state === "open" && was === "reconnecting") store.addLog("info", "station connection restored");
+    // Each (re)connection may be a restarted station with another token or --host: ask who we are.
+    if (state === "open") access.refresh();
   },
 }).start();

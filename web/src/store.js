@@ -18,6 +18,7 @@ function initialState() {
     command: null, // the command in flight at the station: {name, phase, ack}
     lastResult: null, // {command, ok, text}: the ACK, refusal or timeout of the last command sent
     commands: [], // the station's command table
+    access: null, // GET /api/v1/access: {control: "local" | "token" | "watch-only", token_accepted, token, detail}
     log: [], // {id, ts, kind, text}
     live: [], // {ts, depth_m, packet}: depth as it arrives
     preDescent: null, // {ts, packet, text}
@@ -117,7 +118,8 @@ export class Store {
         this.addLog("error", event.text, ts);
         break;
       case "serial":
-        this.set({ serial: { connected: !!event.connected, port: event.port ?? null } });
+        // The whole event: the status bar shows its disconnect/reconnect counts and times.
+        this.set({ serial: { ...event, connected: !!event.connected, port: event.port ?? null } });
         this.addLog(event.connected ? "info" : "error", `serial ${event.connected ? "up" : "down"}: ${event.port ?? ""}`, ts);
         break;
       case "download":

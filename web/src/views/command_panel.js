@@ -1,6 +1,7 @@
 // Command panel, built from the station's command table (GET /api/v1/commands): one form per command,
 // parameters as validated inputs with the station's ranges. One command at a time, as the float's
-// command cycle demands; STOP is never disabled.
+// command cycle demands; STOP is never disabled by a command in flight. A watch-only browser (another
+// computer without the control token, see access_panel.js) has every button disabled.
 
 import { ApiError, api } from "../api.js";
 import { el } from "../format.js";
@@ -14,6 +15,8 @@ const CONFIRM = {
 // How each failure status reads to someone on the deck (docs/station-api.md).
 const FAILURE = {
   0: "station unreachable",
+  401: "control token needed",
+  403: "refused, this browser may only watch",
   404: "unknown command",
   409: "refused, another command is in flight",
   422: "invalid parameter",
@@ -80,6 +83,10 @@ export function mountCommandPanel(store, root) {
       params[param.name] = value;
     }
     entry.error.textContent = "";
+    if (watchOnly(store.state)) {
+      showResult(`${command.name} not sent: watch only (enter the control token above)`, "bad");
+      return;
+    }
     if (CONFIRM[command.name] && !(await confirmWith(dialog, CONFIRM[command.name]))) {
       showResult(`${command.name} cancelled`, "info");
       return;
@@ -105,6 +112,8 @@ export function mountCommandPanel(store, root) {
       // A command that reached ESPB and failed (502, 504) is already in the log from the station's
       // "command failed" event; refusals before sending are not.
       if (status !== 502 && status !== 504) store.addLog("error", text);
+      // The station's token changed (restart) or this browser never had the right one: re-check access.
+      if ((status === 401 || status === 403) && store.onAccessRefused) store.onAccessRefused();
     } finally {
       sending.delete(command.name);
       render(store.state);
@@ -173,6 +182,10 @@ export function mountCommandPanel(store, root) {
     return sending.size > 0 || store.commandBusy();
   }
 
+  function watchOnly(state) {
+    return state.access?.control === "watch-only";
+  }
+
   let shown = null;
 
   function render(state) {
@@ -181,15 +194,20 @@ export function mountCommandPanel(store, root) {
       showResult(shown.text, shown.ok ? "ok" : "bad");
     }
     const inFlight = busy();
+    const watching = watchOnly(state);
     for (const [name, entry] of forms) {
-      const locked = inFlight && !ALWAYS_AVAILABLE.has(name);
+      const locked = watching || (inFlight && !ALWAYS_AVAILABLE.has(name));
       entry.form.classList.toggle("locked", locked);
       for (const control of entry.form.querySelectorAll("button, input")) control.disabled = locked;
     }
     const who = state.command?.name ?? [...sending][0];
     root.classList.toggle("busy", inFlight);
+    root.classList.toggle("watch-only", watching);
+    list.classList.toggle("watch-only", watching);
     root.dataset.inFlight = inFlight ? who : "";
-    if (inFlight && state.command) {
+    if (watching) {
+      root.querySelector("#command-heading").textContent = "Commands — watch only";
+    } else if (inFlight && state.command) {
       const phase = state.command.phase === "awaiting_ack" ? "awaiting ACK" : "executing";
       root.querySelector("#command-heading").textContent = `Commands — ${who} ${phase}, others wait for idle`;
     } else {
