@@ -1,8 +1,18 @@
-"""A LISTENING replay being collected; the station stores it as a mission when it ends."""
+"""A LISTENING replay being collected; the station stores it as a mission when it ends.
+
+Its records are also written to the store as they arrive (Store.hold_record), so a download survives
+the station being killed and the next one resumes from the highest record seq held.
+
+A download resumed after a pause (a restart, or a later Download) first asks again for the highest
+record it holds: the float sending back that very record proves its log is the one the records came
+from; any other answer means the log changed meanwhile (cleared, or a new mission in a fresh file), and
+the held records are kept as an incomplete mission instead of being stitched to another log.
+"""
 
 from __future__ import annotations
 
 import asyncio
+import json
 import time
 from dataclasses import dataclass, field
 from typing import Any
@@ -19,6 +29,48 @@ class Download:
     done: asyncio.Future[dict[str, Any]] = field(
         default_factory=lambda: asyncio.get_running_loop().create_future()
     )
+    seqs: set[int] = field(default_factory=set)  # flash-log seqs held, to drop a record replayed twice
+    unconfirmed: bool = False  # resumed after a pause: the float must first send back the last record
+    log_changed: bool = False  # it did not: this replay is of another log and is not kept
+
+    def __post_init__(self) -> None:
+        self.done.add_done_callback(_consume)
+        self.seqs = {s for s in (record_seq(raw) for _, raw in self.records) if s is not None}
+
+    def add(self, ts: float, raw: str) -> bool:
+        """Keep one replayed record; False when its seq is already held (not kept twice)."""
+        seq = record_seq(raw)
+        if seq is not None:
+            if seq in self.seqs:
+                return False
+            self.seqs.add(seq)
+        self.records.append((ts, raw))
+        self.bytes += len(raw) + 2
+        return True
+
+    def next_seq(self) -> int | None:
+        """The seq a resumed replay starts at: one past the highest held, or the highest itself while
+        unconfirmed (None: start from the top)."""
+        positive = [s for s in self.seqs if s > 0]
+        if not positive:
+            return None
+        return max(positive) + (0 if self.unconfirmed else 1)
+
+    def confirms(self, raw: str) -> bool:
+        """Whether the first record of a resumed replay is the highest one held, unchanged."""
+        seq = record_seq(raw)
+        if seq is None or seq != self.next_seq():
+            return False
+        for _, held in reversed(self.records):
+            if record_seq(held) == seq:
+                return _same_packet(held, raw)
+        return False
+
+    def in_order(self) -> bool:
+        """Every record carries a seq and they strictly increase: no record twice, none out of place."""
+        seqs = [record_seq(raw) for _, raw in self.records]
+        known = [s for s in seqs if s is not None]
+        return len(known) == len(seqs) and all(a < b for a, b in zip(known, known[1:], strict=False))
 
     def progress(self, state: str) -> dict[str, Any]:
         return {
@@ -29,8 +81,25 @@ class Download:
             "elapsed_s": round(time.time() - self.started_at, 3),
         }
 
-    def __post_init__(self) -> None:
-        self.done.add_done_callback(_consume)
+
+def record_seq(raw: str) -> int | None:
+    """The flash-log seq of a replayed record (None if it carries none)."""
+    try:
+        seq = json.loads(raw).get("seq")
+    except (ValueError, AttributeError):
+        return None
+    return seq if isinstance(seq, int) and not isinstance(seq, bool) else None
+
+
+def _same_packet(a: str, b: str) -> bool:
+    try:
+        return bool(json.loads(a) == json.loads(b))
+    except ValueError:
+        return a == b
+
+
+class LogChanged(Exception):
+    """The float's log is no longer the one the held records came from."""
 
 
 def _consume(fut: asyncio.Future[Any]) -> None:

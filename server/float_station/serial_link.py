@@ -3,8 +3,8 @@
 A reader thread owns all blocking reads and posts received lines to the event loop, so the loop never
 blocks on the port. Writes run in the default executor under a lock. When the port goes away the
 thread keeps looking for it: the configured port first, then its stable /dev/serial/by-id name, then
-any other serial device that answers a STATUS handshake like ESPB (an unplugged ESP32 may come back
-as another /dev/ttyUSB*).
+(if that name has not come back within a few seconds) any other serial device that answers a STATUS
+handshake like ESPB (an unplugged ESP32 may come back as another /dev/ttyUSB*).
 """
 
 from __future__ import annotations
@@ -102,6 +102,7 @@ class SerialLink:
         handshake_timeout_s: float = 2.0,
         retry_min_s: float = 0.2,
         retry_max_s: float = 2.0,
+        stable_grace_s: float = 5.0,
     ) -> None:
         self.finder = finder
         self._loop = loop
@@ -109,6 +110,11 @@ class SerialLink:
         self._on_state = on_state
         self._handshake_timeout_s = handshake_timeout_s
         self._retry = (retry_min_s, retry_max_s)
+        # With ESPB's by-id name known, other devices are only asked after it has stayed away this
+        # long: the name it left under may already be another device's (even another ESPB's, which
+        # would answer the handshake), and udev brings the by-id link back within moments of a replug.
+        self._stable_grace_s = stable_grace_s
+        self._lost_at = 0.0
         self._serial: serial.SerialBase | None = None
         self._port: str | None = None
         self._write_lock = threading.Lock()
@@ -117,6 +123,7 @@ class SerialLink:
         self.bytes_rx = 0
         self._ever_connected = False
         self.lines_rx = 0
+        self._pending = b""  # bytes of ESPB's next line read during the handshake
 
     @property
     def connected(self) -> bool:
@@ -176,9 +183,10 @@ class SerialLink:
         s.open()
         return s
 
-    def _handshake(self, s: serial.SerialBase) -> list[tuple[str, str, float]] | None:
+    def _handshake(self, s: serial.SerialBase) -> tuple[list[tuple[str, str, float]], bytes] | None:
         """ESPB answers STATUS with its five-field line; anything else is not ESPB. Returns the lines
-        exchanged (journaled once the port is attached), or None."""
+        exchanged (journaled once the port is attached) and the bytes after the last whole line (the
+        start of ESPB's next line, which the reader continues), or None."""
         seen: list[tuple[str, str, float]] = []
         buf = b""
         deadline = time.monotonic() + self._handshake_timeout_s
@@ -190,12 +198,14 @@ class SerialLink:
                 next_probe = time.monotonic() + 0.7
             buf += _read_available(s, 0.05)
             *lines, buf = buf.split(b"\n")
-            for raw in lines:
+            found = False
+            for raw in lines:  # every line of the chunk: what came with the STATUS reply is kept too
                 text = raw.rstrip(b"\r").decode("utf-8", "replace")
                 if text:
                     seen.append(("rx", text, time.time()))
-                if isinstance(parse_line(text, 0.0), StatusLine):
-                    return seen
+                found = found or isinstance(parse_line(text, 0.0), StatusLine)
+            if found:
+                return seen, buf
         return None
 
     def _connect(self) -> bool:
@@ -207,17 +217,23 @@ class SerialLink:
                 continue
             self._attach(s, port)
             return True
+        waiting_for_stable = self.finder.stable_path is not None and (
+            time.monotonic() - self._lost_at < self._stable_grace_s
+        )
+        if waiting_for_stable:
+            return False
         for port in self.finder.scan(self._ever_connected):
             try:
                 s = self._open(port)
             except (serial.SerialException, OSError, ValueError):
                 continue
             try:
-                exchanged = self._handshake(s)
+                found = self._handshake(s)
             except (serial.SerialException, OSError):
-                exchanged = None
-            if exchanged is not None:
+                found = None
+            if found is not None:
                 log.info("found ESPB on %s by STATUS handshake", port)
+                exchanged, self._pending = found
                 self._attach(s, port)
                 self._post(exchanged)
                 return True
@@ -233,6 +249,7 @@ class SerialLink:
         self._post_state(True, port)
 
     def _detach(self) -> None:
+        self._lost_at = time.monotonic()
         with self._write_lock:
             s, self._serial = self._serial, None
         if s is not None:
@@ -265,7 +282,7 @@ class SerialLink:
     def _read_until_gone(self) -> None:
         s = self._serial
         assert s is not None
-        buf = b""
+        buf, self._pending = self._pending, b""
         while not self._stop.is_set():
             try:
                 chunk = _read_available(s, 0.1)

@@ -7,15 +7,14 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
-import json
 import logging
 import time
 from typing import Any
 
 from . import mate
 from .cycle import CommandCycle, InFlight, Phase
-from .download import Download
-from .errors import CommandBusy, LinkIsDown, NoData, NoReply, Rejected, UnknownCommand
+from .download import Download, LogChanged
+from .errors import CommandBusy, LinkIsDown, NoData, NoReply, Rejected, StationError, UnknownCommand
 from .hub import Hub
 from .protocol import (
     COMMANDS_BY_NAME,
@@ -55,6 +54,8 @@ class Station:
         self.download: Download | None = None
         self._last_download: Download | None = None
         self._resume: Download | None = None  # records a LISTENING_FROM continues
+        self._held: Download | None = None  # an unfinished download (also on disk) the next one resumes
+        self._download_task: asyncio.Task[dict[str, Any]] | None = None
         self._live_predescent: tuple[float, str] | None = None
         self._unsolicited: str | None = None  # float activity this station did not command
         self._status_waiters: list[asyncio.Future[BridgeStatus]] = []
@@ -63,6 +64,11 @@ class Station:
         self.lines_rx = 0  # lines received and dispatched (journal, events) since start
         self.lines_tx = 0
         self._consistency: dict[str, Any] = {}
+        # Serial link history, so a dropped and re-found ESPB shows as such (counted since start).
+        self.serial_ups = 0
+        self.serial_downs = 0
+        self.serial_last_up_at: float | None = None
+        self.serial_last_down_at: float | None = None
 
     # ---- lifecycle --------------------------------------------------------------------------------
 
@@ -85,8 +91,14 @@ class Station:
         ]
         if self.sim is not None:
             self._tasks.append(asyncio.create_task(self._watch_sim(), name="sim-watch"))
+        self._held = self._load_held()
+        if self._held is not None:
+            self._tasks.append(asyncio.create_task(self._resume_held(), name="download-resume"))
 
     async def stop(self) -> None:
+        if self._download_task is not None and not self._download_task.done():
+            self._download_task.cancel()
+            self._tasks.append(self._download_task)
         for t in self._tasks:
             t.cancel()
         for t in self._tasks:
@@ -140,14 +152,21 @@ class Station:
 
     # ---- state ------------------------------------------------------------------------------------
 
-    def serial_state(self) -> dict[str, Any]:
+    def serial_state(self, connected: bool | None = None) -> dict[str, Any]:
         link = self.link
+        up = bool(link and link.connected) if connected is None else connected
         return {
-            "connected": bool(link and link.connected),
+            "connected": up,
+            # reconnecting: the port went away and the link is looking for ESPB again
+            "state": "connected" if up else ("reconnecting" if self.serial_ups else "connecting"),
             "port": link.port if link and link.port else (link.finder.port if link else None),
             "embedded_sim": self.sim is not None,
             "lines_rx": self.lines_rx,
             "lines_tx": self.lines_tx,
+            "disconnects": self.serial_downs,
+            "reconnects": max(0, self.serial_ups - 1),
+            "last_disconnect_at": self.serial_last_down_at,
+            "last_connect_at": self.serial_last_up_at,
         }
 
     def status_body(self) -> dict[str, Any]:
@@ -161,6 +180,18 @@ class Station:
             "float_idle": self.float_idle,
             "consistency": self.consistency(),
             "download": self.download.progress("running") if self.download else None,
+            "held_download": self._held_summary(),
+        }
+
+    def _held_summary(self) -> dict[str, Any] | None:
+        """An unfinished download the next one resumes (e.g. left by a station that was killed)."""
+        held = self._held
+        if held is None or self.download is not None:
+            return None
+        return {
+            "records": len(held.records),
+            "last_seq": max(held.seqs, default=None),
+            "started_at": held.started_at,
         }
 
     def snapshot(self) -> dict[str, Any]:
@@ -203,7 +234,14 @@ class Station:
         self.hub.publish(event)
 
     def _on_link_state(self, up: bool, port: str | None) -> None:
-        self._emit({"type": "serial", "connected": up, "port": port})
+        now = time.time()
+        if up:
+            self.serial_ups += 1
+            self.serial_last_up_at = now
+        else:
+            self.serial_downs += 1
+            self.serial_last_down_at = now
+        self._emit({"type": "serial", **self.serial_state(up), "port": port, "ts": now})
         if up:
             # The STATUS handshake: learn ESPB's state now rather than at the next poll.
             task = asyncio.get_running_loop().create_task(self._probe())
@@ -211,6 +249,10 @@ class Station:
             task.add_done_callback(self._probes.discard)
         else:
             self.cycle.link_lost()
+            if self.download is not None:
+                # The float replays on while the port is gone: records after the drop would leave a
+                # gap, so this part ends here and the resume asks from the last record held.
+                self._end_download(complete=False)
         self._check_consistency()
 
     async def _probe(self) -> None:
@@ -272,13 +314,44 @@ class Station:
         dl = self.download
         self._emit({"type": "packet", "kind": kind, "packet": ev.packet, "text": ev.text, "ts": ev.ts})
         if dl is not None:
-            dl.records.append((ev.ts, ev.text))
-            dl.bytes += len(ev.text) + 2
+            if dl.log_changed:
+                return  # the rest of a replay of another log: not part of this download
+            if dl.unconfirmed:
+                asked = dl.next_seq()
+                dl.log_changed = not dl.confirms(ev.text)
+                dl.unconfirmed = False
+                self._emit(
+                    {
+                        "type": "log",
+                        "text": "# station: the float's log changed since the download was interrupted"
+                        f" (seq {asked} is not the record held); its held records are kept"
+                        " as an incomplete mission and the new log is downloaded whole"
+                        if dl.log_changed
+                        else "# station: the float still holds the interrupted download's log; resuming",
+                        "known": True,
+                        "ts": ev.ts,
+                    }
+                )
+                return  # the record asked again only to check; it is held already
+            if not dl.add(ev.ts, ev.text):
+                self._emit(
+                    {
+                        "type": "log",
+                        "text": f"# station: record seq {ev.packet.get('seq')} is already held; "
+                        "not stored twice",
+                        "known": True,
+                        "ts": ev.ts,
+                    }
+                )
+                return
+            self.store.hold_record(ev.ts, ev.text)  # on disk before anything else sees it
             if kind == "predescent" and dl.predescent is None:
                 dl.predescent = ev.text
             self._emit({"type": "record", "seq": len(dl.records) - 1, "packet": ev.packet, "ts": ev.ts})
             self._emit(dl.progress("running"))
         elif kind == "predescent":
+            if ev.packet.get("type") == "pre_descent":  # sent live at GO (a replayed one has "kind")
+                self._close_held("the float started a new mission")
             self._live_predescent = (ev.ts, ev.text)
             cur = self.cycle.current
             if cur is None or cur.spec.name != "GO":
@@ -296,7 +369,15 @@ class Station:
         dl, self.download = self.download, None
         if dl is None:
             return
+        if dl.log_changed or (complete and dl.unconfirmed):  # unconfirmed at STOP_DATA: the record is gone
+            self._close_held("the float's log changed since the download was interrupted")
+            self._emit(dl.progress("failed"))
+            if not dl.done.done():
+                dl.done.set_exception(LogChanged("the float's log is not the one the held records came from"))
+            return
         if not dl.records:
+            self.store.release_held()
+            self._held = None
             self._emit(dl.progress("empty" if complete else "failed"))
             if not dl.done.done():
                 dl.done.set_exception(
@@ -316,12 +397,98 @@ class Station:
             predescent_live=live[1] if live else None,
             predescent_live_at=live[0] if live else None,
             port=self.link.port if self.link else None,
+            release_held=complete,  # an incomplete one stays held: the next download resumes it
         )
+        self._held = None if complete else dl
         summary = self.mission_summary(mission_id)
         self._emit(dl.progress("stored" if complete else "incomplete"))
         self._emit({"type": "mission", "mission": summary, "duplicate": duplicate})
         if not dl.done.done():
-            dl.done.set_result({**summary, "duplicate": duplicate})
+            dl.done.set_result({**summary, "duplicate": duplicate, "verified": complete and dl.in_order()})
+
+    def _load_held(self) -> Download | None:
+        """The download a killed (or stopped) station left unfinished, from the store."""
+        held = self.store.held()
+        if held is None:
+            return None
+        started_at, records = held
+        if not records:
+            self.store.release_held()
+            return None
+        predescent = None
+        for ts, raw in records:
+            ev = parse_line(raw, ts)
+            if isinstance(ev, PacketLine) and ev.kind == "predescent":
+                predescent = raw
+                break
+        return Download(
+            started_at=started_at,
+            records=list(records),
+            bytes=sum(len(raw) + 2 for _, raw in records),
+            predescent=predescent,
+        )
+
+    def _close_held(self, why: str) -> None:
+        """The held download can no longer be resumed (a new mission or a fresh replay of the whole log
+        begins): keep its records as an incomplete mission rather than lose them."""
+        held = self.store.held()
+        self._held = None
+        if held is None:
+            return
+        started_at, records = held
+        if not records:
+            self.store.release_held()
+            return
+        mission_id, duplicate = self.store.add_mission(
+            started_at=started_at,
+            complete=False,
+            records=records,
+            predescent=None,
+            predescent_live=None,
+            predescent_live_at=None,
+            port=self.link.port if self.link else None,
+            release_held=True,
+        )
+        self._emit(
+            {
+                "type": "log",
+                "text": f"# station: unfinished download ({len(records)} records) kept as incomplete"
+                f" mission {mission_id}: {why}",
+                "known": True,
+            }
+        )
+        if not duplicate:
+            self._emit({"type": "mission", "mission": self.mission_summary(mission_id), "duplicate": False})
+
+    async def _resume_held(self) -> None:
+        """A download the station was killed in the middle of finishes by itself: the team started it
+        and expects it done. It waits until ESPB shows the float idle with the radio up and no command
+        in flight (never commanding a float that is busy, under water or out of range)."""
+        while self._held is not None:
+            b, link = self.bridge, self.link
+            ready = link is not None and link.connected and b is not None and b.idle and b.link == "CONN_OK"
+            if ready and self.cycle.current is None and self.download is None:
+                n = len(self._held.records)
+                self._emit(
+                    {
+                        "type": "log",
+                        "text": f"# station: resuming the unfinished download ({n} records held)",
+                        "known": True,
+                    }
+                )
+                try:
+                    await self.download_mission()
+                except StationError as exc:
+                    self._emit(
+                        {
+                            "type": "log",
+                            "text": f"# station: resuming the download failed: {exc.detail}; "
+                            "the records stay held for the next download",
+                            "known": True,
+                        }
+                    )
+                return
+            await asyncio.sleep(0.2)
 
     def mission_summary(self, mission_id: int) -> dict[str, Any]:
         m = self.store.mission(mission_id)
@@ -351,13 +518,18 @@ class Station:
         except RuntimeError as exc:
             raise CommandBusy(str(exc)) from exc
         if spec.name in DOWNLOAD_COMMANDS:
-            # A resumed replay (LISTENING_FROM) continues the records this station already holds.
+            # A resumed replay (LISTENING_FROM) continues the records this station already holds (on
+            # disk too); any other replay is a new download.
             prior, self._resume = self._resume, None
+            if prior is None:
+                self._close_held("a new replay of the float's log began")
+                self.store.hold_begin(time.time())
             self.download = self._last_download = Download(
                 started_at=prior.started_at if prior else time.time(),
                 records=list(prior.records) if prior else [],
                 bytes=prior.bytes if prior else 0,
                 predescent=prior.predescent if prior else None,
+                unconfirmed=prior.unconfirmed if prior else False,
             )
         try:
             await link.write_line(line)
@@ -372,6 +544,8 @@ class Station:
             self.cycle.ack_timed_out(inflight, timeout)
         if self.download is not None and inflight.phase is Phase.FAILED:
             self._end_download(complete=False)
+        if spec.name == "CLEAR_SD" and inflight.phase in (Phase.EXECUTING, Phase.DONE):
+            self._close_held("the float's log was cleared")
         return self._result(inflight)
 
     def _result(self, inflight: InFlight) -> dict[str, Any]:
@@ -415,18 +589,33 @@ class Station:
     async def download_mission(self, timeout_s: float | None = None, attempts: int = 8) -> dict[str, Any]:
         """LISTENING, then wait until the replay is stored as a mission and the float is idle again.
 
-        A replay cut short (a packet not delivered: the float keeps its data and says so) is stored as
-        an incomplete mission and the download resumes with ``LISTENING_FROM <last seq held + 1>`` for
-        as long as attempts bring new records, giving up after ``attempts`` attempts in a row that
-        brought none (or at the timeout); the complete mission holds the records of every attempt."""
+        One download at a time: a second request (the dashboard while the station resumes one by
+        itself after a restart) waits for the one running and gets its result."""
+        task = self._download_task
+        if task is None or task.done():
+            task = self._download_task = asyncio.create_task(
+                self._download(timeout_s, attempts), name="download"
+            )
+            task.add_done_callback(_consume)
+        return await asyncio.shield(task)
+
+    async def _download(self, timeout_s: float | None, attempts: int) -> dict[str, Any]:
+        """A replay cut short (a packet not delivered: the float keeps its data and says so) is stored
+        as an incomplete mission and the download resumes with ``LISTENING_FROM <last seq held + 1>``
+        for as long as attempts bring new records, giving up after ``attempts`` attempts in a row that
+        brought none (or at the timeout); the complete mission holds the records of every attempt.
+        An unfinished download left by an earlier run of the station (killed mid-download) is resumed
+        the same way."""
         timeout_s = timeout_s or self.settings.download_timeout_s
         deadline = time.monotonic() + timeout_s
-        held: Download | None = None
+        held: Download | None = self._held
+        if held is not None:
+            held.unconfirmed = True  # time has passed: check the float still holds the same log
         attempt = stalls = 0
         while True:
             attempt += 1
             before = len(held.records) if held is not None else 0
-            next_seq = _next_seq(held) if held is not None else None
+            next_seq = held.next_seq() if held is not None else None
             try:
                 if next_seq is None:
                     await self.send_command("LISTENING")
@@ -449,28 +638,27 @@ class Station:
             dl, inflight = self._last_download, self.cycle.current
             assert dl is not None
             left = max(0.1, deadline - time.monotonic())
+            mission: dict[str, Any] | None = None
             try:
                 mission = await asyncio.wait_for(asyncio.shield(dl.done), left)
             except TimeoutError as exc:
                 raise NoReply(f"download not finished within {timeout_s:g} s") from exc
+            except LogChanged:
+                pass  # the held records are kept as an incomplete mission; download the new log whole
             if inflight is not None and inflight.spec.name in DOWNLOAD_COMMANDS:
                 # So that the next command (or attempt) is not refused as busy.
                 with contextlib.suppress(TimeoutError):
                     await asyncio.wait_for(asyncio.shield(inflight.finished), self.settings.ack_timeout_s)
+            if mission is None:
+                held, stalls = None, 0
+                continue
             stalls = 0 if len(dl.records) > before else stalls + 1
             if mission["complete"] or stalls >= attempts or time.monotonic() >= deadline:
                 return {**mission, "attempts": attempt}
             held = dl
 
 
-def _next_seq(dl: Download) -> int | None:
-    """The record seq a resumed replay starts at: one past the highest this download holds."""
-    seqs = []
-    for _, text in dl.records:
-        try:
-            seq = json.loads(text).get("seq")
-        except (ValueError, AttributeError):
-            continue
-        if isinstance(seq, int) and not isinstance(seq, bool) and seq > 0:
-            seqs.append(seq)
-    return max(seqs) + 1 if seqs else None
+def _consume(task: asyncio.Task[Any]) -> None:
+    """A download's outcome is seen even when the request that started it went away."""
+    if not task.cancelled():
+        task.exception()

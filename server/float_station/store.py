@@ -2,6 +2,8 @@
 
 Used from the event loop thread only. Journal lines are buffered and committed in small batches (a
 few per second) so a burst of serial lines never waits on the disk; ``flush()`` runs on shutdown.
+The records of a download in progress are the exception: each is committed as it arrives (the "held"
+download), so a station killed mid-download resumes from them.
 """
 
 from __future__ import annotations
@@ -42,6 +44,18 @@ CREATE TABLE IF NOT EXISTS records (
   PRIMARY KEY (mission_id, seq)
 );
 CREATE INDEX IF NOT EXISTS missions_sha ON missions(content_sha256);
+-- The download in progress, written record by record as the replay arrives, so that a station killed
+-- mid-download (kill -9, power cut) resumes from what it already held. At most one; it becomes a
+-- mission (moved in one transaction) when STOP_DATA completes it.
+CREATE TABLE IF NOT EXISTS held_download (
+  id INTEGER PRIMARY KEY CHECK (id = 1),
+  started_at REAL NOT NULL     -- the first LISTENING of this download
+);
+CREATE TABLE IF NOT EXISTS held_records (
+  pos INTEGER PRIMARY KEY,     -- order of arrival
+  received_at REAL NOT NULL,
+  raw TEXT NOT NULL
+);
 """
 
 
@@ -91,14 +105,18 @@ class Store:
         predescent_live: str | None,
         predescent_live_at: float | None,
         port: str | None,
+        release_held: bool = False,
     ) -> tuple[int, bool]:
         """Store one download; returns (mission id, duplicate). A download identical to an already
-        stored one (same records, equally complete) is not stored twice."""
+        stored one (same records, equally complete) is not stored twice. ``release_held`` drops the
+        held download in the same transaction (its records are now the mission's)."""
         sha = hashlib.sha256("\n".join(raw for _, raw in records).encode()).hexdigest()
         row = self._db.execute(
             "SELECT id FROM missions WHERE content_sha256 = ? AND complete = ?", (sha, int(complete))
         ).fetchone()
         if row is not None:
+            if release_held:
+                self.release_held()
             return int(row["id"]), True
         company = None
         for _, raw in records:
@@ -106,6 +124,8 @@ class Store:
             if company:
                 break
         with self._tx():
+            if release_held:
+                self._release_held()
             cur = self._db.execute(
                 "INSERT INTO missions (started_at, stored_at, complete, record_count, byte_count,"
                 " company_number, predescent_json, predescent_live_json, predescent_live_at, content_sha256,"
@@ -131,6 +151,38 @@ class Store:
                 [(mission_id, i, ts, raw) for i, (ts, raw) in enumerate(records)],
             )
         return mission_id, False
+
+    # ---- the download in progress -----------------------------------------------------------------
+
+    def hold_begin(self, started_at: float) -> None:
+        """A new download starts: no record held yet (the caller stored any older held ones)."""
+        with self._tx():
+            self._release_held()
+            self._db.execute("INSERT INTO held_download (id, started_at) VALUES (1, ?)", (started_at,))
+
+    def hold_record(self, received_at: float, raw: str) -> None:
+        """One replayed record, committed at once with the journal lines before it: it survives the
+        station being killed (WAL: a committed transaction outlives the process)."""
+        rows, self._pending = self._pending, []
+        with self._tx():
+            self._db.executemany("INSERT INTO journal (ts, direction, text) VALUES (?, ?, ?)", rows)
+            self._db.execute("INSERT INTO held_records (received_at, raw) VALUES (?, ?)", (received_at, raw))
+
+    def held(self) -> tuple[float, list[tuple[float, str]]] | None:
+        """The download a killed or stopped station left unfinished: (started_at, records)."""
+        row = self._db.execute("SELECT started_at FROM held_download WHERE id = 1").fetchone()
+        if row is None:
+            return None
+        cur = self._db.execute("SELECT received_at, raw FROM held_records ORDER BY pos")
+        return float(row["started_at"]), [(float(r["received_at"]), str(r["raw"])) for r in cur]
+
+    def release_held(self) -> None:
+        with self._tx():
+            self._release_held()
+
+    def _release_held(self) -> None:
+        self._db.execute("DELETE FROM held_records")
+        self._db.execute("DELETE FROM held_download")
 
     def missions(self) -> list[dict[str, Any]]:
         cur = self._db.execute("SELECT * FROM missions ORDER BY id")

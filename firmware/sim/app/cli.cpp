@@ -11,13 +11,20 @@ const char* usageText() {
 
 Interactive (the station's embedded default):
   float-sim [--speed N] [--tcp-port P] [--espa-tcp-port Q] [--data-dir DIR] [--exit-with-parent]
-            [scenario options]
+            [--pty-link PATH] [--serial-transcript FILE] [--control-stdin] [scenario options]
     ESPB's USB serial appears as a pseudo-terminal and on TCP 127.0.0.1:P (pyserial
     socket://127.0.0.1:P). Prints one JSON line on stdout when ready:
     {"event":"ready","pty":"/dev/pts/N","tcp_port":P,"speed":N,"data_dir":"..."}; logs go to stderr.
     --espa-tcp-port Q also serves ESPA's own USB serial (bench commands such as PARAMS) on
     127.0.0.1:Q (0 = any free port; the ready line then carries "espa_tcp_port").
     --csv FILE writes the ground-truth trace (10 Hz) to FILE when it exits.
+    --pty-link PATH keeps a symlink PATH to the current pty (as udev's /dev/serial/by-id does);
+    it is removed while the port is unplugged. --serial-transcript FILE writes every line of ESPB's
+    output that the station read off the port. --control-stdin takes lines on stdin: `unplug`
+    (the pty hangs up, TCP clients are dropped), `replug` (a new pty, under the same /dev/pts name
+    if the kernel gives it again), `replug new` (under a new name), each printing
+    {"event":"unplugged"|"replugged","pty":...} on stdout, and `speed N` (a new pace from now on).
+    A serial_close fault unplugs the port the same way.
 Headless mission:
   float-sim run [--scenario FILE] [--go] [--report FILE] [--csv FILE|none] [scenario options]
     Flies as fast as the CPU allows, prints the JSON report (or writes it to FILE) and writes the
@@ -31,7 +38,9 @@ Scenario options (later ones win):
   --set PATH=VALUE               any parameter, e.g. --set hull.air_volume_m3=5e-6
   --fault KIND@AT_S[:DURATION_S[:VALUE]]
                                  kinds: link_drop, serial_close, espa_reset, pressure_stick,
-                                 lose_steps (VALUE steps), battery_sag (VALUE volts)
+                                 lose_steps (VALUE steps), battery_sag (VALUE volts),
+                                 pressure_invalid (Bar02 reads fail), tof_dropout (TOF reads fail),
+                                 retrieve (the ROV lifts the float to the surface and holds it)
   --quiet                        no event log on stderr
 )";
 }
@@ -95,6 +104,12 @@ CliOptions parseCli(int argc, char** argv) {
       o.espa_tcp_port = static_cast<int>(number(a, need(argc, argv, i), 0, 65535));
     } else if (a == "--exit-with-parent" && o.mode != CliOptions::Mode::Run) {
       o.exit_with_parent = true;
+    } else if (a == "--pty-link" && o.mode != CliOptions::Mode::Run) {
+      o.pty_link = need(argc, argv, i);
+    } else if (a == "--serial-transcript" && o.mode != CliOptions::Mode::Run) {
+      o.serial_transcript = need(argc, argv, i);
+    } else if (a == "--control-stdin" && o.mode != CliOptions::Mode::Run) {
+      o.control_stdin = true;
     } else if (a == "--go" && o.mode == CliOptions::Mode::Run) {
       o.go = true;
     } else if (a == "--report" && o.mode == CliOptions::Mode::Run) {

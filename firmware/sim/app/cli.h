@@ -15,6 +15,9 @@ struct CliOptions {
   int tcp_port = 0;
   int espa_tcp_port = -1;  // >= 0: ESPA's own USB serial (bench commands) on TCP too
   bool exit_with_parent = false;
+  std::string pty_link;           // non-empty: a symlink to the current pty, like /dev/serial/by-id
+  std::string serial_transcript;  // non-empty: every line of ESPB's output the station read
+  bool control_stdin = false;     // stdin lines unplug / replug / replug new
   // both
   std::string data_dir;
   bool quiet = false;

@@ -1,5 +1,6 @@
 #include "interactive.h"
 
+#include <fcntl.h>
 #include <poll.h>
 #include <sys/prctl.h>
 #include <unistd.h>
@@ -41,6 +42,44 @@ void installSignals(bool exit_with_parent) {
 
 using Clock = std::chrono::steady_clock;
 
+// Test control on stdin (--control-stdin): whole lines, read without blocking the pool.
+class StdinControl {
+ public:
+  explicit StdinControl(bool on) : on_(on) {
+    if (on_) fcntl(STDIN_FILENO, F_SETFL, fcntl(STDIN_FILENO, F_GETFL) | O_NONBLOCK);
+  }
+  void addPollFd(std::vector<pollfd>& fds) const {
+    if (on_) fds.push_back({STDIN_FILENO, POLLIN, 0});
+  }
+  // The next complete, non-empty command line, or empty.
+  std::string next() {
+    char buf[256];
+    while (on_) {
+      const ssize_t n = ::read(STDIN_FILENO, buf, sizeof buf);
+      if (n <= 0) {
+        if (n == 0) on_ = false;  // the controller went away; keep running as before
+        break;
+      }
+      buf_.append(buf, static_cast<size_t>(n));
+    }
+    for (size_t nl; (nl = buf_.find('\n')) != std::string::npos;) {
+      std::string line = buf_.substr(0, nl);
+      buf_.erase(0, nl + 1);
+      while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+      if (!line.empty()) return line;
+    }
+    return {};
+  }
+
+ private:
+  bool on_;
+  std::string buf_;
+};
+
+void printEvent(const nlohmann::ordered_json& ev) {
+  std::cout << ev.dump() << std::endl;  // endl flushes: a controller waits for these lines
+}
+
 }  // namespace
 
 int runInteractive(const CliOptions& o) {
@@ -59,12 +98,19 @@ int runInteractive(const CliOptions& o) {
   std::error_code ec;
   std::filesystem::create_directories(data_dir, ec);
 
-  PtyPort pty;
-  TcpServer tcp;
+  StationPort station;
   std::string error;
   TcpServer espa_tcp;
   const bool espa_port = o.espa_tcp_port >= 0;
-  if (!pty.open(error) || !tcp.listen(o.tcp_port, error) ||
+  uint64_t unplugs = 0;
+  const auto on_port_event = [&unplugs, &station](const std::string& event, const std::string& pty) {
+    if (event == "unplugged") ++unplugs;
+    nlohmann::ordered_json ev = {{"event", event}, {"pty", pty}};
+    ev["unplugs"] = unplugs;
+    ev["replugs"] = station.replugs();
+    printEvent(ev);
+  };
+  if (!station.open(o.tcp_port, o.pty_link, o.serial_transcript, on_port_event, error) ||
       (espa_port && !espa_tcp.listen(o.espa_tcp_port, error))) {
     std::cerr << "float-sim: " << error << "\n";
     return 1;
@@ -78,7 +124,8 @@ int runInteractive(const CliOptions& o) {
   World world(o.scenario.sim, wo);
   world.begin();
 
-  nlohmann::ordered_json ready = {{"event", "ready"}, {"pty", pty.path()}, {"tcp_port", tcp.port()}};
+  nlohmann::ordered_json ready = {
+      {"event", "ready"}, {"pty", station.ptyPath()}, {"tcp_port", station.tcpPort()}};
   if (o.speed == std::floor(o.speed)) {
     ready["speed"] = static_cast<long long>(o.speed);
   } else {
@@ -86,27 +133,53 @@ int runInteractive(const CliOptions& o) {
   }
   ready["data_dir"] = std::filesystem::absolute(data_dir).string();
   if (espa_port) ready["espa_tcp_port"] = espa_tcp.port();
-  std::cout << ready.dump() << std::endl;  // endl flushes: the station waits for this line
+  if (!o.pty_link.empty()) ready["pty_link"] = o.pty_link;
+  printEvent(ready);  // the station waits for this line
 
-  const auto wall0 = Clock::now();
+  StdinControl control(o.control_stdin);
+  bool unplugged = false;  // by the controller (a serial_close fault closes the port by itself)
+  bool new_name = false;
+  auto wall0 = Clock::now();
   double sim0 = world.nowS();
+  double speed = o.speed;
   bool lag_warned = false;
-  bool was_closed = false;
   while (!g_stop) {
     std::vector<pollfd> fds;
-    tcp.addPollFds(fds);
+    station.addPollFds(fds);
+    control.addPollFd(fds);
     if (espa_port) espa_tcp.addPollFds(fds);
     ::poll(fds.data(), fds.size(), 1);
 
     SimConsole& port = world.stationPort();
-    const bool closed = port.closed();  // serial_close fault: the station's port goes away
-    if (closed && !was_closed) tcp.dropClients();
-    was_closed = closed;
-    const std::string from_tcp = tcp.service(!closed);
-    const bool pty_client = pty.clientAttached();
-    const std::string from_pty = pty_client ? pty.read() : std::string();
-    port.feed(from_tcp.data(), from_tcp.size());
-    port.feed(from_pty.data(), from_pty.size());
+    for (std::string cmd = control.next(); !cmd.empty(); cmd = control.next()) {
+      if (cmd == "unplug") {
+        unplugged = true;
+      } else if (cmd == "replug" || cmd == "replug new") {
+        if (unplugged) port.setClosed(false);
+        unplugged = false;
+        new_name = cmd == "replug new";
+      } else if (cmd.rfind("speed ", 0) == 0) {
+        char* end = nullptr;
+        const double v = std::strtod(cmd.c_str() + 6, &end);
+        if (*end != '\0' || !std::isfinite(v) || v < 0.01 || v > 100000.0) {
+          std::cerr << "float-sim: control 'speed' needs a number in [0.01, 100000], got '" << cmd.substr(6)
+                    << "'\n";
+        } else {
+          sim0 = world.nowS();  // from now on at the new pace
+          wall0 = Clock::now();
+          speed = v;
+          printEvent({{"event", "speed"}, {"speed", v}});
+        }
+      } else {
+        std::cerr << "float-sim: unknown control command '" << cmd
+                  << "'; valid: unplug, replug, replug new, speed N\n";
+      }
+    }
+    if (unplugged) port.setClosed(true);  // ESPB's side sees no host, as with a scheduled serial_close
+    const bool closed = port.closed();
+    station.follow(closed, new_name);
+    const std::string from_station = station.service(closed);
+    port.feed(from_station.data(), from_station.size());
     if (espa_port) {
       const std::string to_espa = espa_tcp.service(true);
       world.espaConsole().feed(to_espa.data(), to_espa.size());
@@ -114,21 +187,17 @@ int runInteractive(const CliOptions& o) {
 
     // Advance simulated time to the scaled wall clock, but come back for I/O every 20 ms.
     const auto slice_end = Clock::now() + std::chrono::milliseconds(20);
-    const double target = sim0 + std::chrono::duration<double>(Clock::now() - wall0).count() * o.speed;
+    const double target = sim0 + std::chrono::duration<double>(Clock::now() - wall0).count() * speed;
     while (world.nowS() < target && Clock::now() < slice_end) world.step();
     if (target - world.nowS() > 1.0) {
       if (!lag_warned && !o.quiet)
-        std::cerr << "float-sim: the CPU cannot keep up with --speed " << o.speed
+        std::cerr << "float-sim: the CPU cannot keep up with --speed " << speed
                   << "; running as fast as it can\n";
       lag_warned = true;
       sim0 -= target - world.nowS();  // do not try to catch up later in a burst
     }
 
-    const std::string out = port.takeOutput();
-    if (!out.empty()) {
-      tcp.write(out);
-      if (pty_client) pty.write(out);
-    }
+    station.deliver(port.takeOutput());
   }
   if (!o.quiet) std::cerr << "float-sim: stopping at simulated t=" << world.nowS() << " s\n";
   int rc = 0;

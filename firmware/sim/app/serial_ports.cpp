@@ -4,11 +4,13 @@
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
+#include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <termios.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 
@@ -71,13 +73,23 @@ std::string PtyPort::read() {
   return out;
 }
 
-void PtyPort::write(const std::string& data) {
+size_t PtyPort::write(const std::string& data) {
   size_t off = 0;
   while (off < data.size()) {
     const ssize_t n = ::write(master_, data.data() + off, data.size() - off);
     if (n <= 0) break;  // client not reading: drop the rest
     off += static_cast<size_t>(n);
   }
+  return off;
+}
+
+size_t PtyPort::unread() const {
+  const int slave = ::open(path_.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK);
+  if (slave < 0) return 0;
+  int n = 0;
+  if (ioctl(slave, FIONREAD, &n) != 0) n = 0;
+  ::close(slave);
+  return n > 0 ? static_cast<size_t>(n) : 0;
 }
 
 TcpServer::~TcpServer() {
@@ -165,6 +177,155 @@ void TcpServer::write(const std::string& data) {
 void TcpServer::dropClients() {
   for (int c : clients_) ::close(c);
   clients_.clear();
+}
+
+namespace {
+using Clock = std::chrono::steady_clock;
+// After the port closes, what was already sent is left this long to be read before the pty goes.
+constexpr auto kDrainMin = std::chrono::milliseconds(20);  // the kernel's flip buffer settles
+constexpr auto kDrainMax = std::chrono::milliseconds(500);
+constexpr uint64_t kRecentBytes = 1u << 20;  // more than a pty buffers
+}  // namespace
+
+StationPort::~StationPort() {
+  if (!link_path_.empty()) ::unlink(link_path_.c_str());
+  if (transcript_) std::fclose(transcript_);
+}
+
+bool StationPort::open(int tcp_port, const std::string& link_path, const std::string& transcript_path,
+                       EventSink on_event, std::string& error) {
+  link_path_ = link_path;
+  on_event_ = std::move(on_event);
+  if (!transcript_path.empty()) {
+    transcript_ = std::fopen(transcript_path.c_str(), "w");
+    if (!transcript_) {
+      error = "cannot write the serial transcript " + transcript_path + ": " + std::strerror(errno);
+      return false;
+    }
+  }
+  pty_ = std::make_unique<PtyPort>();
+  if (!pty_->open(error) || !tcp_.listen(tcp_port, error)) return false;
+  pointLink();
+  if (!link_path_.empty() && ::access(link_path_.c_str(), F_OK) != 0) {
+    error = "cannot create the pty link " + link_path_ + ": " + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+std::string StationPort::service(bool closed) {
+  std::string in = tcp_.service(!closed && plugged());
+  pty_client_ = pty_ && pty_->clientAttached();
+  if (pty_client_) in += pty_->read();
+  return in;
+}
+
+void StationPort::deliver(const std::string& out) {
+  if (out.empty() || !pty_) return;
+  const size_t to_pty = pty_client_ ? pty_->write(out) : 0;
+  tcp_.write(out);
+  if (pty_client_) {
+    transcribe(out.substr(0, to_pty));
+  } else if (tcp_.clients() > 0) {
+    transcribe(out);
+  }
+}
+
+void StationPort::follow(bool closed, bool new_name) {
+  if (closed && pty_) {
+    if (!draining_) {
+      draining_ = true;
+      drain_start_ = Clock::now();
+    }
+    const auto waited = Clock::now() - drain_start_;
+    const size_t unread = pty_client_ ? pty_->unread() : 0;
+    if ((waited >= kDrainMin && unread == 0) || waited >= kDrainMax) {
+      forgetUnread(unread);
+      unplug();
+    }
+  } else if (!closed && !pty_) {
+    replug(new_name);
+  } else if (!closed) {
+    draining_ = false;  // reopened before the unplug completed
+  }
+}
+
+void StationPort::unplug() {
+  last_path_ = pty_->path();
+  pty_.reset();  // closing the master hangs up the station's side
+  tcp_.dropClients();
+  if (!link_path_.empty()) ::unlink(link_path_.c_str());
+  pty_client_ = false;
+  draining_ = false;
+  partial_.clear();  // a line cut by the unplug reached nobody whole
+  if (on_event_) on_event_("unplugged", last_path_);
+}
+
+bool StationPort::replug(bool new_name) {
+  // The kernel hands out the lowest free pts number, usually the one the unplug freed. For a new
+  // name that pty is held as a spacer; the previous spacer goes only after, so it is not reused.
+  std::string error;
+  auto pty = std::make_unique<PtyPort>();
+  bool ok = pty->open(error);
+  if (ok && new_name && pty->path() == last_path_) {
+    auto spacer = std::move(pty);
+    pty = std::make_unique<PtyPort>();
+    ok = pty->open(error);
+    spacer_ = std::move(spacer);
+  } else {
+    spacer_.reset();
+  }
+  if (!ok) {
+    if (on_event_) on_event_("replug_failed", error);
+    return false;
+  }
+  pty_ = std::move(pty);
+  ++replugs_;
+  pointLink();
+  if (on_event_) on_event_("replugged", pty_->path());
+  return true;
+}
+
+void StationPort::pointLink() {
+  if (link_path_.empty() || !pty_) return;
+  const std::string tmp = link_path_ + ".tmp";
+  ::unlink(tmp.c_str());
+  if (::symlink(pty_->path().c_str(), tmp.c_str()) == 0) ::rename(tmp.c_str(), link_path_.c_str());
+}
+
+void StationPort::transcribe(const std::string& delivered) {
+  if (!transcript_ || delivered.empty()) {
+    delivered_ += delivered.size();
+    return;
+  }
+  uint64_t pos = delivered_ - partial_.size();  // stream offset of partial_[0]
+  partial_ += delivered;
+  delivered_ += delivered.size();
+  size_t start = 0;
+  for (size_t nl; (nl = partial_.find('\n', start)) != std::string::npos; start = nl + 1) {
+    std::string line = partial_.substr(start, nl - start);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;  // the station journals no empty lines either
+    const long offset = std::ftell(transcript_);
+    std::fputs(line.c_str(), transcript_);
+    std::fputc('\n', transcript_);
+    recent_.push_back({pos + nl + 1, offset});
+  }
+  partial_.erase(0, start);
+  while (!recent_.empty() && recent_.front().end + kRecentBytes < delivered_) recent_.pop_front();
+  std::fflush(transcript_);
+}
+
+void StationPort::forgetUnread(size_t unread) {
+  // Lines still in the pty when it goes were never read by the station: not in the transcript.
+  if (!transcript_ || unread == 0) return;
+  const uint64_t consumed = delivered_ - unread;
+  while (!recent_.empty() && recent_.back().end > consumed) {
+    const long offset = recent_.back().offset;
+    recent_.pop_back();
+    std::fflush(transcript_);
+    if (ftruncate(fileno(transcript_), offset) == 0) std::fseek(transcript_, offset, SEEK_SET);
+  }
 }
 
 }  // namespace fs::sim

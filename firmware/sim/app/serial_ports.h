@@ -6,6 +6,12 @@
 
 #include <poll.h>
 
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <deque>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,9 +26,10 @@ class PtyPort {
 
   bool open(std::string& error);
   const std::string& path() const { return path_; }
-  bool clientAttached();  // a process has the slave side open
-  std::string read();     // what the client wrote (empty when none)
-  void write(const std::string& data);
+  bool clientAttached();                  // a process has the slave side open
+  std::string read();                     // what the client wrote (empty when none)
+  size_t write(const std::string& data);  // bytes the pty took
+  size_t unread() const;                  // bytes written that the client has not read yet
 
  private:
   int master_ = -1;
@@ -49,6 +56,65 @@ class TcpServer {
   int listen_fd_ = -1;
   int port_ = 0;
   std::vector<int> clients_;
+};
+
+// ESPB's USB port as a device the station can lose: unplug closes the pty (the station's reads fail,
+// as when a USB cable is yanked) and drops the TCP clients; replug creates a new pty, under the same
+// /dev/pts name if the kernel hands it out again or under a new one (`new_name`, as a re-enumerated
+// ttyUSBn), and points the optional stable link (udev's /dev/serial/by-id) at it. The optional
+// transcript holds every line of ESPB's output the station's side took off the port.
+class StationPort {
+ public:
+  using EventSink = std::function<void(const std::string& event, const std::string& pty)>;
+
+  StationPort() = default;
+  ~StationPort();
+  StationPort(const StationPort&) = delete;
+  StationPort& operator=(const StationPort&) = delete;
+
+  bool open(int tcp_port, const std::string& link_path, const std::string& transcript_path,
+            EventSink on_event, std::string& error);
+  const std::string& ptyPath() const { return pty_ ? pty_->path() : no_pty_; }
+  int tcpPort() const { return tcp_.port(); }
+  bool plugged() const { return pty_ != nullptr; }
+  uint64_t replugs() const { return replugs_; }
+
+  void addPollFds(std::vector<pollfd>& fds) const { tcp_.addPollFds(fds); }
+  // Bytes the station sent (none while closed or unplugged).
+  std::string service(bool closed);
+  // ESPB's output; dropped while unplugged, as by a USB port with no host.
+  void deliver(const std::string& out);
+  // Called every loop: `closed` = the port should be gone. Unplugs once the station has read what
+  // was already delivered (or after a short grace), replugs when the port is back.
+  void follow(bool closed, bool new_name);
+
+ private:
+  void unplug();
+  bool replug(bool new_name);
+  void transcribe(const std::string& delivered);
+  void forgetUnread(size_t unread);
+  void pointLink();
+
+  std::unique_ptr<PtyPort> pty_;
+  std::unique_ptr<PtyPort> spacer_;  // holds the old pts number so a replug gets a new one
+  TcpServer tcp_;
+  std::string link_path_;
+  std::string last_path_;  // the pty the last unplug took away
+  std::string no_pty_;
+  EventSink on_event_;
+  bool pty_client_ = false;
+  bool draining_ = false;  // closed: waiting for the station to read what it was already sent
+  std::chrono::steady_clock::time_point drain_start_{};
+  uint64_t replugs_ = 0;
+  // transcript
+  std::FILE* transcript_ = nullptr;
+  std::string partial_;     // delivered bytes after the last newline
+  uint64_t delivered_ = 0;  // bytes delivered since start
+  struct Mark {
+    uint64_t end;  // delivered_ at the end of the line
+    long offset;   // transcript size before the line
+  };
+  std::deque<Mark> recent_;  // the lines still in the pty's buffer could be among these
 };
 
 }  // namespace fs::sim

@@ -36,7 +36,8 @@ def list_missions(station: StationDep) -> list[dict[str, Any]]:
 
 @router.post(
     "/missions/download",
-    summary="Send LISTENING and wait until the replay is stored as a mission",
+    summary="Send LISTENING (or resume the unfinished download held on disk) and wait until the replay"
+    " is stored as a mission",
     responses={404: {"description": "the float has no stored records"}},
 )
 async def download(

@@ -1,6 +1,6 @@
 // Status bar: what the station knows about ESPB, the float and the link, with stale values marked.
 
-import { LOW_BATTERY_V, ageText, el, volts } from "../format.js";
+import { LOW_BATTERY_V, ageText, clockTime, el, volts } from "../format.js";
 import { STALE_AFTER_MS } from "../store.js";
 
 const FIELDS = [
@@ -25,11 +25,66 @@ const STATE_TONE = {
   STATUS_ERROR: "bad",
 };
 
+/**
+ * Follows the serial link across events: the station's own counts when it sends them (snapshot,
+ * REST), otherwise the ups and downs this page saw since (a `serial` event may carry only
+ * connected/port), so a pulled USB cable shows as "reconnecting" and a replug as one more reconnect.
+ */
+export class SerialHistory {
+  constructor() {
+    this.last = null;
+    this.everUp = false;
+    this.reconnects = 0;
+    this.lastReconnectAt = null; // station seconds
+    this.lostAt = null;
+  }
+
+  update(serial, nowS = Date.now() / 1000) {
+    if (!serial || serial === this.last) return this;
+    if (typeof serial.reconnects === "number") {
+      this.reconnects = serial.reconnects;
+      this.everUp = this.everUp || serial.connected || serial.state === "reconnecting" || serial.reconnects > 0;
+      if (serial.reconnects > 0 && serial.last_connect_at) this.lastReconnectAt = serial.last_connect_at;
+      if (serial.last_disconnect_at) this.lostAt = serial.last_disconnect_at;
+    } else if (this.last) {
+      if (!this.last.connected && serial.connected && this.everUp) {
+        this.reconnects += 1;
+        this.lastReconnectAt = nowS;
+      }
+      if (this.last.connected && !serial.connected) this.lostAt = nowS;
+    }
+    this.everUp = this.everUp || !!serial.connected;
+    this.last = serial;
+    return this;
+  }
+
+  /** [text, tone, title] for the Serial cell. */
+  describe(serial) {
+    const port = serial.port || "";
+    if (serial.connected) {
+      if (!this.reconnects) return ["open", "ok", port];
+      const last = this.lastReconnectAt ? ` (last ${clockTime(this.lastReconnectAt)})` : "";
+      const n = `${this.reconnects} reconnect${this.reconnects === 1 ? "" : "s"}`;
+      return [`open · ${n}${last}`, "ok", `${port}: found again by itself after ${n}`];
+    }
+    if (this.everUp) {
+      const since = this.lostAt ? ` since ${clockTime(this.lostAt)}` : "";
+      return [
+        "disconnected · reconnecting…",
+        "bad",
+        `ESPB's port ${port} went away${since}; the station keeps looking for it (same name, its by-id name, then a STATUS handshake)`,
+      ];
+    }
+    return ["closed · connecting…", "warn", port];
+  }
+}
+
 export function mountStatusBar(store, root) {
   const list = root.querySelector("#status-fields");
   const line = root.querySelector("#status-line");
   const warning = root.querySelector("#consistency");
   const cells = {};
+  const serialHistory = new SerialHistory();
   for (const [key, label] of FIELDS) {
     const value = el("dd", { "data-field": key, text: "—" });
     list.append(el("div", { class: "field" }, el("dt", { text: label }), value));
@@ -53,7 +108,8 @@ export function mountStatusBar(store, root) {
 
     const serial = state.serial;
     if (!serial) show("serial", "—", "");
-    else show("serial", serial.connected ? "open" : "closed", serial.connected ? "ok" : "bad", serial.port || "");
+    else show("serial", ...serialHistory.update(serial).describe(serial));
+    cells.serial.dataset.reconnects = String(serialHistory.reconnects);
 
     const b = state.bridge;
     const age = Date.now() - state.bridgeSeenAt;
