@@ -37,7 +37,8 @@ Scenario options (later ones win):
   --seed N                       random seed (same seed, same run, bit for bit)
   --set PATH=VALUE               any parameter, e.g. --set hull.air_volume_m3=5e-6
   --fault KIND@AT_S[:DURATION_S[:VALUE]]
-                                 kinds: link_drop, serial_close, espa_reset, pressure_stick,
+                                 kinds: link_drop, serial_close, espa_reset (VALUE bytes torn
+                                 off the log's last row), pressure_stick,
                                  lose_steps (VALUE steps), battery_sag (VALUE volts),
                                  pressure_invalid (Bar02 reads fail), tof_dropout (TOF reads fail),
                                  retrieve (the ROV lifts the float to the surface and holds it)

@@ -57,13 +57,19 @@ TEST(SafeStates, AnEspaResetAtRandomMomentsUnderWaterResumesTheMissionAndNeverTo
   for (uint64_t seed = 1; seed <= 6; ++seed) {
     Scenario sc = mission(seed);
     const double at = during(pick);
-    sc.sim.faults.push_back(parseFaultSpec("espa_reset@" + std::to_string(at)));
+    // Every other reset cuts the power mid-write: the last row loses a few bytes (a torn row).
+    const int tear = seed % 2 == 0 ? static_cast<int>(3 + seed) : 0;
+    sc.sim.faults.push_back(parseFaultSpec("espa_reset@" + std::to_string(at) + "::" + std::to_string(tear)));
     const MissionResult r = runMission(sc, MissionOptions{});
-    SCOPED_TRACE("seed " + std::to_string(seed) + ", reset at " + std::to_string(at) + " s");
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", reset at " + std::to_string(at) + " s, torn " +
+                 std::to_string(tear));
     EXPECT_EQ(r.espa_boots, 2);
     EXPECT_EQ(contacts(r, ContactSurface::Ice), 0);
     EXPECT_EQ(downloadedKind(r, "resumed_after_reset"), 1);
     EXPECT_TRUE(r.pass) << "MATE verdict after the resumed mission";
+    // The flash log is intact except for the torn row: it is sealed, never replayed, and every
+    // other record reaches the station once.
+    EXPECT_EQ(r.packets.torn_rows, tear > 0 ? 1 : 0);
     expectWholeLogDownloaded(r);
   }
 }

@@ -26,6 +26,7 @@ std::string makeTempDir() {
 struct FlashRows {
   int rows = 0;
   int replayable = 0;
+  int torn = 0;
 };
 
 FlashRows countFlashRows(const std::string& data_dir) {
@@ -44,6 +45,10 @@ FlashRows countFlashRows(const std::string& data_dir) {
     const std::string line = text.substr(start, nl - start);
     if (line.empty() || line.rfind("company_number", 0) == 0) continue;
     ++out.rows;
+    if (line.find("~torn") != std::string::npos) {  // sealed by MissionLog::begin after a torn write
+      ++out.torn;
+      continue;
+    }
     size_t field = 0, at = 0;  // the kind is the 11th column
     while (field < 10 && (at = line.find(',', at)) != std::string::npos) {
       ++at;
@@ -210,6 +215,7 @@ MissionResult runMission(const Scenario& scenario, const MissionOptions& options
   const FlashRows flash = countFlashRows(data_dir);
   r.packets.flash_rows = flash.rows;
   r.packets.flash_replayable = flash.replayable;
+  r.packets.torn_rows = flash.torn;
   if (temp && !data_dir.empty()) {
     std::error_code ec;
     fsys::remove_all(data_dir, ec);

@@ -114,6 +114,7 @@ std::string reportJson(const MissionResult& r, bool timing) {
                   {"duplicates", r.packets.duplicates},
                   {"flash_rows", r.packets.flash_rows},
                   {"flash_replayable", r.packets.flash_replayable},
+                  {"torn_rows", r.packets.torn_rows},
                   {"pre_descent", r.packets.pre_descent},
                   {"stop_data", r.packets.stop_data},
                   {"link", linkJson(r.link)}};

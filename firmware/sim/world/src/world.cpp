@@ -100,8 +100,19 @@ void World::begin() {
   sampleTruth();
 }
 
-void World::resetEspa() {
+void World::resetEspa(int tear_bytes) {
   espa_.reset();
+  if (tear_bytes > 0) {
+    std::error_code ec;
+    const std::filesystem::path log = files_.hostPath(config::FLASH_LOG_PATH);
+    const auto size = std::filesystem::file_size(log, ec);
+    if (!ec && size > static_cast<uintmax_t>(tear_bytes)) {
+      std::filesystem::resize_file(log, size - static_cast<uintmax_t>(tear_bytes), ec);
+      if (!ec)
+        this->log("ESPA power lost mid-write: the flash log's last row lost " + std::to_string(tear_bytes) +
+                  " bytes");
+    }
+  }
   stepper_.powerCycle();
   link_.resetEndpoint(VirtualLink::Espa);
   espa_usb_.clearInput();
@@ -203,7 +214,7 @@ void World::startFault(FaultRecord& rec) {
       espb_usb_.setClosed(true);
       break;
     case FaultKind::EspaReset:
-      resetEspa();
+      resetEspa(static_cast<int>(f.value));  // value: bytes torn off the log's last row
       rec.count = static_cast<uint64_t>(espa_boots_);
       rec.ended_s = nowS();
       break;

@@ -37,6 +37,7 @@ struct PacketCounts {
   int duplicates = 0;        // repeated seq in the download
   int flash_rows = 0;        // rows in ESPA's flash CSV at the end (the float's own log)
   int flash_replayable = 0;  // of those, the ones LISTENING replays (every kind but "sample")
+  int torn_rows = 0;         // rows cut short by a power loss and sealed (never replayed)
   bool pre_descent = false;
   bool stop_data = false;
 };

@@ -91,7 +91,9 @@ class World {
   const std::vector<FaultRecord>& faults() const { return fault_log_; }
   int espaBoots() const { return espa_boots_; }
   double antennaClearanceM() const;
-  void resetEspa();  // power-cycles ESPA (flash and NVS survive)
+  // Power-cycles ESPA (flash and NVS survive). `tear_bytes` > 0: the power went mid-write, the log's
+  // last row loses that many bytes (a torn row, as a LittleFS append cut short leaves).
+  void resetEspa(int tear_bytes = 0);
   // The mission has begun: the judge starts watching and the ice sheet covers the float once it
   // dives. Called automatically when ESPB prints GO_RECVD or a pre-descent packet.
   void startMission();
