@@ -344,7 +344,6 @@ def _observe(r: Rig, fault: str, cycles: int, mission: dict[str, Any] | None, no
         else:
             attempts[-1][1] = e.get("phase", "")
     commits = r.sim.commits()
-    per_seq = Counter(seq for _, seq in commits)
     accepted = Counter(name for name, phase in attempts if phase in ("executing", "done"))
     ran = Counter(name for name, _ in commits)
     left_in_flight = sum(1 for _, phase in attempts if phase in ("awaiting_ack", "executing"))
@@ -354,8 +353,11 @@ def _observe(r: Rig, fault: str, cycles: int, mission: dict[str, Any] | None, no
         "fault": fault,
         "commands": len(attempts),
         "committed": len(commits),
-        # a command seq run twice, a record stored twice, or a line journaled more often than delivered
-        "duplicates": sum(n - 1 for n in per_seq.values() if n > 1)
+        # a command run more often than the station had it accepted (by name: ESPB, powered by the
+        # USB cable, reboots on every replug and numbers its frames from 1 again, so a seq repeats
+        # across boots without anything running twice), a record stored twice, or a line journaled
+        # more often than delivered
+        "duplicates": sum(max(0, n - accepted[name]) for name, n in ran.items())
         + record_dups
         + sum(max(0, n - delivered[t]) for t, n in journal.items() if delivered[t]),
         # accepted by the station but never run, or never settled

@@ -21,8 +21,9 @@ Interactive (the station's embedded default):
     --pty-link PATH keeps a symlink PATH to the current pty (as udev's /dev/serial/by-id does);
     it is removed while the port is unplugged. --serial-transcript FILE writes every line of ESPB's
     output that the station read off the port. --control-stdin takes lines on stdin: `unplug`
-    (the pty hangs up, TCP clients are dropped), `replug` (a new pty, under the same /dev/pts name
-    if the kernel gives it again), `replug new` (under a new name), each printing
+    (the pty hangs up, TCP clients are dropped, and ESPB, powered by USB, is off until the replug,
+    when it boots afresh; `unplug keep-power` keeps it running), `replug` (a new pty, under the same
+    /dev/pts name if the kernel gives it again), `replug new` (under a new name), each printing
     {"event":"unplugged"|"replugged","pty":...} on stdout, and `speed N` (a new pace from now on).
     A serial_close fault unplugs the port the same way.
 Headless mission:

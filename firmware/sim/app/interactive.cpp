@@ -152,12 +152,15 @@ int runInteractive(const CliOptions& o) {
 
     SimConsole& port = world.stationPort();
     for (std::string cmd = control.next(); !cmd.empty(); cmd = control.next()) {
-      if (cmd == "unplug") {
+      if (cmd == "unplug" || cmd == "unplug keep-power") {
         unplugged = true;
+        // ESPB runs on USB power: the cable out means ESPB off, unless a hub/battery keeps it up.
+        if (cmd == "unplug") world.setEspbPowered(false);
       } else if (cmd == "replug" || cmd == "replug new") {
         if (unplugged) port.setClosed(false);
         unplugged = false;
         new_name = cmd == "replug new";
+        world.setEspbPowered(true);
       } else if (cmd.rfind("speed ", 0) == 0) {
         char* end = nullptr;
         const double v = std::strtod(cmd.c_str() + 6, &end);
@@ -172,7 +175,7 @@ int runInteractive(const CliOptions& o) {
         }
       } else {
         std::cerr << "float-sim: unknown control command '" << cmd
-                  << "'; valid: unplug, replug, replug new, speed N\n";
+                  << "'; valid: unplug, unplug keep-power, replug, replug new, speed N\n";
       }
     }
     if (unplugged) port.setClosed(true);  // ESPB's side sees no host, as with a scheduled serial_close

@@ -100,6 +100,23 @@ void World::begin() {
   sampleTruth();
 }
 
+void World::setEspbPowered(bool powered) {
+  if (powered == espbPowered()) return;
+  if (!powered) {
+    espb_.reset();
+    espb_usb_.takeOutput();  // what it had not written yet dies with it
+    link_.resetEndpoint(VirtualLink::Espb);
+    link_.setEndpointOff(VirtualLink::Espb, true);
+    log("ESPB powered off (USB unplugged)");
+    return;
+  }
+  link_.setEndpointOff(VirtualLink::Espb, false);
+  espb_usb_.clearInput();
+  espb_ = std::make_unique<espb::BridgeApp>(hw_->espb);
+  espb_->begin(static_cast<uint32_t>(nowMs()));
+  log("ESPB boots (USB plugged in)");
+}
+
 void World::resetEspa(int tear_bytes) {
   espa_.reset();
   if (tear_bytes > 0) {
@@ -148,7 +165,7 @@ void World::step() {
   applyFaults();
   const uint32_t now_ms = static_cast<uint32_t>(nowMs());
   espa_->tick(now_ms);
-  espb_->tick(now_ms);
+  if (espb_) espb_->tick(now_ms);
   const std::string espa_out = espa_usb_.takeOutput();
   if (!espa_out.empty() && opt_.espa_console_sink) opt_.espa_console_sink(espa_out);
   if (opt_.log_espa_console) {
