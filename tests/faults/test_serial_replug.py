@@ -7,6 +7,7 @@ WebSocket, journal every line the port delivered exactly once, and end with ever
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 import importlib.util
 import os
 import select
@@ -199,7 +200,22 @@ class LinkWatch:
                 await self._changed.wait()
 
 
-async def test_lines_that_arrive_with_the_handshake_reply_are_kept(tmp_path: Path) -> None:
+def _in_own_loop(scenario: Any, tmp_path: Path) -> None:
+    """Runs an async scenario on a fresh event loop in its own thread: the browser tests' Playwright
+    (sync API) keeps a loop running on the main thread for the rest of the session."""
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        pool.submit(asyncio.run, scenario(tmp_path)).result()
+
+
+def test_lines_that_arrive_with_the_handshake_reply_are_kept(tmp_path: Path) -> None:
+    _in_own_loop(_lines_that_arrive_with_the_handshake_reply_are_kept, tmp_path)
+
+
+def test_another_espb_under_the_old_name_is_not_taken_while_the_by_id_name_returns(tmp_path: Path) -> None:
+    _in_own_loop(_another_espb_under_the_old_name_is_not_taken, tmp_path)
+
+
+async def _lines_that_arrive_with_the_handshake_reply_are_kept(tmp_path: Path) -> None:
     """A replugged ESPB found by the STATUS handshake: whatever it wrote in the same burst as its
     STATUS reply (a heartbeat, the start of the next line) reaches the station too."""
     name = tmp_path / "ttyUSB0"
@@ -221,9 +237,7 @@ async def test_lines_that_arrive_with_the_handshake_reply_are_kept(tmp_path: Pat
         espb.unplug()
 
 
-async def test_another_espb_under_the_old_name_is_not_taken_while_the_by_id_name_returns(
-    tmp_path: Path,
-) -> None:
+async def _another_espb_under_the_old_name_is_not_taken(tmp_path: Path) -> None:
     """ESPB leaves /dev/ttyUSB0; another device that also answers STATUS like ESPB (a second float's
     bridge) takes that name; ESPB's own by-id name comes back moments later. The station goes back to
     its ESPB, and never even asks the other one."""
