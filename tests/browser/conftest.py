@@ -53,9 +53,8 @@ class Station:
     def url(self) -> str:
         return f"http://127.0.0.1:{self.port}"
 
-    def start(self) -> None:
-        env = {**os.environ, "FLOAT_SIM": str(self.sim)}
-        cmd = [
+    def command(self) -> list[str]:
+        return [
             str(STATION_BIN),
             "--http-port",
             str(self.port),
@@ -64,6 +63,12 @@ class Station:
             "--db",
             str(self.db),
         ]
+
+    def environment(self) -> dict[str, str]:
+        return {**os.environ, "FLOAT_SIM": str(self.sim)}
+
+    def start(self) -> None:
+        cmd, env = self.command(), self.environment()
         with self.log.open("ab") as log:
             self.process = subprocess.Popen(cmd, cwd=REPO, env=env, stdout=log, stderr=subprocess.STDOUT)
         deadline = time.monotonic() + 30

@@ -5,10 +5,7 @@ said so, and not kept; with the right one a click on GO is acknowledged by the f
 
 from __future__ import annotations
 
-import os
 import socket
-import subprocess
-import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,7 +14,7 @@ import httpx
 import pytest
 from playwright.sync_api import Browser, Locator, Page, expect
 
-from .conftest import REPO, SIM_BIN, SIM_SPEED, STATION_BIN, Station, free_port, screenshot
+from .conftest import SIM_BIN, SIM_SPEED, STATION_BIN, Station, free_port, screenshot
 from .test_dashboard import wait_for_idle_float
 
 pytestmark = pytest.mark.browser
@@ -64,27 +61,11 @@ class LanStation(Station):
     def local_url(self) -> str:
         return f"http://127.0.0.1:{self.port}"
 
-    def start(self) -> None:
-        env = {k: v for k, v in os.environ.items() if k != "FLOAT_STATION_TOKEN"}
-        env["FLOAT_SIM"] = str(self.sim)
-        cmd = [str(STATION_BIN), "--host", "0.0.0.0", "--http-port", str(self.port)]
-        cmd += ["--sim-speed", f"{self.speed:g}", "--db", str(self.db)]
-        if self.token:
-            cmd += ["--token", self.token]
-        with self.log.open("ab") as log:
-            self.process = subprocess.Popen(cmd, cwd=REPO, env=env, stdout=log, stderr=subprocess.STDOUT)
-        deadline = time.monotonic() + 30
-        while time.monotonic() < deadline:
-            if self.process.poll() is not None:
-                pytest.fail(f"float-station exited with {self.process.returncode}:\n{self.log.read_text()}")
-            try:
-                if httpx.get(f"{self.url}/api/v1/status", timeout=1).status_code == 200:
-                    return
-            except httpx.HTTPError:
-                pass
-            time.sleep(0.1)
-        self.stop()
-        pytest.fail(f"float-station did not answer on {self.url} within 30 s:\n{self.log.read_text()}")
+    def command(self) -> list[str]:
+        return [*super().command(), "--host", "0.0.0.0", *(["--token", self.token] if self.token else [])]
+
+    def environment(self) -> dict[str, str]:
+        return {k: v for k, v in super().environment().items() if k != "FLOAT_STATION_TOKEN"}
 
     def sent_lines(self) -> list[str]:
         """Every line the station wrote to ESPB (its journal, asked from the station's own computer)."""

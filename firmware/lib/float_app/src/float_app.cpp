@@ -594,14 +594,19 @@ struct FloatApp::Impl {
     }
     ctx.event("Auto Mode: no link for %lu s (%d heartbeats failed): mission starts without an ACK",
               static_cast<unsigned long>(LinkWatch::kLossMs / 1000), link_watch.misses());
+    executeUnasked();
+    mission.setAuto(true);
+    startJob(mission, now_ms);
+  }
+
+  // A mission ESPA starts by itself (Auto Mode, a resume after a reset): executing GO with no ACK.
+  void executeUnasked() {
     active = CommandFrame{};
     active.version = kProtocolVersion;
     active.command = static_cast<uint8_t>(Cmd::Go);
     active_spec = findCommand(Cmd::Go);
     ctx.executing = true;
     cycle = Cycle::Executing;
-    mission.setAuto(true);
-    startJob(mission, now_ms);
   }
 
   // ---- boot ----
@@ -650,12 +655,7 @@ struct FloatApp::Impl {
       return;
     }
     if (resume_mission) {
-      active = CommandFrame{};
-      active.version = kProtocolVersion;
-      active.command = static_cast<uint8_t>(Cmd::Go);
-      active_spec = findCommand(Cmd::Go);
-      ctx.executing = true;
-      cycle = Cycle::Executing;
+      executeUnasked();
       job = &mission;
       mission.resume(checkpoint, now_ms);
       return;

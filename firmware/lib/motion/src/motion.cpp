@@ -21,17 +21,21 @@ float Motion::uActual() const {
   return config::motorPosToU(stepper_.position());
 }
 
-void Motion::startHoming(uint32_t now_ms) {
+void Motion::beginPositionSearch(Phase first, const char* detail, uint32_t now_ms) {
   latched_ = false;
   homed_ = false;
   extend_blocked_ = false;
   guarded_move_ = false;
   homing_ = HomingStatus::Running;
-  phase_ = Phase::Approach;
+  phase_ = first;
   phase_start_ms_ = now_ms;
-  confirm_ = 0;
-  std::snprintf(homing_detail_, sizeof homing_detail_, "phase1");
+  std::snprintf(homing_detail_, sizeof homing_detail_, "%s", detail);
   stepper_.forceStop();
+}
+
+void Motion::startHoming(uint32_t now_ms) {
+  beginPositionSearch(Phase::Approach, "phase1", now_ms);
+  confirm_ = 0;
   stepper_.setPosition(0);
   stepper_.setSpeedHz(config::MOTOR_HOMING_SPEED_HZ);
   stepper_.setAcceleration(config::MOTOR_ACCEL);
@@ -40,16 +44,8 @@ void Motion::startHoming(uint32_t now_ms) {
 }
 
 void Motion::startTofFix(uint32_t now_ms) {
-  latched_ = false;
-  homed_ = false;
-  extend_blocked_ = false;
-  guarded_move_ = false;
-  homing_ = HomingStatus::Running;
-  phase_ = Phase::TofFix;
-  phase_start_ms_ = now_ms;
+  beginPositionSearch(Phase::TofFix, "tof_fix", now_ms);
   fix_count_ = 0;
-  std::snprintf(homing_detail_, sizeof homing_detail_, "tof_fix");
-  stepper_.forceStop();
 }
 
 void Motion::tofFixTick(uint32_t now_ms, bool have_sample, uint16_t mm) {

@@ -75,6 +75,8 @@ class Motion {
  private:
   enum class Phase : uint8_t { None, Approach, Settle, Release, Finish, TofFix };
   void homingTick(uint32_t now_ms, bool have_sample, uint16_t mm);
+  // Homing and the TOF fix both forget the position and the latch, then search from a standstill.
+  void beginPositionSearch(Phase first, const char* detail, uint32_t now_ms);
   void failHoming(const char* detail);
   void tofFixTick(uint32_t now_ms, bool have_sample, uint16_t mm);
   GuardEvent guard(uint16_t mm);
