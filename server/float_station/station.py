@@ -350,8 +350,11 @@ class Station:
             self._emit({"type": "record", "seq": len(dl.records) - 1, "packet": ev.packet, "ts": ev.ts})
             self._emit(dl.progress("running"))
         elif kind == "predescent":
-            if ev.packet.get("type") == "pre_descent":  # sent live at GO (a replayed one has "kind")
-                self._close_held("the float started a new mission")
+            if "kind" in ev.packet:
+                # A flash-log record after its download ended, e.g. cut by a replug: it is in the
+                # journal, and no sign of a new mission (live ones carry "type", or the seed's "phase").
+                return
+            self._close_held("the float started a new mission")  # sent live at GO
             self._live_predescent = (ev.ts, ev.text)
             cur = self.cycle.current
             if cur is None or cur.spec.name != "GO":

@@ -53,3 +53,19 @@ def test_many_clients_all_receive_each_event(station: RunningStation, espb: Fake
     finally:
         for c in clients:
             c.close()
+
+
+def test_a_replayed_predescent_record_after_its_download_is_no_new_mission(
+    station: RunningStation, espb: FakeEspb, ws: WsWatcher
+) -> None:
+    # A flash-log record (it has "kind") that arrives after its download ended, e.g. cut by a replug:
+    # journaled, but not taken for the live pre-descent packet of a mission nobody commanded.
+    espb.send('{"company_number":"EX01","profile_id":0,"kind":"pre_descent","seq":1,"phase":"deployed"}')
+    espb.send("# after the record")
+    ws.wait_for(of_type("log", text="# after the record"))
+    assert station.status()["consistency"]["consistent"] is True
+    # The live one (sent at GO, "type") still counts as a mission this station did not send.
+    espb.send('{"type":"pre_descent","company_number":"EX01","time_s":0.0,"seq":1}')
+    espb.send("# after the live packet")
+    ws.wait_for(of_type("log", text="# after the live packet"))
+    assert "did not send" in (station.status()["consistency"]["reason"] or "")
