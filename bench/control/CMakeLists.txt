@@ -4,7 +4,6 @@
 add_executable(control_bench
   main.cpp
   mission.cpp
-  mission_firmware.cpp
   plants.cpp
   population.cpp
   ${PROJECT_SOURCE_DIR}/firmware/test/support/control_plant.cpp)

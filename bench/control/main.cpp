@@ -89,12 +89,11 @@ int usage(const char* argv0, const char* why) {
   return 2;
 }
 
-// One way of sequencing the mission, with the three controllers flown through it.
+// The mission as the firmware sequences it, with the controllers flown through it.
 struct Run {
-  Run(const char* k, const char* t, bool fw) : key(k), title(t), firmware(fw) {}
+  Run(const char* k, const char* t) : key(k), title(t) {}
   const char* key;
   const char* title;
-  bool firmware;
   Summary cascade{"cascade", "EKF + tanh guidance + model-inverting inner loop + ice supervisor"};
   Summary pid{"pid_seed", "firmware PID, seed defaults Kp 0.17 Ki 0 Kd 0.13 aD 0.25 uNeutral 0.011"};
   Summary pid_trim{"pid_seed_trimmed", "same PID gains, uNeutral set to each float's true neutral"};
@@ -102,12 +101,6 @@ struct Run {
   uint32_t interventions = 0;
   int failsafe_floats = 0;
 };
-
-MissionResult fly(const Run& run, fs::bench::BenchPlant& plant, fs::control::DepthController& c,
-                  const fs::bench::MissionRules& rules) {
-  return run.firmware ? fs::bench::flyFirmwareMission(plant, c, rules)
-                      : fs::bench::flyMission(plant, c, rules);
-}
 
 void printRun(const Run& run) {
   std::printf("\n== %s ==\n", run.title);
@@ -199,16 +192,12 @@ int main(int argc, char** argv) {
   }
   const bool sim = model == fs::bench::PlantModel::Sim;
 
+  char title[160];
+  std::snprintf(title, sizeof title,
+                "firmware sequencer (lib/mission): hold timer from capture (%.0f cm), as flown",
+                base_rules.capture_m * 100.0);
   std::vector<Run> runs;
-  if (fs::bench::firmwareSequencerAvailable()) {
-    runs.emplace_back("firmware_sequencer",
-                      "firmware sequencer (lib/mission): hold timer from capture (6 cm), as flown", true);
-  }
-  char capture_title[160];
-  std::snprintf(capture_title, sizeof capture_title,
-                "capture hold (bench sequencer): the 30 s hold counted from the first sample within %.2f m",
-                base_rules.capture_m);
-  runs.emplace_back("capture_hold", capture_title, false);
+  runs.emplace_back("firmware_sequencer", title);
 
   for (Run& run : runs) {
     for (int k = 0; k < floats; ++k) {
@@ -237,7 +226,7 @@ int main(int argc, char** argv) {
                          "t,leg,z_bot,z_meas,v,u_cmd,u_true,u_bel,b_true,b_hat,v_hat,v_ref,guard,pred_top\n");
           }
         }
-        const MissionResult r = fly(run, *plant, c, traced);
+        const MissionResult r = fs::bench::flyMission(*plant, c, traced);
         if (traced.trace) std::fclose(traced.trace);
         run.cascade.add(r);
         run.interventions += c.supervisor().interventions();
@@ -248,7 +237,7 @@ int main(int argc, char** argv) {
           worst_rms = std::max(worst_rms, r.holds[i].completed ? r.holds[i].rms_m : 1.0);
           worst_max = std::max(worst_max, r.holds[i].completed ? r.holds[i].max_m : 1.0);
         }
-        if (!r.pass || r.contacts > 0 || (!run.firmware && (worst_rms > 0.02 || worst_max > 0.10))) {
+        if (!r.pass || r.contacts > 0 || worst_rms > 0.02 || worst_max > 0.10) {
           std::fprintf(stderr,
                        "%s: cascade float %d: pass %d contacts %u worst hold rms %.3f max %.3f m (1 = hold "
                        "missed) time %.1f s neutral %.2f syringe %.0f mL stroke %.1f s\n",
@@ -259,14 +248,14 @@ int main(int argc, char** argv) {
       {
         auto plant = fs::bench::makePlant(model, f);
         fs::control::PidController c(fs::control::defaultPidParams());
-        run.pid.add(fly(run, *plant, c, rules));
+        run.pid.add(fs::bench::flyMission(*plant, c, rules));
       }
       {
         auto plant = fs::bench::makePlant(model, f);
         fs::control::PidParams g = fs::control::defaultPidParams();
         g.u_neutral = static_cast<float>(f.neutral_u);
         fs::control::PidController c(g);
-        run.pid_trim.add(fly(run, *plant, c, rules));
+        run.pid_trim.add(fs::bench::flyMission(*plant, c, rules));
       }
       {
         auto plant = fs::bench::makePlant(model, f);
@@ -278,7 +267,7 @@ int main(int argc, char** argv) {
         sp.estimator.kb_mps2 = cp.kb_mps2;
         sp.stroke_s = cp.stroke_s * cp.guard_stroke_factor;
         fs::control::SupervisedController c(pid, sp);
-        run.pid_guard.add(fly(run, *plant, c, rules));
+        run.pid_guard.add(fs::bench::flyMission(*plant, c, rules));
       }
     }
   }

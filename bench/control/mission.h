@@ -1,6 +1,6 @@
-// A minimal MATE Task 4.1 mission flown against the control plant: GO at the surface, then per
-// profile a descent to 2.5 m (bottom) and an ascent to 0.40 m (top), each ending after 30 s
-// continuously inside ± 0.33 m (by the firmware's measured depth) or at its timeout. The controller
+// The MATE Task 4.1 mission flown against the control plant: GO at the surface, then per profile a
+// descent to 2.5 m (bottom) and an ascent to 0.40 m (top), each ending after its 30 s hold (by the
+// firmware's measured depth) or at its timeout. The controller
 // sees only what the firmware sees: zeroed Bar02 pressure converted to bottom depth and the believed
 // stepper position. Scoring uses the true plant state.
 #pragma once
@@ -20,8 +20,7 @@ struct MissionRules {
   double tolerance_m = 0.33;
   double hold_s = 30.0;
   // The sequencer starts counting a hold once the measured depth is this close to the target (then
-  // it must stay inside ± tolerance for hold_s); a hold counted from the band edge would judge the
-  // approach, not the hold.
+  // it must stay inside the band for hold_s): mission::Plan::capture_m.
   double capture_m = 0.06;
   double descent_timeout_s = 180.0;
   double ascent_timeout_s = 120.0;
@@ -50,15 +49,10 @@ struct MissionResult {
   double min_top_m = 0.0;
 };
 
+// Flown by the firmware's own fs::mission::Sequencer (lib/mission), as ESPA runs it: holds counted
+// from capture (capture_m), 7 judge rows per hold. Stops at the end of the last shallow hold (the
+// recovery wait is not flown).
 MissionResult flyMission(BenchPlant& plant, fs::control::DepthController& controller,
                          const MissionRules& rules = MissionRules{});
-
-// The same mission sequenced by the firmware's own fs::mission::Sequencer (lib/mission), as ESPA
-// runs it: holds counted from capture within 6 cm, as the firmware does, 7 judge rows per hold. Stops at
-// the end of the last shallow hold (the recovery wait is not flown). Returns false when the
-// sequencer is not part of this build.
-bool firmwareSequencerAvailable();
-MissionResult flyFirmwareMission(BenchPlant& plant, fs::control::DepthController& controller,
-                                 const MissionRules& rules = MissionRules{});
 
 }  // namespace fs::bench
