@@ -1,8 +1,9 @@
 """The fault matrix's short run (`bench/faults.py --quick`): every command kind under 0 % and 30 % link
-loss and under burst outages, a mission + download each, and headless missions with an ESPA reset
-and the serial line / radio lost during the download. The radio-drops row is in the full run only
-(`make faults`); the resume by record range is tested in test_download_resume.py. Against the real
-float-sim (ESPA + ESPB firmware)."""
+loss, under burst outages and under 0.5 s radio drops every 1.5 s, a mission + download each; headless
+missions with an ESPA reset, the serial line / radio lost during the download, a drop that takes a
+replay's first packet, ESPA's safe states (reset under water, Bar02 stuck / failing, TOF dropout, low
+battery) and resets at random moments; and the rows of bench/faults_serial.py (USB replugs) and
+bench/faults_station.py (station kill -9). Against the real float-sim (ESPA + ESPB firmware)."""
 
 from __future__ import annotations
 
@@ -66,3 +67,53 @@ def test_an_espa_reset_mid_mission_keeps_the_log(rows: list[dict[str, Any]]) -> 
     reset = next(r for r in rows if r["fault"].startswith("ESPA reset mid-mission"))
     assert reset["espa_boots"] == 2
     assert reset["records"] > 1 and reset["records_lost"] == 0
+
+
+def test_radio_drops_are_survived_by_resuming_the_download(rows: list[dict[str, Any]]) -> None:
+    drops = next(r for r in rows if r["fault"].startswith("radio drops"))
+    # a whole replay (1.1 s) never fits between two drops: only a resume can complete it
+    assert any(line.startswith("LISTENING_FROM ") for line in drops["download_lines"]), drops
+    assert drops["download_complete"] and drops["records_lost"] == 0
+    assert drops["duplicates"] == 0 and drops["gave_up"] == 0, drops.get("notes")
+
+
+def test_a_replay_whose_first_packet_is_lost_is_asked_again_not_run_twice(rows: list[dict[str, Any]]) -> None:
+    # The float ran LISTENING and lost its only reply; the station asks again with a new seq: one
+    # re-run of a read-only replay, not a duplicate execution, and every record arrives once.
+    cut = next(r for r in rows if r["fault"] == "radio drop as the replay starts")
+    assert cut["data_reruns"] == 1, cut
+    assert cut["duplicates"] == 0 and cut["records_lost"] == 0 and cut["download_complete"], cut
+
+
+SAFE_PHASE = {  # the event the log must show for each safe-state row, and whether MATE still passes
+    "ESPA reset under water, mid-ascent": ("resumed_after_reset:", True),
+    "Bar02 stuck 10 s on the way up": ("fault:bar02_stuck:", True),
+    "Bar02 reads fail 120 s": ("safe_park:", False),
+    "TOF dropout 30 s while moving": ("fault:tof_lost:", True),
+    "battery low mid-dive": ("safe_park:", False),
+}
+
+
+def test_each_sensor_or_reset_fault_gets_its_safe_action(rows: list[dict[str, Any]]) -> None:
+    by_name = {r["fault"]: r for r in rows}
+    for name, (phase, mate) in SAFE_PHASE.items():
+        r = by_name[name]
+        assert r["safe_action"], name
+        assert any(n.startswith(phase) for n in r.get("notes", [])), (name, r.get("notes"))
+        assert r["ice_contacts"] == 0 and r["records_lost"] == 0 and r["download_complete"], r
+        if mate:
+            assert r["mate_pass"], r
+
+
+def test_an_espa_reset_at_any_moment_still_passes_the_mission(rows: list[dict[str, Any]]) -> None:
+    r = next(r for r in rows if r["fault"].startswith("ESPA reset at random moments"))
+    assert r["commands"] >= 6
+    assert r["mate_pass"] == r["commands"] and r["surface_broken"] == 0 and r["ice_contacts"] == 0, r
+
+
+def test_the_serial_and_station_benches_report_in_the_matrix(rows: list[dict[str, Any]]) -> None:
+    for module, _ in faults.PRODUCERS:
+        if (ROOT / "bench" / f"{module}.py").exists():
+            assert any(r.get("bench") == f"bench/{module}.py" for r in rows), module
+    replugs = [r for r in rows if r.get("bench") == "bench/faults_serial.py"]
+    assert all(r["reconnects"] >= 1 for r in replugs), replugs  # the station saw the cable come back
