@@ -83,6 +83,11 @@ TEST(Record, DamagedOrTornRowsAreRejected) {
   EXPECT_FALSE(parseCsvRow(bad.data(), bad.size(), out));
   for (size_t cut = 1; cut < n - 2; ++cut) EXPECT_FALSE(parseCsvRow(row, cut, out)) << "cut at " << cut;
   EXPECT_FALSE(parseCsvRow(kCsvHeader, std::strlen(kCsvHeader), out));
+  // Flash garbage after a valid row (a torn write, then the seal): the NUL must not end the row
+  // early and let its CRC field read as valid (crashes/mission_log-log_nul_in_row).
+  std::string garbage(row, n - 2);  // without "\r\n"
+  garbage += std::string("\0\x0f~torn", 7);
+  EXPECT_FALSE(parseCsvRow(garbage.data(), garbage.size(), out));
 }
 
 TEST(Record, PhaseTextCannotBreakTheCsv) {

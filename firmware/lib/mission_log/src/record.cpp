@@ -120,6 +120,9 @@ size_t formatCsvRow(const Record& r, char* buf, size_t cap) {
 bool parseCsvRow(const char* line, size_t len, Record& out) {
   while (len > 0 && (line[len - 1] == '\r' || line[len - 1] == '\n')) --len;
   if (len == 0 || len >= kMaxRowLen) return false;
+  // A NUL (flash garbage in a torn row) would end the row early: its CRC field could then read as
+  // the valid "1A2B" before it, and a row the scan skipped would be replayed once sealed (fuzzer).
+  if (std::memchr(line, '\0', len) != nullptr) return false;
   char row[kMaxRowLen];
   std::memcpy(row, line, len);
   row[len] = '\0';
