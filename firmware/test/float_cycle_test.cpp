@@ -87,6 +87,25 @@ TEST_F(CycleTest, NotCommittedWhenTheAckIsNotDelivered) {
   EXPECT_EQ(rig.files.size(config::FLASH_LOG_PATH), -1) << "nothing was logged";
 }
 
+TEST_F(CycleTest, AnAckStillQueuedWhenItsCommandIsDroppedNeverGoesOut) {
+  // STOP's ACK retries on a failing radio; the next command's ACK waits in the queue behind it and
+  // its 1000 ms run out before it is ever tried: the command is dropped, so that ACK must be too
+  // (found by the float_app fuzzer: crashes/float_app-espa_stale_ack).
+  rig.radio.mode = FakeRadio::Mode::Fail;
+  rig.command("STOP");
+  rig.run(20);
+  const uint16_t seq = rig.command("TEST_FREQ 800");
+  ASSERT_TRUE(rig.runUntil(
+      [&] { return rig.console.output.find("# TEST_FREQ not committed") != std::string::npos; }, 3000));
+  const size_t decided = rig.all.size();
+  rig.radio.mode = FakeRadio::Mode::Deliver;
+  rig.run(2000);
+  for (size_t i = decided; i < rig.all.size(); ++i) {
+    const Reply& r = rig.all[i];
+    EXPECT_FALSE(r.kind == ReplyKind::Ack && r.seq == seq) << "a dropped command's ACK went out: " << r.text;
+  }
+}
+
 TEST_F(CycleTest, ACommandIsCommittedWhenADelayedAckIsDeliveredInTime) {
   rig.radio.mode = FakeRadio::Mode::Hold;
   rig.command("GO");

@@ -829,6 +829,9 @@ struct FloatApp::Impl {
           std::snprintf(line, sizeof line, "# %s not committed: its ACK was not delivered within %lu ms",
                         active_spec->name, static_cast<unsigned long>(config::ACK_DELIVERY_TIMEOUT_MS));
           ctx.consoleLine(line);
+          // An ACK still queued behind other frames must not go out after this decision.
+          ctx.link.cancel(ack_ticket);
+          ctx.link.cancel(first_ack_ticket);
           decide(active.seq, false);
           enterIdle(now_ms);
         }
