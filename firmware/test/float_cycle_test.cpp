@@ -189,6 +189,25 @@ TEST_F(CycleTest, StopWhileAwaitingTheAckCancelsTheCommand) {
   EXPECT_FALSE(sawPrefix("{\"type\":\"pre_descent\""));
 }
 
+TEST_F(CycleTest, AStopDropsTheQueuedAckOfTheCommandAwaitingIt) {
+  // crashes/float_app-espa_stale_ack.stop: COMPANY_SET's ACK waits behind STOP's (held on the air);
+  // a second STOP drops COMPANY_SET, and its ACK must not go out once the radio clears.
+  rig.radio.mode = FakeRadio::Mode::Hold;
+  rig.command("STOP");
+  rig.run(20);
+  const uint16_t seq = rig.command("COMPANY_SET EX02");
+  rig.run(100);
+  rig.command("STOP");
+  rig.run(20);
+  const size_t dropped = rig.all.size();
+  rig.radio.mode = FakeRadio::Mode::Deliver;
+  rig.radio.result = hal::SendResult::Delivered;
+  rig.run(2000);
+  for (size_t i = dropped; i < rig.all.size(); ++i)
+    EXPECT_FALSE(rig.all[i].kind == ReplyKind::Ack && rig.all[i].seq == seq) << "stale " << rig.all[i].text;
+  EXPECT_EQ(rig.console.output.find("# commit COMPANY_SET"), std::string::npos);
+}
+
 TEST_F(CycleTest, ARetriedFrameIsReacknowledgedButExecutedOnce) {
   const uint16_t seq = rig.command("GO");
   rig.run(100);

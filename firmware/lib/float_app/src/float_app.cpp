@@ -200,6 +200,12 @@ struct FloatApp::Impl {
         job != nullptr ? job->name() : (active_spec != nullptr ? active_spec->name : stateText());
     if (job != nullptr) job->abort(now_ms);
     job = nullptr;
+    if (cycle == Cycle::AwaitingAck) {
+      // The command waiting for its ACK's delivery is dropped: its ACK must not go out later.
+      ctx.link.cancel(ack_ticket);
+      ctx.link.cancel(first_ack_ticket);
+      decide(active.seq, false);
+    }
     ctx.motion.emergencyStop("remote stop");
     if (from_console) {
       ctx.consoleLine(spec.ack);
