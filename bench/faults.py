@@ -44,7 +44,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import csv
-import importlib.util
+import importlib
 import json
 import os
 import queue
@@ -761,12 +761,7 @@ def producer_rows(quick: bool) -> list[dict]:
         path = Path(__file__).with_name(f"{module}.py")
         if not path.exists():
             continue  # that bench is not in this tree
-        spec = importlib.util.spec_from_file_location(module, path)
-        assert spec is not None and spec.loader is not None
-        mod = sys.modules.get(module) or importlib.util.module_from_spec(spec)
-        if module not in sys.modules:
-            sys.modules[module] = mod  # dataclasses look their module up here
-            spec.loader.exec_module(mod)
+        mod = importlib.import_module(module)  # beside this file: on sys.path when run or under pytest
         rows += [{**r, "bench": f"bench/{module}.py"} for r in getattr(mod, func)(quick)]
     return rows
 

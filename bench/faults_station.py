@@ -324,13 +324,22 @@ def _collect(run: KillRun, st: StationProcess, restarted: float) -> None:
     run.held_after = held_records(st.db)
 
 
+def fly_with_reference(run: KillRun) -> Path:
+    """Flies the mission into run.work/flash and downloads a copy of it with an undisturbed station,
+    the reference the killed station's result must equal. Returns the flash directory."""
+    flown = run.work / "flash"
+    fly_mission(flown, run.seed)
+    shutil.copytree(flown, run.work / "flash-ref")
+    run.flash = flash_seqs(flown)
+    run.reference_csv, run.reference_records = reference_download(
+        run.work / "flash-ref", run.work / "ref.sqlite3"
+    )
+    return flown
+
+
 def run_kills(kills: list[int], work: Path, seed: int = SEED, again: bool = False) -> KillRun:
     run = KillRun(kills=kills, work=work, seed=seed)
-    flown = work / "flash"
-    fly_mission(flown, seed)
-    shutil.copytree(flown, work / "flash-ref")
-    run.flash = flash_seqs(flown)
-    run.reference_csv, run.reference_records = reference_download(work / "flash-ref", work / "ref.sqlite3")
+    flown = fly_with_reference(run)
 
     db = work / "station.sqlite3"
     sim = Sim(flown)
@@ -374,11 +383,7 @@ def run_embedded_kill(k: int, work: Path, seed: int = SEED) -> KillRun:
     one on the same flash. No relay here, so the kill point is only as exact as polling SQLite every
     5 ms during a replay at real speed (a record every ~20 ms); `held_at_kill` says where it landed."""
     run = KillRun(kills=[k], work=work, seed=seed)
-    flown = work / "flash"
-    fly_mission(flown, seed)
-    shutil.copytree(flown, work / "flash-ref")
-    run.flash = flash_seqs(flown)
-    run.reference_csv, run.reference_records = reference_download(work / "flash-ref", work / "ref.sqlite3")
+    flown = fly_with_reference(run)
     db = work / "station.sqlite3"
     st = StationProcess(None, db, sim_data_dir=flown)
     try:

@@ -4,24 +4,17 @@ the status bar says the link is down and reconnecting, then open again with the 
 
 from __future__ import annotations
 
-import importlib.util
 import subprocess
-import sys
 import time
 from collections.abc import Iterator
 from pathlib import Path
 
+import faults_serial
 import httpx
 import pytest
 from playwright.sync_api import Browser, expect
 
 from .conftest import REPO, SIM_BIN, STATION_BIN, free_port, screenshot
-
-_spec = importlib.util.spec_from_file_location("faults_serial", REPO / "bench" / "faults_serial.py")
-assert _spec is not None and _spec.loader is not None
-faults_serial = importlib.util.module_from_spec(_spec)
-sys.modules["faults_serial"] = faults_serial
-_spec.loader.exec_module(faults_serial)
 
 pytestmark = [pytest.mark.browser, pytest.mark.sim, pytest.mark.timeout(120)]
 

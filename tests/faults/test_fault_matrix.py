@@ -7,19 +7,14 @@ bench/faults_station.py (station kill -9). Against the real float-sim (ESPA + ES
 
 from __future__ import annotations
 
-import importlib.util
-import sys
 from pathlib import Path
 from typing import Any
 
 import pytest
 
+import faults
+
 ROOT = Path(__file__).resolve().parents[2]
-_spec = importlib.util.spec_from_file_location("fault_matrix", ROOT / "bench" / "faults.py")
-assert _spec is not None and _spec.loader is not None
-faults = importlib.util.module_from_spec(_spec)
-sys.modules["fault_matrix"] = faults  # dataclasses look their module up here
-_spec.loader.exec_module(faults)
 
 pytestmark = [
     pytest.mark.sim,

@@ -8,25 +8,17 @@ from __future__ import annotations
 
 import asyncio
 import concurrent.futures
-import importlib.util
 import os
 import select
-import sys
 import threading
 import tty
 from pathlib import Path
 from typing import Any
 
+import faults_serial
 import pytest
 
 from float_station.serial_link import PortFinder, SerialLink
-
-ROOT = Path(__file__).resolve().parents[2]
-_spec = importlib.util.spec_from_file_location("faults_serial", ROOT / "bench" / "faults_serial.py")
-assert _spec is not None and _spec.loader is not None
-faults_serial = importlib.util.module_from_spec(_spec)
-sys.modules["faults_serial"] = faults_serial  # dataclasses look their module up here
-_spec.loader.exec_module(faults_serial)
 
 pytestmark = [
     pytest.mark.sim,

@@ -10,7 +10,6 @@ unfinished download; nothing is sent while the float is busy) are checked agains
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import sys
 from pathlib import Path
@@ -21,14 +20,9 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tests" / "station"))
 
 import crafted  # noqa: E402
+import faults_station as rig  # noqa: E402
 from fake_espb import Behaviour, FakeEspb  # noqa: E402
 from harness import RunningStation, make_settings, run_station  # noqa: E402
-
-_spec = importlib.util.spec_from_file_location("faults_station", ROOT / "bench" / "faults_station.py")
-assert _spec is not None and _spec.loader is not None
-rig = importlib.util.module_from_spec(_spec)
-sys.modules["faults_station"] = rig  # dataclasses look their module up here
-_spec.loader.exec_module(rig)
 
 needs_sim = pytest.mark.skipif(not rig.SIM.exists(), reason="build/float-sim not built (make build)")
 pytestmark = [pytest.mark.timeout(120)]
