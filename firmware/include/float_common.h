@@ -264,6 +264,10 @@ inline constexpr uint8_t kFlagExecuting = 0x04;
 // "# NAME not committed", so the station never takes an ACK it saw for a command that ran. Repeated
 // in every heartbeat until the next command, so one lost frame does not lose the notice.
 inline constexpr uint8_t kFlagNotCommitted = 0x08;
+// Every frame while ESPA runs in HIL mode (console SIM_ON): its depth comes from the simulated pool,
+// not from the Bar02. ESPB appends `| HIL` to its STATUS line so the station marks it. Older ESPBs
+// ignore the bit.
+inline constexpr uint8_t kFlagSimulated = 0x10;
 
 inline constexpr size_t kReplyTextLen = 240;
 

@@ -1,5 +1,7 @@
 # float-sim: the firmware core (FloatApp + BridgeApp) on simulated hardware in a simulated pool.
-#   float_sim_models  plant, actuator, sensors, virtual radio, devices, judge, scenarios (no firmware)
+#   float_sim_models  actuator, sensors, virtual radio, devices, judge, scenarios (no firmware apps);
+#                     the plant and its parameters are firmware/lib/pool_model (float_core), which the
+#                     HIL mode also runs on ESPA
 #   float_sim_world   World (both apps wired to the models) + headless mission runner and report
 #   float-sim         the executable (build/float-sim): interactive pty/TCP or headless `run`
 #   sim_tests         GoogleTest suite under ctest
@@ -9,8 +11,6 @@ add_library(float_sim_models STATIC
   world/src/actuator.cpp
   world/src/devices.cpp
   world/src/judge.cpp
-  world/src/params.cpp
-  world/src/plant.cpp
   world/src/radio.cpp
   world/src/scenario.cpp
   world/src/sensors.cpp)
@@ -18,7 +18,7 @@ target_include_directories(float_sim_models PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR}/world/include
   ${CMAKE_CURRENT_SOURCE_DIR}/../include
   ${CMAKE_CURRENT_SOURCE_DIR}/../lib/hal/include)
-target_link_libraries(float_sim_models PUBLIC nlohmann_json::nlohmann_json)
+target_link_libraries(float_sim_models PUBLIC float_core nlohmann_json::nlohmann_json)
 
 # The World needs the firmware applications; until their sources exist only the models are built.
 file(GLOB SIM_FLOAT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/../lib/float_app/src/*.cpp)

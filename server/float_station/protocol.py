@@ -307,13 +307,14 @@ BRIDGE_STATES = {
 
 _STATUS_RE = re.compile(
     r"^(?P<state>[A-Z_]+) \| (?P<am>AUTO_MODE_YES|AUTO_MODE_NO) \| (?P<conn>CONN_OK|CONN_LOST)"
-    r" \| BATTERY: (?P<batt>\d+) \| RSSI: (?P<rssi>-?\d+)$"
+    r" \| BATTERY: (?P<batt>\d+) \| RSSI: (?P<rssi>-?\d+)(?P<hil> \| HIL)?$"
 )
 
 
 @dataclass(frozen=True)
 class BridgeStatus:
-    """ESPB's cached five-field STATUS reply."""
+    """ESPB's cached five-field STATUS reply; ``| HIL`` appended while the float runs in HIL mode
+    (its depth is simulated: firmware kFlagSimulated)."""
 
     state: str
     state_number: int | None
@@ -323,6 +324,7 @@ class BridgeStatus:
     rssi_dbm: int
     line: str
     received_at: float
+    hil: bool = False
 
     @property
     def idle(self) -> bool:
@@ -338,6 +340,7 @@ class BridgeStatus:
             "rssi_dbm": self.rssi_dbm,
             "line": self.line,
             "received_at": self.received_at,
+            "hil": self.hil,
         }
 
 
@@ -428,6 +431,7 @@ def parse_line(text: str, ts: float) -> Line:
             rssi_dbm=int(m["rssi"]),
             line=text,
             received_at=ts,
+            hil=m["hil"] is not None,
         )
         return StatusLine(text, ts, status=status)
     return LogLine(text, ts, known=text.startswith(LOG_PREFIX) or text == "#")

@@ -185,11 +185,11 @@ class Store:
         self._db.execute("DELETE FROM held_download")
 
     def missions(self) -> list[dict[str, Any]]:
-        cur = self._db.execute("SELECT * FROM missions ORDER BY id")
+        cur = self._db.execute(f"SELECT *, {_HIL} FROM missions ORDER BY id")
         return [_mission_row(r) for r in cur]
 
     def mission(self, mission_id: int) -> dict[str, Any] | None:
-        row = self._db.execute("SELECT * FROM missions WHERE id = ?", (mission_id,)).fetchone()
+        row = self._db.execute(f"SELECT *, {_HIL} FROM missions WHERE id = ?", (mission_id,)).fetchone()
         return None if row is None else _mission_row(row)
 
     def records(self, mission_id: int) -> list[dict[str, Any]]:
@@ -227,9 +227,18 @@ def _company(raw: str) -> str | None:
     return str(value) if value else None
 
 
+# A mission flown in HIL mode (the float's SIM_ON): its records carry "hil": 1, their depths are
+# simulated. Read from the stored records themselves, so it holds for every mission ever stored.
+_HIL = (
+    "EXISTS (SELECT 1 FROM records WHERE records.mission_id = missions.id"
+    " AND json_valid(raw) AND json_extract(raw, '$.hil') = 1) AS hil"
+)
+
+
 def _mission_row(r: sqlite3.Row) -> dict[str, Any]:
     d = dict(r)
     d["complete"] = bool(d["complete"])
+    d["hil"] = bool(d["hil"])
     for key in ("predescent", "predescent_live"):
         raw = d.pop(f"{key}_json")
         d[key] = json.loads(raw) if raw else None

@@ -122,6 +122,8 @@ export function missionModel(mission) {
   return {
     id: mission.id,
     complete: mission.complete,
+    // Flown in HIL mode (the float's SIM_ON): the depths are simulated, never a wet run.
+    hil: mission.hil === true,
     rules,
     profiles,
     boundaries: profiles.map((p) => ({ id: p.id, t: p.points[0].t })),
@@ -138,6 +140,13 @@ export function missionModel(mission) {
 export function missionLabel(m) {
   const date = typeof m.stored_at === "number" ? new Date(m.stored_at * 1000).toLocaleString() : "";
   const verdict = m.verdict?.pass === true ? "PASS" : m.verdict?.pass === false ? "FAIL" : "";
-  const parts = [`#${m.id}`, date, `${m.record_count ?? "?"} packets`, m.complete === false ? "incomplete" : "", verdict];
+  const parts = [
+    `#${m.id}`,
+    m.hil === true ? "HIL (simulated depth)" : "",
+    date,
+    `${m.record_count ?? "?"} packets`,
+    m.complete === false ? "incomplete" : "",
+    verdict,
+  ];
   return parts.filter(Boolean).join(" · ");
 }

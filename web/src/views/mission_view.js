@@ -126,7 +126,9 @@ function renderChecklist(root, model) {
   const verdict = root.querySelector("#verdict");
   const items = root.querySelector("#checklist-items");
   const { pass, items: checks } = model.checklist;
-  verdict.textContent = pass === null ? "No verdict from the station for this mission" : pass ? "PASS" : "FAIL";
+  const text = pass === null ? "No verdict from the station for this mission" : pass ? "PASS" : "FAIL";
+  verdict.textContent = model.hil ? `HIL · ${text} (simulated depth: a dry bench run, not a wet one)` : text;
+  verdict.dataset.hil = String(model.hil);
   verdict.dataset.tone = pass === null ? "" : pass ? "ok" : "bad";
   items.replaceChildren(
     ...checks.map((c) =>

@@ -11,10 +11,11 @@ const FIELDS = [
   ["link", "Link"],
   ["battery", "Battery"],
   ["rssi", "RSSI"],
+  ["hil", "Depth"],
   ["command", "In flight"],
 ];
 
-const BRIDGE_FIELDS = ["state", "auto", "link", "battery", "rssi"];
+const BRIDGE_FIELDS = ["state", "auto", "link", "battery", "rssi", "hil"];
 
 // Bridge states the spec lists; anything else is shown as STATUS_ERROR by the station.
 const STATE_TONE = {
@@ -127,6 +128,8 @@ export function mountStatusBar(store, root) {
       else if (v < LOW_BATTERY_V) show("battery", `${v.toFixed(2)} V LOW`, "bad", `below ${LOW_BATTERY_V.toFixed(1)} V`);
       else show("battery", `${v.toFixed(2)} V`, "ok");
       show("rssi", b.rssi_dbm ? `${b.rssi_dbm} dBm` : "—", "");
+      if (b.hil) show("hil", "HIL · simulated", "warn", "the float runs in HIL mode (SIM_ON): its depth is simulated");
+      else show("hil", "Bar02", "");
       line.textContent = stale ? `${b.line}  (stale, ${ageText(age)})` : b.line;
     }
     for (const key of BRIDGE_FIELDS) {

@@ -228,6 +228,7 @@ struct BridgeApp::Impl {
   void handleFrame(const ReplyFrame& f) {
     status.battery_mv = f.battery_mv;
     status.auto_mode = (f.flags & kFlagAutoMode) != 0;
+    status.hil = (f.flags & kFlagSimulated) != 0;
     switch (static_cast<ReplyKind>(f.kind)) {
       case ReplyKind::Heartbeat: {
         if (awaiting_commit && f.seq == awaiting_seq) {

@@ -11,8 +11,10 @@ namespace fs::espa {
 
 Context::Context(const FloatHardware& h)
     : hw(h),
-      link(h.radio),
-      depth(h.pressure),
+      hil_pressure(h.pressure, hil),
+      hil_radio(h.radio, hil),
+      link(hil_radio),
+      depth(hil_pressure),
       motion(h.stepper, h.range),
       log(h.files, h.settings, config::FLASH_LOG_PATH),
       pid(control::defaultPidParams()),
@@ -46,6 +48,7 @@ uint8_t Context::flags() const {
   if (settings.auto_mode) f |= kFlagAutoMode;
   if (log.hasUnsentData()) f |= kFlagHasData;
   if (executing) f |= kFlagExecuting;
+  if (hil.active()) f |= kFlagSimulated;
   return f;
 }
 

@@ -10,6 +10,7 @@
 #include "control/pid.h"
 #include "depth_sensor.h"
 #include "float_app/float_app.h"
+#include "hil_pool.h"
 #include "mission_log/mission_log.h"
 #include "motion/motion.h"
 #include "radio_link.h"
@@ -23,6 +24,11 @@ class Context {
   explicit Context(const FloatHardware& hw);
 
   FloatHardware hw;
+  // HIL (hil_pool.h): the core reaches the Bar02 and the radio through these gates, which are the
+  // real devices unless the simulated pool is on.
+  HilPool hil;
+  HilPressure hil_pressure;
+  HilRadio hil_radio;
   RadioLink link;
   DepthSensor depth;
   Motion motion;

@@ -36,6 +36,7 @@
 #include "balance_job.h"
 #include "bench_jobs.h"
 #include "config.h"
+#include "console_commands.h"
 #include "context.h"
 #include "float_common.h"
 #include "homing_job.h"
@@ -85,7 +86,8 @@ struct FloatApp::Impl {
         syringe(ctx),
         pid_hold(ctx, false),
         pid_step(ctx, true),
-        ota(ctx) {}
+        ota(ctx),
+        console_commands(ctx) {}
 
   Context ctx;
   MissionJob mission;
@@ -97,6 +99,7 @@ struct FloatApp::Impl {
   PidBenchJob pid_hold;
   PidBenchJob pid_step;
   OtaJob ota;
+  ConsoleCommands console_commands;  // SIM_* (HIL) and DUMP_LOG, console only
   Job* job = nullptr;
 
   Cycle cycle = Cycle::Booting;
@@ -200,6 +203,7 @@ struct FloatApp::Impl {
         job != nullptr ? job->name() : (active_spec != nullptr ? active_spec->name : stateText());
     if (job != nullptr) job->abort(now_ms);
     job = nullptr;
+    console_commands.stop();
     if (cycle == Cycle::AwaitingAck) {
       // The command waiting for its ACK's delivery is dropped: its ACK must not go out later.
       ctx.link.cancel(ack_ticket);
@@ -700,7 +704,7 @@ struct FloatApp::Impl {
   void receive(uint32_t now_ms) {
     uint8_t buf[64];
     for (;;) {
-      const size_t n = ctx.hw.radio.receive(buf, sizeof buf);
+      const size_t n = ctx.hil_radio.receive(buf, sizeof buf);  // the real radio unless HIL holds it off
       if (n == 0) return;
       CommandFrame f;
       if (!decodeCommandFrame(buf, n, f)) {
@@ -721,25 +725,42 @@ struct FloatApp::Impl {
       if (n == 0) return;
       for (size_t i = 0; i < n; ++i) {
         if (!console_lines.push(buf[i])) continue;
+        if (console_commands.handle(console_lines.line(), console_lines.length(), now_ms, busyText())) continue;
         const protocol::ParsedLine p =
             protocol::parseCommandLine(console_lines.line(), console_lines.length());
         if (p.kind == protocol::LineKind::Error) {
           sendError(p.error, true);
         } else if (p.kind == protocol::LineKind::Status) {
-          char line[160];
+          char line[200];
           std::snprintf(
               line, sizeof line,
-              "# ESPA %s%s%s | homed %s | latched %s | u %.3f | bottom %.2f m | log %lu rows%s", stateText(),
+              "# ESPA %s%s%s | homed %s | latched %s | u %.3f | bottom %.2f m | log %lu rows%s%s", stateText(),
               active_spec != nullptr ? " " : "", active_spec != nullptr ? active_spec->name : "",
               ctx.motion.homed() ? "yes" : "no", ctx.motion.latched() ? ctx.motion.latchReason() : "no",
               static_cast<double>(ctx.motion.uActual()), static_cast<double>(ctx.depth.latest().bottom_m),
-              static_cast<unsigned long>(ctx.log.recordCount()), ctx.log.hasUnsentData() ? " unsent" : "");
+              static_cast<unsigned long>(ctx.log.recordCount()), ctx.log.hasUnsentData() ? " unsent" : "",
+              ctx.hil.active() ? " | HIL: depth SIMULATED" : "");
           ctx.consoleLine(line);
         } else if (p.kind == protocol::LineKind::Command) {
           handleCommand(p.frame, now_ms, true);
         }
       }
     }
+  }
+
+  // What is running, for the console commands' refusals; nullptr when idle.
+  const char* busyText() const {
+    if (job != nullptr) return job->name();
+    if (cycle != Cycle::Idle) return active_spec != nullptr ? active_spec->name : stateText();
+    return nullptr;
+  }
+
+  // HIL: the simulated float is held at the surface until something moves the syringe.
+  void releaseHilPool() {
+    if (!ctx.hil.active() || job == nullptr) return;
+    if (job == &mission || job == &pid_hold || job == &pid_step || job == &syringe || job == &balance ||
+        job == &test_steps)
+      ctx.hil.release();
   }
 
   void readBattery(uint32_t now_ms) {
@@ -784,6 +805,7 @@ struct FloatApp::Impl {
   void tick(uint32_t now_ms) {
     ctx.now_ms = now_ms;
     readBattery(now_ms);
+    ctx.hil.advance(now_ms, ctx.hw.stepper.position());
     ctx.depth.update(now_ms);
     ctx.guard_event = ctx.motion.tick(now_ms);
     if (ctx.guard_event == GuardEvent::TooFar) {
@@ -847,7 +869,10 @@ struct FloatApp::Impl {
         if (job != nullptr && job->tick(now_ms)) enterIdle(now_ms);
         break;
     }
-    const Rgb c = ledColour(ledState(), now_ms);
+    releaseHilPool();
+    console_commands.tick(now_ms);
+    Rgb c = ledColour(ledState(), now_ms);
+    if (ctx.hil.active()) c = withHilMark(c, now_ms);
     ctx.hw.led.set(c.r, c.g, c.b);
     ctx.link.tick(now_ms);
   }

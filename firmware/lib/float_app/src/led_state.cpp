@@ -47,6 +47,10 @@ Rgb ledColour(LEDState s, uint32_t now_ms) {
   return (now_ms % p.blink_ms) < p.blink_ms / 2 ? p.colour : Rgb{0, 0, 0};
 }
 
+Rgb withHilMark(Rgb state_colour, uint32_t now_ms) {
+  return now_ms % kHilMarkPeriodMs < kHilMarkMs ? kHilMarkColour : state_colour;
+}
+
 const char* ledName(LEDState s) {
   switch (s) {
     case LEDState::INIT:

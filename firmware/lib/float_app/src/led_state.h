@@ -28,6 +28,12 @@ struct Rgb {
 
 // The colour to show at `now_ms` (blinking states alternate colour / off each half period).
 Rgb ledColour(LEDState s, uint32_t now_ms);
+// HIL mode: every kHilMarkPeriodMs the LED shows magenta for kHilMarkMs over whatever state it
+// shows, so anyone at the bench sees the depth is simulated.
+inline constexpr uint32_t kHilMarkPeriodMs = 2000;
+inline constexpr uint32_t kHilMarkMs = 250;
+inline constexpr Rgb kHilMarkColour{255, 0, 255};
+Rgb withHilMark(Rgb state_colour, uint32_t now_ms);
 const char* ledName(LEDState s);
 
 }  // namespace fs::espa

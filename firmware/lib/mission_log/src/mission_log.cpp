@@ -86,6 +86,7 @@ bool MissionLog::append(Record& r) {
   const uint32_t base = last_seq_ > seq_floor_ ? last_seq_ : seq_floor_;
   r.seq = (base > acked_seq_ ? base : acked_seq_) + 1;
   r.mission = mission_;
+  r.hil = hil_;
   char row[kMaxRowLen + 8];
   const size_t n = formatCsvRow(r, row, sizeof row);
   if (n == 0) return false;

@@ -9,7 +9,8 @@
 namespace fs::mission_log {
 namespace {
 
-constexpr int kFieldCount = 15;
+constexpr int kFieldCount = 16;
+constexpr int kLegacyFieldCount = 15;  // before the hil column
 
 bool phaseChar(char c) {
   return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == ':' || c == '.' || c == '=' ||
@@ -104,13 +105,13 @@ uint16_t crc16(const char* data, size_t len) {
 
 size_t formatCsvRow(const Record& r, char* buf, size_t cap) {
   const int n =
-      std::snprintf(buf, cap, "%s,%u,%.2f,%.2f,%.2f,%s,%.2f,%lu,%.4f,%u,%s,%.2f,%.2f,%llu,", r.company,
+      std::snprintf(buf, cap, "%s,%u,%.2f,%.2f,%.2f,%s,%.2f,%lu,%.4f,%u,%s,%.2f,%.2f,%llu,%d,", r.company,
                     static_cast<unsigned>(r.profile_id), stored(r.time_s, kTimeLimit),
                     stored(r.pressure_kpa, kPressureLimit), stored(r.depth_m, kDepthLimit), r.phase,
                     stored(r.sensor_depth_m, kDepthLimit), static_cast<unsigned long>(r.seq),
                     stored(r.syringe_u, kSyringeLimit), static_cast<unsigned>(r.mission), kindName(r.kind),
                     stored(r.depth_top_m, kDepthLimit), stored(r.depth_bottom_m, kDepthLimit),
-                    static_cast<unsigned long long>(r.utc_ms));
+                    static_cast<unsigned long long>(r.utc_ms), r.hil ? 1 : 0);
   if (n <= 0 || static_cast<size_t>(n) + 7 > cap) return 0;
   const uint16_t crc = crc16(buf, static_cast<size_t>(n));
   const int m = std::snprintf(buf + n, cap - static_cast<size_t>(n), "%04X\r\n", static_cast<unsigned>(crc));
@@ -137,12 +138,12 @@ bool parseCsvRow(const char* line, size_t len, Record& out) {
     *p = '\0';
     fields[count++] = p + 1;
   }
-  if (count != kFieldCount) return false;
+  if (count != kFieldCount && count != kLegacyFieldCount) return false;
   // CRC over the original text up to and including the comma before the crc field.
-  const size_t crc_offset = static_cast<size_t>(fields[kFieldCount - 1] - row);
-  if (std::strlen(fields[kFieldCount - 1]) != 4) return false;
+  const size_t crc_offset = static_cast<size_t>(fields[count - 1] - row);
+  if (std::strlen(fields[count - 1]) != 4) return false;
   char* end = nullptr;
-  const unsigned long crc = std::strtoul(fields[kFieldCount - 1], &end, 16);
+  const unsigned long crc = std::strtoul(fields[count - 1], &end, 16);
   if (*end != '\0' || crc != crc16(line, crc_offset)) return false;
 
   Record r;
@@ -174,6 +175,10 @@ bool parseCsvRow(const char* line, size_t len, Record& out) {
     return false;
   if (!parseUnsigned(fields[13], UINT64_MAX, u)) return false;
   r.utc_ms = u;
+  if (count == kFieldCount) {
+    if (std::strcmp(fields[14], "0") != 0 && std::strcmp(fields[14], "1") != 0) return false;
+    r.hil = fields[14][0] == '1';
+  }
   out = r;
   return true;
 }
@@ -199,10 +204,10 @@ int formatJsonWith(const Record& r, const char* phase, bool with_utc, bool with_
       buf, cap,
       "{\"company_number\":\"%s\",\"profile_id\":%u,\"time_s\":%.2f,\"pressure_kpa\":%.2f,"
       "\"depth_m\":%.2f,\"phase\":\"%s\"%s,\"seq\":%lu,\"kind\":\"%s\"%s,\"depth_top_m\":%.2f,"
-      "\"depth_bottom_m\":%.2f%s}",
+      "\"depth_bottom_m\":%.2f%s%s}",
       r.company, static_cast<unsigned>(r.profile_id), finite(r.time_s), finite(r.pressure_kpa),
       finite(r.depth_m), phase, diag, static_cast<unsigned long>(r.seq), kindName(r.kind), ref,
-      finite(r.depth_top_m), finite(r.depth_bottom_m), utc);
+      finite(r.depth_top_m), finite(r.depth_bottom_m), utc, r.hil ? ",\"hil\":1" : "");
 }
 
 }  // namespace

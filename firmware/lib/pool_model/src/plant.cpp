@@ -74,7 +74,7 @@ void Plant::trackContact(ContactSurface surface, double force_n, double penetrat
       ContactEvent ev{surface};
       ev.start_s = t_;
       ev.impact_speed_m_s = std::fabs(v_);
-      contacts_.push_back(ev);
+      if (!contacts_.push_back(ev)) return;  // storage full: counted, not tracked
       open_index = static_cast<int>(contacts_.size()) - 1;
     }
     ContactEvent& ev = contacts_[static_cast<size_t>(open_index)];

@@ -31,6 +31,9 @@ class MissionLog {
   uint16_t startMission();
   // Assigns the next seq and appends; false when the flash write failed (logging goes on).
   bool append(Record& r);
+  // HIL mode: every record appended while set is marked hil (its depths are simulated).
+  void setHil(bool hil) { hil_ = hil; }
+  bool hil() const { return hil_; }
   bool clear();  // CLEAR_SD: removes the log (and .prev); seq keeps counting
 
   bool hasUnsentData() const { return last_seq_ > acked_seq_; }
@@ -68,6 +71,7 @@ class MissionLog {
   hal::KeyValueStore& settings_;
   const char* path_;
   char prev_path_[64] = {};
+  bool hil_ = false;
   uint32_t last_seq_ = 0;   // newest record in the file (0: none)
   uint32_t acked_seq_ = 0;  // newest record the station confirmed
   uint32_t seq_floor_ = 0;  // seqs below this were used before a rotation or CLEAR_SD

@@ -2,7 +2,7 @@
 //
 // CSV columns, in this order (the seed's seven first, extras after):
 //   company_number,profile_id,time_s,pressure_kpa,depth_m,phase,sensor_depth_m,
-//   seq,syringe_u,mission,kind,depth_top_m,depth_bottom_m,utc_ms,crc
+//   seq,syringe_u,mission,kind,depth_top_m,depth_bottom_m,utc_ms,hil,crc
 // time_s      mission time since the pre-descent packet (one time base per file)
 // depth_m     judge depth: of the float's bottom in the descent and deep hold (the rule's reference
 //             there), of its top everywhere else; depth_top_m / depth_bottom_m are always explicit
@@ -10,6 +10,8 @@
 // seq         record sequence number, increasing across missions (never reused after CLEAR_SD)
 // kind        pre_descent | judge (the 5-s packets) | sample (1 Hz) | event (phase outcomes, stops)
 // utc_ms      unix time in ms when TIME_SYNC was received, else 0
+// hil         1: written in HIL mode, the depths are the simulated pool's, not the Bar02's (rows
+//             of older firmware have no hil column and read as 0); the JSON packet then has "hil":1
 // crc         CRC-16/CCITT-FALSE (hex) of the row text before it: torn or damaged rows are skipped
 // Column limits (below): the writer stores NaN as 0 and clamps to them; the reader rejects a row
 // with a value outside them (damaged), so no stored value is read back as infinity or fits no packet.
@@ -37,11 +39,12 @@ struct Record {
   float depth_top_m = 0;
   float depth_bottom_m = 0;
   uint64_t utc_ms = 0;
+  bool hil = false;
 };
 
 inline constexpr const char* kCsvHeader =
     "company_number,profile_id,time_s,pressure_kpa,depth_m,phase,sensor_depth_m,seq,syringe_u,mission,kind,"
-    "depth_top_m,depth_bottom_m,utc_ms,crc\r\n";
+    "depth_top_m,depth_bottom_m,utc_ms,hil,crc\r\n";
 inline constexpr size_t kMaxRowLen = 200;
 
 inline constexpr double kMaxTimeS = 1e7;  // time_s in [0, 1e7] (the ms clock wraps at 4.3e6 s)

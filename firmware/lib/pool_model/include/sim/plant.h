@@ -4,6 +4,8 @@
 // unilateral spring-dampers. Depth z is of the float's top, positive down.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <vector>
 
 #include "sim/params.h"
@@ -25,6 +27,37 @@ struct ContactEvent {
 };
 
 inline constexpr double kContactMergeS = 2.0;
+
+// The plant's contact events in fixed storage (it also runs on ESPA in HIL mode: no allocation after
+// construction). Bounces merge, so a mission has a handful; past kMaxContacts the newest contact is
+// dropped and counted.
+class ContactLog {
+ public:
+  static constexpr size_t kMaxContacts = 48;
+  size_t size() const { return size_; }
+  bool empty() const { return size_ == 0; }
+  bool push_back(const ContactEvent& ev) {
+    if (size_ == kMaxContacts) {
+      ++dropped_;
+      return false;
+    }
+    events_[size_++] = ev;
+    return true;
+  }
+  size_t dropped() const { return dropped_; }
+  ContactEvent& operator[](size_t i) { return events_[i]; }
+  const ContactEvent& operator[](size_t i) const { return events_[i]; }
+  const ContactEvent& front() const { return events_[0]; }
+  const ContactEvent& back() const { return events_[size_ - 1]; }
+  const ContactEvent* begin() const { return events_.data(); }
+  const ContactEvent* end() const { return events_.data() + size_; }
+  operator std::vector<ContactEvent>() const { return std::vector<ContactEvent>(begin(), end()); }
+
+ private:
+  std::array<ContactEvent, kMaxContacts> events_{};
+  size_t size_ = 0;
+  size_t dropped_ = 0;
+};
 
 class Plant {
  public:
@@ -52,7 +85,7 @@ class Plant {
   bool held() const { return held_; }
   bool iceCleared() const { return ice_cleared_; }
   double hullTemperatureC() const;
-  const std::vector<ContactEvent>& contacts() const { return contacts_; }
+  const ContactLog& contacts() const { return contacts_; }
 
   // The model's terms, exposed so tests can check them against physics.md's analytic values.
   double density() const { return rho_; }
@@ -87,7 +120,7 @@ class Plant {
   bool held_ = false;
   int open_ice_ = -1;
   int open_floor_ = -1;
-  std::vector<ContactEvent> contacts_;
+  ContactLog contacts_;
 };
 
 }  // namespace fs::sim

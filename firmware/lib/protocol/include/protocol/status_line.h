@@ -1,4 +1,5 @@
-// ESPB's STATUS line: `<STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>` (seed format).
+// ESPB's STATUS line: `<STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>` (seed format), with
+// ` | HIL` appended while the float reports HIL mode (kFlagSimulated): its depth is simulated.
 #pragma once
 
 #include <cstddef>
@@ -17,6 +18,7 @@ struct BridgeStatus {
   bool conn_ok = false;
   uint16_t battery_mv = 0;
   int rssi_dbm = 0;
+  bool hil = false;  // the float's last frame carried kFlagSimulated
 };
 
 // Writes the line without a line ending; returns its length. The boot status formats as

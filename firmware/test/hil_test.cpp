@@ -1,0 +1,301 @@
+// HIL mode (issue 17): ESPA's console SIM_ON / SIM_OFF / SIM_GET / SIM_CONFIG run float-sim's plant
+// (lib/pool_model) on the board, driven by the stepper's reported position, its pressure in place of
+// the Bar02's. On fakes: the real Bar02 stays at surface pressure the whole time (a dry bench).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "config.h"
+#include "float_common.h"
+#include "hil_pool.h"
+#include "led_state.h"
+#include "mission_log/record.h"
+#include "support/float_rig.h"
+
+namespace fs {
+namespace {
+
+using test::FloatRig;
+
+class HilTest : public ::testing::Test {
+ protected:
+  FloatRig rig;
+  void SetUp() override {
+    rig.boot();
+    rig.console.takeLines();
+  }
+  void TearDown() override {
+    if (!HasFailure()) return;
+    for (const auto& l : console_log) std::printf("  console| %s\n", l.c_str());
+  }
+  // Types a line on ESPA's USB console and returns what it printed within `ms`.
+  std::vector<std::string> type(const std::string& line, uint32_t ms = 100) {
+    rig.console.input += line + "\r\n";
+    rig.run(ms);
+    std::vector<std::string> out = rig.console.takeLines();
+    console_log.insert(console_log.end(), out.begin(), out.end());
+    return out;
+  }
+  static bool has(const std::vector<std::string>& lines, const std::string& part) {
+    for (const auto& l : lines)
+      if (l.find(part) != std::string::npos) return true;
+    return false;
+  }
+  static std::string find(const std::vector<std::string>& lines, const std::string& part) {
+    for (const auto& l : lines)
+      if (l.find(part) != std::string::npos) return l;
+    return "";
+  }
+  // The bottom depth ESPA believes, from its console STATUS line.
+  double statusBottomM() {
+    const std::string s = find(type("STATUS"), "# ESPA");
+    const size_t at = s.find("bottom ");
+    EXPECT_NE(at, std::string::npos) << s;
+    return at == std::string::npos ? NAN : std::atof(s.c_str() + at + 7);
+  }
+  // Runs (ticking every 10 ms, as the board's loop would) until the believed bottom depth passes.
+  bool runUntilBottom(bool deeper, double m, uint32_t max_ms) {
+    for (uint32_t t = 0; t < max_ms; t += 1000) {
+      rig.run(1000);
+      const double b = statusBottomM();
+      if (deeper ? b > m : b < m) return true;
+    }
+    return false;
+  }
+  std::string flashLog() const {
+    const auto it = rig.files.files.find(config::FLASH_LOG_PATH);
+    return it == rig.files.files.end() ? "" : it->second;
+  }
+  std::vector<std::string> console_log;
+};
+
+TEST_F(HilTest, SimOnMarksStatusHeartbeatAndLed) {
+  EXPECT_FALSE(has(type("STATUS"), "HIL"));
+  const auto on = type("SIM_ON");
+  EXPECT_TRUE(has(on, "HIL on: depth is SIMULATED")) << "console";
+  EXPECT_TRUE(has(on, "# SIM on (depth SIMULATED)"));
+  EXPECT_TRUE(has(type("STATUS"), "| HIL: depth SIMULATED"));
+  rig.run(1200);
+  const test::Reply* hb = rig.lastHeartbeat();
+  ASSERT_NE(hb, nullptr);
+  EXPECT_NE(hb->flags & kFlagSimulated, 0) << "the heartbeat carries the HIL flag";
+  // The LED's HIL mark: magenta for the first 250 ms of every 2 s, the state's colour otherwise.
+  rig.runUntil([&] { return rig.now % espa::kHilMarkPeriodMs == 100; }, 3000, 10);
+  EXPECT_EQ(rig.led.r, 255);
+  EXPECT_EQ(rig.led.g, 0);
+  EXPECT_EQ(rig.led.b, 255);
+  rig.runUntil([&] { return rig.now % espa::kHilMarkPeriodMs == 1000; }, 3000, 10);
+  EXPECT_FALSE(rig.led.r == 255 && rig.led.g == 0 && rig.led.b == 255);
+
+  EXPECT_TRUE(has(type("SIM_OFF"), "HIL off"));
+  EXPECT_FALSE(has(type("STATUS"), "HIL"));
+  rig.run(1200);
+  EXPECT_EQ(rig.lastHeartbeat()->flags & kFlagSimulated, 0);
+}
+
+TEST_F(HilTest, RefusedUnlessTheRealBar02ReadsSurfacePressure) {
+  rig.pressure.setTopDepth(0.5);  // the float is actually in the water
+  rig.run(200);
+  const auto out = type("SIM_ON");
+  EXPECT_TRUE(has(out, "ERR SIM_ON refused: the real Bar02 reads")) << find(out, "ERR");
+  EXPECT_FALSE(has(type("STATUS"), "HIL"));
+  rig.pressure.valid = false;
+  rig.run(200);
+  EXPECT_TRUE(has(type("SIM_ON"), "ERR SIM_ON refused: the real Bar02 gives no valid reading"));
+  rig.pressure.valid = true;
+  rig.pressure.setTopDepth(-0.02);
+  rig.run(200);
+  EXPECT_TRUE(has(type("SIM_ON"), "HIL on"));
+}
+
+TEST_F(HilTest, RefusedWhileAMissionRuns) {
+  rig.command("GO");
+  rig.run(1500);
+  const auto out = type("SIM_ON");
+  EXPECT_TRUE(has(out, "ERR SIM_ON refused: ESPA is busy (")) << find(out, "ERR");
+  EXPECT_FALSE(has(type("STATUS"), "HIL"));
+  // and HIL cannot be switched off, nor the pool changed, under a running job
+  rig.command("STOP");
+  rig.run(500);
+  ASSERT_TRUE(has(type("SIM_ON"), "HIL on"));
+  rig.command("HOME_MOTOR");
+  rig.run(50);
+  EXPECT_TRUE(has(type("SIM_OFF", 20), "ERR SIM_OFF refused: ESPA is busy"));
+  EXPECT_TRUE(has(type("SIM_CONFIG pool_depth_m=3", 20), "ERR SIM_CONFIG refused: ESPA is busy"));
+}
+
+TEST_F(HilTest, NeverPersistsAcrossAReboot) {
+  ASSERT_TRUE(has(type("SIM_ON"), "HIL on"));
+  rig.reboot();
+  rig.console.takeLines();
+  EXPECT_FALSE(has(type("STATUS"), "HIL"));
+  rig.run(1200);
+  EXPECT_EQ(rig.lastHeartbeat()->flags & kFlagSimulated, 0);
+}
+
+TEST_F(HilTest, SimulatedDepthFollowsThePiston) {
+  ASSERT_TRUE(has(type("SIM_ON"), "HIL on"));
+  EXPECT_LT(std::fabs(statusBottomM() - config::FLOAT_LENGTH_M), 0.1) << "starts at the surface";
+  // Heavy: the simulated float sinks, though the real Bar02 still reads the surface.
+  rig.command("SYRINGE_SET 0.9 120");
+  ASSERT_TRUE(runUntilBottom(true, 2.0, 120000)) << "never sank";
+  EXPECT_LT(std::fabs(rig.pressure.mbar - 1013.25f), 5.0f);
+  rig.command("STOP");
+  rig.run(200);
+  rig.command("HOME_MOTOR");  // homing ends at u = 0: light, it rises
+  ASSERT_TRUE(runUntilBottom(false, 1.0, 200000)) << "never rose";
+}
+
+TEST_F(HilTest, SimConfigNamedParametersAndClearErrors) {
+  auto out = type("SIM_CONFIG neutral_u=0.48 pool_depth_m=3.5");
+  ASSERT_TRUE(has(out, "SIM_CONFIG applied")) << find(out, "ERR");
+  EXPECT_TRUE(has(out, "neutral_u=0.48"));
+  EXPECT_TRUE(has(out, "pool_depth_m=3.5"));
+  out = type("SIM_CONFIG depth=3");
+  EXPECT_TRUE(has(out, "ERR SIM_CONFIG \"depth=3\": unknown key; valid keys: neutral_u [0.05, 0.95], pool_depth_m"))
+      << find(out, "ERR");
+  out = type("SIM_CONFIG pool_depth_m=40");
+  EXPECT_TRUE(has(out, "ERR SIM_CONFIG pool_depth_m=\"40\" is not a number in [1, 10]")) << find(out, "ERR");
+  out = type("SIM_CONFIG neutral_u=nan");
+  EXPECT_TRUE(has(out, "ERR SIM_CONFIG neutral_u=\"nan\" is not a number")) << find(out, "ERR");
+  out = type("SIM_CONFIG neutral_u=0.4 3");
+  EXPECT_TRUE(has(out, "expected key=value")) << find(out, "ERR");
+  EXPECT_TRUE(has(type("SIM_CONFIG"), "ERR SIM_CONFIG needs"));
+  EXPECT_TRUE(has(type("SIM_ON now"), "ERR SIM_ON takes no parameters"));
+  // A rejected line changes nothing.
+  EXPECT_TRUE(has(type("SIM_GET"), "pool_depth_m=3.5"));
+}
+
+TEST_F(HilTest, ReferencePositionalFormMapsOntoTheModel) {
+  const auto out = type("SIM_CONFIG 0.35 0.05 1.5 3.0");
+  ASSERT_TRUE(has(out, "SIM_CONFIG applied")) << find(out, "ERR");
+  // SIM_GET shows the reference's terms recomputed from our model: the mapping round-trips.
+  const std::string ref = find(out, "reference:");
+  EXPECT_NE(ref.find("uNeutral=0.350 accelGain=0.0500 dragQuad=1.500 poolDepth=3.00"), std::string::npos) << ref;
+  EXPECT_TRUE(has(out, "neutral_u=0.35"));
+  EXPECT_TRUE(has(out, "pool_depth_m=3 "));
+  EXPECT_TRUE(has(type("SIM_CONFIG 0.35 0.05 1.5"), "takes 4 positionals"));
+  EXPECT_TRUE(has(type("SIM_CONFIG 0.35 9 1.5 3"), "ERR SIM_CONFIG accelGain=\"9\" is not a number in [0.005, 0.5]"));
+}
+
+TEST_F(HilTest, ReferenceNeutralIsNeutralInThePlant) {
+  espa::HilPool pool;
+  espa::HilConfig cfg;
+  char err[600];
+  ASSERT_TRUE(pool.parseConfig("0.35 0.05 1.5 3.0", cfg, err, sizeof err)) << err;
+  pool.configure(cfg);
+  EXPECT_NEAR(pool.plant().neutralU(espa::HilPool::kNeutralRefDepthM), 0.35, 1e-3);
+  EXPECT_NEAR(pool.accelGain(), 0.05, 1e-4);
+  EXPECT_NEAR(pool.dragQuad(), 1.5, 1e-3);
+}
+
+TEST_F(HilTest, RadioHeldOffWhileTheSimulatedAntennaIsUnderWater) {
+  ASSERT_TRUE(has(type("SIM_CONFIG radio_off_under_water=1"), "SIM_CONFIG applied"));
+  ASSERT_TRUE(has(type("SIM_ON"), "HIL on"));
+  rig.command("SYRINGE_SET 0.95 200");
+  ASSERT_TRUE(runUntilBottom(true, 1.5, 120000));
+  const size_t sent = rig.radio.sent.size();
+  rig.run(5000);
+  EXPECT_EQ(rig.radio.sent.size(), sent) << "no frame reaches the air while submerged";
+  EXPECT_TRUE(has(type("SIM_GET"), "(radio held off)"));
+  // Nor does a command from the station arrive: it is lost in the water, never executed.
+  rig.command("STOP");
+  rig.run(2000);
+  EXPECT_TRUE(has(type("STATUS"), "executing SYRINGE_SET"));
+  // The console still works: STOP and HOME_MOTOR there (homing ends at u = 0: the float rises).
+  type("STOP");
+  type("HOME_MOTOR");
+  const bool back = rig.runUntil([&] { return rig.radio.sent.size() > sent; }, 200000, 10);
+  EXPECT_TRUE(back) << "the radio is back once the antenna is out";
+  EXPECT_FALSE(has(type("SIM_GET"), "(radio held off)"));
+}
+
+TEST_F(HilTest, EveryLogRowOfAHilMissionIsMarked) {
+  ASSERT_TRUE(has(type("SIM_ON"), "HIL on"));
+  rig.command("GO");
+  ASSERT_TRUE(rig.runUntil(
+      [&] {
+        const test::Reply* hb = rig.lastHeartbeat();
+        return hb != nullptr && hb->text == kFloatIdleWithData;
+      },
+      1500000, 10))
+      << "the HIL mission did not finish";
+  const std::string log = flashLog();
+  ASSERT_FALSE(log.empty());
+  EXPECT_EQ(log.rfind(mission_log::kCsvHeader, 0), 0u);
+  size_t rows = 0, marked = 0, at = std::strlen(mission_log::kCsvHeader);
+  while (at < log.size()) {
+    const size_t end = log.find("\r\n", at);
+    mission_log::Record r;
+    ASSERT_TRUE(mission_log::parseCsvRow(log.c_str() + at, end - at, r)) << log.substr(at, end - at);
+    ++rows;
+    marked += r.hil ? 1 : 0;
+    at = end + 2;
+  }
+  EXPECT_GT(rows, 10u);
+  EXPECT_EQ(marked, rows) << "every row of a HIL mission says its depth is simulated";
+  // The replay packets carry it to the station.
+  rig.command("LISTENING");
+  ASSERT_TRUE(rig.runUntil([&] { return rig.sawText(kStopData); }, 120000));
+  int packets = 0, hil_packets = 0;
+  for (const auto& r : rig.all) {
+    if (r.kind != ReplyKind::Data || r.text.rfind("{\"company_number\"", 0) != 0) continue;
+    ++packets;
+    hil_packets += r.text.find(",\"hil\":1}") != std::string::npos ? 1 : 0;
+    EXPECT_NE(r.flags & kFlagSimulated, 0);
+  }
+  EXPECT_GT(packets, 0);
+  EXPECT_EQ(hil_packets, packets);
+}
+
+TEST_F(HilTest, RowsWrittenWithoutHilAreNotMarked) {
+  rig.command("GO");
+  rig.run(3000);
+  rig.command("STOP");
+  rig.run(500);
+  const std::string log = flashLog();
+  ASSERT_FALSE(log.empty());
+  const size_t at = std::strlen(mission_log::kCsvHeader);
+  const size_t end = log.find("\r\n", at);
+  mission_log::Record r;
+  ASSERT_TRUE(mission_log::parseCsvRow(log.c_str() + at, end - at, r));
+  EXPECT_FALSE(r.hil);
+  char json[kReplyTextLen];
+  ASSERT_GT(mission_log::formatJson(r, json, sizeof json), 0u);
+  EXPECT_EQ(std::string(json).find("hil"), std::string::npos);
+}
+
+TEST(HilRecord, LegacyRowsWithoutTheHilColumnStillParse) {
+  mission_log::Record r;
+  mission_log::setCompany(r, "PN01");
+  r.seq = 7;
+  r.hil = true;
+  char row[mission_log::kMaxRowLen + 8];
+  const size_t n = mission_log::formatCsvRow(r, row, sizeof row);
+  ASSERT_GT(n, 0u);
+  mission_log::Record back;
+  ASSERT_TRUE(mission_log::parseCsvRow(row, n, back));
+  EXPECT_TRUE(back.hil);
+  // The same row as older firmware wrote it: no hil column, its own CRC.
+  std::string legacy(row, n - 2);
+  legacy.erase(legacy.size() - 4);          // crc
+  legacy.erase(legacy.size() - 2);          // "1,"
+  char crc[8];
+  std::snprintf(crc, sizeof crc, "%04X", mission_log::crc16(legacy.data(), legacy.size()));
+  legacy += crc;
+  ASSERT_TRUE(mission_log::parseCsvRow(legacy.data(), legacy.size(), back)) << legacy;
+  EXPECT_FALSE(back.hil);
+  EXPECT_EQ(back.seq, 7u);
+  // A hil column that is neither 0 nor 1 is damage.
+  std::string bad(row, n - 2);
+  bad.replace(bad.size() - 6, 1, "7");
+  EXPECT_FALSE(mission_log::parseCsvRow(bad.data(), bad.size(), back));
+}
+
+}  // namespace
+}  // namespace fs
