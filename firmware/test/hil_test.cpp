@@ -225,6 +225,8 @@ TEST_F(HilTest, EveryLogRowOfAHilMissionIsMarked) {
       },
       1500000, 10))
       << "the HIL mission did not finish";
+  if (std::getenv("HIL_DEBUG"))
+    for (const auto& r : rig.all) std::printf("%u %s\n", static_cast<unsigned>(r.kind), r.text.c_str());
   const std::string log = flashLog();
   ASSERT_FALSE(log.empty());
   EXPECT_EQ(log.rfind(mission_log::kCsvHeader, 0), 0u);

@@ -18,6 +18,8 @@ Interactive (the station's embedded default):
     --espa-tcp-port Q also serves ESPA's own USB serial (bench commands such as PARAMS) on
     127.0.0.1:Q (0 = any free port; the ready line then carries "espa_tcp_port").
     --csv FILE writes the ground-truth trace (10 Hz) to FILE when it exits.
+    --dry-bench keeps the float on the bench, out of the pool, even after GO: the HIL rehearsal
+    (type SIM_ON on ESPA's console, --espa-tcp-port, and its own plant flies the mission).
     --pty-link PATH keeps a symlink PATH to the current pty (as udev's /dev/serial/by-id does);
     it is removed while the port is unplugged. --serial-transcript FILE writes every line of ESPB's
     output that the station read off the port. --control-stdin takes lines on stdin: `unplug`
@@ -106,6 +108,8 @@ CliOptions parseCli(int argc, char** argv) {
       o.espa_tcp_port = static_cast<int>(number(a, need(argc, argv, i), 0, 65535));
     } else if (a == "--exit-with-parent" && o.mode != CliOptions::Mode::Run) {
       o.exit_with_parent = true;
+    } else if (a == "--dry-bench" && o.mode != CliOptions::Mode::Run) {
+      o.dry_bench = true;
     } else if (a == "--pty-link" && o.mode != CliOptions::Mode::Run) {
       o.pty_link = need(argc, argv, i);
     } else if (a == "--serial-transcript" && o.mode != CliOptions::Mode::Run) {

@@ -18,6 +18,7 @@ struct CliOptions {
   std::string pty_link;           // non-empty: a symlink to the current pty, like /dev/serial/by-id
   std::string serial_transcript;  // non-empty: every line of ESPB's output the station read
   bool control_stdin = false;     // stdin lines unplug / replug / replug new
+  bool dry_bench = false;         // the float stays on the bench (HIL: ESPA's SIM_ON flies its pool)
   // both
   std::string data_dir;
   bool quiet = false;

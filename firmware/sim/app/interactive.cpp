@@ -119,6 +119,7 @@ int runInteractive(const CliOptions& o) {
   WorldOptions wo;
   wo.data_dir = data_dir;
   wo.record_trace = o.csv_given && o.csv_path != "none";
+  wo.dry_bench = o.dry_bench;
   if (!o.quiet) wo.log = [](const std::string& line) { std::cerr << line << "\n"; };
   if (espa_port) wo.espa_console_sink = [&espa_tcp](const std::string& bytes) { espa_tcp.write(bytes); };
   World world(o.scenario.sim, wo);

@@ -59,7 +59,7 @@ void World::startMission() {
   if (mission_start_s_ >= 0.0) return;
   mission_start_s_ = nowS();
   plant_.allowIce();
-  if (plant_.held() && p_.pool.held_until_mission) {
+  if (plant_.held() && p_.pool.held_until_mission && !opt_.dry_bench) {
     plant_.setHeld(false);
     log("float released into the pool");
   }
@@ -157,7 +157,7 @@ void World::step() {
   const int sub = std::max(1, p_.loop.app_tick_ms * 1000 / std::max(1, p_.loop.physics_step_us));
   const double dt = p_.loop.physics_step_us * 1e-6;
   for (int i = 0; i < sub; ++i) physicsStep(dt);
-  if (plant_.held() && p_.pool.release_at_s >= 0.0 && nowS() >= p_.pool.release_at_s) {
+  if (plant_.held() && p_.pool.release_at_s >= 0.0 && nowS() >= p_.pool.release_at_s && !opt_.dry_bench) {
     plant_.setHeld(false);
     log("float released into the pool");
   }

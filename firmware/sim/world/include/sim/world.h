@@ -58,6 +58,9 @@ struct WorldOptions {
   std::function<void(const std::string&)> log;                // human event lines (stderr in float-sim)
   bool log_espa_console = true;                               // ESPA's own USB output goes to `log`
   std::function<void(const std::string&)> espa_console_sink;  // raw bytes of ESPA's USB output
+  // The float sits dry on the bench (held at the surface, antenna in the air) even once a mission
+  // starts: the HIL rehearsal, where ESPA's SIM_ON flies the mission in its own copy of the plant.
+  bool dry_bench = false;
 };
 
 class World {
