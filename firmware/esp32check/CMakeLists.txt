@@ -6,6 +6,7 @@
 #   esp32check_core3: arduino-esp32 3.3.x  / IDF 5.5 (pioarduino 55.03.x), with OTA credentials set
 #                     and an ESP-NOW encryption key
 #   esp32check_pool:  ESPA's main with -DPOOL_TEST_PROFILE (the espA_pool env), core 2.0.17
+#   esp32check_hil:   ESPA's main with the HIL code (pool_model, float_app, mission_log), core 2.0.17
 set(FW ${CMAKE_CURRENT_SOURCE_DIR}/..)
 file(GLOB ESP32_ADAPTER_SOURCES CONFIGURE_DEPENDS ${FW}/lib/esp32/src/*.cpp)
 set(ESP32_MAINS ${FW}/src/espA/main.cpp ${FW}/src/espB/main.cpp ${FW}/src/espA_manual_keyboard/main.cpp)
@@ -32,7 +33,15 @@ target_compile_definitions(esp32check_core3 PRIVATE
 add_esp32_check(esp32check_pool 4 4 ${FW}/src/espA/main.cpp)
 target_compile_definitions(esp32check_pool PRIVATE POOL_TEST_PROFILE)
 
-add_custom_target(esp32check DEPENDS esp32check_core2 esp32check_core3 esp32check_pool)
+# The HIL build (issue 17): ESPA's main with the portable code that runs float-sim's plant on the
+# board (lib/pool_model, ESPA's app with its HIL gates and console commands, the flash log), compiled
+# with the board's defines against the stand-ins, as PlatformIO's LDF pulls them into env espA.
+file(GLOB ESP32_HIL_SOURCES CONFIGURE_DEPENDS ${FW}/lib/pool_model/src/*.cpp ${FW}/lib/float_app/src/*.cpp
+  ${FW}/lib/mission_log/src/*.cpp)
+add_esp32_check(esp32check_hil 4 4 ${FW}/src/espA/main.cpp ${ESP32_HIL_SOURCES})
+target_include_directories(esp32check_hil PRIVATE ${FW}/lib/float_app/src)
+
+add_custom_target(esp32check DEPENDS esp32check_core2 esp32check_core3 esp32check_pool esp32check_hil)
 
 # Host tests of the adapters' own logic (ESP-NOW queueing, send results, peer/RSSI filtering, the
 # TOF frame reduction, the OTA window's hand-over, routes and upload flow, and the library traps of

@@ -9,3 +9,9 @@ target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(core_tests PRIVATE float_core GTest::gtest GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 30)
+
+# HIL's fixed-memory check (issue 17) replaces the global operator new, so it is its own executable.
+add_executable(hil_memory_tests ${CMAKE_CURRENT_SOURCE_DIR}/alloc/hil_memory_test.cpp)
+target_include_directories(hil_memory_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../lib/float_app/src)
+target_link_libraries(hil_memory_tests PRIVATE float_core GTest::gtest GTest::gtest_main)
+gtest_discover_tests(hil_memory_tests DISCOVERY_TIMEOUT 30)

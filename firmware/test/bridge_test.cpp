@@ -189,6 +189,17 @@ TEST_F(BridgeTest, CachedStateFollowsOnlyTheFloatsFrames) {
   EXPECT_EQ(lines.back().rfind("CONNECTED_W_DATA | ", 0), 0u) << "a rejection leaves the state";
 }
 
+TEST_F(BridgeTest, StatusSaysHilWhileTheFloatsDepthIsSimulated) {
+  fromFloat(ReplyKind::Heartbeat, kFloatIdle, kFlagSimulated, 0, 12001);
+  run(2);
+  usb.takeLines();
+  EXPECT_EQ(send("STATUS\n").back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | HIL");
+  fromFloat(ReplyKind::Heartbeat, kFloatIdle, 0, 0, 12001);  // SIM_OFF on the float
+  run(2);
+  usb.takeLines();
+  EXPECT_EQ(send("STATUS\n").back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0");
+}
+
 TEST_F(BridgeTest, DropsMalformedFramesFromTheFloat) {
   radio.inbox.push_back(std::vector<uint8_t>(250, 1));
   run(2);

@@ -73,6 +73,18 @@ def test_status_line_parses_all_five_fields(line, state, num, am, link, batt, rs
     )
 
 
+def test_status_line_hil_suffix_marks_simulated_depth() -> None:
+    plain = p.parse_line("CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: -70", 1.0)
+    assert isinstance(plain, p.StatusLine) and plain.status.hil is False
+    hil = p.parse_line("CONNECTED_W_DATA | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: -70 | HIL", 1.0)
+    assert isinstance(hil, p.StatusLine)
+    assert hil.status.hil is True and hil.status.as_dict()["hil"] is True
+    assert (hil.status.state, hil.status.rssi_dbm) == ("CONNECTED_W_DATA", -70)
+    # Only that exact suffix: anything else after RSSI is not a STATUS line.
+    junk = p.parse_line("CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 1 | RSSI: 1 | HILL", 0.0)
+    assert isinstance(junk, p.LogLine)
+
+
 @pytest.mark.parametrize(
     "line",
     [
