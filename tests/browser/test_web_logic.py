@@ -160,3 +160,23 @@ def test_mission_model_uses_each_records_reference_and_the_verdicts_evidence(
         ("deep_hold", 1, False),
     ]
     assert model["columns"][:4] == ["profile_id", "time_s", "depth_m", "kind"]
+
+
+def test_a_hil_mission_is_labelled_hil_and_a_wet_one_is_not(page: Page, station: Station) -> None:
+    result = run_module(
+        page,
+        "mission_model.js",
+        """
+        const base = {id: 4, complete: true, record_count: 12, stored_at: 0, verdict: {pass: true}, records: []};
+        return {
+          hilLabel: m.missionLabel({...base, hil: true}),
+          wetLabel: m.missionLabel({...base, hil: false}),
+          hilModel: m.missionModel({...base, hil: true}).hil,
+          wetModel: m.missionModel(base).hil,
+        };
+        """,
+    )
+    assert "HIL (simulated depth)" in result["hilLabel"]
+    assert "HIL" not in result["wetLabel"]
+    assert result["hilModel"] is True
+    assert result["wetModel"] is False

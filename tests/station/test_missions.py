@@ -205,3 +205,19 @@ def test_live_pre_descent_packet_is_kept_with_the_next_mission(
     assert m["predescent"]["phase"] == "deployed"  # the replay's own first row
     espb.records = crafted.mission()[:-1]
     assert _download(station)["predescent_live"] is None  # not carried into the next mission
+
+
+def test_a_mission_flown_in_hil_mode_is_marked_hil(station: RunningStation, espb: FakeEspb) -> None:
+    """Records of a HIL mission carry "hil": 1 (simulated depth): the stored mission says so, in
+    the list, the detail and its CSV; a wet mission's does not."""
+    espb.records = crafted.mission()
+    wet = _download(station)
+    assert wet["hil"] is False
+    espb.records = [line[:-1] + ',"hil":1}' for line in crafted.mission()]
+    hil = _download(station)
+    assert hil["hil"] is True and hil["mate_pass"] is True
+    listing = {m["id"]: m["hil"] for m in station.http.get("/missions").json()}
+    assert listing == {wet["id"]: False, hil["id"]: True}
+    assert station.http.get(f"/missions/{hil['id']}").json()["hil"] is True
+    rows = list(csv.DictReader(io.StringIO(station.http.get(f"/missions/{hil['id']}.csv").text)))
+    assert rows and all(r["hil"] == "1" for r in rows)
