@@ -25,3 +25,4 @@ add_subdirectory(firmware/test)       # GoogleTest suites under ctest
 add_subdirectory(firmware/fuzz)       # libFuzzer targets (clang, ASan+UBSan) + short seeded ctest runs; -DFLOAT_FUZZ=OFF skips
 add_subdirectory(firmware/esp32check) # ESP32 adapters and mains compiled against stand-in headers
 add_subdirectory(bench/control)      # control_bench: Monte-Carlo of the depth controllers (make bench-control)
+add_subdirectory(bench/hil)          # hil_bench: HIL tick cost and memory (make bench-hil)

@@ -16,7 +16,7 @@ CXX_SOURCES = $(shell git ls-files -co --exclude-standard 'firmware/*.h' 'firmwa
 PY_PATHS    = server tests tools bench
 
 .PHONY: run serve setup system-deps venv web-deps build test test-cpp test-py lint format \
-        bench bench-control bench-station bench-sim faults fuzz chromium clean
+        bench bench-control bench-hil bench-station bench-sim faults fuzz chromium clean
 
 ## ---- setup ---------------------------------------------------------------------------------
 # Debian packages the host build needs; installed only when missing.
@@ -83,11 +83,16 @@ format: venv
 	$(VENV)/bin/clang-format -i $(CXX_SOURCES)
 
 ## ---- benchmarks (tables on stdout, JSON in bench/out/) ---------------------------------------
-bench: bench-sim bench-station bench-control
+bench: bench-sim bench-station bench-control bench-hil
 
 bench-control: build
 	mkdir -p bench/out
 	$(BUILD)/bench/control/control_bench --floats 200 --out bench/out/control.json
+
+# HIL tick cost of float-sim's plant run on ESPA: host timing, instruction count, ESP32 bound.
+bench-hil: build
+	mkdir -p bench/out
+	$(BUILD)/bench/hil/hil_bench bench/out/hil.json
 
 bench-station: setup
 	mkdir -p bench/out

@@ -43,7 +43,9 @@ class HilPool {
  public:
   static constexpr double kNeutralRefDepthM = 1.5;  // where neutral_u holds (physics.md §3's trim)
   static constexpr uint32_t kStepMs = 1;            // the plant's semi-implicit Euler step
-  static constexpr uint32_t kMaxStepsPerTick = 50;  // a stalled loop lags the pool, never bursts
+  // A loop stalled longer than this lags the pool (SIM_GET shows the lag) instead of bursting:
+  // bench-hil prices a tick of this many steps.
+  static constexpr uint32_t kMaxStepsPerTick = 10;
 
   HilPool();
   HilPool(const HilPool&) = delete;
