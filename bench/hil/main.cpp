@@ -142,10 +142,12 @@ Result run(fs::espa::HilPool& pool, InstructionCounter& counter, uint32_t steps_
   double sum = 0;
   for (double x : ns) sum += x;
   r.ns_mean = sum / static_cast<double>(ns.size());
-  r.instr_per_step = counter.ok() && steps > 0 ? static_cast<double>(instructions) / static_cast<double>(steps) : -1;
+  r.instr_per_step =
+      counter.ok() && steps > 0 ? static_cast<double>(instructions) / static_cast<double>(steps) : -1;
   // Counted instructions when the kernel gives them, else host cycles from the wall time.
   r.host_cycles_per_tick_p50 = r.ns_p50 * 1e-9 * host_hz;
-  const double per_tick = r.instr_per_step > 0 ? r.instr_per_step * steps_per_tick : r.host_cycles_per_tick_p50;
+  const double per_tick =
+      r.instr_per_step > 0 ? r.instr_per_step * steps_per_tick : r.host_cycles_per_tick_p50;
   const double scale = per_tick > 0 && r.ns_p50 > 0 ? per_tick / r.ns_p50 : 0;  // host units per ns
   r.esp32_us_per_tick_p50 = per_tick * kLx6CyclesPerHostCycle / kLx6Hz * 1e6;
   r.esp32_us_per_tick_p99 = r.ns_p99 * scale * kLx6CyclesPerHostCycle / kLx6Hz * 1e6;
@@ -170,18 +172,20 @@ int main(int argc, char** argv) {
 
   std::printf("HIL tick cost (HilPool::advance + one Bar02 sample), %s\n",
               counter.ok() ? "instructions counted" : "instruction counter unavailable");
-  std::printf("host clock %.0f MHz; ESP32 estimate: host cycles x %.0f LX6 cycles at 240 MHz\n", host_hz / 1e6,
-              kLx6CyclesPerHostCycle);
-  std::printf("%6s %8s %9s %9s %9s %9s %12s %14s %14s\n", "steps", "ticks", "p50 ns", "p90 ns", "p99 ns", "max ns",
-              "instr/step", "ESP32 p50 us", "ESP32 p99 us");
+  std::printf("host clock %.0f MHz; ESP32 estimate: host cycles x %.0f LX6 cycles at 240 MHz\n",
+              host_hz / 1e6, kLx6CyclesPerHostCycle);
+  std::printf("%6s %8s %9s %9s %9s %9s %12s %14s %14s\n", "steps", "ticks", "p50 ns", "p90 ns", "p99 ns",
+              "max ns", "instr/step", "ESP32 p50 us", "ESP32 p99 us");
   for (const Result& r : results)
-    std::printf("%6u %8zu %9.0f %9.0f %9.0f %9.0f %12.0f %14.0f %14.0f\n", r.steps_per_tick, r.ticks, r.ns_p50,
-                r.ns_p90, r.ns_p99, r.ns_max, r.instr_per_step, r.esp32_us_per_tick_p50, r.esp32_us_per_tick_p99);
+    std::printf("%6u %8zu %9.0f %9.0f %9.0f %9.0f %12.0f %14.0f %14.0f\n", r.steps_per_tick, r.ticks,
+                r.ns_p50, r.ns_p90, r.ns_p99, r.ns_max, r.instr_per_step, r.esp32_us_per_tick_p50,
+                r.esp32_us_per_tick_p99);
   std::printf("sizeof(HilPool) %zu B, heap allocations after construction: %ld\n", sizeof(fs::espa::HilPool),
               allocations);
 
   std::ofstream f(out);
-  f << "{\n  \"what\": \"HIL tick cost on the host: HilPool::advance (float-sim's plant, 1-ms steps) plus one "
+  f << "{\n  \"what\": \"HIL tick cost on the host: HilPool::advance (float-sim's plant, 1-ms steps) plus "
+       "one "
        "Bar02 sample per tick, over a contact-rich piston trace\",\n";
   f << "  \"instruction_counter\": " << (counter.ok() ? "true" : "false") << ",\n";
   f << "  \"host_clock_mhz\": " << host_hz / 1e6 << ",\n";
@@ -197,16 +201,16 @@ int main(int argc, char** argv) {
   for (size_t i = 0; i < results.size(); ++i) {
     const Result& r = results[i];
     char line[600];
-    std::snprintf(line, sizeof line,
-                  "    {\"steps_per_tick\": %u, \"ticks\": %zu, \"host_ns_per_tick\": {\"p50\": %.0f, \"p90\": %.0f, "
-                  "\"p99\": %.0f, \"max\": %.0f, \"mean\": %.1f}, \"host_ns_per_step_p50\": %.1f, "
-                  "\"instructions_per_step\": %.1f, \"host_cycles_per_tick_p50\": %.0f, "
-                  "\"esp32_us_per_tick_estimate\": {\"p50\": %.0f, \"p99\": %.0f}, \"contacts\": %zu, "
-                  "\"lag_ms\": %u}%s\n",
-                  r.steps_per_tick, r.ticks, r.ns_p50, r.ns_p90, r.ns_p99, r.ns_max, r.ns_mean,
-                  r.ns_p50 / r.steps_per_tick, r.instr_per_step, r.host_cycles_per_tick_p50, r.esp32_us_per_tick_p50,
-                  r.esp32_us_per_tick_p99, r.contacts, r.lag_ms,
-                  i + 1 < results.size() ? "," : "");
+    std::snprintf(
+        line, sizeof line,
+        "    {\"steps_per_tick\": %u, \"ticks\": %zu, \"host_ns_per_tick\": {\"p50\": %.0f, \"p90\": %.0f, "
+        "\"p99\": %.0f, \"max\": %.0f, \"mean\": %.1f}, \"host_ns_per_step_p50\": %.1f, "
+        "\"instructions_per_step\": %.1f, \"host_cycles_per_tick_p50\": %.0f, "
+        "\"esp32_us_per_tick_estimate\": {\"p50\": %.0f, \"p99\": %.0f}, \"contacts\": %zu, "
+        "\"lag_ms\": %u}%s\n",
+        r.steps_per_tick, r.ticks, r.ns_p50, r.ns_p90, r.ns_p99, r.ns_max, r.ns_mean,
+        r.ns_p50 / r.steps_per_tick, r.instr_per_step, r.host_cycles_per_tick_p50, r.esp32_us_per_tick_p50,
+        r.esp32_us_per_tick_p99, r.contacts, r.lag_ms, i + 1 < results.size() ? "," : "");
     f << line;
   }
   f << "  ]\n}\n";

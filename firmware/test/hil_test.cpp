@@ -129,6 +129,17 @@ TEST_F(HilTest, RefusedWhileAMissionRuns) {
   EXPECT_TRUE(has(type("SIM_CONFIG pool_depth_m=3", 20), "ERR SIM_CONFIG refused: ESPA is busy"));
 }
 
+TEST_F(HilTest, WarnsWhenTheRealBar02SaysTheFloatIsWet) {
+  ASSERT_TRUE(has(type("SIM_ON"), "HIL on"));
+  rig.pressure.setTopDepth(1.0);  // someone put the float in the pool
+  rig.run(500);
+  int on_radio = 0;
+  for (const auto& r : rig.all)
+    on_radio += r.text.find("HIL WARNING: the real Bar02 reads") != std::string::npos;
+  EXPECT_EQ(on_radio, 1) << "said once on the radio (then every 10 s)";
+  EXPECT_TRUE(has(type("STATUS"), "HIL"));  // the depth source does not switch under a running job
+}
+
 TEST_F(HilTest, NeverPersistsAcrossAReboot) {
   ASSERT_TRUE(has(type("SIM_ON"), "HIL on"));
   rig.reboot();
@@ -157,7 +168,8 @@ TEST_F(HilTest, SimConfigNamedParametersAndClearErrors) {
   EXPECT_TRUE(has(out, "neutral_u=0.48"));
   EXPECT_TRUE(has(out, "pool_depth_m=3.5"));
   out = type("SIM_CONFIG depth=3");
-  EXPECT_TRUE(has(out, "ERR SIM_CONFIG \"depth=3\": unknown key; valid keys: neutral_u [0.05, 0.95], pool_depth_m"))
+  EXPECT_TRUE(
+      has(out, "ERR SIM_CONFIG \"depth=3\": unknown key; valid keys: neutral_u [0.05, 0.95], pool_depth_m"))
       << find(out, "ERR");
   out = type("SIM_CONFIG pool_depth_m=40");
   EXPECT_TRUE(has(out, "ERR SIM_CONFIG pool_depth_m=\"40\" is not a number in [1, 10]")) << find(out, "ERR");
@@ -176,11 +188,13 @@ TEST_F(HilTest, ReferencePositionalFormMapsOntoTheModel) {
   ASSERT_TRUE(has(out, "SIM_CONFIG applied")) << find(out, "ERR");
   // SIM_GET shows the reference's terms recomputed from our model: the mapping round-trips.
   const std::string ref = find(out, "reference:");
-  EXPECT_NE(ref.find("uNeutral=0.350 accelGain=0.0500 dragQuad=1.500 poolDepth=3.00"), std::string::npos) << ref;
+  EXPECT_NE(ref.find("uNeutral=0.350 accelGain=0.0500 dragQuad=1.500 poolDepth=3.00"), std::string::npos)
+      << ref;
   EXPECT_TRUE(has(out, "neutral_u=0.35"));
   EXPECT_TRUE(has(out, "pool_depth_m=3 "));
   EXPECT_TRUE(has(type("SIM_CONFIG 0.35 0.05 1.5"), "takes 4 positionals"));
-  EXPECT_TRUE(has(type("SIM_CONFIG 0.35 9 1.5 3"), "ERR SIM_CONFIG accelGain=\"9\" is not a number in [0.005, 0.5]"));
+  EXPECT_TRUE(
+      has(type("SIM_CONFIG 0.35 9 1.5 3"), "ERR SIM_CONFIG accelGain=\"9\" is not a number in [0.005, 0.5]"));
 }
 
 TEST_F(HilTest, ReferenceNeutralIsNeutralInThePlant) {
@@ -285,8 +299,8 @@ TEST(HilRecord, LegacyRowsWithoutTheHilColumnStillParse) {
   EXPECT_TRUE(back.hil);
   // The same row as older firmware wrote it: no hil column, its own CRC.
   std::string legacy(row, n - 2);
-  legacy.erase(legacy.size() - 4);          // crc
-  legacy.erase(legacy.size() - 2);          // "1,"
+  legacy.erase(legacy.size() - 4);  // crc
+  legacy.erase(legacy.size() - 2);  // "1,"
   char crc[8];
   std::snprintf(crc, sizeof crc, "%04X", mission_log::crc16(legacy.data(), legacy.size()));
   legacy += crc;

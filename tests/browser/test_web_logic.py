@@ -167,7 +167,8 @@ def test_a_hil_mission_is_labelled_hil_and_a_wet_one_is_not(page: Page, station:
         page,
         "mission_model.js",
         """
-        const base = {id: 4, complete: true, record_count: 12, stored_at: 0, verdict: {pass: true}, records: []};
+        const base = {id: 4, complete: true, record_count: 12, stored_at: 0, verdict: {pass: true},
+                      records: []};
         return {
           hilLabel: m.missionLabel({...base, hil: true}),
           wetLabel: m.missionLabel({...base, hil: false}),

@@ -88,7 +88,9 @@ def dry_bench_sim(tmp_path: Path) -> Iterator[dict]:
         proc.wait(timeout=10)
 
 
-def test_a_hil_mission_through_the_station_passes_and_is_marked_hil(dry_bench_sim: dict, tmp_path: Path) -> None:
+def test_a_hil_mission_through_the_station_passes_and_is_marked_hil(
+    dry_bench_sim: dict, tmp_path: Path
+) -> None:
     settings = Settings(
         port=f"socket://127.0.0.1:{dry_bench_sim['tcp_port']}",
         db_path=tmp_path / "station.sqlite3",

@@ -42,7 +42,8 @@ TEST(HilMemory, NoAllocationAfterConstruction) {
   const long before = g_allocations.load();
   char err[600];
   fs::espa::HilConfig cfg;
-  ASSERT_TRUE(pool.parseConfig("neutral_u=0.45 pool_depth_m=3 ice=1 radio_off_under_water=1", cfg, err, sizeof err))
+  ASSERT_TRUE(
+      pool.parseConfig("neutral_u=0.45 pool_depth_m=3 ice=1 radio_off_under_water=1", cfg, err, sizeof err))
       << err;
   pool.configure(cfg);
   EXPECT_FALSE(pool.parseConfig("bogus=1", cfg, err, sizeof err));

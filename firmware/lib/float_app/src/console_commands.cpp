@@ -80,6 +80,20 @@ bool ConsoleCommands::handle(const char* line, size_t len, uint32_t now_ms, cons
   return true;
 }
 
+void ConsoleCommands::tick(uint32_t now_ms) {
+  dump_.tick(now_ms);
+  if (!ctx_.hil.active() || !ctx_.hil_pressure.realValid()) return;
+  const float excess = ctx_.hil_pressure.realMbar() - ctx_.depth.zeroMbar();
+  if (excess < kWetMbar || (warned_wet_ && now_ms - wet_warn_ms_ < kWetWarnMs)) return;
+  warned_wet_ = true;
+  wet_warn_ms_ = now_ms;
+  ctx_.event(
+      "HIL WARNING: the real Bar02 reads %.0f mbar above the surface zero (~%.1f m of water) but the depth "
+      "in use is SIMULATED: STOP, then SIM_OFF",
+      static_cast<double>(excess),
+      static_cast<double>(excess) * 100.0 / (config::WATER_DENSITY_FRESH * config::GRAVITY));
+}
+
 void ConsoleCommands::simOn(uint32_t now_ms, const char* busy) {
   if (ctx_.hil.active()) {
     ctx_.consoleLine("# SIM_ON: HIL is already on (depth SIMULATED)");
@@ -141,14 +155,15 @@ void ConsoleCommands::simGet() {
                   static_cast<double>(c.neutral_u), ctx_.hil.accelGain(), ctx_.hil.dragQuad(),
                   static_cast<double>(c.pool_depth_m));
   ctx_.consoleLine(line);
-  std::snprintf(line, sizeof line,
-                "# SIM pool: top %.3f m, velocity %+.3f m/s, u %.3f, pressure %.2f mbar, antenna %+.3f m%s, %s, "
-                "lag %lu ms",
-                ctx_.hil.topDepthM(), ctx_.hil.velocityMS(), HilPool::uFromPosition(ctx_.hw.stepper.position()),
-                ctx_.hil.pressureMbar(), ctx_.hil.antennaClearanceM(),
-                ctx_.hil.radioBlocked() ? " (radio held off)" : "",
-                ctx_.hil.plant().held() ? "held at the surface until a mission or move" : "free",
-                static_cast<unsigned long>(ctx_.hil.lagMs()));
+  std::snprintf(
+      line, sizeof line,
+      "# SIM pool: top %.3f m, velocity %+.3f m/s, u %.3f, pressure %.2f mbar, antenna %+.3f m%s, %s, "
+      "lag %lu ms",
+      ctx_.hil.topDepthM(), ctx_.hil.velocityMS(), HilPool::uFromPosition(ctx_.hw.stepper.position()),
+      ctx_.hil.pressureMbar(), ctx_.hil.antennaClearanceM(),
+      ctx_.hil.radioBlocked() ? " (radio held off)" : "",
+      ctx_.hil.plant().held() ? "held at the surface until a mission or move" : "free",
+      static_cast<unsigned long>(ctx_.hil.lagMs()));
   ctx_.consoleLine(line);
 }
 

@@ -32,7 +32,11 @@ class ConsoleCommands {
   // True when the line was one of ours (handled, answered on the console). `busy` names the job or
   // state that is running, nullptr when ESPA is idle.
   bool handle(const char* line, size_t len, uint32_t now_ms, const char* busy);
-  void tick(uint32_t now_ms) { dump_.tick(now_ms); }
+  // Paces DUMP_LOG; while HIL is on, warns (every kWetWarnMs) if the real Bar02 says the float is
+  // actually in the water: its depth would then be a lie.
+  void tick(uint32_t now_ms);
+  static constexpr float kWetMbar = 50.0f;  // ~0.5 m of water above the surface zero
+  static constexpr uint32_t kWetWarnMs = 10000;
   void stop() { dump_.abort(); }
 
  private:
@@ -44,6 +48,8 @@ class ConsoleCommands {
 
   Context& ctx_;
   LogDump dump_;
+  bool warned_wet_ = false;
+  uint32_t wet_warn_ms_ = 0;
 };
 
 }  // namespace fs::espa

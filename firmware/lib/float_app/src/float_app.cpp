@@ -725,7 +725,8 @@ struct FloatApp::Impl {
       if (n == 0) return;
       for (size_t i = 0; i < n; ++i) {
         if (!console_lines.push(buf[i])) continue;
-        if (console_commands.handle(console_lines.line(), console_lines.length(), now_ms, busyText())) continue;
+        if (console_commands.handle(console_lines.line(), console_lines.length(), now_ms, busyText()))
+          continue;
         const protocol::ParsedLine p =
             protocol::parseCommandLine(console_lines.line(), console_lines.length());
         if (p.kind == protocol::LineKind::Error) {
@@ -734,8 +735,8 @@ struct FloatApp::Impl {
           char line[200];
           std::snprintf(
               line, sizeof line,
-              "# ESPA %s%s%s | homed %s | latched %s | u %.3f | bottom %.2f m | log %lu rows%s%s", stateText(),
-              active_spec != nullptr ? " " : "", active_spec != nullptr ? active_spec->name : "",
+              "# ESPA %s%s%s | homed %s | latched %s | u %.3f | bottom %.2f m | log %lu rows%s%s",
+              stateText(), active_spec != nullptr ? " " : "", active_spec != nullptr ? active_spec->name : "",
               ctx.motion.homed() ? "yes" : "no", ctx.motion.latched() ? ctx.motion.latchReason() : "no",
               static_cast<double>(ctx.motion.uActual()), static_cast<double>(ctx.depth.latest().bottom_m),
               static_cast<unsigned long>(ctx.log.recordCount()), ctx.log.hasUnsentData() ? " unsent" : "",

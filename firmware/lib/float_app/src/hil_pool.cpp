@@ -28,8 +28,10 @@ struct RefLimit {
   const char* name;
   float min, max;
 };
-constexpr RefLimit kRefLimits[4] = {
-    {"uNeutral", 0.05f, 0.95f}, {"accelGain", 0.005f, 0.5f}, {"dragQuad", 0.05f, 10.0f}, {"poolDepth", 1.0f, 10.0f}};
+constexpr RefLimit kRefLimits[4] = {{"uNeutral", 0.05f, 0.95f},
+                                    {"accelGain", 0.005f, 0.5f},
+                                    {"dragQuad", 0.05f, 10.0f},
+                                    {"poolDepth", 1.0f, 10.0f}};
 
 bool parseNumber(const char* s, size_t len, float& out) {
   char tmp[24];
@@ -120,7 +122,8 @@ void HilPool::start(uint32_t now_ms, float surface_mbar) {
 
 double HilPool::uFromPosition(int32_t stepper_position) {
   // The physical fill fraction of the reported position (float-sim's SimStepper::trueU).
-  const double steps = config::MOTOR_INVERT_LOGICAL ? -static_cast<double>(stepper_position) : stepper_position;
+  const double steps =
+      config::MOTOR_INVERT_LOGICAL ? -static_cast<double>(stepper_position) : stepper_position;
   const double u = steps / config::STEPS_PER_MM / config::TRAVEL_MM;
   return u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
 }
@@ -165,7 +168,8 @@ double HilPool::accelGain() const {
 }
 
 double HilPool::dragQuad() const {
-  return 0.5 * plant_.density() * params_.hydro.drag_coefficient * params_.frontalArea() / plant_.totalMassKg();
+  return 0.5 * plant_.density() * params_.hydro.drag_coefficient * params_.frontalArea() /
+         plant_.totalMassKg();
 }
 
 bool HilPool::parseConfig(const char* args, HilConfig& cfg, char* err, size_t cap) const {
@@ -174,19 +178,20 @@ bool HilPool::parseConfig(const char* args, HilConfig& cfg, char* err, size_t ca
   char keys[400];
   listKeys(keys, sizeof keys);
   if (n == 0 || n > 12) {
-    std::snprintf(err, cap,
-                  "SIM_CONFIG needs <uNeutral> <accelGain> <dragQuad> <poolDepth> or key=value pairs; keys: %s",
-                  keys);
+    std::snprintf(
+        err, cap,
+        "SIM_CONFIG needs <uNeutral> <accelGain> <dragQuad> <poolDepth> or key=value pairs; keys: %s", keys);
     return false;
   }
   HilConfig next = cfg_;
   const bool named = std::memchr(tok[0].p, '=', tok[0].len) != nullptr;
   if (!named) {
     if (n != 4) {
-      std::snprintf(err, cap,
-                    "SIM_CONFIG takes 4 positionals <uNeutral> <accelGain> <dragQuad> <poolDepth> (got %zu) or "
-                    "key=value pairs; keys: %s",
-                    n, keys);
+      std::snprintf(
+          err, cap,
+          "SIM_CONFIG takes 4 positionals <uNeutral> <accelGain> <dragQuad> <poolDepth> (got %zu) or "
+          "key=value pairs; keys: %s",
+          n, keys);
       return false;
     }
     float v[4];

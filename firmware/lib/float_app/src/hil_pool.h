@@ -21,18 +21,18 @@ namespace fs::espa {
 
 // The SIM_CONFIG parameters, in our model's terms (named form `SIM_CONFIG key=value ...`).
 struct HilConfig {
-  float neutral_u = 0.5f;          // u of neutral buoyancy with the top at kNeutralRefDepthM
-  float pool_depth_m = 4.0f;       // floor
-  float drag_coefficient = 0.9f;   // C_d, axial, frontal area
-  float syringe_ml = 38.9f;        // full-stroke volume: the authority of u
-  float air_ml = 2.0f;             // trapped air at the surface (Boyle)
-  float ice = 1.0f;                // 1: the ice sheet at the surface once the float has dived
+  float neutral_u = 0.5f;              // u of neutral buoyancy with the top at kNeutralRefDepthM
+  float pool_depth_m = 4.0f;           // floor
+  float drag_coefficient = 0.9f;       // C_d, axial, frontal area
+  float syringe_ml = 38.9f;            // full-stroke volume: the authority of u
+  float air_ml = 2.0f;                 // trapped air at the surface (Boyle)
+  float ice = 1.0f;                    // 1: the ice sheet at the surface once the float has dived
   float radio_off_under_water = 0.0f;  // 1: frames are lost while the simulated antenna is submerged
 };
 
 struct HilKey {
   const char* name;
-  float HilConfig::*field;
+  float HilConfig::* field;
   float min, max;
   const char* what;
 };
