@@ -286,6 +286,55 @@ TEST_F(HilTest, RowsWrittenWithoutHilAreNotMarked) {
   EXPECT_EQ(std::string(json).find("hil"), std::string::npos);
 }
 
+TEST_F(HilTest, DumpLogPrintsTheFlashLogAsTheExportsCsv) {
+  rig.command("COMPANY_SET -X1");  // a company a spreadsheet would take for a formula
+  rig.run(500);
+  rig.command("GO");
+  rig.run(20000);
+  EXPECT_TRUE(has(type("DUMP_LOG"), "ERR DUMP_LOG refused: ESPA is busy (GO)"));
+  rig.command("STOP");
+  rig.run(500);
+  const uint32_t rows = [&] {
+    uint32_t n = 0;
+    const std::string log = flashLog();
+    for (size_t at = log.find("\r\n"); at != std::string::npos; at = log.find("\r\n", at + 2)) ++n;
+    return n - 1;  // the header
+  }();
+  ASSERT_GT(rows, 5u);
+  const auto out = type("DUMP_LOG", 20000);
+  size_t first = 0;
+  while (first < out.size() && out[first].rfind("# DUMP_LOG: the flash log as CSV", 0) != 0) ++first;
+  ASSERT_LT(first, out.size());
+  std::vector<std::string> csv;
+  for (size_t i = first + 1; i < out.size() && out[i].rfind("# DUMP_LOG done", 0) != 0; ++i)
+    if (out[i].rfind("#", 0) != 0) csv.push_back(out[i]);
+  ASSERT_FALSE(csv.empty());
+  // The export's columns: the spec's seven (the flash header's first seven), then the packets' keys.
+  EXPECT_EQ(csv[0].rfind("company_number,profile_id,time_s,pressure_kpa,depth_m,phase,sensor_depth_m,", 0),
+            0u)
+      << csv[0];
+  EXPECT_NE(csv[0].find(",kind,"), std::string::npos);
+  EXPECT_EQ(csv[0].find(",crc"), std::string::npos) << "the flash's own CRC is not an export column";
+  EXPECT_EQ(csv.size() - 1, rows) << "every readable row, samples included";
+  for (size_t i = 1; i < csv.size(); ++i)
+    EXPECT_EQ(csv[i].rfind("'-X1,", 0), 0u) << "formula-safe: " << csv[i];
+  EXPECT_TRUE(has(out, "# DUMP_LOG done: " + std::to_string(rows) + " rows"));
+}
+
+TEST_F(HilTest, StopAbortsADump) {
+  rig.command("GO");
+  rig.run(20000);
+  rig.command("STOP");
+  rig.run(500);
+  const auto started = type("DUMP_LOG", 30);
+  ASSERT_TRUE(has(started, "# DUMP_LOG: the flash log as CSV"));
+  rig.console.input += "STOP\r\n";
+  rig.run(2000);
+  const auto rest = rig.console.takeLines();
+  EXPECT_TRUE(has(rest, "# DUMP_LOG aborted"));
+  EXPECT_FALSE(has(rest, "# DUMP_LOG done"));
+}
+
 TEST(HilRecord, LegacyRowsWithoutTheHilColumnStillParse) {
   mission_log::Record r;
   mission_log::setCompany(r, "PN01");
