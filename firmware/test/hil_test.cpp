@@ -335,6 +335,44 @@ TEST_F(HilTest, StopAbortsADump) {
   EXPECT_FALSE(has(rest, "# DUMP_LOG done"));
 }
 
+TEST(HilConfigParse, HostileArgumentsAreRejectedAndChangeNothing) {
+  espa::HilPool pool;
+  const std::string long_token(300, '9');
+  std::string many;
+  for (int i = 0; i < 40; ++i) many += " neutral_u=0.4";
+  const char* bad[] = {"=",
+                       "=0.4",
+                       "neutral_u=",
+                       "neutral_u==0.4",
+                       "neutral_u=0.4x",
+                       "neutral_u=inf",
+                       "neutral_u=-nan",
+                       "neutral_u=1e40",
+                       "pool_depth_m=0x4",
+                       "NEUTRAL_U=0.4",
+                       "neutral_u 0.4",
+                       "0.35 0.05 1.5 nan",
+                       "0.35 0.05 1.5 3 4",
+                       "0.35 0.05 1.5 ice=1",
+                       "\t",
+                       long_token.c_str(),
+                       many.c_str()};
+  for (const char* args : bad) {
+    espa::HilConfig cfg;
+    cfg.pool_depth_m = 7.0f;
+    char err[600] = "";
+    EXPECT_FALSE(pool.parseConfig(args, cfg, err, sizeof err)) << "accepted: " << args;
+    EXPECT_EQ(cfg.pool_depth_m, 7.0f) << args;
+    EXPECT_NE(std::string(err).find("SIM_CONFIG"), std::string::npos) << args;
+    EXPECT_LT(std::strlen(err), sizeof err - 1) << "the reason fits: " << args;
+  }
+  espa::HilConfig cfg;
+  char err[600];
+  ASSERT_TRUE(pool.parseConfig(" \tneutral_u=0.4\t ice=0 ", cfg, err, sizeof err)) << err;
+  EXPECT_FLOAT_EQ(cfg.neutral_u, 0.4f);
+  EXPECT_FLOAT_EQ(cfg.ice, 0.0f);
+}
+
 TEST(HilRecord, LegacyRowsWithoutTheHilColumnStillParse) {
   mission_log::Record r;
   mission_log::setCompany(r, "PN01");

@@ -36,6 +36,10 @@ constexpr RefLimit kRefLimits[4] = {{"uNeutral", 0.05f, 0.95f},
 bool parseNumber(const char* s, size_t len, float& out) {
   char tmp[24];
   if (len == 0 || len >= sizeof tmp) return false;
+  for (size_t i = 0; i < len; ++i) {  // decimal only: strtof would also take hex, inf and nan
+    const char c = s[i];
+    if (!((c >= '0' && c <= '9') || c == '.' || c == '-' || c == '+' || c == 'e' || c == 'E')) return false;
+  }
   std::memcpy(tmp, s, len);
   tmp[len] = '\0';
   char* end = nullptr;
