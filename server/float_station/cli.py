@@ -174,12 +174,14 @@ def client(args: argparse.Namespace) -> int:
         print(
             f"mission {m['id']}: {m['record_count']} records, MATE {verdict}"
             + (" (already stored)" if m.get("duplicate") else "")
+            + (" - HIL: simulated depth, not a wet run" if m.get("hil") else "")
         )
     elif args.cmd == "missions":
         for m in _request("GET", f"{base}/missions").json():
             verdict = "PASS" if m.get("mate_pass") else "FAIL"
             done = "complete" if m["complete"] else "incomplete"
-            print(f"{m['id']}\t{m['record_count']} records\t{done}\tMATE {verdict}")
+            hil = "\tHIL (simulated depth)" if m.get("hil") else ""
+            print(f"{m['id']}\t{m['record_count']} records\t{done}\tMATE {verdict}{hil}")
     elif args.cmd == "export":
         r = _request("GET", f"{base}/missions/{args.id}.{args.format}")
         if args.output:

@@ -51,6 +51,16 @@ def test_cli_send_status_download_missions_export(
     assert json.loads(r.stdout)["mission"]["id"] == 1
 
 
+def test_cli_marks_a_hil_mission(station: RunningStation, espb: FakeEspb) -> None:
+    espb.records = [line[:-1] + ',"hil":1}' for line in crafted.mission()]
+    r = _cli(station, "download")
+    assert r.returncode == 0 and "MATE PASS - HIL: simulated depth, not a wet run" in r.stdout, r.stderr
+    r = _cli(station, "missions")
+    assert r.returncode == 0 and r.stdout.startswith(
+        "1\t39 records\tcomplete\tMATE PASS\tHIL (simulated depth)"
+    )
+
+
 def test_cli_reports_errors_with_the_station_message(station: RunningStation) -> None:
     r = _cli(station, "send", "SYRINGE_SET", "u=2", "dur_s=1")
     assert (
