@@ -40,7 +40,11 @@ inline constexpr double TRAVEL_MM = 35.0;
 inline constexpr int32_t MOTOR_MAX_STEPS = static_cast<int32_t>(TRAVEL_MM * STEPS_PER_MM);  // 23494
 inline constexpr int32_t MOTOR_ENDSTOP_MARGIN = 10;
 inline constexpr int32_t MOTOR_USABLE_STEPS = MOTOR_MAX_STEPS - 2 * MOTOR_ENDSTOP_MARGIN;
-inline constexpr uint32_t MOTOR_MAX_SPEED_HZ = 1500;
+inline constexpr uint32_t MOTOR_MAX_SPEED_HZ = 1500;  // homing and the default mission speed
+// The mission speed follows the cascade's configured stroke time (CASCADE_SET stroke_s: one fact for
+// the motor and the controller's slew limit), within these limits (physics.md §2.7: 940-2940).
+inline constexpr uint32_t MOTOR_MISSION_SPEED_MIN_HZ = 200;
+inline constexpr uint32_t MOTOR_MISSION_SPEED_MAX_HZ = 3000;
 inline constexpr uint32_t MOTOR_ACCEL = 6000;
 inline constexpr uint32_t MOTOR_HOMING_SPEED_HZ = 1500;
 inline constexpr uint32_t TEST_FREQ_MIN = 10;
@@ -75,6 +79,13 @@ inline constexpr double FLOAT_TOP_TO_SENSOR_M = 0.02;  // pressure port below th
 inline constexpr double SENSOR_TO_BOTTOM_M = FLOAT_LENGTH_M - FLOAT_TOP_TO_SENSOR_M;
 inline constexpr double ANTENNA_ABOVE_TOP_M = 0.12;  // radio works while this is above water
 inline constexpr double SURFACE_TARGET_OFFSET_M = 0.10;
+// Where the Bar02 port is while the surface zero is averaged at boot: the float floats in the
+// deployment hole with its top ~2 mm out of the water, so the port is already this far below the
+// waterline. Without it every depth reads this much too shallow (a constant bias of ~1.8 cm).
+// Runtime: CASCADE_SET port_depth_at_zero_m (with float_length_m and port_below_top_m, the float's
+// geometry as the team measured it).
+inline constexpr double TOP_FREEBOARD_AT_ZERO_M = 0.002;
+inline constexpr double PORT_DEPTH_AT_ZERO_M = FLOAT_TOP_TO_SENSOR_M - TOP_FREEBOARD_AT_ZERO_M;
 
 // ---- Water and pressure --------------------------------------------------------------------------------
 inline constexpr double WATER_DENSITY_FRESH = 997.0;

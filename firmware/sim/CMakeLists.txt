@@ -29,6 +29,7 @@ if(SIM_FLOAT_APP_SOURCES AND SIM_BRIDGE_SOURCES AND NOT FLOAT_SIM_MODELS_ONLY)
   add_library(float_sim_world STATIC
     world/src/world.cpp
     world/src/mission_run.cpp
+    world/src/packet_judge.cpp
     world/src/report.cpp
     world/src/station.cpp)
   target_link_libraries(float_sim_world PUBLIC float_sim_models float_core)

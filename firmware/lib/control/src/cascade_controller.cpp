@@ -29,7 +29,7 @@ void CascadeController::applyParams() {
   e.neutral_initial = params_.neutral_initial;
   e.neutral_initial_sigma = params_.neutral_initial_sigma;
   e.freeze_top_m = params_.freeze_top_m;
-  e.float_length_m = static_cast<float>(config::FLOAT_LENGTH_M);
+  e.float_length_m = params_.float_length_m;
   estimator_.setParams(e);
 
   SupervisorParams s;

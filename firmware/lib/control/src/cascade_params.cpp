@@ -10,7 +10,8 @@ namespace {
 constexpr CascadeParamSpec kSpecs[] = {
     {"kb_mps2", &CascadeParams::kb_mps2, 0.005f, 1.0f},
     {"drag_per_m", &CascadeParams::drag_per_m, 0.0f, 5.0f},
-    {"stroke_s", &CascadeParams::stroke_s, 2.0f, 120.0f},
+    // 8-110 s: the motor speeds config.h allows for the mission (MOTOR_MISSION_SPEED_*_HZ).
+    {"stroke_s", &CascadeParams::stroke_s, 8.0f, 110.0f},
     {"depth_sigma_m", &CascadeParams::depth_sigma_m, 0.0002f, 0.1f},
     {"accel_sigma", &CascadeParams::accel_sigma, 0.0001f, 1.0f},
     {"neutral_walk", &CascadeParams::neutral_walk, 0.0f, 0.05f},
@@ -36,6 +37,10 @@ constexpr CascadeParamSpec kSpecs[] = {
     {"guard_drag", &CascadeParams::guard_drag, 0.0f, 2.0f},
     {"guard_neutral_margin", &CascadeParams::guard_neutral_margin, 0.0f, 0.5f},
     {"guard_stroke_factor", &CascadeParams::guard_stroke_factor, 0.5f, 5.0f},
+    {"float_length_m", &CascadeParams::float_length_m, 0.30f, 1.20f},
+    {"port_below_top_m", &CascadeParams::port_below_top_m, -0.10f, 0.30f},
+    {"port_depth_at_zero_m", &CascadeParams::port_depth_at_zero_m, -0.10f, 0.50f},
+    {"accel_steps_s2", &CascadeParams::accel_steps_s2, 500.0f, 50000.0f},
 };
 
 }  // namespace

@@ -16,7 +16,16 @@ Context::Context(const FloatHardware& h)
       motion(h.stepper, h.range),
       log(h.files, h.settings, config::FLASH_LOG_PATH),
       pid(control::defaultPidParams()),
-      boot_state(h.settings) {}
+      boot_state(h.settings) {
+  applyFloatConfig();
+}
+
+void Context::applyFloatConfig() {
+  const control::CascadeParams& p = cascade.params();
+  depth.setGeometry({p.port_below_top_m, p.float_length_m - p.port_below_top_m, p.port_depth_at_zero_m});
+  motion.setMissionSpeed(static_cast<uint32_t>(static_cast<float>(config::MOTOR_MAX_STEPS) / p.stroke_s + 0.5f),
+                         static_cast<uint32_t>(p.accel_steps_s2 + 0.5f));
+}
 
 float Context::safeSinkU() const {
   const control::CascadeParams& p = cascade.params();

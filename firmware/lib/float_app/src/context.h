@@ -49,6 +49,9 @@ class Context {
   // than the neutral point, the heavier of the cascade's estimate and its configured
   // neutral_initial, so the float sinks slowly.
   float safeSinkU() const;
+  // The float's configuration in the cascade table that is not the controller's own: the depth
+  // geometry (DepthSensor) and the mission stroke time and acceleration (Motion). After each set.
+  void applyFloatConfig();
 
   uint8_t flags() const;
   ReplyFrame frame(ReplyKind kind, uint16_t seq, const char* text) const;

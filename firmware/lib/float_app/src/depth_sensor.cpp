@@ -41,9 +41,10 @@ const DepthReading& DepthSensor::update(uint32_t now_ms) {
   if (ok) {
     r.pressure_kpa = mbar / 10.0f;
     r.sensor_m =
-        static_cast<float>((mbar - zero_mbar_) * 100.0 / (config::WATER_DENSITY_FRESH * config::GRAVITY));
-    r.top_m = r.sensor_m - static_cast<float>(config::FLOAT_TOP_TO_SENSOR_M);
-    r.bottom_m = r.sensor_m + static_cast<float>(config::SENSOR_TO_BOTTOM_M);
+        static_cast<float>((mbar - zero_mbar_) * 100.0 / (config::WATER_DENSITY_FRESH * config::GRAVITY)) +
+        geometry_.port_depth_at_zero_m;
+    r.top_m = r.sensor_m - geometry_.port_below_top_m;
+    r.bottom_m = r.sensor_m + geometry_.port_to_bottom_m;
   } else {
     r.pressure_kpa = latest_.pressure_kpa;
     r.sensor_m = latest_.sensor_m;

@@ -1,11 +1,14 @@
 // Bar02 pressure -> depths. The surface zero is the average pressure of the first second after
 // boot (the float is on deck or at the surface then; after a reset under water the boot restores
 // the stored one instead, boot_state.h); depth of the port = (P - P0) / (rho g).
-// Top and bottom depths follow from the geometry in config.h.
+// The zero is taken with the port already port_depth_at_zero_m below the waterline (the float floats
+// in the hole, config.h PORT_DEPTH_AT_ZERO_M), so that depth is added back. Top and bottom depths
+// follow from the float's geometry (config.h defaults, set at runtime with CASCADE_SET).
 #pragma once
 
 #include <cstdint>
 
+#include "config.h"
 #include "hal/sensors.h"
 
 namespace fs::espa {
@@ -26,6 +29,14 @@ class DepthSensor {
   static constexpr uint32_t kZeroingMs = 1000;
   static constexpr uint32_t kPeriodMs = 50;
   static constexpr float kDefaultZeroMbar = 1013.25f;
+
+  struct Geometry {
+    float port_below_top_m;
+    float port_to_bottom_m;
+    float port_depth_at_zero_m;
+  };
+  void setGeometry(const Geometry& g) { geometry_ = g; }
+  const Geometry& geometry() const { return geometry_; }
 
   void beginZeroing(uint32_t now_ms);
   bool zeroing() const { return zeroing_; }
@@ -49,6 +60,9 @@ class DepthSensor {
   double zero_sum_ = 0;
   uint32_t zero_count_ = 0;
   float zero_mbar_ = kDefaultZeroMbar;
+  Geometry geometry_{static_cast<float>(config::FLOAT_TOP_TO_SENSOR_M),
+                     static_cast<float>(config::SENSOR_TO_BOTTOM_M),
+                     static_cast<float>(config::PORT_DEPTH_AT_ZERO_M)};
   bool sampled_ = false;
   uint32_t last_sample_ms_ = 0;
 };

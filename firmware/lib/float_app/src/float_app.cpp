@@ -542,6 +542,7 @@ struct FloatApp::Impl {
         if (ctx.cascade.setParam(name, f32(f, 4), why, sizeof why) != nullptr) {
           ctx.event("CASCADE_SET %s not applied: %s", name, why);  // validated before the ACK
         } else {
+          ctx.applyFloatConfig();
           ctx.event("cascade %s=%.6g", name, static_cast<double>(f32(f, 4)));
         }
         return;
@@ -876,6 +877,11 @@ void FloatApp::begin(uint32_t now_ms) {
 
 void FloatApp::tick(uint32_t now_ms) {
   impl_->tick(now_ms);
+}
+
+bool FloatApp::missionHoldsOver() const {
+  const mission::Sequencer& seq = impl_->mission.sequencer();
+  return seq.phase() == mission::Phase::SurfaceWait || seq.phase() == mission::Phase::Done;
 }
 
 }  // namespace fs::espa

@@ -23,7 +23,7 @@ mission::Plan MissionJob::plan() const {
   plan.surface_wait_s = kSurfaceWaitS;
   plan.judge_period_ms = config::JUDGE_PACKET_PERIOD_MS;
   plan.sample_period_ms = config::JUDGE_PACKET_PERIOD_MS < 5000 ? 500 : 1000;
-  plan.float_length_m = static_cast<float>(config::FLOAT_LENGTH_M);
+  plan.float_length_m = ctx_.cascade.params().float_length_m;
   return plan;
 }
 

@@ -225,8 +225,14 @@ bool Motion::moveRelative(int32_t steps, uint32_t speed_hz) {
 }
 
 void Motion::useMissionSpeed() {
-  stepper_.setSpeedHz(config::MOTOR_MAX_SPEED_HZ);
-  stepper_.setAcceleration(config::MOTOR_ACCEL);
+  stepper_.setSpeedHz(mission_speed_hz_);
+  stepper_.setAcceleration(mission_accel_);
+}
+
+void Motion::setMissionSpeed(uint32_t speed_hz, uint32_t accel) {
+  const uint32_t lo = config::MOTOR_MISSION_SPEED_MIN_HZ, hi = config::MOTOR_MISSION_SPEED_MAX_HZ;
+  mission_speed_hz_ = speed_hz < lo ? lo : (speed_hz > hi ? hi : speed_hz);
+  mission_accel_ = accel > 0 ? accel : config::MOTOR_ACCEL;
 }
 
 void Motion::stop() {

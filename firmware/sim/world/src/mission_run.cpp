@@ -104,52 +104,84 @@ void collectPackets(const VirtualStation& station, MissionResult& r) {
   r.packets.downloaded = static_cast<int>(r.reported.size());
 }
 
-// Seven consecutive judge packets of the profile inside the band, in the hold's reference frame.
-bool recordsShowHold(const MissionResult& r, int profile, bool deep, const JudgeRules& rules) {
-  int run = 0;
-  for (const ReportedRecord& rec : r.reported) {
-    if (rec.kind != "judge" || rec.profile_id != profile) continue;
-    const bool right_ref = rec.ref == (deep ? "bottom" : "top");
-    const double target = deep ? rules.deep_target_bottom_m : rules.shallow_target_top_m;
-    const bool in = right_ref && std::fabs(rec.depth_m - target) <= rules.tolerance_m;
-    run = in ? run + 1 : 0;
-    if (run >= 7) return true;
-  }
-  return false;
+const char* checkText(const std::string& failed) {
+  if (failed == "no_packets") return "fewer than 7 judge packets of the hold downloaded";
+  if (failed == "spacing") return "judge packets not 5 s apart";
+  if (failed == "reported_out_of_band") return "a reported depth outside the band";
+  if (failed == "true_out_of_band_at_packet") return "the true depth outside the band at a packet";
+  if (failed == "true_out_of_band_between_packets") return "the true depth left the band between packets";
+  return "ok";
 }
 
-void judgeRequirements(MissionResult& r, const JudgeRules& rules) {
+void judgeRequirements(MissionResult& r, const JudgeRules& rules, double ice_cleared_s) {
   auto add = [&](std::string name, bool pass, std::string detail) {
     r.requirements.push_back({std::move(name), pass, std::move(detail)});
   };
+  // The first dive: the top passes dive_start_top_m after GO (the truth judge's profile 1 start).
+  double dive_s = -1.0;
+  if (!r.profiles.empty()) dive_s = r.profiles.front().start_s;
+  const double recovery_s = ice_cleared_s >= 0.0 ? ice_cleared_s : r.sim_time_s;
   int complete = 0;
-  for (const ProfileResult& p : r.profiles) complete += (p.deep_hold && p.shallow_hold) ? 1 : 0;
+  double profile_start = dive_s;
+  double bias_sum = 0.0;
+  int bias_n = 0;
+  for (int k = 1; k <= rules.profiles; ++k) {
+    const std::string pre = "profile" + std::to_string(k) + "_";
+    bool both = true;
+    double end = -1.0;
+    for (const bool deep : {true, false}) {
+      PacketHold h = judgeHoldPackets(r.reported, r.trace, k, deep, rules);
+      const bool reported_ok = h.failed != "no_packets" && h.failed != "spacing" && h.failed != "reported_out_of_band";
+      char detail[240];
+      std::snprintf(detail, sizeof detail,
+                    "%s: 7 judge packets 5 s apart, %s %.2f +- %.2f m on reported and true depth: %s%s",
+                    deep ? "deep" : "shallow", deep ? "bottom" : "top",
+                    deep ? rules.deep_target_bottom_m : rules.shallow_target_top_m, rules.tolerance_m,
+                    h.pass ? "pass" : "FAIL, ", h.pass ? "" : checkText(h.failed));
+      add(pre + (deep ? "deep_hold" : "shallow_hold"), h.pass, detail);
+      add(pre + (deep ? "records_show_deep_hold" : "records_show_shallow_hold"), reported_ok,
+          reported_ok ? "7 downloaded judge packets 5 s apart in band (reported depth)" : checkText(h.failed));
+      if (h.pass) {
+        bias_sum += h.bias_m * h.packets;
+        bias_n += h.packets;
+      }
+      both = both && h.pass;
+      if (!deep && h.pass) end = h.last_s;
+      r.packet_holds.push_back(h);
+    }
+    if (both) ++complete;
+    // Ice and surface count from the first dive until recovery: for a profile whose last hold is
+    // judged, until its last packet; otherwise until the sheet is lifted (back with data).
+    const double from = profile_start;
+    const double to = end >= 0.0 ? end : recovery_s;
+    int ice = 0, breaches = 0;
+    double min_top = 1e9;
+    if (from >= 0.0) {
+      for (const ContactEvent& c : r.contacts)
+        if (c.surface == ContactSurface::Ice && c.start_s >= from && c.start_s <= to) ++ice;
+      bool above = false;
+      for (const TruthSample& s : r.trace) {
+        if (s.t_s < from || s.t_s > to) continue;
+        min_top = std::min(min_top, s.top_m);
+        const bool now = s.top_m <= 0.0;
+        if (now && !above) ++breaches;
+        above = now;
+      }
+    }
+    r.ice_contacts += ice;
+    r.surface_breaches += breaches;
+    char detail[160];
+    std::snprintf(detail, sizeof detail, "%d ice contacts, %d surface breaches, shallowest top %.3f m", ice,
+                  breaches, min_top < 1e8 ? min_top : 0.0);
+    add(pre + "no_surface_or_ice", from >= 0.0 && ice == 0 && breaches == 0, detail);
+    if (end >= 0.0 && k == rules.profiles) r.holds_done_s = end;
+    profile_start = end >= 0.0 ? end : to;
+  }
+  r.depth_bias_m = bias_n ? bias_sum / bias_n : 0.0;
+  if (r.holds_done_s >= 0.0 && r.go_accepted_s >= 0.0) r.hold_mission_time_s = r.holds_done_s - r.go_accepted_s;
   add("profiles_completed", complete >= rules.profiles,
       std::to_string(complete) + " of " + std::to_string(rules.profiles) +
-          " profiles with both holds (ground truth)");
-  for (int k = 1; k <= rules.profiles; ++k) {
-    const ProfileResult* p = nullptr;
-    for (const ProfileResult& q : r.profiles)
-      if (q.profile == k) p = &q;
-    const std::string pre = "profile" + std::to_string(k) + "_";
-    add(pre + "deep_hold", p && p->deep_hold, "bottom within 2.5 +- 0.33 m for 30 s (ground truth)");
-    add(pre + "shallow_hold", p && p->shallow_hold, "top within 0.40 +- 0.33 m for 30 s (ground truth)");
-    int ice = 0;
-    if (p) {
-      const double end = p->end_s >= 0.0 ? p->end_s : r.sim_time_s;
-      for (const ContactEvent& c : r.contacts)
-        if (c.surface == ContactSurface::Ice && c.start_s >= p->start_s && c.start_s <= end) ++ice;
-    }
-    const bool clean = p && !p->surface_breach && ice == 0;
-    char detail[160];
-    std::snprintf(detail, sizeof detail, "%d ice contacts, shallowest top %.3f m", ice,
-                  p ? p->min_top_m : 0.0);
-    add(pre + "no_surface_or_ice", clean, detail);
-    add(pre + "records_show_deep_hold", recordsShowHold(r, k, true, rules),
-        "7 consecutive downloaded judge packets in band, bottom reference");
-    add(pre + "records_show_shallow_hold", recordsShowHold(r, k, false, rules),
-        "7 consecutive downloaded judge packets in band, top reference");
-  }
+          " profiles with both holds (packets checked on ground truth)");
   add("pre_descent_packet", r.packets.pre_descent, "received at the station before the first descent");
   const int counted = r.packets.judge > 0 ? r.packets.judge : r.packets.downloaded;
   add("min_20_packets", counted >= config::MIN_JUDGE_PACKETS,
@@ -210,7 +242,7 @@ MissionResult runMission(const Scenario& scenario, const MissionOptions& options
       if (end < 0.0) end = r.sim_time_s;
       r.mission_time_s = end - r.go_accepted_s;
     }
-    judgeRequirements(r, world.judge().rules());
+    judgeRequirements(r, world.judge().rules(), world.iceClearedS());
   }
   const FlashRows flash = countFlashRows(data_dir);
   r.packets.flash_rows = flash.rows;

@@ -76,11 +76,16 @@ void World::onEspbOutput(const char* data, size_t len) {
     // Back at the surface with data after the mission: recovery, the sheet no longer matters.
     if (mission_start_s_ >= 0.0 && line.rfind(kFloatIdleWithData, 0) == 0 &&
         p_.pool.ice_clear_after_mission && !plant_.iceCleared()) {
-      plant_.clearIce();
+      clearIce();
       log("float back with data: the ice sheet no longer applies (recovery)");
     }
   }
   if (espb_line_.size() > 4096) espb_line_.clear();  // no newline in sight: not a line protocol
+}
+
+void World::clearIce() {
+  plant_.clearIce();
+  ice_cleared_s_ = nowS();
 }
 
 double World::antennaClearanceM() const {
@@ -184,9 +189,12 @@ void World::step() {
 void World::sampleTruth() {
   next_truth_s_ += p_.loop.truth_sample_s;
   if (mission_start_s_ >= 0.0) judge_.sample(nowS(), plant_.topDepthM(), plant_.bottomDepthM());
-  if (judge_.complete() && p_.pool.ice_clear_after_mission && !plant_.iceCleared()) {
-    plant_.clearIce();
-    log("last hold complete: the ice sheet no longer applies (recovery)");
+  // The sheet stays until the firmware's last hold is over (its last judge packet), so every
+  // contact up to then counts; then the float comes up to be recovered.
+  if (mission_start_s_ >= 0.0 && espa_ && espa_->missionHoldsOver() && p_.pool.ice_clear_after_mission &&
+      !plant_.iceCleared()) {
+    clearIce();
+    log("last hold over: the ice sheet no longer applies (recovery)");
   }
   if (!opt_.record_trace) return;
   trace_.push_back(TruthSample{nowS(), plant_.topDepthM(), plant_.bottomDepthM(), plant_.velocityMS(),

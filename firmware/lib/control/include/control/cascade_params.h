@@ -4,6 +4,8 @@
 
 #include <cstddef>
 
+#include "config.h"
+
 namespace fs::control {
 
 struct CascadeParams {
@@ -47,6 +49,14 @@ struct CascadeParams {
   float guard_drag = 0.5f;
   float guard_neutral_margin = 0.02f;
   float guard_stroke_factor = 1.1f;
+  // The float as the team measured it (not control gains, but set the same way, CASCADE_SET):
+  // hull length top to bottom, Bar02 port below the top (negative: above), and the port's depth
+  // below the waterline while the surface zero is taken (config.h PORT_DEPTH_AT_ZERO_M).
+  float float_length_m = static_cast<float>(config::FLOAT_LENGTH_M);
+  float port_below_top_m = static_cast<float>(config::FLOAT_TOP_TO_SENSOR_M);
+  float port_depth_at_zero_m = static_cast<float>(config::PORT_DEPTH_AT_ZERO_M);
+  // Mission acceleration of the stepper, steps/s^2 (the speed follows stroke_s).
+  float accel_steps_s2 = static_cast<float>(config::MOTOR_ACCEL);
 };
 
 struct CascadeParamSpec {

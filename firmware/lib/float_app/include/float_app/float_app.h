@@ -37,6 +37,9 @@ class FloatApp {
 
   void begin(uint32_t now_ms);  // boot: mount state, start homing
   void tick(uint32_t now_ms);   // returns at once; call every few milliseconds
+  // The mission's last hold is over (the sequencer is in its surface wait or done): float-sim lifts
+  // the ice sheet then, exactly at the end of the last judged hold. False before the first GO.
+  bool missionHoldsOver() const;
 
  private:
   struct Impl;

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 
+#include "config.h"
 #include "hal/sensors.h"
 #include "hal/stepper.h"
 
@@ -59,6 +60,9 @@ class Motion {
   bool moveRelative(int32_t steps, uint32_t speed_hz);
   int32_t relativeTarget(int32_t steps) const;
   void useMissionSpeed();
+  // The speed and acceleration missions fly (clamped to config.h's mission speed limits).
+  void setMissionSpeed(uint32_t speed_hz, uint32_t accel);
+  uint32_t missionSpeedHz() const { return mission_speed_hz_; }
   void stop();                             // clean stop, outputs off
   void emergencyStop(const char* reason);  // latch + stop + outputs off
 
@@ -73,6 +77,8 @@ class Motion {
   int tofMisses() const { return tof_misses_; }
 
  private:
+  uint32_t mission_speed_hz_ = config::MOTOR_MAX_SPEED_HZ;
+  uint32_t mission_accel_ = config::MOTOR_ACCEL;
   enum class Phase : uint8_t { None, Approach, Settle, Release, Finish, TofFix };
   void homingTick(uint32_t now_ms, bool have_sample, uint16_t mm);
   // Homing and the TOF fix both forget the position and the latch, then search from a standstill.

@@ -18,6 +18,9 @@ struct JudgeRules {
   double tolerance_m = config::DEPTH_TOLERANCE_M;
   double hold_s = config::HOLD_S;
   double dive_start_top_m = 0.5;  // profile 1 begins when the top passes this depth
+  int packets_per_hold = 7;       // t = 0, 5, ..., 30 s of the hold
+  double packet_period_s = config::JUDGE_PACKET_PERIOD_MS / 1000.0;
+  double packet_spacing_tolerance_s = 0.5;
 };
 
 struct HoldResult {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/judge.h"
+#include "sim/packet_judge.h"
 #include "sim/plant.h"
 #include "sim/radio.h"
 #include "sim/scenario.h"
@@ -42,18 +43,6 @@ struct PacketCounts {
   bool stop_data = false;
 };
 
-// One downloaded record beside the ground truth at the same instant.
-struct ReportedRecord {
-  double sim_t_s;  // mission time_s mapped to simulated time
-  int profile_id;
-  double time_s;
-  double depth_m;
-  std::string ref;  // "top" or "bottom"
-  std::string phase;
-  std::string kind;
-  double true_depth_m;  // ground truth in the same reference
-};
-
 struct MissionResult {
   std::string scenario_json;
   uint64_t seed = 0;
@@ -66,7 +55,13 @@ struct MissionResult {
   double mission_start_s = -1.0;  // sim time of the firmware's mission clock zero
   std::string gave_up;
   std::vector<std::string> setup_replies;  // "PARAMS 0.6 0.02 3 -> CHNG_PARMS_RECVD"
-  std::vector<HoldResult> holds;
+  std::vector<HoldResult> holds;       // truth-only: the first 30 s in band of each leg (diagnostic)
+  std::vector<PacketHold> packet_holds;  // the verdict's holds: the float's packets, checked on truth
+  double holds_done_s = -1.0;            // sim time of the last packet of the last hold
+  double hold_mission_time_s = -1.0;     // GO accepted -> holds_done_s
+  double depth_bias_m = 0.0;             // mean reported - true depth over all hold packets
+  int surface_breaches = 0;              // truth samples runs with the top at or above the waterline
+  int ice_contacts = 0;                  // from the first dive until the last packet of the last hold
   std::vector<ProfileResult> profiles;
   std::vector<ContactEvent> contacts;
   std::vector<FaultRecord> faults;

@@ -102,9 +102,12 @@ class World {
   // dives. Called automatically when ESPB prints GO_RECVD or a pre-descent packet.
   void startMission();
   double missionStartS() const { return mission_start_s_; }
+  // When the ice sheet was lifted for the recovery (< 0: still there).
+  double iceClearedS() const { return ice_cleared_s_; }
 
  private:
   void log(const std::string& line);
+  void clearIce();
   void physicsStep(double dt_s);
   void applyFaults();
   void startFault(FaultRecord& rec);
@@ -142,6 +145,7 @@ class World {
   std::string espa_line_;
   std::string espb_line_;
   double mission_start_s_ = -1.0;
+  double ice_cleared_s_ = -1.0;
 };
 
 }  // namespace fs::sim
