@@ -87,7 +87,7 @@ bench: bench-sim bench-station bench-control
 
 bench-control: build
 	mkdir -p bench/out
-	$(BUILD)/bench/control/control_bench --floats 200 --out bench/out/control.json
+	$(BUILD)/bench/control/control_bench --floats 300 --out bench/out/control.json
 
 bench-station: setup
 	mkdir -p bench/out

@@ -1,17 +1,15 @@
 # bench/control: Monte-Carlo benchmark of the depth controllers (build/bench/control/control_bench).
-# Flies float_core's controllers (cascade, PID) through firmware/sim's plant models when they are
-# built (add this directory after firmware/sim), else through the test plant of firmware/test/support.
-add_executable(control_bench
-  main.cpp
-  mission.cpp
-  plants.cpp
-  population.cpp
-  ${PROJECT_SOURCE_DIR}/firmware/test/support/control_plant.cpp)
-target_include_directories(control_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/firmware/test)
-target_link_libraries(control_bench PRIVATE float_core)
-if(TARGET float_sim_models)
-  target_link_libraries(control_bench PRIVATE float_sim_models)
-  target_compile_definitions(control_bench PRIVATE CONTROL_BENCH_HAVE_SIM=1)
+# Every float flies float-sim's world (float_sim_world: the firmware's own FloatApp, sequencer and
+# motion code), so there is no bench copy of the plant, the sequencer or the judge.
+find_package(Threads REQUIRED)
+if(TARGET float_sim_world)
+  add_executable(control_bench main.cpp population.cpp)
+  target_include_directories(control_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(control_bench PRIVATE float_sim_world Threads::Threads)
+  target_compile_definitions(control_bench PRIVATE
+    CONTROL_BENCH_DEFAULT_OUT="${PROJECT_SOURCE_DIR}/bench/out/control.json")
+  # make test's short seeded slice: a few floats, the cascade must pass them all (honest judge).
+  add_test(NAME control_bench.slice
+    COMMAND control_bench --floats 4 --seed 7 --controllers cascade --min-pass 1.0
+            --out ${CMAKE_BINARY_DIR}/bench-slice/control.json)
 endif()
-target_compile_definitions(control_bench PRIVATE
-  CONTROL_BENCH_DEFAULT_OUT="${PROJECT_SOURCE_DIR}/bench/out/control.json")

@@ -1,21 +1,27 @@
-// bench/control: Monte-Carlo of the depth controllers over floats drawn from physics.md's ranges.
-// Every float flies the full two-profile MATE mission once per controller, from the same plant
-// parameters and noise seed. Prints a table and writes bench/out/control.json.
-//   control_bench [--floats N] [--out PATH] [--seed S] [--plant sim|control] [--capture M]
-//                 [--set NAME=VALUE]... [--trace FLOAT_INDEX]
+// bench/control: Monte-Carlo of the depth controllers over floats drawn from every range of
+// physics.md §3. Each float flies the whole MATE mission in float-sim's world (fs::sim::runMission:
+// the firmware's FloatApp, sequencer and motion code with ESPB, the radio and a virtual station,
+// exactly as `float-sim run --go`), once per controller, with the same truth and seed; the team's
+// configuration reaches the firmware as CASCADE_SET commands before GO. Judged by float-sim's
+// verdict (hold packets on reported and true depth). Prints a table and writes bench/out/control.json.
+//   control_bench [--floats N] [--seed S] [--jobs J] [--out PATH] [--controllers cascade,pid]
+//                 [--min-pass RATE] [--report-float INDEX]
+// --report-float writes that float's float-sim report and truth CSV (cascade) beside --out and exits.
 #include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
+#include <map>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
-#include "config.h"
-#include "control/cascade_controller.h"
-#include "control/pid.h"
-#include "control/supervisor.h"
-#include "mission.h"
 #include "population.h"
+#include "sim/mission_run.h"
 
 #ifndef CONTROL_BENCH_DEFAULT_OUT
 #define CONTROL_BENCH_DEFAULT_OUT "bench/out/control.json"
@@ -23,48 +29,131 @@
 
 namespace {
 
-using fs::bench::MissionResult;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct FloatResult {
+  bool pass = false;
+  std::string failed;  // first failed requirement
+  int ice = 0;
+  int breaches = 0;
+  double worst_rms = -1.0;  // over the holds with a judged window; < 0: none
+  double worst_max = -1.0;
+  double mission_s = kInf;  // GO -> last packet of the last hold; inf when the holds never ended
+  double travel_mm = 0.0;
+  double bias_m = 0.0;
+  bool has_bias = false;
+};
+
+FloatResult fly(const fs::bench::FloatCase& f, const std::string& controller, bool nominal) {
+  fs::sim::Scenario sc = f.scenario;
+  if (!nominal) sc.run.setup = fs::bench::setupFor(f, controller);
+  if (nominal && controller == "pid") sc.run.setup = {"CONTROLLER_SET pid"};
+  fs::sim::MissionOptions opt;
+  opt.record_trace = true;
+  const fs::sim::MissionResult r = fs::sim::runMission(sc, opt);
+  FloatResult out;
+  out.pass = r.pass;
+  for (const fs::sim::RequirementResult& q : r.requirements)
+    if (!q.pass && out.failed.empty()) out.failed = q.name + ": " + q.detail;
+  if (!r.gave_up.empty() && out.failed.empty()) out.failed = "gave up: " + r.gave_up;
+  out.ice = r.ice_contacts;
+  out.breaches = r.surface_breaches;
+  for (const fs::sim::PacketHold& h : r.packet_holds) {
+    if (h.samples <= 0) continue;
+    out.worst_rms = std::max(out.worst_rms, h.rms_m);
+    out.worst_max = std::max(out.worst_max, h.max_m);
+    out.has_bias = true;
+  }
+  out.bias_m = r.depth_bias_m;
+  if (r.hold_mission_time_s >= 0.0) out.mission_s = r.hold_mission_time_s;
+  // Piston travel from GO to the end of the holds (or of the run), from the 10 Hz truth trace.
+  const double end = r.holds_done_s >= 0.0 ? r.holds_done_s : r.sim_time_s;
+  for (size_t i = 1; i < r.trace.size(); ++i) {
+    if (r.trace[i].t_s < r.go_accepted_s || r.trace[i].t_s > end) continue;
+    out.travel_mm += std::fabs(r.trace[i].u_true - r.trace[i - 1].u_true) * sc.sim.actuator.travel_mm;
+  }
+  return out;
+}
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const size_t lo = static_cast<size_t>(std::floor(pos));
+  const size_t hi = std::min(v.size() - 1, lo + 1);
+  if (std::isinf(v[hi]) || std::isinf(v[lo])) return kInf;
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
 
 struct Summary {
-  Summary(const char* n, const char* d) : name(n), description(d) {}
   std::string name;
   std::string description;
-  int floats = 0;
-  int passed = 0;
-  uint32_t contacts = 0;
-  int floats_with_contact = 0;
-  double worst_rms = 0.0;
-  double worst_max = 0.0;
-  int windows = 0;
-  std::vector<double> times;
-  double travel_sum = 0.0;
-  double min_top = 1e9;
+  std::vector<FloatResult> results;
 
-  void add(const MissionResult& r) {
-    ++floats;
-    if (r.pass) ++passed;
-    contacts += r.contacts;
-    if (r.contacts > 0) ++floats_with_contact;
-    for (int i = 0; i < r.hold_count; ++i) {
-      if (!r.holds[i].completed) continue;
-      ++windows;
-      worst_rms = std::max(worst_rms, r.holds[i].rms_m);
-      worst_max = std::max(worst_max, r.holds[i].max_m);
+  int passed() const {
+    int n = 0;
+    for (const FloatResult& r : results) n += r.pass;
+    return n;
+  }
+  double passRate() const { return results.empty() ? 0.0 : static_cast<double>(passed()) / results.size(); }
+  int sum(int FloatResult::* field) const {
+    int n = 0;
+    for (const FloatResult& r : results) n += r.*field;
+    return n;
+  }
+  double worst(double FloatResult::* field) const {
+    double w = -1.0;
+    for (const FloatResult& r : results) w = std::max(w, r.*field);
+    return w;
+  }
+  std::vector<double> times() const {
+    std::vector<double> t;
+    for (const FloatResult& r : results) t.push_back(r.mission_s);
+    return t;
+  }
+  double travel() const {
+    double s = 0.0;
+    for (const FloatResult& r : results) s += r.travel_mm;
+    return results.empty() ? 0.0 : s / results.size();
+  }
+  double bias(bool worst_abs) const {
+    double s = 0.0, w = 0.0;
+    int n = 0;
+    for (const FloatResult& r : results) {
+      if (!r.has_bias) continue;
+      s += r.bias_m;
+      w = std::max(w, std::fabs(r.bias_m));
+      ++n;
     }
-    times.push_back(r.mission_time_s);
-    travel_sum += r.piston_travel_mm;
-    min_top = std::min(min_top, r.min_top_m);
+    return worst_abs ? w : (n ? s / n : 0.0);
   }
-  double median() const {
-    std::vector<double> t = times;
-    std::sort(t.begin(), t.end());
-    if (t.empty()) return 0.0;
-    const size_t n = t.size();
-    return n % 2 ? t[n / 2] : 0.5 * (t[n / 2 - 1] + t[n / 2]);
-  }
-  double passRate() const { return floats ? static_cast<double>(passed) / floats : 0.0; }
-  double travel() const { return floats ? travel_sum / floats : 0.0; }
 };
+
+std::string num(double v, const char* fmt) {
+  if (std::isinf(v) || std::isnan(v) || v < 0.0) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, fmt, v);
+  return buf;
+}
+
+std::string cell(double v, const char* fmt) {
+  if (std::isinf(v)) return "never";
+  if (v < 0.0) return "-";
+  return num(v, fmt);
+}
+
+void printTable(const std::vector<Summary>& rows) {
+  std::printf("%-10s %6s %7s %5s %8s %10s %10s %9s %9s %10s %11s\n", "controller", "floats", "pass", "ice",
+              "breaches", "holdRMS_m", "holdMax_m", "median_s", "p95_s", "travel_mm", "bias_mm");
+  for (const Summary& s : rows) {
+    std::printf("%-10s %6zu %6.1f%% %5d %8d %10s %10s %9s %9s %10.0f %+11.2f\n", s.name.c_str(),
+                s.results.size(), 100.0 * s.passRate(), s.sum(&FloatResult::ice), s.sum(&FloatResult::breaches),
+                cell(s.worst(&FloatResult::worst_rms), "%.4f").c_str(),
+                cell(s.worst(&FloatResult::worst_max), "%.4f").c_str(),
+                cell(percentile(s.times(), 0.5), "%.1f").c_str(), cell(percentile(s.times(), 0.95), "%.1f").c_str(),
+                s.travel(), 1000.0 * s.bias(false));
+  }
+}
 
 void ensureParentDir(const std::string& path) {
   const size_t slash = path.find_last_of('/');
@@ -74,218 +163,152 @@ void ensureParentDir(const std::string& path) {
     std::fprintf(stderr, "control_bench: cannot create the folder of %s\n", path.c_str());
 }
 
-std::string jsonNumberOrNull(double v, int windows, const char* fmt) {
-  if (windows == 0) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, fmt, v);
-  return buf;
-}
-
-int usage(const char* argv0, const char* why) {
+int usage(const char* argv0, const std::string& why) {
   std::fprintf(stderr,
-               "control_bench: %s\nusage: %s [--floats N>=1] [--out PATH] [--seed S] [--plant sim|control]\n"
-               "       [--capture METRES] [--set NAME=VALUE]... [--trace FLOAT_INDEX]\n",
-               why, argv0);
+               "control_bench: %s\nusage: %s [--floats N>=1] [--seed S] [--jobs J>=1] [--out PATH]\n"
+               "       [--controllers cascade,pid] [--min-pass RATE 0..1]\n",
+               why.c_str(), argv0);
   return 2;
-}
-
-// The mission as the firmware sequences it, with the controllers flown through it.
-struct Run {
-  Run(const char* k, const char* t) : key(k), title(t) {}
-  const char* key;
-  const char* title;
-  Summary cascade{"cascade", "EKF + tanh guidance + model-inverting inner loop + ice supervisor"};
-  Summary pid{"pid_seed", "firmware PID, seed defaults Kp 0.17 Ki 0 Kd 0.13 aD 0.25 uNeutral 0.011"};
-  Summary pid_trim{"pid_seed_trimmed", "same PID gains, uNeutral set to each float's true neutral"};
-  Summary pid_guard{"pid_trim_guarded", "pid_seed_trimmed behind the ice-ceiling supervisor alone"};
-  uint32_t interventions = 0;
-  int failsafe_floats = 0;
-};
-
-void printRun(const Run& run) {
-  std::printf("\n== %s ==\n", run.title);
-  std::printf("%-17s %6s %7s %8s %10s %10s %10s %9s %10s %8s\n", "controller", "floats", "pass", "contacts",
-              "fl.contact", "holdRMS_m", "holdMax_m", "median_s", "travel_mm", "minTop_m");
-  for (const Summary* s : {&run.cascade, &run.pid, &run.pid_trim, &run.pid_guard}) {
-    char rms[16] = "-";
-    char mx[16] = "-";
-    if (s->windows > 0) {
-      std::snprintf(rms, sizeof rms, "%.4f", s->worst_rms);
-      std::snprintf(mx, sizeof mx, "%.4f", s->worst_max);
-    }
-    char top[16] = "-";
-    if (s->min_top < 1e8) std::snprintf(top, sizeof top, "%.3f", s->min_top);
-    std::printf("%-17s %6d %6.1f%% %8u %10d %10s %10s %9.1f %10.0f %8s\n", s->name.c_str(), s->floats,
-                100.0 * s->passRate(), s->contacts, s->floats_with_contact, rms, mx, s->median(), s->travel(),
-                top);
-  }
-  std::printf(
-      "cascade: supervisor interventions %u (all floats), floats entering fail-safe %d, shallowest top\n"
-      "after the first dive %.3f m.\n",
-      run.interventions, run.failsafe_floats, run.cascade.min_top);
-}
-
-void writeControllers(FILE* json, const Run& run, const char* indent) {
-  const Summary* rows[] = {&run.cascade, &run.pid, &run.pid_trim, &run.pid_guard};
-  const size_t n = sizeof rows / sizeof rows[0];
-  for (size_t i = 0; i < n; ++i) {
-    const Summary* s = rows[i];
-    std::fprintf(json,
-                 "%s\"%s\": {\"floats\": %d, \"pass_rate\": %.4f, \"ice_contacts\": %u, \"hold_rms_m\": %s, "
-                 "\"hold_max_m\": %s, \"mission_time_median_s\": %.1f, \"piston_travel_mm\": %.1f, "
-                 "\"description\": \"%s\"}%s\n",
-                 indent, s->name.c_str(), s->floats, s->passRate(), s->contacts,
-                 jsonNumberOrNull(s->worst_rms, s->windows, "%.5f").c_str(),
-                 jsonNumberOrNull(s->worst_max, s->windows, "%.5f").c_str(), s->median(), s->travel(),
-                 s->description.c_str(), i + 1 < n ? "," : "");
-  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  int floats = 200;
-  uint32_t seed0 = 1;
+  int floats = 300;
+  uint32_t seed = 1;
+  int jobs = static_cast<int>(std::max(1u, std::min(2u, std::thread::hardware_concurrency())));
   std::string out = CONTROL_BENCH_DEFAULT_OUT;
-  int trace_float = -1;                // writes control_trace.csv beside --out for that float (cascade)
-  std::vector<std::string> overrides;  // cascade parameters NAME=VALUE (tuning sweeps)
-  fs::bench::MissionRules base_rules;
-  fs::bench::PlantModel model =
-      fs::bench::simPlantAvailable() ? fs::bench::PlantModel::Sim : fs::bench::PlantModel::Control;
+  std::vector<std::string> controllers = {"cascade", "pid"};
+  double min_pass = -1.0;
+  int report_float = -1;
   for (int i = 1; i < argc; ++i) {
     const bool has_value = i + 1 < argc;
-    if (std::strcmp(argv[i], "--floats") == 0 && has_value) {
+    const std::string a = argv[i];
+    if (a == "--floats" && has_value) {
       floats = std::atoi(argv[++i]);
-    } else if (std::strcmp(argv[i], "--out") == 0 && has_value) {
+    } else if (a == "--seed" && has_value) {
+      seed = static_cast<uint32_t>(std::strtoul(argv[++i], nullptr, 10));
+    } else if (a == "--jobs" && has_value) {
+      jobs = std::atoi(argv[++i]);
+    } else if (a == "--out" && has_value) {
       out = argv[++i];
-    } else if (std::strcmp(argv[i], "--seed") == 0 && has_value) {
-      seed0 = static_cast<uint32_t>(std::strtoul(argv[++i], nullptr, 10));
-    } else if (std::strcmp(argv[i], "--plant") == 0 && has_value) {
-      const std::string m = argv[++i];
-      if (m == "sim" && fs::bench::simPlantAvailable()) {
-        model = fs::bench::PlantModel::Sim;
-      } else if (m == "control") {
-        model = fs::bench::PlantModel::Control;
-      } else {
-        return usage(argv[0], "--plant must be sim (when built with float_sim_models) or control");
+    } else if (a == "--controllers" && has_value) {
+      controllers.clear();
+      std::string list = argv[++i];
+      for (size_t at = 0; at <= list.size();) {
+        const size_t comma = std::min(list.find(',', at), list.size());
+        const std::string name = list.substr(at, comma - at);
+        if (name != "cascade" && name != "pid") return usage(argv[0], "--controllers: cascade and/or pid");
+        controllers.push_back(name);
+        at = comma + 1;
       }
-    } else if (std::strcmp(argv[i], "--capture") == 0 && has_value) {
-      base_rules.capture_m = std::atof(argv[++i]);
-    } else if (std::strcmp(argv[i], "--set") == 0 && has_value) {
-      overrides.push_back(argv[++i]);
-    } else if (std::strcmp(argv[i], "--trace") == 0 && has_value) {
-      trace_float = std::atoi(argv[++i]);
+    } else if (a == "--report-float" && has_value) {
+      report_float = std::atoi(argv[++i]);
+    } else if (a == "--min-pass" && has_value) {
+      min_pass = std::atof(argv[++i]);
+      if (!(min_pass >= 0.0 && min_pass <= 1.0)) return usage(argv[0], "--min-pass must be within 0..1");
     } else {
-      return usage(argv[0], (std::string("unknown or incomplete argument ") + argv[i]).c_str());
+      return usage(argv[0], "unknown or incomplete argument " + a);
     }
   }
   if (floats < 1) return usage(argv[0], "--floats must be >= 1");
-  if (!(base_rules.capture_m > 0.0 && base_rules.capture_m < base_rules.tolerance_m)) {
-    return usage(argv[0], "--capture must be between 0 and the 0.33 m tolerance");
-  }
-  for (const std::string& o : overrides) {
-    const size_t eq = o.find('=');
-    if (eq == std::string::npos) return usage(argv[0], "--set wants NAME=VALUE");
-    if (fs::control::findCascadeParam(o.substr(0, eq).c_str()) == nullptr) {
-      return usage(argv[0], (std::string("--set ") + o + ": unknown cascade parameter").c_str());
+  if (jobs < 1) return usage(argv[0], "--jobs must be >= 1");
+
+  if (report_float >= 0) {
+    const fs::bench::FloatCase f = fs::bench::drawFloat(seed, static_cast<uint32_t>(report_float));
+    fs::sim::Scenario sc = f.scenario;
+    sc.run.setup = fs::bench::setupFor(f, controllers.front());
+    const fs::sim::MissionResult r = fs::sim::runMission(sc, fs::sim::MissionOptions{});
+    const std::string base = out.substr(0, out.find_last_of('/') + 1) + "float_" + std::to_string(report_float);
+    ensureParentDir(base);
+    std::string err;
+    if (FILE* rep = std::fopen((base + "_report.json").c_str(), "w")) {
+      std::fputs(fs::sim::reportJson(r, false).c_str(), rep);
+      std::fclose(rep);
     }
+    if (!fs::sim::writeTruthCsv(r, base + "_truth.csv", err)) std::fprintf(stderr, "control_bench: %s\n", err.c_str());
+    std::printf("float %d (%s): %s; wrote %s_report.json and %s_truth.csv\n", report_float,
+                controllers.front().c_str(), r.pass ? "PASS" : "FAIL", base.c_str(), base.c_str());
+    return r.pass ? 0 : 1;
   }
-  const bool sim = model == fs::bench::PlantModel::Sim;
 
-  char title[160];
-  std::snprintf(title, sizeof title,
-                "firmware sequencer (lib/mission): hold timer from capture (%.0f cm), as flown",
-                base_rules.capture_m * 100.0);
-  std::vector<Run> runs;
-  runs.emplace_back("firmware_sequencer", title);
+  std::vector<fs::bench::FloatCase> cases;
+  for (int k = 0; k < floats; ++k) cases.push_back(fs::bench::drawFloat(seed, static_cast<uint32_t>(k)));
+  const fs::bench::FloatCase nominal = fs::bench::nominalFloat();
 
-  for (Run& run : runs) {
-    for (int k = 0; k < floats; ++k) {
-      const fs::bench::FloatDraw f = fs::bench::drawFloat(seed0 + static_cast<uint32_t>(k));
-      fs::bench::MissionRules rules = base_rules;
-      rules.stepper_speed_hz = f.stepper_speed_hz;
-      rules.stepper_accel = f.stepper_accel;
-      {
-        auto plant = fs::bench::makePlant(model, f);
-        fs::control::CascadeController c(fs::bench::cascadeParamsFor(f));
-        for (const std::string& o : overrides) {
-          const size_t eq = o.find('=');
-          char err[160];
-          const std::string key = o.substr(0, eq);
-          if (c.setParam(key.c_str(), static_cast<float>(std::atof(o.c_str() + eq + 1)), err, sizeof err)) {
-            return usage(argv[0], (std::string("--set ") + o + ": " + err).c_str());
-          }
-        }
-        fs::bench::MissionRules traced = rules;
-        if (k == trace_float && &run == &runs.front()) {
-          const std::string path = out.substr(0, out.find_last_of('/') + 1) + "control_trace.csv";
-          ensureParentDir(path);
-          traced.trace = std::fopen(path.c_str(), "w");
-          if (traced.trace) {
-            std::fprintf(traced.trace,
-                         "t,leg,z_bot,z_meas,v,u_cmd,u_true,u_bel,b_true,b_hat,v_hat,v_ref,guard,pred_top\n");
-          }
-        }
-        const MissionResult r = fs::bench::flyMission(*plant, c, traced);
-        if (traced.trace) std::fclose(traced.trace);
-        run.cascade.add(r);
-        run.interventions += c.supervisor().interventions();
-        if (c.failsafeEntries() > 0) ++run.failsafe_floats;
-        double worst_rms = 0.0;
-        double worst_max = 0.0;
-        for (int i = 0; i < r.hold_count; ++i) {
-          worst_rms = std::max(worst_rms, r.holds[i].completed ? r.holds[i].rms_m : 1.0);
-          worst_max = std::max(worst_max, r.holds[i].completed ? r.holds[i].max_m : 1.0);
-        }
-        if (!r.pass || r.contacts > 0 || worst_rms > 0.02 || worst_max > 0.10) {
-          std::fprintf(stderr,
-                       "%s: cascade float %d: pass %d contacts %u worst hold rms %.3f max %.3f m (1 = hold "
-                       "missed) time %.1f s neutral %.2f syringe %.0f mL stroke %.1f s\n",
-                       run.key, k, r.pass, r.contacts, worst_rms, worst_max, r.mission_time_s, f.neutral_u,
-                       f.syringe_m3 * 1e6, fs::config::MOTOR_MAX_STEPS / f.stepper_speed_hz);
-        }
+  std::vector<Summary> rows;
+  for (const std::string& c : controllers) {
+    Summary s;
+    s.name = c == "cascade" ? "cascade" : "pid_seed";
+    s.description = c == "cascade" ? "EKF + tanh guidance + model-inverting inner loop + ice supervisor"
+                                   : "firmware PID, seed defaults Kp 0.17 Ki 0 Kd 0.13 aD 0.25 uNeutral 0.011";
+    s.results.resize(cases.size());
+    rows.push_back(s);
+  }
+  std::vector<Summary> nominal_rows = rows;
+  for (Summary& s : nominal_rows) s.results.resize(1);
+
+  // Work items: (controller, float); float -1 is the nominal float. Both cores, one World each.
+  struct Item {
+    size_t row;
+    int index;
+  };
+  std::vector<Item> items;
+  for (size_t r = 0; r < rows.size(); ++r) {
+    items.push_back({r, -1});
+    for (int k = 0; k < floats; ++k) items.push_back({r, k});
+  }
+  std::atomic<size_t> next{0};
+  std::atomic<size_t> done{0};
+  std::mutex print_mutex;
+  auto worker = [&] {
+    for (size_t i; (i = next.fetch_add(1)) < items.size();) {
+      const Item it = items[i];
+      const std::string& controller = controllers[it.row];
+      if (it.index < 0) {
+        nominal_rows[it.row].results[0] = fly(nominal, controller, true);
+      } else {
+        rows[it.row].results[static_cast<size_t>(it.index)] =
+            fly(cases[static_cast<size_t>(it.index)], controller, false);
       }
-      {
-        auto plant = fs::bench::makePlant(model, f);
-        fs::control::PidController c(fs::control::defaultPidParams());
-        run.pid.add(fs::bench::flyMission(*plant, c, rules));
+      const size_t n = done.fetch_add(1) + 1;
+      if (n % 50 == 0 || n == items.size()) {
+        std::lock_guard<std::mutex> lock(print_mutex);
+        std::fprintf(stderr, "control_bench: %zu of %zu missions flown\n", n, items.size());
       }
-      {
-        auto plant = fs::bench::makePlant(model, f);
-        fs::control::PidParams g = fs::control::defaultPidParams();
-        g.u_neutral = static_cast<float>(f.neutral_u);
-        fs::control::PidController c(g);
-        run.pid_trim.add(fs::bench::flyMission(*plant, c, rules));
-      }
-      {
-        auto plant = fs::bench::makePlant(model, f);
-        fs::control::PidParams g = fs::control::defaultPidParams();
-        g.u_neutral = static_cast<float>(f.neutral_u);
-        fs::control::PidController pid(g);
-        fs::control::SupervisorParams sp;
-        const fs::control::CascadeParams cp = fs::bench::cascadeParamsFor(f);
-        sp.estimator.kb_mps2 = cp.kb_mps2;
-        sp.stroke_s = cp.stroke_s * cp.guard_stroke_factor;
-        fs::control::SupervisedController c(pid, sp);
-        run.pid_guard.add(fs::bench::flyMission(*plant, c, rules));
-      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+
+  // The population's ranges.
+  std::vector<std::pair<std::string, std::pair<double, double>>> ranges;
+  for (const fs::bench::FloatCase& f : cases) {
+    for (size_t i = 0; i < f.drawn.size(); ++i) {
+      if (ranges.size() <= i) ranges.push_back({f.drawn[i].name, {f.drawn[i].value, f.drawn[i].value}});
+      ranges[i].second.first = std::min(ranges[i].second.first, f.drawn[i].value);
+      ranges[i].second.second = std::max(ranges[i].second.second, f.drawn[i].value);
     }
   }
 
-  std::printf(
-      "control benchmark: %d floats drawn from physics.md ranges (seed %u), full two-profile MATE\n"
-      "mission, shallow target 0.40 m top, same floats and noise for every controller.\n"
-      "Plant: %s.\n"
-      "holdRMS/holdMax: WORST CASE over all floats and completed 30 s hold windows, true depth error.\n",
-      floats, seed0,
-      sim ? "firmware/sim float_sim_models (Plant + SimStepper + SimBar02)"
-          : "firmware/test/support/control_plant (bench's own physics.md section 2 model)");
-  for (const Run& run : runs) printRun(run);
-  std::printf(
-      "\n- = no hold window completed by any float. contacts = ice contact events (top above the ice\n"
-      "plane after the first dive); fl.contact = floats with at least one. median_s = GO to the end of\n"
-      "the second shallow hold, or of its timeout. travel_mm = mean true piston travel per float.\n"
-      "minTop_m = shallowest true top depth of any float after its first dive (- = never dived).\n");
+  std::printf("== %d floats drawn from physics.md section 3 (seed %u), flown in float-sim's world ==\n", floats,
+              seed);
+  printTable(rows);
+  std::printf("\nnominal float (float-sim's default scenario, as `float-sim run --go`):\n");
+  printTable(nominal_rows);
+  std::printf("\npopulation (min .. max):\n");
+  for (const auto& [name, mm] : ranges) std::printf("  %-26s %10.4g .. %-10.4g\n", name.c_str(), mm.first, mm.second);
+  for (const Summary& s : rows) {
+    std::map<std::string, int> reasons;
+    for (const FloatResult& r : s.results)
+      if (!r.pass) ++reasons[r.failed.substr(0, r.failed.find(':'))];
+    if (reasons.empty()) continue;
+    std::printf("\n%s failures by first failed check:", s.name.c_str());
+    for (const auto& [why, n] : reasons) std::printf(" %s %d;", why.c_str(), n);
+    std::printf("\n");
+  }
+  std::fflush(stdout);
 
   ensureParentDir(out);
   FILE* json = std::fopen(out.c_str(), "w");
@@ -293,24 +316,61 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "control_bench: cannot write %s\n", out.c_str());
     return 1;
   }
-  // "controllers" is the first run: the firmware's own sequencer when it is built in.
-  std::fprintf(json, "{\n  \"controllers\": {\n");
-  writeControllers(json, runs.front(), "    ");
-  std::fprintf(json, "  },\n  \"sequencer\": \"%s\",\n", runs.front().key);
-  for (size_t i = 1; i < runs.size(); ++i) {
-    std::fprintf(json, "  \"%s\": {\"controllers\": {\n", runs[i].key);
-    writeControllers(json, runs[i], "    ");
-    std::fprintf(json, "  }},\n");
-  }
+  auto writeRow = [json](const Summary& s, const char* indent, bool last) {
+    std::fprintf(json,
+                 "%s\"%s\": {\"floats\": %zu, \"pass_rate\": %.4f, \"ice_contacts\": %d, \"surface_breaches\": %d, "
+                 "\"hold_rms_m\": %s, \"hold_max_m\": %s, \"mission_time_median_s\": %s, "
+                 "\"mission_time_p95_s\": %s, \"piston_travel_mm\": %.1f, \"depth_bias_m\": %.5f, "
+                 "\"depth_bias_max_abs_m\": %.5f, \"description\": \"%s\"}%s\n",
+                 indent, s.name.c_str(), s.results.size(), s.passRate(), s.sum(&FloatResult::ice),
+                 s.sum(&FloatResult::breaches), num(s.worst(&FloatResult::worst_rms), "%.5f").c_str(),
+                 num(s.worst(&FloatResult::worst_max), "%.5f").c_str(), num(percentile(s.times(), 0.5), "%.1f").c_str(),
+                 num(percentile(s.times(), 0.95), "%.1f").c_str(), s.travel(), s.bias(false), s.bias(true),
+                 s.description.c_str(), last ? "" : ",");
+  };
+  std::fprintf(json, "{\n  \"bench\": \"control\",\n  \"floats\": %d,\n  \"seed\": %u,\n", floats, seed);
   std::fprintf(json,
-               "  \"notes\": {\"hold_error\": \"worst case over floats and completed 30 s hold windows, true "
-               "depth\", \"piston_travel\": \"mean per float\", \"plant\": \"%s\", \"capture_m\": %.3f, "
-               "\"seed\": %u}\n}\n",
-               sim ? "firmware/sim float_sim_models" : "firmware/test/support/control_plant",
-               base_rules.capture_m, seed0);
+               "  \"model\": \"float-sim world: FloatApp + sequencer + motion, BridgeApp, radio, virtual station; "
+               "verdict on hold packets, reported and true depth\",\n");
+  std::fprintf(json, "  \"population\": {");
+  for (size_t i = 0; i < ranges.size(); ++i)
+    std::fprintf(json, "%s\"%s\": [%.6g, %.6g]", i ? ", " : "", ranges[i].first.c_str(), ranges[i].second.first,
+                 ranges[i].second.second);
+  std::fprintf(json, "},\n  \"controllers\": {\n");
+  for (size_t i = 0; i < rows.size(); ++i) writeRow(rows[i], "    ", i + 1 == rows.size());
+  std::fprintf(json, "  },\n  \"nominal\": {\n");
+  for (size_t i = 0; i < nominal_rows.size(); ++i)
+    writeRow(nominal_rows[i], "    ", i + 1 == nominal_rows.size());
+  std::fprintf(json, "  }\n}\n");
   std::fclose(json);
-  std::printf("wrote %s\n", out.c_str());
-  bool ok = true;
-  for (const Run& run : runs) ok = ok && run.cascade.passRate() == 1.0 && run.cascade.contacts == 0;
-  return ok ? 0 : 1;
+  std::printf("\nwrote %s\n", out.c_str());
+
+  // One row per float and controller beside the drawn truth: which float failed, and why.
+  const std::string csv_path = out.substr(0, out.find_last_of('/') + 1) + "control_floats.csv";
+  if (FILE* csv = std::fopen(csv_path.c_str(), "w")) {
+    std::fprintf(csv, "index,controller,pass,ice,breaches,worst_rms_m,worst_max_m,mission_s,bias_m");
+    if (!cases.empty())
+      for (const fs::bench::Drawn& d : cases.front().drawn) std::fprintf(csv, ",%s", d.name);
+    std::fprintf(csv, ",first_failure\n");
+    for (const Summary& s : rows) {
+      for (size_t k = 0; k < s.results.size(); ++k) {
+        const FloatResult& r = s.results[k];
+        std::fprintf(csv, "%zu,%s,%d,%d,%d,%.5f,%.5f,%.1f,%.5f", k, s.name.c_str(), r.pass ? 1 : 0, r.ice,
+                     r.breaches, r.worst_rms, r.worst_max, std::isinf(r.mission_s) ? -1.0 : r.mission_s, r.bias_m);
+        for (const fs::bench::Drawn& d : cases[k].drawn) std::fprintf(csv, ",%.6g", d.value);
+        std::string why = r.failed;
+        std::replace(why.begin(), why.end(), ',', ';');
+        std::fprintf(csv, ",%s\n", why.c_str());
+      }
+    }
+    std::fclose(csv);
+    std::printf("wrote %s\n", csv_path.c_str());
+  }
+
+  if (min_pass >= 0.0 && !rows.empty() && rows.front().passRate() < min_pass) {
+    std::fprintf(stderr, "control_bench: %s pass rate %.3f below --min-pass %.3f\n", rows.front().name.c_str(),
+                 rows.front().passRate(), min_pass);
+    return 1;
+  }
+  return 0;
 }

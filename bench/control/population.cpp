@@ -1,48 +1,146 @@
 #include "population.h"
 
+#include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "config.h"
+#include "sim/plant.h"
+#include "sim/rng.h"
 
 namespace fs::bench {
 
 namespace {
-constexpr double kNominalMassKg = 4.707;
-constexpr double kNominalCa = 0.15;
-constexpr double kNominalVFull = 4.70e-3;
+
+constexpr double kPi = 3.141592653589793;
+constexpr double kNominalCa = 0.15;  // what a team would assume (physics.md §2.5)
+constexpr double kNominalCd = 0.9;
+
+std::string setLine(const char* name, double value) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "CASCADE_SET %s %.6g", name, value);
+  return buf;
+}
+
 }  // namespace
 
-FloatDraw drawFloat(uint32_t seed) {
-  std::mt19937 rng(seed * 2654435761u + 12345u);
+FloatCase drawFloat(uint32_t seed, uint32_t index) {
+  std::mt19937_64 rng((static_cast<uint64_t>(seed) << 32) ^ (index * 0x9E3779B97F4A7C15ull) ^ 0x5EEDull);
   auto uni = [&rng](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-  FloatDraw f;
-  f.seed = seed;
-  f.syringe_m3 = uni(0.0, 1.0) < 0.5 ? 38.9e-6 : 67.0e-6;  // 2 x 60 mL or 2 x 100 mL
-  f.air0_m3 = uni(0.0, 15.0) * 1e-6;
-  f.hull_dvdz_m3_per_m = -uni(0.05, 1.0) * 1e-6;
-  f.thermal_m3 = uni(-3.0, 3.0) * 1e-6;
-  f.thermal_tau_s = uni(60.0, 300.0);
-  f.water_temp_c = uni(20.0, 30.0);
-  f.cd = uni(0.8, 1.2);
-  f.ca = uni(0.05, 0.25);
-  f.b_lin = uni(0.0, 0.3);
-  f.noise_mbar = uni(0.016, 0.25);
-  f.latency_s = uni(0.03, 0.10);
-  f.zero_residual_mbar = uni(-0.3, 0.3);
-  f.stepper_speed_hz = uni(940.0, 2940.0);
-  f.stepper_accel = uni(2000.0, 20000.0);
-  f.missed_step_prob = uni(0.0, 0.01);
-  f.neutral_u = uni(0.4, 0.6);  // mass trim
+  FloatCase f;
+  f.index = index;
+  fs::sim::SimParams& p = f.scenario.sim;
+  p.seed = (static_cast<uint64_t>(seed) << 20) + index + 1;
+  f.scenario.name = "bench_float_" + std::to_string(index);
+
+  // Hull: diameter, length and displaced volume (the hull is not a perfect cylinder: 80-100 % of it).
+  double d = 0.1, l = 0.6, v = 4.7e-3;
+  for (int tries = 0; tries < 1000; ++tries) {
+    d = uni(0.09, 0.15);
+    v = uni(3.0e-3, 9.0e-3);
+    l = v / (uni(0.80, 1.00) * kPi * d * d / 4.0);
+    if (l >= 0.45 && l <= 1.0) break;
+  }
+  p.hull.diameter_m = d;
+  p.hull.length_m = l;
+  p.hull.volume_full_m3 = v;
+  p.hydro.drag_coefficient = uni(0.8, 1.2);
+  p.hydro.linear_drag_n_s_per_m = uni(0.0, 0.3) * (d / 0.125) * (d / 0.125);
+  p.hydro.added_mass_coefficient = uni(0.05, 0.25);
+  p.hydro.current_sigma_m_s = uni(0.0, 0.01);
+  p.hydro.current_tau_s = 5.0;
+  p.actuator.syringe_volume_m3 = uni(38.9e-6, 67.0e-6);  // 2 x 60 mL ... 2 x 100 mL
+  p.hull.air_volume_m3 = uni(0.0, 15.0e-6);
+  p.hull.compression_m3_per_m = -uni(0.05e-6, 1.0e-6);
+  p.water.temperature_c = uni(20.0, 30.0);
+  p.water.reference_temperature_c = p.water.temperature_c;  // drift only from the hull/water difference
+  // Thermal drift of the neutral point: the hull starts off the water temperature (air vs water).
+  const double thermal_m3 = uni(-3.0e-6, 3.0e-6);
+  p.hull.thermal_tau_s = uni(60.0, 300.0);
+  p.hull.initial_temperature_c =
+      p.water.temperature_c - thermal_m3 / (p.hull.thermal_alpha_per_k * p.hull.volume_full_m3);
+  p.pool.depth_m = uni(3.2, 5.0);
+  p.pool.ice_depth_m = uni(0.0, 0.10);
+  // The firmware commands its stepper's speed (stroke_s) and acceleration; the motor pulls out
+  // above 2940 steps/s and misses steps near it.
+  const double speed_hz = uni(940.0, 2940.0);
+  const double accel = uni(2000.0, 20000.0);
+  p.actuator.miss_probability = uni(0.0, 0.01);
+  p.pressure.rate_hz = uni(10.0, 29.0);
+  p.pressure.latency_s = uni(0.03, 0.10);
+  p.pressure.noise_mbar = uni(0.016, 0.25);
+  p.pressure.port_below_top_m = uni(-0.01, 0.02);
+  // Zeroing residual: the float's freeboard while the zero is taken differs from the 2 mm the
+  // firmware assumes by +- 3 mm (+- 0.3 mbar).
+  const double freeboard = config::TOP_FREEBOARD_AT_ZERO_M + uni(-0.003, 0.003);
+  p.pool.initial_top_depth_m = -freeboard;
+  // Mass trim: neutral at u_n with the top at 1.5 m, at GO (hull still at its initial temperature).
+  const double neutral_u = uni(0.40, 0.60);
+  {
+    const fs::sim::Plant probe(p, fs::sim::Rng(p.seed, 1));
+    p.hull.mass_kg -= probe.netDownForceN(1.5, neutral_u) / config::GRAVITY;
+  }
+  const double rho = p.waterDensity();
+  const double m_total = p.hull.mass_kg + p.hydro.added_mass_coefficient * rho * v;
+  const double kb_true = rho * config::GRAVITY * p.actuator.syringe_volume_m3 / m_total;
+  const double drag_true = 0.5 * rho * p.hydro.drag_coefficient * kPi * d * d / 4.0 / m_total;
+  f.drawn = {{"hull_diameter_m", d},
+             {"hull_length_m", l},
+             {"hull_volume_l", v * 1e3},
+             {"dry_mass_kg", p.hull.mass_kg},
+             {"neutral_u_at_1_5m", neutral_u},
+             {"drag_coefficient", p.hydro.drag_coefficient},
+             {"linear_drag_n_s_per_m", p.hydro.linear_drag_n_s_per_m},
+             {"added_mass_coefficient", p.hydro.added_mass_coefficient},
+             {"syringe_ml", p.actuator.syringe_volume_m3 * 1e6},
+             {"true_kb_mps2", kb_true},
+             {"true_drag_per_m", drag_true},
+             {"trapped_air_ml", p.hull.air_volume_m3 * 1e6},
+             {"hull_compression_ml_per_m", p.hull.compression_m3_per_m * 1e6},
+             {"thermal_drift_ml", thermal_m3 * 1e6},
+             {"thermal_tau_s", p.hull.thermal_tau_s},
+             {"water_temperature_c", p.water.temperature_c},
+             {"water_density_kg_m3", rho},
+             {"current_sigma_m_s", p.hydro.current_sigma_m_s},
+             {"pool_depth_m", p.pool.depth_m},
+             {"ice_depth_m", p.pool.ice_depth_m},
+             {"stepper_speed_hz", speed_hz},
+             {"stepper_accel_steps_s2", accel},
+             {"missed_step_probability", p.actuator.miss_probability},
+             {"sensor_rate_hz", p.pressure.rate_hz},
+             {"sensor_latency_s", p.pressure.latency_s},
+             {"sensor_noise_mbar", p.pressure.noise_mbar},
+             {"zero_freeboard_m", freeboard},
+             {"port_below_top_m", p.pressure.port_below_top_m},
+             {"firmware_density_kg_m3", config::WATER_DENSITY_FRESH}};
+
+  // What the team knows and enters: its measured geometry (a cylinder of D and L, neutrally trimmed,
+  // nominal added mass and drag), the syringe size, its stepper's speed and acceleration.
+  const double v_nominal = kPi * d * d / 4.0 * l;
+  const double m_nominal = config::WATER_DENSITY_FRESH * v_nominal * (1.0 + kNominalCa);
+  const double kb = config::WATER_DENSITY_FRESH * config::GRAVITY * p.actuator.syringe_volume_m3 / m_nominal;
+  const double drag = 0.5 * config::WATER_DENSITY_FRESH * kNominalCd * kPi * d * d / 4.0 / m_nominal;
+  f.config = {setLine("float_length_m", l),
+              setLine("port_below_top_m", p.pressure.port_below_top_m),
+              setLine("port_depth_at_zero_m", p.pressure.port_below_top_m - config::TOP_FREEBOARD_AT_ZERO_M),
+              setLine("stroke_s", config::MOTOR_MAX_STEPS / speed_hz),
+              setLine("accel_steps_s2", accel),
+              setLine("kb_mps2", kb),
+              setLine("drag_per_m", drag)};
   return f;
 }
 
-fs::control::CascadeParams cascadeParamsFor(const FloatDraw& f) {
-  fs::control::CascadeParams c;
-  const double rho = config::WATER_DENSITY_FRESH;
-  c.kb_mps2 = static_cast<float>(rho * config::GRAVITY * f.syringe_m3 /
-                                 (kNominalMassKg + kNominalCa * rho * kNominalVFull));
-  c.stroke_s = static_cast<float>(config::MOTOR_MAX_STEPS / f.stepper_speed_hz);
-  return c;
+FloatCase nominalFloat() {
+  FloatCase f;
+  f.scenario.name = "default";
+  return f;
+}
+
+std::vector<std::string> setupFor(const FloatCase& f, const std::string& controller) {
+  std::vector<std::string> lines;
+  if (controller == "pid") lines.push_back("CONTROLLER_SET pid");
+  lines.insert(lines.end(), f.config.begin(), f.config.end());
+  return lines;
 }
 
 }  // namespace fs::bench

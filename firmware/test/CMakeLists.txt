@@ -6,6 +6,6 @@ add_executable(core_tests ${CORE_TEST_SOURCES} ${CORE_TEST_SUPPORT})
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   # ESPA's internal pieces with their own unit tests (sensor_watch.h)
   ${CMAKE_CURRENT_SOURCE_DIR}/../lib/float_app/src)
-target_link_libraries(core_tests PRIVATE float_core GTest::gtest GTest::gtest_main)
+target_link_libraries(core_tests PRIVATE float_core float_sim_models GTest::gtest GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 30)

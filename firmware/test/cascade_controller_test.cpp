@@ -38,9 +38,9 @@ TEST(CascadeController, CommandChangesNoFasterThanTheStepperStrokes) {
 TEST(CascadeController, InvalidDepthMakesTheFloatSlightlyHeavyNeverEmpty) {
   fs::test::PlantParams p;
   p.seed = 5;
-  fs::test::trimMassForNeutral(p, 0.45, 1.5);
+  p.neutral_u = 0.45;
   fs::test::ControlPlant plant(p, 1.5);
-  plant.step(0.002);  // first pressure sample
+  plant.warmUpSensor();  // first pressure samples
   CascadeController c;
   const float target = 2.1f;
   c.reset(fs::test::firmwareInput(plant, target));

@@ -39,22 +39,35 @@ namespace {
 
 TEST(CascadeMemory, NoAllocationAfterConstruction) {
   fs::test::PlantParams p;
-  fs::test::trimMassForNeutral(p, 0.5, 1.5);
+  p.neutral_u = 0.5;
   fs::test::ControlPlant plant(p, 0.0);
   fs::control::CascadeController c;
   char err[96];
 
-  const long before = g_allocations.load();
-  c.reset(fs::test::firmwareInput(plant, 2.5f));
+  // Only the controller's own calls count (the simulated pool may allocate, the firmware may not).
+  long controller_allocations = 0;
+  auto counted = [&](auto&& call) {
+    const long before = g_allocations.load();
+    call();
+    controller_allocations += g_allocations.load() - before;
+  };
+  plant.warmUpSensor();
+  counted([&] { c.reset(fs::test::firmwareInput(plant, 2.5f)); });
   for (int k = 0; k < 2400; ++k) {  // 120 s
-    if (k == 800) c.reset(fs::test::firmwareInput(plant, 1.0f));
-    if (k == 1200) c.setParam("v_max_mps", 0.4f, err, sizeof err);  // provoke the supervisor
-    if (k == 1200) c.setParam("no_such_param", 1.0f, err, sizeof err);
+    const float target = k < 800 ? 2.5f : 1.0f;
     plant.setSensorFailed(k >= 2000 && k < 2100);  // fail-safe path
-    fs::test::controlTick(plant, c, k < 800 ? 2.5f : 1.0f);
+    const fs::control::ControlInput in = fs::test::firmwareInput(plant, target);
+    counted([&] {
+      if (k == 800) c.reset(in);
+      if (k == 1200) c.setParam("v_max_mps", 0.4f, err, sizeof err);  // provoke the supervisor
+      if (k == 1200) c.setParam("no_such_param", 1.0f, err, sizeof err);
+    });
+    float u = 0.0f;
+    counted([&] { u = c.update(in); });
+    plant.stepper().moveTo(fs::config::uToMotorPos(u));
+    for (int i = 0; i < 50; ++i) plant.step(0.001);
   }
-  const long after = g_allocations.load();
-  EXPECT_EQ(after - before, 0);
+  EXPECT_EQ(controller_allocations, 0);
   EXPECT_GT(c.failsafeEntries(), 0u);
 }
 

@@ -21,13 +21,13 @@ TEST(EstimatorConvergence, LearnsTheNeutralPointFromAWrongGuessWithinOneMinute) 
   PlantParams p;
   p.seed = 7;
   p.air0_m3 = 5e-6;
-  fs::test::trimMassForNeutral(p, 0.62, 1.5);  // float needs 62 % of the stroke to be neutral
+  p.neutral_u = 0.62;  // float needs 62 % of the stroke to be neutral
   ControlPlant plant(p, 1.5);                  // already under water, at rest, syringe empty
   CascadeParams params;
   params.neutral_initial = 0.35f;  // 10 mL wrong
   CascadeController c(params);
-  const float target = 1.5f + static_cast<float>(p.length_m);
-  for (int k = 0; k < 4; ++k) plant.step(0.002);
+  const float target = 1.5f + static_cast<float>(fs::config::FLOAT_LENGTH_M);
+  plant.warmUpSensor();
   c.reset(firmwareInput(plant, target));
   ASSERT_NEAR(c.estimator().neutral(), 0.35f, 1e-6f);
 
@@ -53,11 +53,11 @@ TEST(EstimatorConvergence, TracksAThermalDriftOfThreeMillilitres) {
   p.seed = 3;
   p.thermal_m3 = -3e-6;  // the float gets heavier as the hull cools
   p.thermal_tau_s = 120.0;
-  fs::test::trimMassForNeutral(p, 0.5, 1.5);
+  p.neutral_u = 0.5;
   ControlPlant plant(p, 1.5);
   CascadeController c;
   const float target = 2.1f;
-  for (int k = 0; k < 4; ++k) plant.step(0.002);
+  plant.warmUpSensor();
   c.reset(firmwareInput(plant, target));
   while (plant.time() < 300.0) controlTick(plant, c, target);
   EXPECT_NEAR(c.estimator().neutral(), plant.neutralU(plant.topDepth()), 0.01);

@@ -35,7 +35,7 @@ Flight ascendFromTheDeepHold(bool supervisor, uint32_t seed) {
   PlantParams p;
   p.seed = seed;
   p.air0_m3 = 10e-6;  // trapped air: lighter the higher it gets
-  fs::test::trimMassForNeutral(p, 0.5, 1.5);
+  p.neutral_u = 0.5;
   ControlPlant plant(p, 0.0);
   CascadeController c(misTuned(supervisor));
   c.reset(fs::test::firmwareInput(plant, 2.5f));
@@ -66,9 +66,9 @@ TEST(SupervisorIce, PreventsIceContactOfAMisTunedController) {
 uint32_t seedPidAscentContacts(bool guarded) {
   PlantParams p;
   p.seed = 21;
-  fs::test::trimMassForNeutral(p, 0.5, 1.5);
+  p.neutral_u = 0.5;
   ControlPlant plant(p, 1.9);  // top at 1.9 m: bottom at the 2.5 m deep target
-  plant.step(0.002);
+  plant.warmUpSensor();
   fs::control::PidParams g = fs::control::defaultPidParams();
   g.u_neutral = static_cast<float>(plant.neutralU(1.9));
   fs::control::PidController pid(g);

@@ -10,8 +10,8 @@ namespace {
 constexpr CascadeParamSpec kSpecs[] = {
     {"kb_mps2", &CascadeParams::kb_mps2, 0.005f, 1.0f},
     {"drag_per_m", &CascadeParams::drag_per_m, 0.0f, 5.0f},
-    // 8-110 s: the motor speeds config.h allows for the mission (MOTOR_MISSION_SPEED_*_HZ).
-    {"stroke_s", &CascadeParams::stroke_s, 8.0f, 110.0f},
+    // 7.9-110 s: the motor speeds config.h allows for the mission (MOTOR_MISSION_SPEED_*_HZ).
+    {"stroke_s", &CascadeParams::stroke_s, 7.9f, 110.0f},
     {"depth_sigma_m", &CascadeParams::depth_sigma_m, 0.0002f, 0.1f},
     {"accel_sigma", &CascadeParams::accel_sigma, 0.0001f, 1.0f},
     {"neutral_walk", &CascadeParams::neutral_walk, 0.0f, 0.05f},
