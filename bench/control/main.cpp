@@ -44,9 +44,11 @@ struct FloatResult {
   bool has_bias = false;
 };
 
-FloatResult fly(const fs::bench::FloatCase& f, const std::string& controller, bool nominal) {
+FloatResult fly(const fs::bench::FloatCase& f, const std::string& controller, bool nominal,
+               const std::vector<std::string>& extra) {
   fs::sim::Scenario sc = f.scenario;
   if (!nominal) sc.run.setup = fs::bench::setupFor(f, controller);
+  sc.run.setup.insert(sc.run.setup.end(), extra.begin(), extra.end());
   if (nominal && controller == "pid") sc.run.setup = {"CONTROLLER_SET pid"};
   fs::sim::MissionOptions opt;
   opt.record_trace = true;
@@ -166,7 +168,7 @@ void ensureParentDir(const std::string& path) {
 int usage(const char* argv0, const std::string& why) {
   std::fprintf(stderr,
                "control_bench: %s\nusage: %s [--floats N>=1] [--seed S] [--jobs J>=1] [--out PATH]\n"
-               "       [--controllers cascade,pid] [--min-pass RATE 0..1]\n",
+               "       [--controllers cascade,pid] [--min-pass RATE 0..1] [--set NAME=VALUE]... [--report-float I]\n",
                why.c_str(), argv0);
   return 2;
 }
@@ -181,6 +183,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> controllers = {"cascade", "pid"};
   double min_pass = -1.0;
   int report_float = -1;
+  std::vector<std::string> extra;  // --set NAME=VALUE: CASCADE_SET lines after the team's config (sweeps)
   for (int i = 1; i < argc; ++i) {
     const bool has_value = i + 1 < argc;
     const std::string a = argv[i];
@@ -202,6 +205,11 @@ int main(int argc, char** argv) {
         controllers.push_back(name);
         at = comma + 1;
       }
+    } else if (a == "--set" && has_value) {
+      std::string kv = argv[++i];
+      const size_t eq = kv.find('=');
+      if (eq == std::string::npos) return usage(argv[0], "--set wants NAME=VALUE");
+      extra.push_back("CASCADE_SET " + kv.substr(0, eq) + " " + kv.substr(eq + 1));
     } else if (a == "--report-float" && has_value) {
       report_float = std::atoi(argv[++i]);
     } else if (a == "--min-pass" && has_value) {
@@ -218,6 +226,7 @@ int main(int argc, char** argv) {
     const fs::bench::FloatCase f = fs::bench::drawFloat(seed, static_cast<uint32_t>(report_float));
     fs::sim::Scenario sc = f.scenario;
     sc.run.setup = fs::bench::setupFor(f, controllers.front());
+    sc.run.setup.insert(sc.run.setup.end(), extra.begin(), extra.end());
     const fs::sim::MissionResult r = fs::sim::runMission(sc, fs::sim::MissionOptions{});
     const std::string base = out.substr(0, out.find_last_of('/') + 1) + "float_" + std::to_string(report_float);
     ensureParentDir(base);
@@ -266,10 +275,10 @@ int main(int argc, char** argv) {
       const Item it = items[i];
       const std::string& controller = controllers[it.row];
       if (it.index < 0) {
-        nominal_rows[it.row].results[0] = fly(nominal, controller, true);
+        nominal_rows[it.row].results[0] = fly(nominal, controller, true, extra);
       } else {
         rows[it.row].results[static_cast<size_t>(it.index)] =
-            fly(cases[static_cast<size_t>(it.index)], controller, false);
+            fly(cases[static_cast<size_t>(it.index)], controller, false, extra);
       }
       const size_t n = done.fetch_add(1) + 1;
       if (n % 50 == 0 || n == items.size()) {

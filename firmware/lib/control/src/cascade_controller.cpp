@@ -19,6 +19,14 @@ CascadeController::CascadeController(const CascadeParams& params) : params_(para
   applyParams();
 }
 
+float CascadeController::jerkScale() const {
+  const CascadeParams& p = params_;
+  const float rate = p.kb_mps2 / p.stroke_s;
+  const float ref = p.kb_ref_mps2 / p.stroke_ref_s;
+  const float f = std::cbrt(rate / ref);
+  return clampf(f, p.jerk_scale_min, 1.0f);
+}
+
 void CascadeController::applyParams() {
   EstimatorParams e;
   e.kb_mps2 = params_.kb_mps2;
@@ -134,15 +142,17 @@ float CascadeController::update(const ControlInput& in) {
     float z = 0.0f;
     float v = 0.0f;
     estimator_.forecast(p.latency_s, in.u_actual, z, v);
-    const float slow = p.stroke_s > p.stroke_ref_s ? std::sqrt(p.stroke_ref_s / p.stroke_s) : 1.0f;
-    const float v_max = p.v_max_mps * slow;
-    const float delta = v_max / p.lambda_per_s;
+    const float f = jerkScale();
+    const float v_max = p.v_max_mps * f;
+    const float lambda = p.lambda_per_s * f;
+    const float kw = p.kw_per_s * f;
+    const float delta = v_max / lambda;
     const float e = in.target_bottom_m - z;  // positive: the float must go down
     const float th = std::tanh(e / delta);
     v_ref_ = v_max * th;
     // d(v_ref)/dt along the trajectory (e' = -v): feed-forward of the braking profile.
-    const float dv_ref = -p.lambda_per_s * (1.0f - th * th) * v;
-    const float a_ref = p.kw_per_s * (v_ref_ - v) + dv_ref;
+    const float dv_ref = -lambda * (1.0f - th * th) * v;
+    const float a_ref = kw * (v_ref_ - v) + dv_ref;
     u_target = estimator_.neutral() + (a_ref + p.drag_per_m * std::fabs(v) * v) / p.kb_mps2;
     u_target = std::fmax(u_target, estimator_.neutral() - p.rise_offset_max);
     u_target = clampf(u_target, p.u_min, p.u_max);

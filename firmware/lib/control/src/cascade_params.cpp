@@ -23,6 +23,8 @@ constexpr CascadeParamSpec kSpecs[] = {
     {"lambda_per_s", &CascadeParams::lambda_per_s, 0.01f, 2.0f},
     {"kw_per_s", &CascadeParams::kw_per_s, 0.01f, 5.0f},
     {"stroke_ref_s", &CascadeParams::stroke_ref_s, 2.0f, 120.0f},
+    {"kb_ref_mps2", &CascadeParams::kb_ref_mps2, 0.005f, 1.0f},
+    {"jerk_scale_min", &CascadeParams::jerk_scale_min, 0.1f, 1.0f},
     {"u_min", &CascadeParams::u_min, 0.0f, 1.0f},
     {"u_max", &CascadeParams::u_max, 0.0f, 1.0f},
     {"rise_offset_max", &CascadeParams::rise_offset_max, 0.05f, 1.0f},

@@ -42,6 +42,8 @@ class CascadeController : public DepthController {
   bool failsafe() const { return failsafe_; }
   uint32_t failsafeEntries() const { return failsafe_entries_; }
   float velocityReference() const { return v_ref_; }
+  // Guidance and velocity-loop scale for this float's authority and stroke (cascade_params.h).
+  float jerkScale() const;
 
  private:
   void applyParams();

@@ -26,9 +26,14 @@ struct CascadeParams {
   float v_max_mps = 0.13f;
   float lambda_per_s = 0.25f;  // braking starts about v_max / lambda before the target
   float kw_per_s = 0.30f;
-  // A slower stroke brakes later (stopping distance grows with stroke time, physics.md §7.2): above
-  // this stroke time the cruise speed shrinks as sqrt(stroke_ref_s / stroke_s).
+  // The gains above are for a float whose syringe changes its acceleration at kb_ref / stroke_ref
+  // per second (the default float). A float with less authority or a slower stroke cannot brake as
+  // hard or as soon: a manoeuvre of a given size takes a time ~ (that rate)^(-1/3), so cruise speed,
+  // braking rate and velocity gain all scale by f = cbrt((kb / stroke) / (kb_ref / stroke_ref)),
+  // limited to [jerk_scale_min, 1]. Without it such floats fall into a ~40 s limit cycle on the ascent.
   float stroke_ref_s = 15.7f;
+  float kb_ref_mps2 = 0.070f;
+  float jerk_scale_min = 0.4f;
   float u_min = 0.0f;
   float u_max = 1.0f;
   // The inner loop asks for at most this much lighter than neutral. Flying a float that is still
