@@ -53,6 +53,12 @@ FloatResult fly(const fs::bench::FloatCase& f, const std::string& controller, bo
   fs::sim::MissionOptions opt;
   opt.record_trace = true;
   const fs::sim::MissionResult r = fs::sim::runMission(sc, opt);
+  for (const std::string& reply : r.setup_replies) {
+    if (reply.find("-> ERR") != std::string::npos) {  // a configuration the firmware refused: no result
+      std::fprintf(stderr, "control_bench: %s refused a setup command: %s\n", sc.name.c_str(), reply.c_str());
+      std::exit(3);
+    }
+  }
   FloatResult out;
   out.pass = r.pass;
   for (const fs::sim::RequirementResult& q : r.requirements)

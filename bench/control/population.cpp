@@ -121,8 +121,8 @@ FloatCase drawFloat(uint32_t seed, uint32_t index) {
   const double kb = config::WATER_DENSITY_FRESH * config::GRAVITY * p.actuator.syringe_volume_m3 / m_nominal;
   const double drag = 0.5 * config::WATER_DENSITY_FRESH * kNominalCd * kPi * d * d / 4.0 / m_nominal;
   f.config = {setLine("float_length_m", l),
-              setLine("port_below_top_m", p.pressure.port_below_top_m),
-              setLine("port_depth_at_zero_m", p.pressure.port_below_top_m - config::TOP_FREEBOARD_AT_ZERO_M),
+              setLine("port_top_m", p.pressure.port_below_top_m),
+              setLine("port_zero_m", p.pressure.port_below_top_m - config::TOP_FREEBOARD_AT_ZERO_M),
               setLine("stroke_s", config::MOTOR_MAX_STEPS / speed_hz),
               setLine("accel_steps_s2", accel),
               setLine("kb_mps2", kb),

@@ -82,7 +82,7 @@ inline constexpr double SURFACE_TARGET_OFFSET_M = 0.10;
 // Where the Bar02 port is while the surface zero is averaged at boot: the float floats in the
 // deployment hole with its top ~2 mm out of the water, so the port is already this far below the
 // waterline. Without it every depth reads this much too shallow (a constant bias of ~1.8 cm).
-// Runtime: CASCADE_SET port_depth_at_zero_m (with float_length_m and port_below_top_m, the float's
+// Runtime: CASCADE_SET port_zero_m (with float_length_m and port_top_m, the port below the top; the float's
 // geometry as the team measured it).
 inline constexpr double TOP_FREEBOARD_AT_ZERO_M = 0.002;
 inline constexpr double PORT_DEPTH_AT_ZERO_M = FLOAT_TOP_TO_SENSOR_M - TOP_FREEBOARD_AT_ZERO_M;

@@ -106,3 +106,15 @@ TEST(CascadeController, EveryParameterIsListedByName) {
 }
 
 }  // namespace
+
+namespace {
+
+// CASCADE_SET carries the name in a 15-character text slot: a longer name could never be set.
+TEST(CascadeController, EveryParameterNameFitsTheCascadeSetCommand) {
+  std::size_t count = 0;
+  const fs::control::CascadeParamSpec* specs = fs::control::cascadeParamSpecs(count);
+  ASSERT_GT(count, 0u);
+  for (std::size_t i = 0; i < count; ++i) EXPECT_LE(std::strlen(specs[i].name), 15u) << specs[i].name;
+}
+
+}  // namespace

@@ -24,7 +24,7 @@ float CascadeController::jerkScale() const {
   const float rate = p.kb_mps2 / p.stroke_s;
   const float ref = p.kb_ref_mps2 / p.stroke_ref_s;
   const float f = std::cbrt(rate / ref);
-  return clampf(f, p.jerk_scale_min, 1.0f);
+  return clampf(f, p.jerk_scale_min, p.jerk_scale_max);
 }
 
 void CascadeController::applyParams() {

@@ -30,10 +30,11 @@ struct CascadeParams {
   // per second (the default float). A float with less authority or a slower stroke cannot brake as
   // hard or as soon: a manoeuvre of a given size takes a time ~ (that rate)^(-1/3), so cruise speed,
   // braking rate and velocity gain all scale by f = cbrt((kb / stroke) / (kb_ref / stroke_ref)),
-  // limited to [jerk_scale_min, 1]. Without it such floats fall into a ~40 s limit cycle on the ascent.
+  // limited to [jerk_scale_min, jerk_scale_max]. Without it such floats fall into a ~40 s limit cycle on the ascent.
   float stroke_ref_s = 15.7f;
   float kb_ref_mps2 = 0.070f;
   float jerk_scale_min = 0.4f;
+  float jerk_scale_max = 1.0f;
   float u_min = 0.0f;
   float u_max = 1.0f;
   // The inner loop asks for at most this much lighter than neutral. Flying a float that is still
@@ -58,8 +59,8 @@ struct CascadeParams {
   // hull length top to bottom, Bar02 port below the top (negative: above), and the port's depth
   // below the waterline while the surface zero is taken (config.h PORT_DEPTH_AT_ZERO_M).
   float float_length_m = static_cast<float>(config::FLOAT_LENGTH_M);
-  float port_below_top_m = static_cast<float>(config::FLOAT_TOP_TO_SENSOR_M);
-  float port_depth_at_zero_m = static_cast<float>(config::PORT_DEPTH_AT_ZERO_M);
+  float port_top_m = static_cast<float>(config::FLOAT_TOP_TO_SENSOR_M);
+  float port_zero_m = static_cast<float>(config::PORT_DEPTH_AT_ZERO_M);
   // Mission acceleration of the stepper, steps/s^2 (the speed follows stroke_s).
   float accel_steps_s2 = static_cast<float>(config::MOTOR_ACCEL);
 };
