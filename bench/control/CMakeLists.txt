@@ -12,4 +12,12 @@ if(TARGET float_sim_world)
   add_test(NAME control_bench.slice
     COMMAND control_bench --floats 4 --seed 7 --controllers cascade --min-pass 1.0
             --out ${CMAKE_BINARY_DIR}/bench-slice/control.json)
+
+  # Corner floats (smallest/largest authority, inertia and drag; slowest stroke) under ctest.
+  find_package(GTest REQUIRED)
+  add_executable(control_corners_test corners_test.cpp population.cpp)
+  target_include_directories(control_corners_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(control_corners_test PRIVATE float_sim_world GTest::gtest GTest::gtest_main)
+  include(GoogleTest)
+  gtest_discover_tests(control_corners_test DISCOVERY_TIMEOUT 30 TEST_PREFIX "control.")
 endif()

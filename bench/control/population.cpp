@@ -27,58 +27,79 @@ std::string setLine(const char* name, double value) {
 FloatCase drawFloat(uint32_t seed, uint32_t index) {
   std::mt19937_64 rng((static_cast<uint64_t>(seed) << 32) ^ (index * 0x9E3779B97F4A7C15ull) ^ 0x5EEDull);
   auto uni = [&rng](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
-  FloatCase f;
-  f.index = index;
-  fs::sim::SimParams& p = f.scenario.sim;
-  p.seed = (static_cast<uint64_t>(seed) << 20) + index + 1;
-  f.scenario.name = "bench_float_" + std::to_string(index);
-
+  FloatTruth t;
+  t.seed = (static_cast<uint64_t>(seed) << 20) + index + 1;
   // Hull: diameter, length and displaced volume (the hull is not a perfect cylinder: 80-100 % of it).
-  double d = 0.1, l = 0.6, v = 4.7e-3;
   for (int tries = 0; tries < 1000; ++tries) {
-    d = uni(0.09, 0.15);
-    v = uni(3.0e-3, 9.0e-3);
-    l = v / (uni(0.80, 1.00) * kPi * d * d / 4.0);
-    if (l >= 0.45 && l <= 1.0) break;
+    t.diameter_m = uni(0.09, 0.15);
+    t.volume_m3 = uni(3.0e-3, 9.0e-3);
+    t.length_m = t.volume_m3 / (uni(0.80, 1.00) * kPi * t.diameter_m * t.diameter_m / 4.0);
+    if (t.length_m >= 0.45 && t.length_m <= 1.0) break;
   }
+  t.cd = uni(0.8, 1.2);
+  t.linear_drag = uni(0.0, 0.3) * (t.diameter_m / 0.125) * (t.diameter_m / 0.125);
+  t.ca = uni(0.05, 0.25);
+  t.current_sigma = uni(0.0, 0.01);
+  t.syringe_m3 = uni(38.9e-6, 67.0e-6);  // 2 x 60 mL ... 2 x 100 mL
+  t.air_m3 = uni(0.0, 15.0e-6);
+  t.compression = -uni(0.05e-6, 1.0e-6);
+  t.water_c = uni(20.0, 30.0);
+  t.thermal_m3 = uni(-3.0e-6, 3.0e-6);
+  t.thermal_tau_s = uni(60.0, 300.0);
+  t.pool_m = uni(3.2, 5.0);
+  t.ice_m = uni(0.0, 0.10);
+  t.speed_hz = uni(940.0, 2940.0);
+  t.accel = uni(2000.0, 20000.0);
+  t.miss = uni(0.0, 0.01);
+  t.rate_hz = uni(10.0, 29.0);
+  t.latency_s = uni(0.03, 0.10);
+  t.noise_mbar = uni(0.016, 0.25);
+  t.port_top_m = uni(-0.01, 0.02);
+  t.freeboard_m = config::TOP_FREEBOARD_AT_ZERO_M + uni(-0.003, 0.003);
+  t.neutral_u = uni(0.40, 0.60);
+  FloatCase f = makeFloat(t);
+  f.index = index;
+  f.scenario.name = "bench_float_" + std::to_string(index);
+  return f;
+}
+
+FloatCase makeFloat(const FloatTruth& t) {
+  FloatCase f;
+  fs::sim::SimParams& p = f.scenario.sim;
+  p.seed = t.seed;
+  const double d = t.diameter_m, l = t.length_m, v = t.volume_m3;
   p.hull.diameter_m = d;
   p.hull.length_m = l;
   p.hull.volume_full_m3 = v;
-  p.hydro.drag_coefficient = uni(0.8, 1.2);
-  p.hydro.linear_drag_n_s_per_m = uni(0.0, 0.3) * (d / 0.125) * (d / 0.125);
-  p.hydro.added_mass_coefficient = uni(0.05, 0.25);
-  p.hydro.current_sigma_m_s = uni(0.0, 0.01);
+  p.hydro.drag_coefficient = t.cd;
+  p.hydro.linear_drag_n_s_per_m = t.linear_drag;
+  p.hydro.added_mass_coefficient = t.ca;
+  p.hydro.current_sigma_m_s = t.current_sigma;
   p.hydro.current_tau_s = 5.0;
-  p.actuator.syringe_volume_m3 = uni(38.9e-6, 67.0e-6);  // 2 x 60 mL ... 2 x 100 mL
-  p.hull.air_volume_m3 = uni(0.0, 15.0e-6);
-  p.hull.compression_m3_per_m = -uni(0.05e-6, 1.0e-6);
-  p.water.temperature_c = uni(20.0, 30.0);
-  p.water.reference_temperature_c = p.water.temperature_c;  // drift only from the hull/water difference
+  p.actuator.syringe_volume_m3 = t.syringe_m3;
+  p.hull.air_volume_m3 = t.air_m3;
+  p.hull.compression_m3_per_m = t.compression;
+  p.water.temperature_c = t.water_c;
+  p.water.reference_temperature_c = t.water_c;  // drift only from the hull/water difference
   // Thermal drift of the neutral point: the hull starts off the water temperature (air vs water).
-  const double thermal_m3 = uni(-3.0e-6, 3.0e-6);
-  p.hull.thermal_tau_s = uni(60.0, 300.0);
-  p.hull.initial_temperature_c =
-      p.water.temperature_c - thermal_m3 / (p.hull.thermal_alpha_per_k * p.hull.volume_full_m3);
-  p.pool.depth_m = uni(3.2, 5.0);
-  p.pool.ice_depth_m = uni(0.0, 0.10);
+  p.hull.thermal_tau_s = t.thermal_tau_s;
+  p.hull.initial_temperature_c = t.water_c - t.thermal_m3 / (p.hull.thermal_alpha_per_k * v);
+  p.pool.depth_m = t.pool_m;
+  p.pool.ice_depth_m = t.ice_m;
   // The firmware commands its stepper's speed (stroke_s) and acceleration; the motor pulls out
   // above 2940 steps/s and misses steps near it.
-  const double speed_hz = uni(940.0, 2940.0);
-  const double accel = uni(2000.0, 20000.0);
-  p.actuator.miss_probability = uni(0.0, 0.01);
-  p.pressure.rate_hz = uni(10.0, 29.0);
-  p.pressure.latency_s = uni(0.03, 0.10);
-  p.pressure.noise_mbar = uni(0.016, 0.25);
-  p.pressure.port_below_top_m = uni(-0.01, 0.02);
+  p.actuator.miss_probability = t.miss;
+  p.pressure.rate_hz = t.rate_hz;
+  p.pressure.latency_s = t.latency_s;
+  p.pressure.noise_mbar = t.noise_mbar;
+  p.pressure.port_below_top_m = t.port_top_m;
   // Zeroing residual: the float's freeboard while the zero is taken differs from the 2 mm the
-  // firmware assumes by +- 3 mm (+- 0.3 mbar).
-  const double freeboard = config::TOP_FREEBOARD_AT_ZERO_M + uni(-0.003, 0.003);
-  p.pool.initial_top_depth_m = -freeboard;
+  // firmware assumes (+- 3 mm = +- 0.3 mbar in the population).
+  p.pool.initial_top_depth_m = -t.freeboard_m;
   // Mass trim: neutral at u_n with the top at 1.5 m, at GO (hull still at its initial temperature).
-  const double neutral_u = uni(0.40, 0.60);
   {
     const fs::sim::Plant probe(p, fs::sim::Rng(p.seed, 1));
-    p.hull.mass_kg -= probe.netDownForceN(1.5, neutral_u) / config::GRAVITY;
+    p.hull.mass_kg -= probe.netDownForceN(1.5, t.neutral_u) / config::GRAVITY;
   }
   const double rho = p.waterDensity();
   const double m_total = p.hull.mass_kg + p.hydro.added_mass_coefficient * rho * v;
@@ -88,7 +109,7 @@ FloatCase drawFloat(uint32_t seed, uint32_t index) {
              {"hull_length_m", l},
              {"hull_volume_l", v * 1e3},
              {"dry_mass_kg", p.hull.mass_kg},
-             {"neutral_u_at_1_5m", neutral_u},
+             {"neutral_u_at_1_5m", t.neutral_u},
              {"drag_coefficient", p.hydro.drag_coefficient},
              {"linear_drag_n_s_per_m", p.hydro.linear_drag_n_s_per_m},
              {"added_mass_coefficient", p.hydro.added_mass_coefficient},
@@ -97,20 +118,20 @@ FloatCase drawFloat(uint32_t seed, uint32_t index) {
              {"true_drag_per_m", drag_true},
              {"trapped_air_ml", p.hull.air_volume_m3 * 1e6},
              {"hull_compression_ml_per_m", p.hull.compression_m3_per_m * 1e6},
-             {"thermal_drift_ml", thermal_m3 * 1e6},
+             {"thermal_drift_ml", t.thermal_m3 * 1e6},
              {"thermal_tau_s", p.hull.thermal_tau_s},
              {"water_temperature_c", p.water.temperature_c},
              {"water_density_kg_m3", rho},
              {"current_sigma_m_s", p.hydro.current_sigma_m_s},
              {"pool_depth_m", p.pool.depth_m},
              {"ice_depth_m", p.pool.ice_depth_m},
-             {"stepper_speed_hz", speed_hz},
-             {"stepper_accel_steps_s2", accel},
+             {"stepper_speed_hz", t.speed_hz},
+             {"stepper_accel_steps_s2", t.accel},
              {"missed_step_probability", p.actuator.miss_probability},
              {"sensor_rate_hz", p.pressure.rate_hz},
              {"sensor_latency_s", p.pressure.latency_s},
              {"sensor_noise_mbar", p.pressure.noise_mbar},
-             {"zero_freeboard_m", freeboard},
+             {"zero_freeboard_m", t.freeboard_m},
              {"port_below_top_m", p.pressure.port_below_top_m},
              {"firmware_density_kg_m3", config::WATER_DENSITY_FRESH}};
 
@@ -123,8 +144,8 @@ FloatCase drawFloat(uint32_t seed, uint32_t index) {
   f.config = {setLine("float_length_m", l),
               setLine("port_top_m", p.pressure.port_below_top_m),
               setLine("port_zero_m", p.pressure.port_below_top_m - config::TOP_FREEBOARD_AT_ZERO_M),
-              setLine("stroke_s", config::MOTOR_MAX_STEPS / speed_hz),
-              setLine("accel_steps_s2", accel),
+              setLine("stroke_s", config::MOTOR_MAX_STEPS / t.speed_hz),
+              setLine("accel_steps_s2", t.accel),
               setLine("kb_mps2", kb),
               setLine("drag_per_m", drag)};
   return f;

@@ -26,6 +26,21 @@ struct FloatCase {
   std::vector<std::string> config;  // CASCADE_SET lines of the team's configuration
 };
 
+// A float's truth before float-sim parameters are derived (defaults: float-sim's default float, with
+// the stepper at the firmware's default speed).
+struct FloatTruth {
+  uint64_t seed = 1;
+  double diameter_m = 0.10, length_m = 0.60, volume_m3 = 4.70e-3;
+  double cd = 0.9, linear_drag = 0.0, ca = 0.15, current_sigma = 0.0;
+  double syringe_m3 = 38.9e-6, air_m3 = 2e-6, compression = -0.3e-6;
+  double water_c = 25.0, thermal_m3 = 0.0, thermal_tau_s = 120.0;
+  double pool_m = 4.0, ice_m = 0.0;
+  double speed_hz = 1496.0, accel = 6000.0, miss = 0.0;
+  double rate_hz = 20.0, latency_s = 0.04, noise_mbar = 0.15, port_top_m = 0.02;
+  double freeboard_m = 0.002, neutral_u = 0.5;
+};
+FloatCase makeFloat(const FloatTruth& truth);
+
 // Float `index` of the population with seed `seed` (index 0 of seed 1 is not special: see nominal).
 FloatCase drawFloat(uint32_t seed, uint32_t index);
 // float-sim's default scenario as `float-sim run --go` flies it (no setup commands).

@@ -65,3 +65,32 @@ TEST(EstimatorConvergence, TracksAThermalDriftOfThreeMillilitres) {
 }
 
 }  // namespace
+
+namespace {
+
+// The team's authority figure comes from nominal geometry: 30 % off either way, the neutral point
+// still converges and the hold is still on target (no per-float retuning).
+TEST(EstimatorConvergence, LearnsTheNeutralPointWithTheAuthorityThirtyPercentWrong) {
+  for (const double truth_over_model : {0.7, 1.4}) {
+    fs::test::PlantParams p;
+    p.seed = 9;
+    p.kb_scale = truth_over_model;  // the float's real authority per stroke vs the configured kb
+    p.neutral_u = 0.56;
+    fs::test::ControlPlant plant(p, 1.5);
+    fs::control::CascadeParams params;
+    params.neutral_initial = 0.45f;  // 4 mL wrong as well
+    fs::control::CascadeController c(params);
+    const float target = 1.5f + static_cast<float>(fs::config::FLOAT_LENGTH_M);
+    plant.warmUpSensor();
+    c.reset(fs::test::firmwareInput(plant, target));
+    double worst_late = 0.0;
+    while (plant.time() < 150.0) {
+      fs::test::controlTick(plant, c, target);
+      if (plant.time() > 90.0) worst_late = std::fmax(worst_late, std::fabs(plant.bottomDepth() - target));
+    }
+    EXPECT_NEAR(c.estimator().neutral(), plant.neutralU(plant.topDepth()), 0.01) << "kb x" << truth_over_model;
+    EXPECT_LT(worst_late, 0.03) << "kb x" << truth_over_model;
+  }
+}
+
+}  // namespace

@@ -34,7 +34,7 @@ struct CascadeParams {
   float stroke_ref_s = 15.7f;
   float kb_ref_mps2 = 0.070f;
   float jerk_scale_min = 0.4f;
-  float jerk_scale_max = 1.0f;
+  float jerk_scale_max = 1.15f;
   float u_min = 0.0f;
   float u_max = 1.0f;
   // The inner loop asks for at most this much lighter than neutral. Flying a float that is still
