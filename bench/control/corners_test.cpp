@@ -47,8 +47,10 @@ void flyCorner(const char* name, const FloatTruth& t) {
   f.scenario.sim.seed = 11;
   f.scenario.run.setup = setupFor(f, "cascade");
   const fs::sim::MissionResult r = fs::sim::runMission(f.scenario, fs::sim::MissionOptions{});
-  for (const std::string& reply : r.setup_replies) EXPECT_EQ(reply.find("-> ERR"), std::string::npos) << reply;
-  for (const fs::sim::RequirementResult& q : r.requirements) EXPECT_TRUE(q.pass) << name << ": " << q.name << ": " << q.detail;
+  for (const std::string& reply : r.setup_replies)
+    EXPECT_EQ(reply.find("-> ERR"), std::string::npos) << reply;
+  for (const fs::sim::RequirementResult& q : r.requirements)
+    EXPECT_TRUE(q.pass) << name << ": " << q.name << ": " << q.detail;
   ASSERT_EQ(r.packet_holds.size(), 4u) << name;
   for (const fs::sim::PacketHold& h : r.packet_holds) {
     EXPECT_LT(h.rms_m, 0.04) << name << " profile " << h.profile << (h.deep ? " deep" : " shallow");

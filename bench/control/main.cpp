@@ -45,7 +45,7 @@ struct FloatResult {
 };
 
 FloatResult fly(const fs::bench::FloatCase& f, const std::string& controller, bool nominal,
-               const std::vector<std::string>& extra) {
+                const std::vector<std::string>& extra) {
   fs::sim::Scenario sc = f.scenario;
   if (!nominal) sc.run.setup = fs::bench::setupFor(f, controller);
   sc.run.setup.insert(sc.run.setup.end(), extra.begin(), extra.end());
@@ -155,11 +155,11 @@ void printTable(const std::vector<Summary>& rows) {
               "breaches", "holdRMS_m", "holdMax_m", "median_s", "p95_s", "travel_mm", "bias_mm");
   for (const Summary& s : rows) {
     std::printf("%-10s %6zu %6.1f%% %5d %8d %10s %10s %9s %9s %10.0f %+11.2f\n", s.name.c_str(),
-                s.results.size(), 100.0 * s.passRate(), s.sum(&FloatResult::ice), s.sum(&FloatResult::breaches),
-                cell(s.worst(&FloatResult::worst_rms), "%.4f").c_str(),
+                s.results.size(), 100.0 * s.passRate(), s.sum(&FloatResult::ice),
+                s.sum(&FloatResult::breaches), cell(s.worst(&FloatResult::worst_rms), "%.4f").c_str(),
                 cell(s.worst(&FloatResult::worst_max), "%.4f").c_str(),
-                cell(percentile(s.times(), 0.5), "%.1f").c_str(), cell(percentile(s.times(), 0.95), "%.1f").c_str(),
-                s.travel(), 1000.0 * s.bias(false));
+                cell(percentile(s.times(), 0.5), "%.1f").c_str(),
+                cell(percentile(s.times(), 0.95), "%.1f").c_str(), s.travel(), 1000.0 * s.bias(false));
   }
 }
 
@@ -172,10 +172,11 @@ void ensureParentDir(const std::string& path) {
 }
 
 int usage(const char* argv0, const std::string& why) {
-  std::fprintf(stderr,
-               "control_bench: %s\nusage: %s [--floats N>=1] [--seed S] [--jobs J>=1] [--out PATH]\n"
-               "       [--controllers cascade,pid] [--min-pass RATE 0..1] [--set NAME=VALUE]... [--report-float I]\n",
-               why.c_str(), argv0);
+  std::fprintf(
+      stderr,
+      "control_bench: %s\nusage: %s [--floats N>=1] [--seed S] [--jobs J>=1] [--out PATH]\n"
+      "       [--controllers cascade,pid] [--min-pass RATE 0..1] [--set NAME=VALUE]... [--report-float I]\n",
+      why.c_str(), argv0);
   return 2;
 }
 
@@ -234,14 +235,16 @@ int main(int argc, char** argv) {
     sc.run.setup = fs::bench::setupFor(f, controllers.front());
     sc.run.setup.insert(sc.run.setup.end(), extra.begin(), extra.end());
     const fs::sim::MissionResult r = fs::sim::runMission(sc, fs::sim::MissionOptions{});
-    const std::string base = out.substr(0, out.find_last_of('/') + 1) + "float_" + std::to_string(report_float);
+    const std::string base =
+        out.substr(0, out.find_last_of('/') + 1) + "float_" + std::to_string(report_float);
     ensureParentDir(base);
     std::string err;
     if (FILE* rep = std::fopen((base + "_report.json").c_str(), "w")) {
       std::fputs(fs::sim::reportJson(r, false).c_str(), rep);
       std::fclose(rep);
     }
-    if (!fs::sim::writeTruthCsv(r, base + "_truth.csv", err)) std::fprintf(stderr, "control_bench: %s\n", err.c_str());
+    if (!fs::sim::writeTruthCsv(r, base + "_truth.csv", err))
+      std::fprintf(stderr, "control_bench: %s\n", err.c_str());
     std::printf("float %d (%s): %s; wrote %s_report.json and %s_truth.csv\n", report_float,
                 controllers.front().c_str(), r.pass ? "PASS" : "FAIL", base.c_str(), base.c_str());
     return r.pass ? 0 : 1;
@@ -255,8 +258,9 @@ int main(int argc, char** argv) {
   for (const std::string& c : controllers) {
     Summary s;
     s.name = c == "cascade" ? "cascade" : "pid_seed";
-    s.description = c == "cascade" ? "EKF + tanh guidance + model-inverting inner loop + ice supervisor"
-                                   : "firmware PID, seed defaults Kp 0.17 Ki 0 Kd 0.13 aD 0.25 uNeutral 0.011";
+    s.description = c == "cascade"
+                        ? "EKF + tanh guidance + model-inverting inner loop + ice supervisor"
+                        : "firmware PID, seed defaults Kp 0.17 Ki 0 Kd 0.13 aD 0.25 uNeutral 0.011";
     s.results.resize(cases.size());
     rows.push_back(s);
   }
@@ -307,13 +311,14 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::printf("== %d floats drawn from physics.md section 3 (seed %u), flown in float-sim's world ==\n", floats,
-              seed);
+  std::printf("== %d floats drawn from physics.md section 3 (seed %u), flown in float-sim's world ==\n",
+              floats, seed);
   printTable(rows);
   std::printf("\nnominal float (float-sim's default scenario, as `float-sim run --go`):\n");
   printTable(nominal_rows);
   std::printf("\npopulation (min .. max):\n");
-  for (const auto& [name, mm] : ranges) std::printf("  %-26s %10.4g .. %-10.4g\n", name.c_str(), mm.first, mm.second);
+  for (const auto& [name, mm] : ranges)
+    std::printf("  %-26s %10.4g .. %-10.4g\n", name.c_str(), mm.first, mm.second);
   for (const Summary& s : rows) {
     std::map<std::string, int> reasons;
     for (const FloatResult& r : s.results)
@@ -332,25 +337,27 @@ int main(int argc, char** argv) {
     return 1;
   }
   auto writeRow = [json](const Summary& s, const char* indent, bool last) {
-    std::fprintf(json,
-                 "%s\"%s\": {\"floats\": %zu, \"pass_rate\": %.4f, \"ice_contacts\": %d, \"surface_breaches\": %d, "
-                 "\"hold_rms_m\": %s, \"hold_max_m\": %s, \"mission_time_median_s\": %s, "
-                 "\"mission_time_p95_s\": %s, \"piston_travel_mm\": %.1f, \"depth_bias_m\": %.5f, "
-                 "\"depth_bias_max_abs_m\": %.5f, \"description\": \"%s\"}%s\n",
-                 indent, s.name.c_str(), s.results.size(), s.passRate(), s.sum(&FloatResult::ice),
-                 s.sum(&FloatResult::breaches), num(s.worst(&FloatResult::worst_rms), "%.5f").c_str(),
-                 num(s.worst(&FloatResult::worst_max), "%.5f").c_str(), num(percentile(s.times(), 0.5), "%.1f").c_str(),
-                 num(percentile(s.times(), 0.95), "%.1f").c_str(), s.travel(), s.bias(false), s.bias(true),
-                 s.description.c_str(), last ? "" : ",");
+    std::fprintf(
+        json,
+        "%s\"%s\": {\"floats\": %zu, \"pass_rate\": %.4f, \"ice_contacts\": %d, \"surface_breaches\": %d, "
+        "\"hold_rms_m\": %s, \"hold_max_m\": %s, \"mission_time_median_s\": %s, "
+        "\"mission_time_p95_s\": %s, \"piston_travel_mm\": %.1f, \"depth_bias_m\": %.5f, "
+        "\"depth_bias_max_abs_m\": %.5f, \"description\": \"%s\"}%s\n",
+        indent, s.name.c_str(), s.results.size(), s.passRate(), s.sum(&FloatResult::ice),
+        s.sum(&FloatResult::breaches), num(s.worst(&FloatResult::worst_rms), "%.5f").c_str(),
+        num(s.worst(&FloatResult::worst_max), "%.5f").c_str(),
+        num(percentile(s.times(), 0.5), "%.1f").c_str(), num(percentile(s.times(), 0.95), "%.1f").c_str(),
+        s.travel(), s.bias(false), s.bias(true), s.description.c_str(), last ? "" : ",");
   };
   std::fprintf(json, "{\n  \"bench\": \"control\",\n  \"floats\": %d,\n  \"seed\": %u,\n", floats, seed);
-  std::fprintf(json,
-               "  \"model\": \"float-sim world: FloatApp + sequencer + motion, BridgeApp, radio, virtual station; "
-               "verdict on hold packets, reported and true depth\",\n");
+  std::fprintf(
+      json,
+      "  \"model\": \"float-sim world: FloatApp + sequencer + motion, BridgeApp, radio, virtual station; "
+      "verdict on hold packets, reported and true depth\",\n");
   std::fprintf(json, "  \"population\": {");
   for (size_t i = 0; i < ranges.size(); ++i)
-    std::fprintf(json, "%s\"%s\": [%.6g, %.6g]", i ? ", " : "", ranges[i].first.c_str(), ranges[i].second.first,
-                 ranges[i].second.second);
+    std::fprintf(json, "%s\"%s\": [%.6g, %.6g]", i ? ", " : "", ranges[i].first.c_str(),
+                 ranges[i].second.first, ranges[i].second.second);
   std::fprintf(json, "},\n  \"controllers\": {\n");
   for (size_t i = 0; i < rows.size(); ++i) writeRow(rows[i], "    ", i + 1 == rows.size());
   std::fprintf(json, "  },\n  \"nominal\": {\n");
@@ -371,7 +378,8 @@ int main(int argc, char** argv) {
       for (size_t k = 0; k < s.results.size(); ++k) {
         const FloatResult& r = s.results[k];
         std::fprintf(csv, "%zu,%s,%d,%d,%d,%.5f,%.5f,%.1f,%.5f", k, s.name.c_str(), r.pass ? 1 : 0, r.ice,
-                     r.breaches, r.worst_rms, r.worst_max, std::isinf(r.mission_s) ? -1.0 : r.mission_s, r.bias_m);
+                     r.breaches, r.worst_rms, r.worst_max, std::isinf(r.mission_s) ? -1.0 : r.mission_s,
+                     r.bias_m);
         for (const fs::bench::Drawn& d : cases[k].drawn) std::fprintf(csv, ",%.6g", d.value);
         std::string why = r.failed;
         std::replace(why.begin(), why.end(), ',', ';');
@@ -383,8 +391,8 @@ int main(int argc, char** argv) {
   }
 
   if (min_pass >= 0.0 && !rows.empty() && rows.front().passRate() < min_pass) {
-    std::fprintf(stderr, "control_bench: %s pass rate %.3f below --min-pass %.3f\n", rows.front().name.c_str(),
-                 rows.front().passRate(), min_pass);
+    std::fprintf(stderr, "control_bench: %s pass rate %.3f below --min-pass %.3f\n",
+                 rows.front().name.c_str(), rows.front().passRate(), min_pass);
     return 1;
   }
   return 0;

@@ -21,8 +21,8 @@ TEST(EstimatorConvergence, LearnsTheNeutralPointFromAWrongGuessWithinOneMinute) 
   PlantParams p;
   p.seed = 7;
   p.air0_m3 = 5e-6;
-  p.neutral_u = 0.62;  // float needs 62 % of the stroke to be neutral
-  ControlPlant plant(p, 1.5);                  // already under water, at rest, syringe empty
+  p.neutral_u = 0.62;          // float needs 62 % of the stroke to be neutral
+  ControlPlant plant(p, 1.5);  // already under water, at rest, syringe empty
   CascadeParams params;
   params.neutral_initial = 0.35f;  // 10 mL wrong
   CascadeController c(params);
@@ -88,7 +88,8 @@ TEST(EstimatorConvergence, LearnsTheNeutralPointWithTheAuthorityThirtyPercentWro
       fs::test::controlTick(plant, c, target);
       if (plant.time() > 90.0) worst_late = std::fmax(worst_late, std::fabs(plant.bottomDepth() - target));
     }
-    EXPECT_NEAR(c.estimator().neutral(), plant.neutralU(plant.topDepth()), 0.01) << "kb x" << truth_over_model;
+    EXPECT_NEAR(c.estimator().neutral(), plant.neutralU(plant.topDepth()), 0.01)
+        << "kb x" << truth_over_model;
     EXPECT_LT(worst_late, 0.03) << "kb x" << truth_over_model;
   }
 }

@@ -28,8 +28,8 @@ fs::sim::SimParams simParamsFor(const PlantParams& p) {
   }
   if (p.kb_scale != 1.0) {  // less inertia, same buoyancy: dry mass kept, added mass absorbs it
     const double rho = s.waterDensity();
-    const double total = (s.hull.mass_kg + s.hydro.added_mass_coefficient * rho * s.hull.volume_full_m3) /
-                         p.kb_scale;
+    const double total =
+        (s.hull.mass_kg + s.hydro.added_mass_coefficient * rho * s.hull.volume_full_m3) / p.kb_scale;
     s.hydro.added_mass_coefficient = (total - s.hull.mass_kg) / (rho * s.hull.volume_full_m3);
   }
   return s;

@@ -64,8 +64,8 @@ TEST(PacketJudge, FailsWhenTheTrueDepthLeavesTheBandDuringThePacketsWhileTheRepo
 
 TEST(PacketJudge, FailsWhenTheTrueDepthLeavesTheBandOnlyBetweenPackets) {
   // Out of band for 2 s between the 3rd and the 4th packet; every packet instant is in band.
-  const Hold h = deepHold([](double t) { return (t > 111.5 && t < 113.5) ? 2.9 : 2.5; },
-                          [](double) { return 2.5; });
+  const Hold h =
+      deepHold([](double t) { return (t > 111.5 && t < 113.5) ? 2.9 : 2.5; }, [](double) { return 2.5; });
   const PacketHold r = judgeHoldPackets(h.records, h.trace, 1, true, JudgeRules{});
   EXPECT_FALSE(r.pass);
   EXPECT_EQ(r.failed, "true_out_of_band_between_packets");
@@ -73,8 +73,8 @@ TEST(PacketJudge, FailsWhenTheTrueDepthLeavesTheBandOnlyBetweenPackets) {
 
 TEST(PacketJudge, FailsPacketsThatAreNotFiveSecondsApartOrReportedOutOfBand) {
   const auto on_target = [](double) { return 2.5; };
-  EXPECT_EQ(judgeHoldPackets(deepHold(on_target, on_target, 4.0).records, deepHold(on_target, on_target, 4.0).trace,
-                             1, true, JudgeRules{})
+  EXPECT_EQ(judgeHoldPackets(deepHold(on_target, on_target, 4.0).records,
+                             deepHold(on_target, on_target, 4.0).trace, 1, true, JudgeRules{})
                 .failed,
             "spacing");
   const Hold out = deepHold(on_target, [](double t) { return t > 110.0 ? 2.85 : 2.5; });

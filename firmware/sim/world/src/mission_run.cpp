@@ -131,7 +131,8 @@ void judgeRequirements(MissionResult& r, const JudgeRules& rules, double ice_cle
     double end = -1.0;
     for (const bool deep : {true, false}) {
       PacketHold h = judgeHoldPackets(r.reported, r.trace, k, deep, rules);
-      const bool reported_ok = h.failed != "no_packets" && h.failed != "spacing" && h.failed != "reported_out_of_band";
+      const bool reported_ok =
+          h.failed != "no_packets" && h.failed != "spacing" && h.failed != "reported_out_of_band";
       char detail[240];
       std::snprintf(detail, sizeof detail,
                     "%s: 7 judge packets 5 s apart, %s %.2f +- %.2f m on reported and true depth: %s%s",
@@ -140,7 +141,8 @@ void judgeRequirements(MissionResult& r, const JudgeRules& rules, double ice_cle
                     h.pass ? "pass" : "FAIL, ", h.pass ? "" : checkText(h.failed));
       add(pre + (deep ? "deep_hold" : "shallow_hold"), h.pass, detail);
       add(pre + (deep ? "records_show_deep_hold" : "records_show_shallow_hold"), reported_ok,
-          reported_ok ? "7 downloaded judge packets 5 s apart in band (reported depth)" : checkText(h.failed));
+          reported_ok ? "7 downloaded judge packets 5 s apart in band (reported depth)"
+                      : checkText(h.failed));
       if (h.pass) {
         bias_sum += h.bias_m * h.packets;
         bias_n += h.packets;
@@ -178,7 +180,8 @@ void judgeRequirements(MissionResult& r, const JudgeRules& rules, double ice_cle
     profile_start = end >= 0.0 ? end : to;
   }
   r.depth_bias_m = bias_n ? bias_sum / bias_n : 0.0;
-  if (r.holds_done_s >= 0.0 && r.go_accepted_s >= 0.0) r.hold_mission_time_s = r.holds_done_s - r.go_accepted_s;
+  if (r.holds_done_s >= 0.0 && r.go_accepted_s >= 0.0)
+    r.hold_mission_time_s = r.holds_done_s - r.go_accepted_s;
   add("profiles_completed", complete >= rules.profiles,
       std::to_string(complete) + " of " + std::to_string(rules.profiles) +
           " profiles with both holds (packets checked on ground truth)");

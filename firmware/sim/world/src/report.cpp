@@ -106,22 +106,24 @@ std::string reportJson(const MissionResult& r, bool timing) {
   j["truth_holds"] = holds;
   json packet_holds = json::array();
   for (const PacketHold& h : r.packet_holds)
-    packet_holds.push_back({{"profile", h.profile},
-                            {"kind", h.deep ? "deep" : "shallow"},
-                            {"reference", h.deep ? "bottom" : "top"},
-                            {"target_m", h.deep ? config::DEEP_TARGET_BOTTOM_M : config::SHALLOW_TARGET_TOP_M},
-                            {"pass", h.pass},
-                            {"failed", h.failed.empty() ? json(nullptr) : json(h.failed)},
-                            {"packets", h.packets},
-                            {"start_s", round6(h.first_s)},
-                            {"end_s", round6(h.last_s)},
-                            {"mean_err_m", round6(h.mean_m)},
-                            {"rms_err_m", round6(h.rms_m)},
-                            {"max_err_m", round6(h.max_m)},
-                            {"depth_bias_m", round6(h.bias_m)},
-                            {"samples", h.samples}});
+    packet_holds.push_back(
+        {{"profile", h.profile},
+         {"kind", h.deep ? "deep" : "shallow"},
+         {"reference", h.deep ? "bottom" : "top"},
+         {"target_m", h.deep ? config::DEEP_TARGET_BOTTOM_M : config::SHALLOW_TARGET_TOP_M},
+         {"pass", h.pass},
+         {"failed", h.failed.empty() ? json(nullptr) : json(h.failed)},
+         {"packets", h.packets},
+         {"start_s", round6(h.first_s)},
+         {"end_s", round6(h.last_s)},
+         {"mean_err_m", round6(h.mean_m)},
+         {"rms_err_m", round6(h.rms_m)},
+         {"max_err_m", round6(h.max_m)},
+         {"depth_bias_m", round6(h.bias_m)},
+         {"samples", h.samples}});
   j["holds"] = packet_holds;
-  j["hold_mission_time_s"] = r.hold_mission_time_s >= 0.0 ? json(round6(r.hold_mission_time_s)) : json(nullptr);
+  j["hold_mission_time_s"] =
+      r.hold_mission_time_s >= 0.0 ? json(round6(r.hold_mission_time_s)) : json(nullptr);
   j["depth_bias_m"] = round6(r.depth_bias_m);
   j["surface_breaches"] = r.surface_breaches;
   j["judged_ice_contacts"] = r.ice_contacts;

@@ -30,7 +30,8 @@ struct CascadeParams {
   // per second (the default float). A float with less authority or a slower stroke cannot brake as
   // hard or as soon: a manoeuvre of a given size takes a time ~ (that rate)^(-1/3), so cruise speed,
   // braking rate and velocity gain all scale by f = cbrt((kb / stroke) / (kb_ref / stroke_ref)),
-  // limited to [jerk_scale_min, jerk_scale_max]. Without it such floats fall into a ~40 s limit cycle on the ascent.
+  // limited to [jerk_scale_min, jerk_scale_max]. Without it such floats fall into a ~40 s limit cycle on the
+  // ascent.
   float stroke_ref_s = 15.7f;
   float kb_ref_mps2 = 0.070f;
   float jerk_scale_min = 0.4f;

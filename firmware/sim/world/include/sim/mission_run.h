@@ -55,13 +55,13 @@ struct MissionResult {
   double mission_start_s = -1.0;  // sim time of the firmware's mission clock zero
   std::string gave_up;
   std::vector<std::string> setup_replies;  // "PARAMS 0.6 0.02 3 -> CHNG_PARMS_RECVD"
-  std::vector<HoldResult> holds;       // truth-only: the first 30 s in band of each leg (diagnostic)
-  std::vector<PacketHold> packet_holds;  // the verdict's holds: the float's packets, checked on truth
-  double holds_done_s = -1.0;            // sim time of the last packet of the last hold
-  double hold_mission_time_s = -1.0;     // GO accepted -> holds_done_s
-  double depth_bias_m = 0.0;             // mean reported - true depth over all hold packets
-  int surface_breaches = 0;              // truth samples runs with the top at or above the waterline
-  int ice_contacts = 0;                  // from the first dive until the last packet of the last hold
+  std::vector<HoldResult> holds;           // truth-only: the first 30 s in band of each leg (diagnostic)
+  std::vector<PacketHold> packet_holds;    // the verdict's holds: the float's packets, checked on truth
+  double holds_done_s = -1.0;              // sim time of the last packet of the last hold
+  double hold_mission_time_s = -1.0;       // GO accepted -> holds_done_s
+  double depth_bias_m = 0.0;               // mean reported - true depth over all hold packets
+  int surface_breaches = 0;                // truth samples runs with the top at or above the waterline
+  int ice_contacts = 0;                    // from the first dive until the last packet of the last hold
   std::vector<ProfileResult> profiles;
   std::vector<ContactEvent> contacts;
   std::vector<FaultRecord> faults;
