@@ -229,20 +229,39 @@ TEST(Sequencer, TargetsUseTheRightReferences) {
   }
 }
 
-TEST(Sequencer, InvalidSamplesNeitherCountNorReset) {
+TEST(Sequencer, InvalidSamplesBetweenPacketsNeitherCountNorReset) {
   Flight r;
-  // In band from t = 5 s with invalid samples every other second during the hold.
+  // In band from t = 5 s with invalid samples between the packet slots (t = 5, 10, ... s).
   r.go(
       [](float t, const Command&) {
         if (t < 5) return 1.0f;
-        if (static_cast<int>(t) % 2 == 1) return NAN;
+        if (std::fmod(t - 5.0f, 5.0f) > 1.0f && std::fmod(t - 5.0f, 5.0f) < 4.0f) return NAN;
         return 2.5f;
       },
       80);
   EXPECT_EQ(r.seq.deepOutcome(1), HoldOutcome::Held);
-  const auto hold = r.sink.judges("hold_2_5m", 1);
-  ASSERT_EQ(hold.size(), 7u);
+  expectHold(r.sink.judges("hold_2_5m", 1), 2.5f, true, 0.33f);
   EXPECT_FALSE(r.sink.hasEvent("hold_2_5m:left_band"));
+  EXPECT_FALSE(r.sink.hasEvent("hold_2_5m:restarted"));
+}
+
+TEST(Sequencer, APacketDueWhileTheDepthIsInvalidRestartsTheHoldSoPacketsStayFiveSecondsApart) {
+  Flight r;
+  // Captured at t = 5 s; the depth is invalid from 14.5 to 16 s, over the packet due at 15 s.
+  r.go(
+      [](float t, const Command&) {
+        if (t < 5) return 1.0f;
+        if (t >= 14.5f && t < 16.0f) return NAN;
+        return 2.5f;
+      },
+      90);
+  EXPECT_EQ(r.seq.deepOutcome(1), HoldOutcome::Held);
+  EXPECT_TRUE(r.sink.hasEvent("hold_2_5m:restarted:depth_gap"));
+  std::vector<Logged> hold = r.sink.judges("hold_2_5m", 1);
+  ASSERT_GE(hold.size(), 7u);
+  hold.erase(hold.begin(), hold.end() - 7);  // the 7 of the restarted hold
+  expectHold(hold, 2.5f, true, 0.33f);
+  EXPECT_GE(hold.front().t, 16.0f);
 }
 
 TEST(Sequencer, PoolPlanHoldsEightSecondsWithFivePackets) {

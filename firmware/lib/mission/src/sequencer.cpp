@@ -108,6 +108,7 @@ void Sequencer::enter(Phase p, uint32_t now_ms) {
   }
   next_judge_ms_ = now_ms;  // a judge row on the phase's (or hold's) first valid sample
   hold_index_ = 0;
+  missed_slot_ = false;
   hold_start_ms_ = now_ms;
 }
 
@@ -223,7 +224,18 @@ Command Sequencer::tick(uint32_t now_ms, const Sample& s, RowSink& sink) {
         next_judge_ms_ = now_ms + plan_.judge_period_ms;
         break;
       }
+      if (!s.valid && reached(now_ms, next_judge_ms_)) missed_slot_ = true;
       if (s.valid && reached(now_ms, next_judge_ms_)) {
+        // A packet due while the depth was not valid (sensor fault) comes late: the judges need 7
+        // packets 5 s apart, so the hold starts again from this packet rather than show the gap.
+        if (hold_index_ > 0 && missed_slot_) {
+          std::snprintf(event_, sizeof event_, "%s:restarted:depth_gap=%.1fs", phaseLabel(phase_),
+                        static_cast<double>(now_ms - next_judge_ms_) / 1000.0);
+          emit(sink, RowKind::Event, now_ms, event_, s, -1);
+          hold_start_ms_ = now_ms;
+          hold_index_ = 0;
+        }
+        missed_slot_ = false;
         emit(sink, RowKind::Judge, now_ms, phaseLabel(phase_), s, hold_index_);
         const bool last = hold_index_ + 1 >= packetsPerHold();
         ++hold_index_;

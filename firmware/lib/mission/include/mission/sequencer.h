@@ -124,6 +124,7 @@ class Sequencer {
   uint32_t hold_start_ms_ = 0;
   uint32_t next_judge_ms_ = 0;
   uint32_t next_sample_ms_ = 0;
+  bool missed_slot_ = false;  // a hold packet fell due while the depth was invalid
   int hold_index_ = 0;
   float best_hold_s_ = 0;
   int judge_rows_ = 0;
