@@ -1,5 +1,6 @@
 #include "population.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -141,13 +142,12 @@ FloatCase makeFloat(const FloatTruth& t) {
   const double m_nominal = config::WATER_DENSITY_FRESH * v_nominal * (1.0 + kNominalCa);
   const double kb = config::WATER_DENSITY_FRESH * config::GRAVITY * p.actuator.syringe_volume_m3 / m_nominal;
   const double drag = 0.5 * config::WATER_DENSITY_FRESH * kNominalCd * kPi * d * d / 4.0 / m_nominal;
-  f.config = {setLine("float_length_m", l),
-              setLine("port_top_m", p.pressure.port_below_top_m),
-              setLine("port_zero_m", p.pressure.port_below_top_m - config::TOP_FREEBOARD_AT_ZERO_M),
-              setLine("stroke_s", config::MOTOR_MAX_STEPS / t.speed_hz),
-              setLine("accel_steps_s2", t.accel),
-              setLine("kb_mps2", kb),
-              setLine("drag_per_m", drag)};
+  f.config = {
+      setLine("float_length_m", l), setLine("port_top_m", p.pressure.port_below_top_m),
+      // A port above the waterline at the zero reads the atmosphere: 0.
+      setLine("port_zero_m", std::max(0.0, p.pressure.port_below_top_m - config::TOP_FREEBOARD_AT_ZERO_M)),
+      setLine("stroke_s", config::MOTOR_MAX_STEPS / t.speed_hz), setLine("accel_steps_s2", t.accel),
+      setLine("kb_mps2", kb), setLine("drag_per_m", drag)};
   return f;
 }
 

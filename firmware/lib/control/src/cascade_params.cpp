@@ -43,7 +43,7 @@ constexpr CascadeParamSpec kSpecs[] = {
     {"guard_stroke", &CascadeParams::guard_stroke_factor, 0.5f, 5.0f},
     {"float_length_m", &CascadeParams::float_length_m, 0.30f, 1.20f},
     {"port_top_m", &CascadeParams::port_top_m, -0.10f, 0.30f},
-    {"port_zero_m", &CascadeParams::port_zero_m, -0.10f, 0.50f},
+    {"port_zero_m", &CascadeParams::port_zero_m, 0.0f, 0.50f},  // out of the water: 0
     {"accel_steps_s2", &CascadeParams::accel_steps_s2, 500.0f, 50000.0f},
 };
 
