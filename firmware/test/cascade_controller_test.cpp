@@ -38,9 +38,9 @@ TEST(CascadeController, CommandChangesNoFasterThanTheStepperStrokes) {
 TEST(CascadeController, InvalidDepthMakesTheFloatSlightlyHeavyNeverEmpty) {
   fs::test::PlantParams p;
   p.seed = 5;
-  fs::test::trimMassForNeutral(p, 0.45, 1.5);
+  p.neutral_u = 0.45;
   fs::test::ControlPlant plant(p, 1.5);
-  plant.step(0.002);  // first pressure sample
+  plant.warmUpSensor();  // first pressure samples
   CascadeController c;
   const float target = 2.1f;
   c.reset(fs::test::firmwareInput(plant, target));
@@ -103,6 +103,18 @@ TEST(CascadeController, EveryParameterIsListedByName) {
     EXPECT_TRUE(v >= specs[i].min && v <= specs[i].max) << specs[i].name << " default out of its own range";
   }
   EXPECT_EQ(fs::control::validateCascadeParams(defaults, err, sizeof err), nullptr);
+}
+
+}  // namespace
+
+namespace {
+
+// CASCADE_SET carries the name in a 15-character text slot: a longer name could never be set.
+TEST(CascadeController, EveryParameterNameFitsTheCascadeSetCommand) {
+  std::size_t count = 0;
+  const fs::control::CascadeParamSpec* specs = fs::control::cascadeParamSpecs(count);
+  ASSERT_GT(count, 0u);
+  for (std::size_t i = 0; i < count; ++i) EXPECT_LE(std::strlen(specs[i].name), 15u) << specs[i].name;
 }
 
 }  // namespace
