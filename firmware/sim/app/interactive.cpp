@@ -27,7 +27,9 @@ void onSignal(int) {
   g_stop = 1;
 }
 
-void installSignals(bool exit_with_parent) {
+// `parent` is the pid that started float-sim, read first thing in main: comparing with it (not with 1)
+// works when the parent is PID 1 itself, as the station is in a container.
+void installSignals(bool exit_with_parent, pid_t parent) {
   struct sigaction sa{};
   sa.sa_handler = onSignal;
   sigemptyset(&sa.sa_mask);
@@ -36,7 +38,7 @@ void installSignals(bool exit_with_parent) {
   std::signal(SIGPIPE, SIG_IGN);
   if (exit_with_parent) {
     prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() == 1) g_stop = 1;  // the parent died before prctl took effect
+    if (getppid() != parent) g_stop = 1;  // the parent died before prctl took effect
   }
 }
 
@@ -83,7 +85,7 @@ void printEvent(const nlohmann::ordered_json& ev) {
 }  // namespace
 
 int runInteractive(const CliOptions& o) {
-  installSignals(o.exit_with_parent);
+  installSignals(o.exit_with_parent, o.parent_pid);
   bool temp_dir = false;
   std::string data_dir = o.data_dir;
   if (data_dir.empty()) {

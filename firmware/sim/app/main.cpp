@@ -1,5 +1,7 @@
 // float-sim entry point: interactive pool session (default), headless mission (`run`), or the
 // protocol table.
+#include <unistd.h>
+
 #include <fstream>
 #include <iostream>
 
@@ -10,9 +12,11 @@
 
 int main(int argc, char** argv) {
   using namespace fs::sim;
+  const pid_t parent = getppid();  // before anything else: the window for a missed parent death
   CliOptions o;
   try {
     o = parseCli(argc, argv);
+    o.parent_pid = parent;
   } catch (const ScenarioError& e) {
     std::cerr << "float-sim: " << e.what() << "\n";
     return 2;
