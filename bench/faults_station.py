@@ -3,7 +3,7 @@ same database, and check that the download resumes and completes with every reco
 
 Real components only: a mission flown by float-sim (headless, into a flash directory), then the
 interactive float-sim on that flash, the station as a subprocess (`python -m float_station.cli serve
---port socket://...`, SQLite on disk). Between them is a byte-for-byte TCP relay standing in for the
+--serial socket://...`, SQLite on disk). Between them is a byte-for-byte TCP relay standing in for the
 USB cable; it can hold the float's lines after the k-th record so that the kill lands at a known
 point (k records on disk, the rest not yet received), which makes the run deterministic. After the
 kill the float finishes its replay into the void (ESPB delivered every packet over the radio), as it
@@ -219,10 +219,11 @@ class StationProcess:
         self.http_port = free_port()
         self.db = db
         env = {**os.environ, "PYTHONPATH": str(ROOT / "server")}
-        where = ["--port", port] if port else ["--sim-data-dir", str(sim_data_dir), "--sim-binary", str(SIM)]
+        sim = ["--sim-data-dir", str(sim_data_dir), "--sim-binary", str(SIM)]
+        where = ["--serial", port] if port else sim
         self.proc = subprocess.Popen(
             [str(PYTHON), "-m", "float_station.cli", "serve", *where, "--db", str(db)]
-            + ["--http-port", str(self.http_port), "--status-poll", "0.5", "--log-level", "warning"],
+            + ["--port", str(self.http_port), "--status-poll", "0.5", "--log-level", "warning"],
             stdout=subprocess.DEVNULL,
             stderr=subprocess.DEVNULL,
             env=env,

@@ -86,7 +86,7 @@ class ScriptedEspb:
 
 def start_station(args: list[str], db: Path) -> tuple[subprocess.Popen[bytes], str]:
     port = free_port()
-    cmd = [sys.executable, "-m", "float_station.cli", "serve", "--http-port", str(port), "--db", str(db)]
+    cmd = [sys.executable, "-m", "float_station.cli", "serve", "--port", str(port), "--db", str(db)]
     cmd += ["--log-level", "warning", *args]
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     base = f"http://127.0.0.1:{port}"
@@ -319,7 +319,7 @@ def main() -> int:
         tmp = Path(tmpdir)
         espb = ScriptedEspb()
         proc, base = start_station(
-            ["--port", f"socket://127.0.0.1:{espb.port}", "--status-poll", "3"], tmp / "s.sqlite3"
+            ["--serial", f"socket://127.0.0.1:{espb.port}", "--status-poll", "3"], tmp / "s.sqlite3"
         )
         try:
             lat1 = asyncio.run(ws_latency(base, espb, 1, n_lat, 200))

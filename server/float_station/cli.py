@@ -6,20 +6,56 @@ import argparse
 import json
 import logging
 import os
+import re
 import sys
+from importlib import metadata
 from pathlib import Path
 from typing import Any
 
 from .settings import Settings
 
 DEFAULT_URL = os.environ.get("FLOAT_STATION_URL", "http://127.0.0.1:8000")
+DEFAULT_HTTP_PORT = 8000
+
+
+EXAMPLES = """\
+examples:
+  float-station                                  station on the embedded float-sim, http://127.0.0.1:8000
+  float-station --serial /dev/ttyUSB0            a real ESPB on USB
+  float-station --serial /dev/serial/by-id/usb-Silicon_Labs_CP2102-if00-port0
+  float-station --serial socket://192.168.4.2:5000 --port 8080   an ESPB bridged over TCP, HTTP on 8080
+  float-station --host 0.0.0.0 --token "$TOKEN"  serve the deck LAN; other computers command with the token
+  float-station --sim-speed 20                   a faster simulated float for demos
+  float-station send GO                          (against a running station; --url or FLOAT_STATION_URL)
+  float-station send SYRINGE_SET u=0.5 dur_s=10
+  float-station status --refresh
+  float-station download && float-station export 1 -o mission-1.csv
+"""
+
+
+def _version() -> str:
+    try:
+        return metadata.version("float-station")
+    except metadata.PackageNotFoundError:  # run from a source tree that was never installed
+        return "unknown"
 
 
 def _parser() -> argparse.ArgumentParser:
-    ap = argparse.ArgumentParser(prog="float-station", description=__doc__)
+    ap = argparse.ArgumentParser(
+        prog="float-station",
+        description=__doc__,
+        epilog=EXAMPLES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    ap.add_argument("--version", action="version", version=f"float-station {_version()}")
     sub = ap.add_subparsers(dest="cmd")
 
-    serve = sub.add_parser("serve", help="run the station (embedded float-sim unless --port is given)")
+    serve = sub.add_parser(
+        "serve",
+        help="run the station (embedded float-sim unless --serial is given)",
+        epilog=EXAMPLES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
     _serve_args(serve)
     _serve_args(ap)  # `float-station` alone = `float-station serve`
 
@@ -44,9 +80,21 @@ def _parser() -> argparse.ArgumentParser:
 
 
 def _serve_args(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--port", help="ESPB serial port: /dev/ttyUSB0, /dev/serial/by-id/..., socket://host:port")
     p.add_argument(
-        "--sim-binary", type=Path, help="float-sim to start when no --port (default build/float-sim)"
+        "--serial",
+        metavar="PATH",
+        help="ESPB's serial port: /dev/ttyUSB0, /dev/serial/by-id/..., socket://host:port "
+        "(default: start the embedded float-sim)",
+    )
+    p.add_argument(
+        "--port",
+        metavar="N",
+        help=f"HTTP port to serve on (default {DEFAULT_HTTP_PORT}); a path or URL here is the old "
+        "spelling of --serial, accepted with a warning until the next release",
+    )
+    p.add_argument("--http-port", type=int, help="deprecated: use --port")
+    p.add_argument(
+        "--sim-binary", type=Path, help="float-sim to start when no --serial (default build/float-sim)"
     )
     p.add_argument("--sim-speed", type=float, default=1.0, help="run the embedded float-sim N x faster")
     p.add_argument(
@@ -67,7 +115,6 @@ def _serve_args(p: argparse.ArgumentParser) -> None:
         default=[],
         help="an origin allowed to call the API from a browser (repeatable; default none)",
     )
-    p.add_argument("--http-port", type=int, default=8000)
     p.add_argument(
         "--db", type=Path, help="SQLite database (default var/station.sqlite3, env FLOAT_STATION_DB)"
     )
@@ -76,18 +123,61 @@ def _serve_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--log-level", default="info")
 
 
-def serve(args: argparse.Namespace) -> int:
-    import uvicorn
+class UsageError(Exception):
+    """A serve flag that cannot be honoured; the message says what is valid."""
 
-    from .access import is_loopback
-    from .app import create_app
-    from .sim_process import SimProcess
 
+def serial_and_http_port(args: argparse.Namespace) -> tuple[str | None, int, list[str]]:
+    """ESPB's serial port, the HTTP port and deprecation warnings, from --serial/--port/--http-port.
+
+    Until the next release the old spellings still work: `--port` whose value is not a decimal
+    integer (a path such as /dev/ttyUSB0, COM3 or a socket:// URL) is the serial device, and
+    `--http-port N` is `--port N`. Each says so on stderr."""
+    warnings: list[str] = []
+    serial: str | None = args.serial
+    http_port: int | None = None
+    if args.port is not None:
+        value = args.port.strip()
+        if re.fullmatch(r"[+-]?[0-9]+", value):
+            http_port = int(value)
+        else:
+            if serial is not None:
+                raise UsageError(
+                    f"--port {value} is a serial device and --serial {serial} is another: "
+                    "give the device once, with --serial PATH (--port is the HTTP port)"
+                )
+            serial = value
+            warnings.append(
+                f"--port {value} as the serial device is deprecated: use --serial {value} "
+                "(--port now takes the HTTP port, like other web servers)"
+            )
+    if args.http_port is not None:
+        if http_port is not None and http_port != args.http_port:
+            raise UsageError(
+                f"--port {http_port} and --http-port {args.http_port} disagree: give the HTTP port once, "
+                "with --port N"
+            )
+        http_port = args.http_port
+        warnings.append(f"--http-port is deprecated: use --port {args.http_port}")
+    if http_port is None:
+        http_port = DEFAULT_HTTP_PORT
+    if not 1 <= http_port <= 65535:
+        raise UsageError(f"HTTP port {http_port} is out of range: expected 1..65535")
+    if serial is not None and not serial.strip():
+        raise UsageError("--serial needs a device path or URL, e.g. /dev/ttyUSB0 or socket://host:port")
+    return serial, http_port, warnings
+
+
+def settings_from_args(args: argparse.Namespace) -> Settings:
+    """The serve flags as Settings; deprecated spellings are warned about on stderr."""
+    serial, http_port, warnings = serial_and_http_port(args)
+    for w in warnings:
+        print(f"float-station: warning: {w}", file=sys.stderr, flush=True)
     settings = Settings(
-        port=args.port,
+        port=serial,
         sim_speed=args.sim_speed,
         host=args.host,
-        http_port=args.http_port,
+        http_port=http_port,
         ack_timeout_s=args.ack_timeout,
         status_poll_s=args.status_poll,
     )
@@ -100,12 +190,27 @@ def serve(args: argparse.Namespace) -> int:
         settings.db_path = args.db
     if args.sim_data_dir:
         settings.sim_data_dir = args.sim_data_dir
+    return settings
+
+
+def serve(args: argparse.Namespace) -> int:
+    import uvicorn
+
+    from .access import is_loopback
+    from .app import create_app
+    from .sim_process import SimProcess
+
+    try:
+        settings = settings_from_args(args)
+    except UsageError as exc:
+        print(f"float-station: {exc}", file=sys.stderr)
+        return 2
     if settings.embedded_sim:
         probe = SimProcess(settings.sim_binary)
         if not probe.binary.is_file():
             print(
                 f"float-station: float-sim not found at {probe.binary}; run `make build` first "
-                "(or --sim-binary PATH / FLOAT_SIM=PATH), or --port for a real ESPB",
+                "(or --sim-binary PATH / FLOAT_SIM=PATH), or --serial PATH for a real ESPB",
                 file=sys.stderr,
             )
             return 2

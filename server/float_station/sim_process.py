@@ -38,7 +38,7 @@ class SimProcess:
         if not self.binary.is_file() or not os.access(self.binary, os.X_OK):
             raise SimError(
                 f"float-sim not found at {self.binary}: run `make build` (or pass --sim-binary / set "
-                "FLOAT_SIM), or use --port to connect to a real ESPB"
+                "FLOAT_SIM), or use --serial PATH to connect to a real ESPB"
             )
         args = [str(self.binary), "--tcp-port", "0", "--speed", f"{self.speed:g}", "--exit-with-parent"]
         if self.data_dir is not None:

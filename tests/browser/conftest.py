@@ -56,7 +56,7 @@ class Station:
     def command(self) -> list[str]:
         return [
             str(STATION_BIN),
-            "--http-port",
+            "--port",
             str(self.port),
             "--sim-speed",
             f"{self.speed:g}",

@@ -34,7 +34,7 @@ def sim(tmp_path: Path) -> Iterator[object]:
 def station_url(sim: object, tmp_path: Path) -> Iterator[str]:
     port = free_port()
     log = tmp_path / "station.log"
-    cmd = [str(STATION_BIN), "--port", str(sim.link), "--http-port", str(port)]  # type: ignore[attr-defined]
+    cmd = [str(STATION_BIN), "--serial", str(sim.link), "--port", str(port)]  # type: ignore[attr-defined]
     cmd += ["--db", str(tmp_path / "station.sqlite3"), "--status-poll", "0.5"]
     with log.open("ab") as out:
         proc = subprocess.Popen(cmd, cwd=REPO, stdout=out, stderr=subprocess.STDOUT)
