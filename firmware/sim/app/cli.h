@@ -17,7 +17,7 @@ struct CliOptions {
   int tcp_port = 0;
   int espa_tcp_port = -1;  // >= 0: ESPA's own USB serial (bench commands) on TCP too
   bool exit_with_parent = false;
-  pid_t parent_pid = 0;  // getppid() at start (main sets it): --exit-with-parent compares with it
+  pid_t parent_pid = 0;           // getppid() at start (main sets it): --exit-with-parent compares with it
   std::string pty_link;           // non-empty: a symlink to the current pty, like /dev/serial/by-id
   std::string serial_transcript;  // non-empty: every line of ESPB's output the station read
   bool control_stdin = false;     // stdin lines unplug / replug / replug new
