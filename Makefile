@@ -108,5 +108,25 @@ fuzz: build
 	mkdir -p bench/out
 	firmware/fuzz/run_fuzz.sh $(BUILD) 1000000 bench/out/fuzz.json
 
+## ---- container (not part of `make test`) ---------------------------------------------------
+.PHONY: docker-deps docker-check
+# Debian's docker.io (dockerd + a client with BuildKit built in), compose and debootstrap.
+DOCKER ?= /usr/bin/docker
+# An extra CA bundle for pip/npm inside the build, as an optional build secret: the one this host's
+# pip/npm/requests trust when set (behind a TLS-intercepting proxy); `make docker-check DOCKER_CA=`
+# builds without one.
+DOCKER_CA ?= $(firstword $(foreach f,$(SSL_CERT_FILE) $(REQUESTS_CA_BUNDLE) $(PIP_CERT) $(NODE_EXTRA_CA_CERTS),$(wildcard $(f))))
+
+docker-deps:
+	@missing=""; \
+	{ command -v dockerd >/dev/null && [ -x $(DOCKER) ]; } || missing="$$missing docker.io"; \
+	$(DOCKER) compose version >/dev/null 2>&1 || command -v docker-compose >/dev/null || missing="$$missing docker-compose"; \
+	command -v debootstrap >/dev/null || missing="$$missing debootstrap"; \
+	if [ -n "$$missing" ]; then echo "installing:$$missing"; $(APT) update -qq && $(APT) install -y -qq $$missing; fi
+
+# Base image from Debian packages (once), the image, `docker compose up station`, CONNECTED, GO.
+docker-check: docker-deps
+	DOCKER=$(DOCKER) DOCKER_CA=$(DOCKER_CA) tools/docker/check.sh
+
 clean:
 	rm -rf $(BUILD) bench/out artifacts
