@@ -68,8 +68,11 @@ def test_float_sim_stops_when_its_parent_is_killed(tmp_path: Path) -> None:
     script = f"{shlex.join(_sim_args(tmp_path))} & echo $!; wait"
     parent = subprocess.Popen(["sh", "-c", script], stdout=subprocess.PIPE, text=True)
     assert parent.stdout is not None
-    sim_pid = int(parent.stdout.readline())
-    ready = json.loads(parent.stdout.readline())
+    # the shell's echo and float-sim's ready line share the pipe, in either order
+    first, second = parent.stdout.readline(), parent.stdout.readline()
+    pid_line, ready_line = (second, first) if first.startswith("{") else (first, second)
+    sim_pid = int(pid_line)
+    ready = json.loads(ready_line)
     assert ready["event"] == "ready" and _answers_status(ready["tcp_port"])
     parent.send_signal(signal.SIGKILL)
     parent.wait(timeout=10)

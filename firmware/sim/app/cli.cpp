@@ -11,10 +11,15 @@ const char* usageText() {
 
 Interactive (the station's embedded default):
   float-sim [--speed N] [--tcp-port P] [--espa-tcp-port Q] [--data-dir DIR] [--exit-with-parent]
-            [--pty-link PATH] [--serial-transcript FILE] [--control-stdin] [scenario options]
+            [--baud B | --unpaced] [--pty-link PATH] [--serial-transcript FILE] [--control-stdin]
+            [scenario options]
     ESPB's USB serial appears as a pseudo-terminal and on TCP 127.0.0.1:P (pyserial
     socket://127.0.0.1:P). Prints one JSON line on stdout when ready:
-    {"event":"ready","pty":"/dev/pts/N","tcp_port":P,"speed":N,"data_dir":"..."}; logs go to stderr.
+    {"event":"ready","pty":"/dev/pts/N","tcp_port":P,"speed":N,"baud":B,"data_dir":"..."}; logs go
+    to stderr. The line is paced as a UART at B baud, 8N1 (10 bits a byte), both ways, in wall-clock
+    time whatever --speed is (default 115200, ESPB's rate; 300..4000000); --unpaced (or --baud 0)
+    moves bytes as fast as the CPU does. --exit-with-parent stops float-sim when the process that
+    started it dies.
     --espa-tcp-port Q also serves ESPA's own USB serial (bench commands such as PARAMS) on
     127.0.0.1:Q (0 = any free port; the ready line then carries "espa_tcp_port").
     --csv FILE writes the ground-truth trace (10 Hz) to FILE when it exits.
@@ -104,6 +109,14 @@ CliOptions parseCli(int argc, char** argv) {
       o.tcp_port = static_cast<int>(number(a, need(argc, argv, i), 0, 65535));
     } else if (a == "--espa-tcp-port" && o.mode != CliOptions::Mode::Run) {
       o.espa_tcp_port = static_cast<int>(number(a, need(argc, argv, i), 0, 65535));
+    } else if (a == "--baud" && o.mode != CliOptions::Mode::Run) {
+      const std::string text = need(argc, argv, i);
+      const double baud = number(a, text, 0, 4000000);
+      if (baud != std::floor(baud) || (baud > 0 && baud < 300))
+        throw ScenarioError("--baud '" + text + "': expected an integer in [300, 4000000] (or 0: unpaced)");
+      o.baud = static_cast<uint32_t>(baud);
+    } else if (a == "--unpaced" && o.mode != CliOptions::Mode::Run) {
+      o.baud = 0;
     } else if (a == "--exit-with-parent" && o.mode != CliOptions::Mode::Run) {
       o.exit_with_parent = true;
     } else if (a == "--pty-link" && o.mode != CliOptions::Mode::Run) {

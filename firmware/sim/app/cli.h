@@ -3,6 +3,7 @@
 
 #include <sys/types.h>
 
+#include <cstdint>
 #include <string>
 
 #include "sim/scenario.h"
@@ -15,6 +16,7 @@ struct CliOptions {
   // interactive
   double speed = 1.0;
   int tcp_port = 0;
+  uint32_t baud = 115200;  // ESPB's USB serial pace (8N1); 0 = unpaced (--unpaced)
   int espa_tcp_port = -1;  // >= 0: ESPA's own USB serial (bench commands) on TCP too
   bool exit_with_parent = false;
   pid_t parent_pid = 0;           // getppid() at start (main sets it): --exit-with-parent compares with it

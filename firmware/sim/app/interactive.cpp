@@ -112,6 +112,7 @@ int runInteractive(const CliOptions& o) {
     ev["replugs"] = station.replugs();
     printEvent(ev);
   };
+  station.setBaud(o.baud);
   if (!station.open(o.tcp_port, o.pty_link, o.serial_transcript, on_port_event, error) ||
       (espa_port && !espa_tcp.listen(o.espa_tcp_port, error))) {
     std::cerr << "float-sim: " << error << "\n";
@@ -133,6 +134,7 @@ int runInteractive(const CliOptions& o) {
   } else {
     ready["speed"] = o.speed;
   }
+  ready["baud"] = o.baud;
   ready["data_dir"] = std::filesystem::absolute(data_dir).string();
   if (espa_port) ready["espa_tcp_port"] = espa_tcp.port();
   if (!o.pty_link.empty()) ready["pty_link"] = o.pty_link;
@@ -204,7 +206,9 @@ int runInteractive(const CliOptions& o) {
 
     station.deliver(port.takeOutput());
   }
-  if (!o.quiet) std::cerr << "float-sim: stopping at simulated t=" << world.nowS() << " s\n";
+  if (!o.quiet)
+    std::cerr << "float-sim: stopping at simulated t=" << world.nowS()
+              << " s; ESPB's output waited for the line at most " << station.peakBacklog() << " bytes\n";
   int rc = 0;
   if (wo.record_trace) {
     MissionResult trace_only;

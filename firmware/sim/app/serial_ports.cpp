@@ -9,6 +9,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -90,6 +91,43 @@ size_t PtyPort::unread() const {
   if (ioctl(slave, FIONREAD, &n) != 0) n = 0;
   ::close(slave);
   return n > 0 ? static_cast<size_t>(n) : 0;
+}
+
+void LinePacer::push(const std::string& bytes, Clock::time_point now) {
+  if (bytes.empty()) return;
+  if (backlog() == 0 && line_free_ < now) line_free_ = now;  // an idle line starts sending now
+  queue_ += bytes;
+  if (backlog() > peak_) peak_ = backlog();
+}
+
+std::string LinePacer::take(Clock::time_point now) {
+  if (!paced()) {
+    std::string all = queue_.substr(head_);
+    clear();
+    return all;
+  }
+  // A byte leaves once the line has finished the bytes before it.
+  size_t n = 0;
+  if (line_free_ <= now && backlog() > 0) {
+    const double waited = std::chrono::duration<double>(now - line_free_).count();
+    n = std::min(backlog(), static_cast<size_t>(waited / byte_time_.count()) + 1);
+    line_free_ += std::chrono::duration_cast<Clock::duration>(byte_time_ * static_cast<double>(n));
+  }
+  std::string out = queue_.substr(head_, n);
+  head_ += n;
+  if (head_ == queue_.size()) {
+    queue_.clear();
+    head_ = 0;
+  } else if (head_ > 65536 && head_ * 2 > queue_.size()) {
+    queue_.erase(0, head_);  // keep the buffer from growing with what was already sent
+    head_ = 0;
+  }
+  return out;
+}
+
+void LinePacer::clear() {
+  queue_.clear();
+  head_ = 0;
 }
 
 TcpServer::~TcpServer() {
@@ -217,11 +255,20 @@ std::string StationPort::service(bool closed) {
   std::string in = tcp_.service(!closed && plugged());
   pty_client_ = pty_ && pty_->clientAttached();
   if (pty_client_) in += pty_->read();
-  return in;
+  const auto now = Clock::now();
+  to_espb_.push(in, now);
+  return to_espb_.take(now);
 }
 
 void StationPort::deliver(const std::string& out) {
-  if (out.empty() || !pty_) return;
+  if (!pty_) return;
+  const auto now = Clock::now();
+  to_station_.push(out, now);
+  write(to_station_.take(now));
+}
+
+void StationPort::write(const std::string& out) {
+  if (out.empty()) return;
   const size_t to_pty = pty_client_ ? pty_->write(out) : 0;
   tcp_.write(out);
   if (pty_client_) {
@@ -236,6 +283,9 @@ void StationPort::follow(bool closed, bool new_name) {
     if (!draining_) {
       draining_ = true;
       drain_start_ = Clock::now();
+      // What was still waiting for the line never leaves ESPB: the port is gone.
+      to_station_.clear();
+      to_espb_.clear();
     }
     const auto waited = Clock::now() - drain_start_;
     const size_t unread = pty_client_ ? pty_->unread() : 0;
@@ -251,6 +301,8 @@ void StationPort::follow(bool closed, bool new_name) {
 }
 
 void StationPort::unplug() {
+  to_station_.clear();
+  to_espb_.clear();
   last_path_ = pty_->path();
   pty_.reset();  // closing the master hangs up the station's side
   tcp_.dropClients();

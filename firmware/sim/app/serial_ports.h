@@ -58,6 +58,32 @@ class TcpServer {
   std::vector<int> clients_;
 };
 
+// A UART's pace: bytes leave no faster than baud / 10 per second (8N1: a start bit, 8 data bits and
+// a stop bit per byte), in wall-clock time, as the station sees a USB-serial bridge. Bytes that come
+// faster wait in order (ESPB's TX buffer; a real ESPB's Serial.write blocks once its 2 KiB buffer is
+// full, float-sim keeps them queued instead and reports the peak). baud 0: unpaced.
+class LinePacer {
+ public:
+  using Clock = std::chrono::steady_clock;
+  explicit LinePacer(uint32_t baud = 0) { setBaud(baud); }
+  void setBaud(uint32_t baud) { byte_time_ = baud ? std::chrono::duration<double>(10.0 / baud) : Byte{0}; }
+  bool paced() const { return byte_time_.count() > 0; }
+  void push(const std::string& bytes, Clock::time_point now);
+  // The bytes whose turn on the line has come by `now`.
+  std::string take(Clock::time_point now);
+  size_t backlog() const { return queue_.size() - head_; }
+  size_t peakBacklog() const { return peak_; }
+  void clear();
+
+ private:
+  using Byte = std::chrono::duration<double>;
+  Byte byte_time_{0};
+  std::string queue_;
+  size_t head_ = 0;
+  size_t peak_ = 0;
+  Clock::time_point line_free_{};  // when the line has sent every byte released so far
+};
+
 // ESPB's USB port as a device the station can lose: unplug closes the pty (the station's reads fail,
 // as when a USB cable is yanked) and drops the TCP clients; replug creates a new pty, under the same
 // /dev/pts name if the kernel hands it out again or under a new one (`new_name`, as a re-enumerated
@@ -74,15 +100,21 @@ class StationPort {
 
   bool open(int tcp_port, const std::string& link_path, const std::string& transcript_path,
             EventSink on_event, std::string& error);
+  // Both directions at `baud` (8N1); 0 moves bytes as fast as the CPU does (for fast tests).
+  void setBaud(uint32_t baud) {
+    to_station_.setBaud(baud);
+    to_espb_.setBaud(baud);
+  }
+  size_t peakBacklog() const { return to_station_.peakBacklog(); }  // ESPB's output waiting, at most
   const std::string& ptyPath() const { return pty_ ? pty_->path() : no_pty_; }
   int tcpPort() const { return tcp_.port(); }
   bool plugged() const { return pty_ != nullptr; }
   uint64_t replugs() const { return replugs_; }
 
   void addPollFds(std::vector<pollfd>& fds) const { tcp_.addPollFds(fds); }
-  // Bytes the station sent (none while closed or unplugged).
+  // Bytes the station sent (none while closed or unplugged), at the line's pace.
   std::string service(bool closed);
-  // ESPB's output; dropped while unplugged, as by a USB port with no host.
+  // ESPB's output, onto the line at its pace; dropped while unplugged, as by a USB port with no host.
   void deliver(const std::string& out);
   // Called every loop: `closed` = the port should be gone. Unplugs once the station has read what
   // was already delivered (or after a short grace), replugs when the port is back.
@@ -95,6 +127,10 @@ class StationPort {
   void forgetUnread(size_t unread);
   void pointLink();
 
+  void write(const std::string& out);
+
+  LinePacer to_station_;  // ESPB's TX
+  LinePacer to_espb_;     // ESPB's RX
   std::unique_ptr<PtyPort> pty_;
   std::unique_ptr<PtyPort> spacer_;  // holds the old pts number so a replug gets a new one
   TcpServer tcp_;
