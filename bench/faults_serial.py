@@ -253,6 +253,8 @@ class Rig:
         if profile is not None:
             r = self.http.post("/commands/PROFILE_SET", json={"params": profile})
             assert r.status_code == 200, r.text
+            # its FLOAT_IDLE follows the ACK on the (paced) line: GO only once the float is idle again
+            self.wait_status(lambda b: b["command"] is None, timeout=30)
         r = self.http.post("/commands/GO")
         assert r.status_code == 200, r.text
 

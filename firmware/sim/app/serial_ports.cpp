@@ -222,7 +222,8 @@ using Clock = std::chrono::steady_clock;
 // After the port closes, what was already sent is left this long to be read before the pty goes.
 constexpr auto kDrainMin = std::chrono::milliseconds(20);  // the kernel's flip buffer settles
 constexpr auto kDrainMax = std::chrono::milliseconds(500);
-constexpr uint64_t kRecentBytes = 1u << 20;  // more than a pty buffers
+constexpr uint64_t kRecentBytes = 1u << 20;                  // more than a pty buffers
+constexpr auto kOpenSettle = std::chrono::milliseconds(20);  // a client's open() to its first read
 }  // namespace
 
 StationPort::~StationPort() {
@@ -253,15 +254,18 @@ bool StationPort::open(int tcp_port, const std::string& link_path, const std::st
 
 std::string StationPort::service(bool closed) {
   std::string in = tcp_.service(!closed && plugged());
-  pty_client_ = pty_ && pty_->clientAttached();
-  if (pty_client_) in += pty_->read();
   const auto now = Clock::now();
+  const bool attached = pty_ && pty_->clientAttached();
+  if (attached && !pty_client_) opened_at_ = now;
+  pty_client_ = attached;
+  if (pty_client_) in += pty_->read();
   to_espb_.push(in, now);
   return to_espb_.take(now);
 }
 
 void StationPort::deliver(const std::string& out) {
-  if (!pty_) return;
+  // Closing: nothing more goes out (what was already sent is left to be read, see follow()).
+  if (!pty_ || draining_) return;
   const auto now = Clock::now();
   to_station_.push(out, now);
   write(to_station_.take(now));
@@ -269,9 +273,12 @@ void StationPort::deliver(const std::string& out) {
 
 void StationPort::write(const std::string& out) {
   if (out.empty()) return;
-  const size_t to_pty = pty_client_ ? pty_->write(out) : 0;
+  // A port being opened is not reading yet (pyserial flushes its input as it opens): what the line
+  // carries meanwhile is lost, as on a real port, and not in the transcript.
+  const bool reading = pty_client_ && Clock::now() - opened_at_ >= kOpenSettle;
+  const size_t to_pty = reading ? pty_->write(out) : 0;
   tcp_.write(out);
-  if (pty_client_) {
+  if (reading) {
     transcribe(out.substr(0, to_pty));
   } else if (tcp_.clients() > 0) {
     transcribe(out);
