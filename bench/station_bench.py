@@ -4,8 +4,12 @@ throughput. Writes bench/out/station.json and prints a table.
 - ws_latency_ms: an ESPB line (a `# bench` log line stamped with its send time by a scripted ESPB on
   TCP) to its `log` event at each WebSocket client, p50/p99, with 1 and 50 clients.
 - download_ratio_to_line_limit: a full mission replay from float-sim (GO, then LISTENING) timed from
-  the LISTENING line to STOP_DATA, divided by bytes / 11520 B/s (115200 baud, 8N1). Falls back to the
-  scripted ESPB (pacing lines at the line rate) when build/float-sim is missing.
+  the LISTENING line to STOP_DATA, divided by bytes / 11520 B/s (115200 baud, 8N1), over float-sim's
+  paced line at --speed 1. Falls back to the scripted ESPB (pacing lines at the line rate) when
+  build/float-sim is missing.
+- download_line_full: the same replay at --sim-speed (the radio then replays faster than the line:
+  ESPB's output waits for it), and for both a STATUS round trip through the station
+  (GET /status?refresh=true every 0.25 s) idle and during the download.
 - reader_lines_per_s: lines from ESPB to the first WebSocket client while 50 clients are connected,
   the scripted ESPB sending as fast as TCP allows.
 
@@ -213,10 +217,47 @@ def _wait_idle(http: httpx.Client, timeout_s: float = 120) -> None:
         time.sleep(0.2)
 
 
-def download_ratio_sim(tmp: Path, speed: float) -> dict[str, Any]:
-    """Fly the mission at ``speed`` x, then restart float-sim in real time on the same flash and time
-    the replay: ESP-NOW pacing is modelled in simulated time, so only --speed 1 gives wall-clock
-    figures. (The sim's TCP socket has no baud limit; a real ESPB's USB adds the 11520 B/s bound.)"""
+class StatusProbe:
+    """`GET /status?refresh=true` (a STATUS round trip over the serial line) every 0.25 s, from its
+    own thread: how long ESPB's answer takes while a download fills the line."""
+
+    def __init__(self, base: str) -> None:
+        self._http = httpx.Client(base_url=base + "/api/v1", timeout=30)
+        self._stop = threading.Event()
+        self.latencies_ms: list[float] = []
+        self.failures: list[int] = []  # HTTP codes other than 200 (504: no reply in status_timeout_s)
+        self._thread = threading.Thread(target=self._run, daemon=True)
+
+    def __enter__(self) -> StatusProbe:
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        self._thread.join(timeout=60)
+
+    def _run(self) -> None:
+        while not self._stop.is_set():
+            t0 = time.perf_counter()
+            r = self._http.get("/status", params={"refresh": "true"})
+            if r.status_code == 200:
+                self.latencies_ms.append((time.perf_counter() - t0) * 1000)
+            else:
+                self.failures.append(r.status_code)
+            self._stop.wait(0.25)
+
+    def summary(self) -> dict[str, Any]:
+        lat = self.latencies_ms
+        return {
+            "samples": len(lat) + len(self.failures),
+            "p50_ms": round(pct(lat, 50), 1),
+            "max_ms": round(max(lat), 1) if lat else None,
+            "no_reply": len(self.failures),
+        }
+
+
+def fly_mission(tmp: Path, speed: float) -> Path:
+    """GO with the cascade controller at ``speed`` x; returns float-sim's flash directory."""
     data = tmp / "flash"
     common = ["--sim-binary", str(SIM), "--sim-data-dir", str(data)]
     proc, base = start_station([*common, "--sim-speed", f"{speed:g}"], tmp / "fly.sqlite3")
@@ -233,7 +274,17 @@ def download_ratio_sim(tmp: Path, speed: float) -> dict[str, Any]:
     finally:
         proc.terminate()
         proc.wait(timeout=10)
-    proc, base = start_station([*common, "--sim-speed", "1"], tmp / "download.sqlite3")
+    return data
+
+
+def download_ratio_sim(tmp: Path, data: Path, speed: float) -> dict[str, Any]:
+    """Restart float-sim at ``speed`` x on the flown flash and time the replay over its paced line
+    (115 200 baud, 8N1, wall clock), from the LISTENING line to STOP_DATA, while a STATUS probe runs.
+    ESP-NOW pacing is modelled in simulated time: at 1x the radio replays at its real rate; at
+    higher speeds it replays faster than the line can carry, so ESPB's output waits for the line
+    (the line is full) and the ratio is the line's alone."""
+    common = ["--sim-binary", str(SIM), "--sim-data-dir", str(data)]
+    proc, base = start_station([*common, "--sim-speed", f"{speed:g}"], tmp / f"download-{speed:g}.sqlite3")
     try:
         http = httpx.Client(base_url=base + "/api/v1", timeout=600)
         _wait_idle(http, 180)
@@ -243,23 +294,34 @@ def download_ratio_sim(tmp: Path, speed: float) -> dict[str, Any]:
             if not page:
                 break
             last_id = page[-1]["id"]
-        m = http.post("/missions/download", params={"timeout_s": 600}).json()
+        idle_probe = StatusProbe(base)
+        with idle_probe:
+            time.sleep(2.5)
+        with StatusProbe(base) as probe:
+            m = http.post("/missions/download", params={"timeout_s": 600}).json()
         lines = http.get("/journal", params={"after_id": last_id, "limit": 5000}).json()
         t_tx = next(x["ts"] for x in lines if x["direction"] == "tx" and x["text"] == "LISTENING")
         rx = [x for x in lines if x["direction"] == "rx" and x["ts"] >= t_tx]
         end = next(i for i, x in enumerate(rx) if x["text"] == "STOP_DATA")
-        data_lines = [x for x in rx[: end + 1] if x["text"].startswith("{") or x["text"] == "STOP_DATA"]
+        replay = rx[: end + 1]
+        data_lines = [x for x in replay if x["text"].startswith("{") or x["text"] == "STOP_DATA"]
         nbytes = sum(len(x["text"]) + 2 for x in data_lines)
+        line_bytes = sum(len(x["text"]) + 2 for x in replay)  # with the STATUS replies and logs between
         elapsed = rx[end]["ts"] - t_tx
         limit = nbytes / LINE_LIMIT_BPS
         return {
-            "source": f"float-sim: mission at --speed {speed:g}, download at --speed 1",
+            "source": f"float-sim --speed {speed:g} on a 115200-baud paced line",
             "records": m["record_count"],
+            "complete": m["complete"],
             "bytes": nbytes,
+            "bytes_on_line": line_bytes,
             "elapsed_s": round(elapsed, 3),
             "line_limit_s": round(limit, 3),
             "ratio": round(elapsed / limit, 2),
+            "line_use": round(line_bytes / elapsed / LINE_LIMIT_BPS, 2),
             "mate_pass": m["mate_pass"],
+            "status_idle": idle_probe.summary(),
+            "status_during_download": probe.summary(),
         }
     finally:
         proc.terminate()
@@ -333,7 +395,9 @@ def main() -> int:
             proc.terminate()
             proc.wait(timeout=10)
         if SIM.is_file():
-            results["download"] = download_ratio_sim(tmp, args.sim_speed)
+            flash = fly_mission(tmp, args.sim_speed)
+            results["download"] = download_ratio_sim(tmp, flash, 1)
+            results["download_line_full"] = download_ratio_sim(tmp, flash, args.sim_speed)
     results["download_ratio_to_line_limit"] = results["download"]["ratio"]
     args.json.write_text(json.dumps(results, indent=2) + "\n")
 
@@ -360,6 +424,26 @@ def main() -> int:
             f"limit {dl['line_limit_s']} s; {dl['source']})",
         ),
     ]
+    for key, label in (("download", "1x"), ("download_line_full", "line full")):
+        d = results.get(key)
+        if d is None or "status_during_download" not in d:
+            continue
+        idle, busy = d["status_idle"], d["status_during_download"]
+        if key == "download_line_full":
+            rows.append(
+                (
+                    "download, line full",
+                    f"{d['ratio']}x ({d['bytes']} B in {d['elapsed_s']} s, line {d['line_use']} used; "
+                    f"{d['records']} records, complete {d['complete']}; {d['source']})",
+                )
+            )
+        rows.append(
+            (
+                f"STATUS round trip, {label}",
+                f"idle p50 {idle['p50_ms']} ms; during the download p50 {busy['p50_ms']} ms, "
+                f"max {busy['max_ms']} ms, {busy['no_reply']} of {busy['samples']} unanswered",
+            )
+        )
     width = max(len(r[0]) for r in rows)
     print(f"{'measure':<{width}}  result")
     for name, value in rows:
