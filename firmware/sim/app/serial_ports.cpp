@@ -256,9 +256,16 @@ std::string StationPort::service(bool closed) {
   std::string in = tcp_.service(!closed && plugged());
   const auto now = Clock::now();
   const bool attached = pty_ && pty_->clientAttached();
-  if (attached && !pty_client_) opened_at_ = now;
+  if (attached && !pty_client_) {
+    opened_at_ = now;
+    pty_spoke_ = false;
+  }
   pty_client_ = attached;
-  if (pty_client_) in += pty_->read();
+  if (pty_client_) {
+    const std::string from_pty = pty_->read();
+    pty_spoke_ = pty_spoke_ || !from_pty.empty();
+    in += from_pty;
+  }
   to_espb_.push(in, now);
   return to_espb_.take(now);
 }
@@ -274,8 +281,9 @@ void StationPort::deliver(const std::string& out) {
 void StationPort::write(const std::string& out) {
   if (out.empty()) return;
   // A port being opened is not reading yet (pyserial flushes its input as it opens): what the line
-  // carries meanwhile is lost, as on a real port, and not in the transcript.
-  const bool reading = pty_client_ && Clock::now() - opened_at_ >= kOpenSettle;
+  // carries meanwhile is lost, as on a real port, and not in the transcript. A client that has
+  // written has finished opening.
+  const bool reading = pty_client_ && (pty_spoke_ || Clock::now() - opened_at_ >= kOpenSettle);
   const size_t to_pty = reading ? pty_->write(out) : 0;
   tcp_.write(out);
   if (reading) {

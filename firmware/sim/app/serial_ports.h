@@ -140,6 +140,7 @@ class StationPort {
   EventSink on_event_;
   bool pty_client_ = false;
   std::chrono::steady_clock::time_point opened_at_{};  // when the current pty client attached
+  bool pty_spoke_ = false;                             // it has written since
   bool draining_ = false;  // closed: waiting for the station to read what it was already sent
   std::chrono::steady_clock::time_point drain_start_{};
   uint64_t replugs_ = 0;
