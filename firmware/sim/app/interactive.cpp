@@ -27,7 +27,9 @@ void onSignal(int) {
   g_stop = 1;
 }
 
-void installSignals(bool exit_with_parent) {
+// `parent` is the pid that started float-sim, read first thing in main: comparing with it (not with 1)
+// works when the parent is PID 1 itself, as the station is in a container.
+void installSignals(bool exit_with_parent, pid_t parent) {
   struct sigaction sa{};
   sa.sa_handler = onSignal;
   sigemptyset(&sa.sa_mask);
@@ -36,7 +38,7 @@ void installSignals(bool exit_with_parent) {
   std::signal(SIGPIPE, SIG_IGN);
   if (exit_with_parent) {
     prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (getppid() == 1) g_stop = 1;  // the parent died before prctl took effect
+    if (getppid() != parent) g_stop = 1;  // the parent died before prctl took effect
   }
 }
 
@@ -83,7 +85,7 @@ void printEvent(const nlohmann::ordered_json& ev) {
 }  // namespace
 
 int runInteractive(const CliOptions& o) {
-  installSignals(o.exit_with_parent);
+  installSignals(o.exit_with_parent, o.parent_pid);
   bool temp_dir = false;
   std::string data_dir = o.data_dir;
   if (data_dir.empty()) {
@@ -110,6 +112,7 @@ int runInteractive(const CliOptions& o) {
     ev["replugs"] = station.replugs();
     printEvent(ev);
   };
+  station.setBaud(o.baud);
   if (!station.open(o.tcp_port, o.pty_link, o.serial_transcript, on_port_event, error) ||
       (espa_port && !espa_tcp.listen(o.espa_tcp_port, error))) {
     std::cerr << "float-sim: " << error << "\n";
@@ -132,6 +135,7 @@ int runInteractive(const CliOptions& o) {
   } else {
     ready["speed"] = o.speed;
   }
+  ready["baud"] = o.baud;
   ready["data_dir"] = std::filesystem::absolute(data_dir).string();
   if (espa_port) ready["espa_tcp_port"] = espa_tcp.port();
   if (!o.pty_link.empty()) ready["pty_link"] = o.pty_link;
@@ -203,7 +207,9 @@ int runInteractive(const CliOptions& o) {
 
     station.deliver(port.takeOutput());
   }
-  if (!o.quiet) std::cerr << "float-sim: stopping at simulated t=" << world.nowS() << " s\n";
+  if (!o.quiet)
+    std::cerr << "float-sim: stopping at simulated t=" << world.nowS()
+              << " s; ESPB's output waited for the line at most " << station.peakBacklog() << " bytes\n";
   int rc = 0;
   if (wo.record_trace) {
     MissionResult trace_only;

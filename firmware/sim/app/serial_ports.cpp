@@ -9,6 +9,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -90,6 +91,43 @@ size_t PtyPort::unread() const {
   if (ioctl(slave, FIONREAD, &n) != 0) n = 0;
   ::close(slave);
   return n > 0 ? static_cast<size_t>(n) : 0;
+}
+
+void LinePacer::push(const std::string& bytes, Clock::time_point now) {
+  if (bytes.empty()) return;
+  if (backlog() == 0 && line_free_ < now) line_free_ = now;  // an idle line starts sending now
+  queue_ += bytes;
+  if (backlog() > peak_) peak_ = backlog();
+}
+
+std::string LinePacer::take(Clock::time_point now) {
+  if (!paced()) {
+    std::string all = queue_.substr(head_);
+    clear();
+    return all;
+  }
+  // A byte leaves once the line has finished the bytes before it.
+  size_t n = 0;
+  if (line_free_ <= now && backlog() > 0) {
+    const double waited = std::chrono::duration<double>(now - line_free_).count();
+    n = std::min(backlog(), static_cast<size_t>(waited / byte_time_.count()) + 1);
+    line_free_ += std::chrono::duration_cast<Clock::duration>(byte_time_ * static_cast<double>(n));
+  }
+  std::string out = queue_.substr(head_, n);
+  head_ += n;
+  if (head_ == queue_.size()) {
+    queue_.clear();
+    head_ = 0;
+  } else if (head_ > 65536 && head_ * 2 > queue_.size()) {
+    queue_.erase(0, head_);  // keep the buffer from growing with what was already sent
+    head_ = 0;
+  }
+  return out;
+}
+
+void LinePacer::clear() {
+  queue_.clear();
+  head_ = 0;
 }
 
 TcpServer::~TcpServer() {
@@ -184,7 +222,8 @@ using Clock = std::chrono::steady_clock;
 // After the port closes, what was already sent is left this long to be read before the pty goes.
 constexpr auto kDrainMin = std::chrono::milliseconds(20);  // the kernel's flip buffer settles
 constexpr auto kDrainMax = std::chrono::milliseconds(500);
-constexpr uint64_t kRecentBytes = 1u << 20;  // more than a pty buffers
+constexpr uint64_t kRecentBytes = 1u << 20;                  // more than a pty buffers
+constexpr auto kOpenSettle = std::chrono::milliseconds(20);  // a client's open() to its first read
 }  // namespace
 
 StationPort::~StationPort() {
@@ -215,16 +254,39 @@ bool StationPort::open(int tcp_port, const std::string& link_path, const std::st
 
 std::string StationPort::service(bool closed) {
   std::string in = tcp_.service(!closed && plugged());
-  pty_client_ = pty_ && pty_->clientAttached();
-  if (pty_client_) in += pty_->read();
-  return in;
+  const auto now = Clock::now();
+  const bool attached = pty_ && pty_->clientAttached();
+  if (attached && !pty_client_) {
+    opened_at_ = now;
+    pty_spoke_ = false;
+  }
+  pty_client_ = attached;
+  if (pty_client_) {
+    const std::string from_pty = pty_->read();
+    pty_spoke_ = pty_spoke_ || !from_pty.empty();
+    in += from_pty;
+  }
+  to_espb_.push(in, now);
+  return to_espb_.take(now);
 }
 
 void StationPort::deliver(const std::string& out) {
-  if (out.empty() || !pty_) return;
-  const size_t to_pty = pty_client_ ? pty_->write(out) : 0;
+  // Closing: nothing more goes out (what was already sent is left to be read, see follow()).
+  if (!pty_ || draining_) return;
+  const auto now = Clock::now();
+  to_station_.push(out, now);
+  write(to_station_.take(now));
+}
+
+void StationPort::write(const std::string& out) {
+  if (out.empty()) return;
+  // A port being opened is not reading yet (pyserial flushes its input as it opens): what the line
+  // carries meanwhile is lost, as on a real port, and not in the transcript. A client that has
+  // written has finished opening.
+  const bool reading = pty_client_ && (pty_spoke_ || Clock::now() - opened_at_ >= kOpenSettle);
+  const size_t to_pty = reading ? pty_->write(out) : 0;
   tcp_.write(out);
-  if (pty_client_) {
+  if (reading) {
     transcribe(out.substr(0, to_pty));
   } else if (tcp_.clients() > 0) {
     transcribe(out);
@@ -236,6 +298,9 @@ void StationPort::follow(bool closed, bool new_name) {
     if (!draining_) {
       draining_ = true;
       drain_start_ = Clock::now();
+      // What was still waiting for the line never leaves ESPB: the port is gone.
+      to_station_.clear();
+      to_espb_.clear();
     }
     const auto waited = Clock::now() - drain_start_;
     const size_t unread = pty_client_ ? pty_->unread() : 0;
@@ -251,6 +316,8 @@ void StationPort::follow(bool closed, bool new_name) {
 }
 
 void StationPort::unplug() {
+  to_station_.clear();
+  to_espb_.clear();
   last_path_ = pty_->path();
   pty_.reset();  // closing the master hangs up the station's side
   tcp_.dropClients();
