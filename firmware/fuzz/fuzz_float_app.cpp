@@ -1,8 +1,8 @@
 // ESPA's FloatApp on the test doubles, fed arbitrary ESP-NOW frames after a (time-warped) boot.
 // Invariants: no crash; every frame ESPA sends is a well-formed ReplyFrame; no reply text can split
-// or forge a line at the station (no control characters); every data reply is STOP_DATA or one
-// valid JSON object; every ACK is a table ACK and answers a frame we sent with that seq; a frame
-// ESPA acknowledges is one that ESPB could have produced from a station line.
+// or forge a line at the station (no control characters); every data reply is STOP_DATA, a replay's
+// total (DATA_TOTAL <records> <bytes>) or one valid JSON object; every ACK is a table ACK and answers a frame
+// we sent with that seq; a frame ESPA acknowledges is one that ESPB could have produced from a station line.
 //
 // Input: chunks [op][...]. op bit 0: a command frame of 36 bytes from the input with version 1 and
 // the command number reduced to the table (else [len][len raw bytes]); bits 2-3: radio mode for
@@ -25,6 +25,19 @@
 #include "support/fakes.h"
 
 namespace {
+
+// "DATA_TOTAL <digits> <digits>" and nothing else.
+bool isDataTotal(const char* text) {
+  const size_t n = std::strlen(fs::kDataTotal);
+  if (std::strncmp(text, fs::kDataTotal, n) != 0) return false;
+  const char* p = text + n;
+  for (int field = 0; field < 2; ++field) {
+    if (*p++ != ' ') return false;
+    if (*p < '0' || *p > '9') return false;
+    while (*p >= '0' && *p <= '9') ++p;
+  }
+  return *p == '\0';
+}
 
 // A stepper double that never overflows, whatever target ESPA asks for (TEST_STEPS takes any i32):
 // the believed and physical positions are 64-bit, the mechanical stops clamp the physical one.
@@ -109,7 +122,7 @@ struct Rig {
         FUZZ_CHECK(false, "ESPA reply (kind %u) has a control character: %s", f.kind, f.text);
       }
       const auto kind = static_cast<fs::ReplyKind>(f.kind);
-      if (kind == fs::ReplyKind::Data && std::strcmp(f.text, fs::kStopData) != 0) {
+      if (kind == fs::ReplyKind::Data && std::strcmp(f.text, fs::kStopData) != 0 && !isDataTotal(f.text)) {
         if (!fs::fuzz::isJsonObject(f.text, n) && fs::fuzz::tolerated("espa_json_injection")) continue;
         FUZZ_CHECK(fs::fuzz::isJsonObject(f.text, n), "ESPA data reply is not one JSON object: %s", f.text);
       }

@@ -272,6 +272,8 @@ TEST_F(CycleTest, ListeningReplaysThenStopDataAndClearsHasData) {
     if (r.kind != ReplyKind::Data) continue;
     if (r.text == kStopData) {
       stop_seen = true;
+    } else if (r.text.rfind(kDataTotal, 0) == 0) {
+      EXPECT_EQ(packets, 0) << "the total comes first";
     } else {
       EXPECT_FALSE(stop_seen) << "no packet after STOP_DATA";
       EXPECT_EQ(r.text.rfind("{\"company_number\":\"EX01\",\"profile_id\":", 0), 0u) << r.text;

@@ -502,10 +502,11 @@ TEST_F(FloatRegression, AnOutOfRangeRowIsReportedOnReplayNotReplayedAsZero) {
   rig.command("LISTENING");
   rig.run(3000);
   const auto data = since(from, ReplyKind::Data);
-  ASSERT_EQ(data.size(), 3u);  // seq 1, seq 3, STOP_DATA
-  EXPECT_NE(data[0].text.find("\"seq\":1,"), std::string::npos);
-  EXPECT_NE(data[1].text.find("\"seq\":3,"), std::string::npos);
-  EXPECT_EQ(data[2].text, kStopData);
+  ASSERT_EQ(data.size(), 4u);  // the total, seq 1, seq 3, STOP_DATA
+  EXPECT_EQ(data[0].text.rfind(std::string(kDataTotal) + " 2 ", 0), 0u) << "the damaged row is not counted";
+  EXPECT_NE(data[1].text.find("\"seq\":1,"), std::string::npos);
+  EXPECT_NE(data[2].text.find("\"seq\":3,"), std::string::npos);
+  EXPECT_EQ(data[3].text, kStopData);
   EXPECT_TRUE(logged("LISTENING skipped 1 unreadable row(s)", from));
 }
 

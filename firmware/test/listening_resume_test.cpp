@@ -54,12 +54,12 @@ TEST_F(ListeningResumeTest, ResumesFromTheNextSeqAndCompletesTheLog) {
       twin.runUntil([&] { return twin.lastHeartbeat() && twin.lastHeartbeat()->text == kFloatIdleWithData; },
                     20 * 60 * 1000));
 
-  // First attempt: the 6th data packet never gets through, the replay aborts.
+  // First attempt: the 6th record packet never gets through, the replay aborts.
   int data_frames = 0;
   rig.radio.deliver_if = [&](const std::vector<uint8_t>& raw) {
     ReplyFrame f{};
     if (!decodeReplyFrame(raw.data(), raw.size(), f)) return true;
-    if (f.kind != static_cast<uint8_t>(ReplyKind::Data)) return true;
+    if (f.kind != static_cast<uint8_t>(ReplyKind::Data) || f.text[0] != '{') return true;  // not DATA_TOTAL
     return ++data_frames < 6;
   };
   size_t from = rig.all.size();

@@ -2,9 +2,11 @@
 // the table, accepted and rejected forms), the STATUS line and the protocol JSON.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "float_common.h"
 #include "protocol/command_line.h"
@@ -386,7 +388,24 @@ TEST(ProtocolJson, ListsEveryCommandWithParamsAndTheFixedStrings) {
   EXPECT_NE(
       j.find("\"status_states\":{\"UNKNOWN\":-1,\"CONNECTED\":0,\"CONNECTED_W_DATA\":1,\"EXECUTING_CMD\":2"),
       std::string::npos);
+  EXPECT_NE(j.find("\"stop_data\":\"STOP_DATA\",\"data_total\":\"DATA_TOTAL\""), std::string::npos);
+  EXPECT_NE(j.find("\"effect\":\"Clear the flash CSV log and the legacy buffer\",\"group\":\"Maintenance\","
+                   "\"confirm\":\"Erase"),
+            std::string::npos);
   EXPECT_EQ(j.back(), '}');
+}
+
+TEST(CommandTable, EveryCommandHasAPanelGroupAndOnlyTheRiskyOnesAskForConfirmation) {
+  const std::string groups[] = {"Mission", "Tuning", "Bench", "Maintenance"};
+  std::vector<std::string> confirmed;
+  for (const CommandSpec& spec : kCommands) {
+    ASSERT_NE(spec.group, nullptr) << spec.name;
+    EXPECT_NE(std::find(std::begin(groups), std::end(groups), std::string(spec.group)), std::end(groups))
+        << spec.name << " in unknown group " << spec.group;
+    ASSERT_NE(spec.confirm, nullptr) << spec.name;
+    if (spec.confirm[0] != '\0') confirmed.emplace_back(spec.name);
+  }
+  EXPECT_EQ(confirmed, (std::vector<std::string>{"GO", "BALANCE", "CLEAR_SD", "TRY_UPLOAD"}));
 }
 
 }  // namespace

@@ -73,6 +73,12 @@ def _serve_args(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--ack-timeout", type=float, default=3.0, help="seconds to wait for a command's ACK")
     p.add_argument("--status-poll", type=float, default=3.0, help="STATUS poll period in seconds")
+    p.add_argument(
+        "--no-time-sync",
+        dest="time_sync",
+        action="store_false",
+        help="do not set the float's clock to UTC (TIME_SYNC) after a (re)connect and before GO",
+    )
     p.add_argument("--log-level", default="info")
 
 
@@ -94,6 +100,7 @@ def serve(args: argparse.Namespace) -> int:
     if args.token:
         settings.control_token = args.token
     settings.cors_origins = tuple(args.cors_origin)
+    settings.time_sync = args.time_sync
     if args.sim_binary:
         settings.sim_binary = args.sim_binary
     if args.db:
@@ -166,8 +173,16 @@ def client(args: argparse.Namespace) -> int:
         r = _request("GET", f"{base}/status", params={"refresh": "true"} if args.refresh else None)
         print(json.dumps(r.json(), indent=2))
     elif args.cmd == "download":
-        r = _request(
-            "POST", f"{base}/missions/download", params={"timeout_s": args.timeout}, timeout=args.timeout + 10
+        from .download_progress import run_with_progress
+
+        r = run_with_progress(
+            lambda: _request(
+                "POST",
+                f"{base}/missions/download",
+                params={"timeout_s": args.timeout},
+                timeout=args.timeout + 10,
+            ),
+            lambda: _request("GET", f"{base}/status", timeout=5.0).json(),
         )
         m = r.json()
         verdict = "PASS" if m.get("mate_pass") else "FAIL"

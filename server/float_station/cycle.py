@@ -20,6 +20,7 @@ from .protocol import (
     DOWNLOAD_COMMANDS,
     AckLine,
     CommandSpec,
+    DataTotalLine,
     ErrorLine,
     IdleLine,
     Line,
@@ -182,7 +183,7 @@ class CommandCycle:
             self._fail(cur, f"the float is busy ({ev.text[2:]}): not committed", "busy")
         elif isinstance(ev, LogLine) and (m := _NOT_COMMITTED.match(ev.text)) and m["name"] == spec.name:
             self._fail(cur, f"the float reports {ev.text[2:]!r}", "error")
-        elif spec.name in DOWNLOAD_COMMANDS and isinstance(ev, PacketLine | StopDataLine):
+        elif spec.name in DOWNLOAD_COMMANDS and isinstance(ev, PacketLine | StopDataLine | DataTotalLine):
             self._accept(cur, "STOP_DATA" if isinstance(ev, StopDataLine) else "first data packet", ev.ts)
         elif spec.name == "SEND_PACKAGE" and isinstance(ev, PacketLine):
             self._accept(cur, "live packet", ev.ts)

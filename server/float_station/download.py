@@ -32,6 +32,12 @@ class Download:
     seqs: set[int] = field(default_factory=set)  # flash-log seqs held, to drop a record replayed twice
     unconfirmed: bool = False  # resumed after a pause: the float must first send back the last record
     log_changed: bool = False  # it did not: this replay is of another log and is not kept
+    # What the whole download will hold once complete, from the float's DATA_TOTAL (None: an older float
+    # that announces none), and when it came, for the ETA.
+    total_records: int | None = None
+    total_bytes: int | None = None
+    total_at: float = 0.0
+    bytes_at_total: int = 0
 
     def __post_init__(self) -> None:
         self.done.add_done_callback(_consume)
@@ -72,13 +78,45 @@ class Download:
         known = [s for s in seqs if s is not None]
         return len(known) == len(seqs) and all(a < b for a, b in zip(known, known[1:], strict=False))
 
+    def announce(self, ts: float, records: int, nbytes: int) -> None:
+        """The float's DATA_TOTAL for this replay: with the records already held, the download's total.
+
+        A resumed replay re-sends the highest record held first only to prove its log is unchanged; it is
+        not kept again, so it does not count."""
+        again = self.next_seq() if self.unconfirmed else None
+        if again is not None:
+            held = next((raw for _, raw in reversed(self.records) if record_seq(raw) == again), None)
+            if held is not None and records > 0:
+                records -= 1
+                nbytes = max(0, nbytes - (len(held) + 2))
+        self.total_records = len(self.records) + records
+        self.total_bytes = self.bytes + nbytes
+        self.total_at = ts
+        self.bytes_at_total = self.bytes
+
+    def eta_s(self, now: float) -> float | None:
+        """Seconds until the announced total is reached, at this replay's byte rate so far."""
+        if self.total_bytes is None:
+            return None
+        got = self.bytes - self.bytes_at_total
+        left = self.total_bytes - self.bytes
+        if left <= 0:
+            return 0.0
+        if got <= 0 or now <= self.total_at:
+            return None
+        return round(left * (now - self.total_at) / got, 1)
+
     def progress(self, state: str) -> dict[str, Any]:
+        now = time.time()
         return {
             "type": "download",
             "state": state,
             "records": len(self.records),
             "bytes": self.bytes,
-            "elapsed_s": round(time.time() - self.started_at, 3),
+            "total_records": self.total_records,
+            "total_bytes": self.total_bytes,
+            "eta_s": self.eta_s(now) if state == "running" else None,
+            "elapsed_s": round(now - self.started_at, 3),
         }
 
 

@@ -19,6 +19,9 @@ TEXT_RE = re.compile(r"^[A-Za-z0-9_-]+$")  # text parameters: one token ESPB can
 FLOAT_IDLE = "FLOAT_IDLE"
 FLOAT_IDLE_W_DATA = "FLOAT_IDLE_W_DATA"
 STOP_DATA = "STOP_DATA"
+# The first line of a replay (kDataTotal): DATA_TOTAL <records> <bytes>, what the replay will send.
+DATA_TOTAL = "DATA_TOTAL"
+_DATA_TOTAL_RE = re.compile(r"^DATA_TOTAL (\d{1,10}) (\d{1,10})$")
 ERR_PREFIX = "ERR "
 LOG_PREFIX = "# "
 STATUS_REQUEST = "STATUS"
@@ -46,6 +49,8 @@ class CommandSpec:
     ack: str
     params: tuple[ParamSpec, ...] = ()
     effect: str = ""
+    group: str = ""  # the dashboard panel's section: Mission, Tuning, Bench or Maintenance
+    confirm: str = ""  # what a person must agree to before it is sent ("" = no confirmation)
 
     @property
     def ack_is_data(self) -> bool:
@@ -55,16 +60,56 @@ class CommandSpec:
 _I32 = (-2147483648.0, 2147483647.0)
 
 COMMANDS: tuple[CommandSpec, ...] = (
-    CommandSpec("GO", 1, "GO_RECVD", (), "Run the two MATE vertical profiles (pre-descent packet first)"),
-    CommandSpec("LISTENING", 2, ACK_IS_DATA, (), "Replay the flash log as JSON data packets, then STOP_DATA"),
     CommandSpec(
-        "BALANCE", 3, "CMD3_RECVD", (), "Purge air: cycle the syringe until the float sinks (needs homing)"
+        "GO",
+        1,
+        "GO_RECVD",
+        (),
+        "Run the two MATE vertical profiles (pre-descent packet first)",
+        group="Mission",
+        confirm="Start the mission now: the float dives and flies both profiles on its own",
     ),
-    CommandSpec("CLEAR_SD", 4, "CMD4_RECVD", (), "Clear the flash CSV log and the legacy buffer"),
-    CommandSpec("SWITCH_AUTO_MODE", 5, "SWITCH_AM_RECVD", (), "Toggle Auto Mode"),
-    CommandSpec("SEND_PACKAGE", 6, ACK_IS_LIVE_PACKET, (), "Send one live JSON snapshot"),
     CommandSpec(
-        "TRY_UPLOAD", 7, "TRY_UPLOAD_RECVD", (), "Open the 5-minute OTA access point, then restore ESP-NOW"
+        "LISTENING",
+        2,
+        ACK_IS_DATA,
+        (),
+        "Replay the flash log as JSON data packets, then STOP_DATA",
+        group="Mission",
+    ),
+    CommandSpec(
+        "BALANCE",
+        3,
+        "CMD3_RECVD",
+        (),
+        "Purge air: cycle the syringe until the float sinks (needs homing)",
+        group="Bench",
+        confirm="Cycle the syringe until the float sinks: it must be homed and in the water",
+    ),
+    CommandSpec(
+        "CLEAR_SD",
+        4,
+        "CMD4_RECVD",
+        (),
+        "Clear the flash CSV log and the legacy buffer",
+        group="Maintenance",
+        confirm="Erase the float's flash mission log: records not yet downloaded are lost",
+    ),
+    CommandSpec(
+        "SWITCH_AUTO_MODE", 5, "SWITCH_AM_RECVD", (), "Toggle Auto Mode", group="Mission", confirm=""
+    ),
+    CommandSpec(
+        "SEND_PACKAGE", 6, ACK_IS_LIVE_PACKET, (), "Send one live JSON snapshot", group="Mission", confirm=""
+    ),
+    CommandSpec(
+        "TRY_UPLOAD",
+        7,
+        "TRY_UPLOAD_RECVD",
+        (),
+        "Open the 5-minute OTA access point, then restore ESP-NOW",
+        group="Maintenance",
+        confirm="Open the OTA access point for 5 minutes: ESP-NOW is off meanwhile, so no command"
+        " (not even STOP) reaches the float",
     ),
     CommandSpec(
         "PARAMS",
@@ -76,6 +121,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
             ParamSpec("kd", "f32", 0.0, 100.0, "s/m"),
         ),
         "Set the PID gains (travel fraction per metre)",
+        group="Tuning",
     ),
     CommandSpec(
         "TEST_FREQ",
@@ -83,6 +129,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "TEST_FREQ_RECVD",
         (ParamSpec("freq", "u16", 0.0, 65535.0, "steps/s"),),
         "Set the test-move speed, clamped to 10..1200 steps/s",
+        group="Bench",
     ),
     CommandSpec(
         "TEST_STEPS",
@@ -90,16 +137,27 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "TEST_STEPS_RECVD",
         (ParamSpec("n", "i32", *_I32, "steps"),),
         "Move the motor by n relative steps at the test speed",
+        group="Bench",
     ),
-    CommandSpec("DEBUG", 11, "DEBUG_MODE_RECVD", (), "Toggle debug forwarding"),
-    CommandSpec("HOME_MOTOR", 12, "HOME_RECVD", (), "Run TOF homing"),
-    CommandSpec("STOP", 13, "STOP_RECVD", (), "Emergency stop: motor stopped, outputs off, back to idle"),
+    CommandSpec(
+        "DEBUG", 11, "DEBUG_MODE_RECVD", (), "Toggle debug forwarding", group="Maintenance", confirm=""
+    ),
+    CommandSpec("HOME_MOTOR", 12, "HOME_RECVD", (), "Run TOF homing", group="Bench", confirm=""),
+    CommandSpec(
+        "STOP",
+        13,
+        "STOP_RECVD",
+        (),
+        "Emergency stop: motor stopped, outputs off, back to idle",
+        group="Mission",
+    ),
     CommandSpec(
         "PARAMS_EXT",
         14,
         "CHNG_PID_EXT_RECVD",
         (ParamSpec("period_ms", "f32", 20.0, 500.0, "ms"), ParamSpec("alpha_d", "f32", 0.05, 1.0, "")),
         "Set the PID tick period and derivative filter coefficient",
+        group="Tuning",
     ),
     CommandSpec(
         "SYRINGE_SET",
@@ -107,6 +165,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "SYRINGE_SET_RECVD",
         (ParamSpec("u", "f32", 0.0, 1.0, ""), ParamSpec("dur_s", "f32", 0.5, 300.0, "s")),
         "Bench: drive the syringe to u for dur_s seconds, logging depth (no PID)",
+        group="Bench",
     ),
     CommandSpec(
         "PID_HOLD",
@@ -114,6 +173,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "PID_HOLD_RECVD",
         (ParamSpec("depth_m", "f32", 0.1, 5.0, "m"), ParamSpec("dur_s", "f32", 1.0, 600.0, "s")),
         "Bench: hold depth_m (bottom reference) for dur_s seconds with the PID, logging at 5 Hz",
+        group="Bench",
     ),
     CommandSpec(
         "PID_STEP",
@@ -121,6 +181,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "PID_STEP_RECVD",
         (ParamSpec("depth_m", "f32", 0.1, 5.0, "m"),),
         "Bench: PID step response to depth_m for up to 60 s, logging at 10 Hz",
+        group="Bench",
     ),
     CommandSpec(
         "SURFACE_OFFSET",
@@ -128,6 +189,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "SURFACE_OFF_RECVD",
         (ParamSpec("m", "f32", 0.0, 1.0, "m"),),
         "Set how far below the waterline the top of the float rests when floating",
+        group="Tuning",
     ),
     # Extensions (append-only, float_common.h).
     CommandSpec(
@@ -144,6 +206,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
             ParamSpec("ascent_timeout_s", "f32", 5.0, 900.0, "s"),
         ),
         "Set the mission profile (persisted); the shallow band must lie above the deep band",
+        group="Mission",
     ),
     CommandSpec(
         "PROFILE_GET",
@@ -151,6 +214,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "PROFILE_GET_RECVD",
         (),
         "Send the mission profile, company number and surface offset as one JSON packet",
+        group="Mission",
     ),
     CommandSpec(
         "TIME_SYNC",
@@ -158,6 +222,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "TIME_SYNC_RECVD",
         (ParamSpec("unix_ms", "u64", 1577836800000.0, 4102444800000.0, "ms"),),
         "Set the float's UTC clock (packets then carry UTC)",
+        group="Mission",
     ),
     CommandSpec(
         "COMPANY_SET",
@@ -165,6 +230,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "COMPANY_SET_RECVD",
         (ParamSpec("company", "text", 1.0, 15.0, ""),),
         "Set the MATE company number carried in every packet (persisted)",
+        group="Mission",
     ),
     CommandSpec(
         "CONTROLLER_SET",
@@ -173,6 +239,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         (ParamSpec("name", "text", 1.0, 15.0, ""),),
         "Choose the depth controller for GO and the bench commands: cascade (default) or pid (the seed's)"
         " (persisted)",
+        group="Tuning",
     ),
     CommandSpec(
         "LISTENING_FROM",
@@ -180,6 +247,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         ACK_IS_DATA,
         (ParamSpec("from_seq", "i32", 1.0, 2147483647.0, ""),),
         "Resume a download: replay the flash log's records with seq >= from_seq, then STOP_DATA",
+        group="Mission",
     ),
     CommandSpec(
         "CASCADE_SET",
@@ -188,6 +256,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         (ParamSpec("name", "text", 1.0, 15.0, ""), ParamSpec("value", "f32", -1.0e6, 1.0e6, "")),
         "Set one cascade-controller parameter by name; the float checks it against that parameter's own "
         "range (RAM until reboot; CASCADE_GET lists names and ranges)",
+        group="Tuning",
     ),
     CommandSpec(
         "CASCADE_GET",
@@ -195,6 +264,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "CASCADE_GET_RECVD",
         (),
         "Send every cascade-controller parameter with its value and valid range as JSON packets",
+        group="Tuning",
     ),
 )
 
@@ -389,6 +459,14 @@ class StopDataLine(Line):
 
 
 @dataclass(frozen=True)
+class DataTotalLine(Line):
+    """A replay's announced total: its record packets and their bytes on USB (line endings included)."""
+
+    records: int = 0
+    bytes: int = 0
+
+
+@dataclass(frozen=True)
 class ErrorLine(Line):
     pass
 
@@ -405,6 +483,8 @@ def parse_line(text: str, ts: float) -> Line:
         return IdleLine(text, ts, has_data=text == FLOAT_IDLE_W_DATA)
     if text == STOP_DATA:
         return StopDataLine(text, ts)
+    if m := _DATA_TOTAL_RE.match(text):
+        return DataTotalLine(text, ts, records=int(m[1]), bytes=int(m[2]))
     if text in ACKS:
         return AckLine(text, ts, command=ACKS[text].name)
     if text.startswith(ERR_PREFIX) or text == "ERR":
@@ -444,6 +524,8 @@ def table_as_json() -> list[dict[str, Any]]:
                 {"name": p.name, "kind": p.kind, "min": p.min, "max": p.max, "unit": p.unit} for p in c.params
             ],
             "effect": c.effect,
+            "group": c.group,
+            "confirm": c.confirm,
         }
         for c in COMMANDS
     ]

@@ -35,6 +35,9 @@ class Settings:
     status_poll_s: float = 3.0  # the reference GUI polled every 3 s
     status_timeout_s: float = 2.0
     download_timeout_s: float = 300.0
+    # UTC by default: TIME_SYNC (this computer's clock) when the float is first found idle after a
+    # (re)connect and again right before GO, so the pre-descent packet and every record carry UTC.
+    time_sync: bool = True
     serial_by_id_dir: str = "/dev/serial/by-id"
     serial_scan_globs: tuple[str, ...] = ("/dev/ttyUSB*", "/dev/ttyACM*")
     serial_handshake_s: float = 2.0  # how long a candidate port gets to answer STATUS like ESPB

@@ -12,6 +12,7 @@ import time
 from typing import Any
 
 from . import mate
+from .clock_sync import ClockSync
 from .cycle import CommandCycle, InFlight, Phase
 from .download import Download, LogChanged
 from .errors import CommandBusy, LinkIsDown, NoData, NoReply, Rejected, StationError, UnknownCommand
@@ -22,6 +23,7 @@ from .protocol import (
     STATUS_REQUEST,
     AckLine,
     BridgeStatus,
+    DataTotalLine,
     ErrorLine,
     IdleLine,
     Line,
@@ -47,6 +49,7 @@ class Station:
         self.hub = hub
         self.rules = rules or mate.Rules()
         self.cycle = CommandCycle(self._emit)
+        self.clock = ClockSync(settings.time_sync, self._time_sync, self._emit)
         self.bridge: BridgeStatus | None = None
         self.float_idle: str | None = None  # last FLOAT_IDLE / FLOAT_IDLE_W_DATA seen
         self.link: SerialLink | None = None
@@ -181,6 +184,7 @@ class Station:
             "consistency": self.consistency(),
             "download": self.download.progress("running") if self.download else None,
             "held_download": self._held_summary(),
+            "clock_sync": self.clock.as_dict(),
         }
 
     def _held_summary(self) -> dict[str, Any] | None:
@@ -237,6 +241,7 @@ class Station:
         now = time.time()
         if up:
             self.serial_ups += 1
+            self.clock.reconnected()
             self.serial_last_up_at = now
         else:
             self.serial_downs += 1
@@ -285,6 +290,8 @@ class Station:
                     w.set_result(ev.status)
             if ev.status.idle and ev.status.link == "CONN_OK":
                 self._unsolicited = None
+            elif ev.status.link == "CONN_LOST" or ev.status.state == "UNKNOWN":
+                self.clock.reconnected()  # the float may come back rebooted, its clock lost
         elif isinstance(ev, IdleLine):
             self.float_idle = ev.text
             self._unsolicited = None
@@ -293,6 +300,10 @@ class Station:
             self._on_packet(ev)
         elif isinstance(ev, StopDataLine):
             self._emit({"type": "stop_data", "ts": ev.ts})
+        elif isinstance(ev, DataTotalLine):
+            if self.download is not None and not self.download.log_changed:
+                self.download.announce(ev.ts, ev.records, ev.bytes)
+                self._emit(self.download.progress("running"))
         elif isinstance(ev, ErrorLine):
             self._emit({"type": "error", "text": ev.text, "ts": ev.ts})
         elif isinstance(ev, LogLine):
@@ -308,6 +319,20 @@ class Station:
         if self.download is not None and (cur is None or cur.spec.name not in DOWNLOAD_COMMANDS):
             self._end_download(complete=False)  # LISTENING ended or failed without STOP_DATA
         self._check_consistency()
+        if isinstance(ev, StatusLine | IdleLine) and self._float_ready():
+            self.clock.float_idle()
+
+    def _float_ready(self) -> bool:
+        """Idle, linked and nothing of this station's in flight: free for a command of its own."""
+        b = self.bridge
+        return (
+            b is not None
+            and b.idle
+            and b.link == "CONN_OK"
+            and self.cycle.current is None
+            and self.download is None
+            and (self._download_task is None or self._download_task.done())
+        )
 
     def _on_packet(self, ev: PacketLine) -> None:
         kind = ev.kind
@@ -511,6 +536,22 @@ class Station:
         return self.link
 
     async def send_command(self, name: str, params: dict[str, Any] | None = None) -> dict[str, Any]:
+        if name != "STOP":
+            await self.clock.settled()  # the station's own TIME_SYNC never makes a command busy
+        if name == "GO" and self.cycle.current is None and self.link is not None and self.link.connected:
+            await self.clock.before_go()
+        return await self._send_command(name, params)
+
+    async def _time_sync(self, unix_ms: int) -> dict[str, Any]:
+        """TIME_SYNC, then wait until the float is idle again so the next command is not busy."""
+        body = await self._send_command("TIME_SYNC", {"unix_ms": unix_ms})
+        cur = self.cycle.current
+        if cur is not None and cur.spec.name == "TIME_SYNC":
+            with contextlib.suppress(TimeoutError):
+                await asyncio.wait_for(asyncio.shield(cur.finished), self.settings.ack_timeout_s)
+        return body
+
+    async def _send_command(self, name: str, params: dict[str, Any] | None = None) -> dict[str, Any]:
         spec = COMMANDS_BY_NAME.get(name)
         if spec is None:
             raise UnknownCommand(f"unknown command {name!r}; valid commands: {', '.join(COMMANDS_BY_NAME)}")
@@ -549,7 +590,10 @@ class Station:
             self._end_download(complete=False)
         if spec.name == "CLEAR_SD" and inflight.phase in (Phase.EXECUTING, Phase.DONE):
             self._close_held("the float's log was cleared")
-        return self._result(inflight)
+        result = self._result(inflight)  # raises for a failed command
+        if spec.name == "TIME_SYNC":
+            self.clock.synced(int(inflight.line.split()[1]))  # the line as sent: TIME_SYNC <unix_ms>
+        return result
 
     def _result(self, inflight: InFlight) -> dict[str, Any]:
         body = {

@@ -10,7 +10,7 @@ from typing import Any
 import pytest
 from sim_harness import SIM, needs_sim
 
-from float_station.protocol import table_as_json
+from float_station.protocol import DATA_TOTAL, STOP_DATA, table_as_json
 
 pytestmark = [needs_sim, pytest.mark.sim]
 
@@ -38,6 +38,8 @@ def _norm(c: dict[str, Any]) -> dict[str, Any]:
             }
             for p in c.get("params", [])
         ],
+        "group": c["group"],
+        "confirm": c["confirm"],
     }
 
 
@@ -47,3 +49,12 @@ def test_station_table_equals_firmware_table() -> None:
     assert sorted(firmware) == sorted(station)
     for name in station:
         assert station[name] == firmware[name], name
+
+
+def test_station_reply_tokens_equal_firmware_tokens() -> None:
+    out = subprocess.run(
+        [str(SIM), "--print-protocol"], capture_output=True, text=True, timeout=30, check=True
+    )
+    doc = json.loads(out.stdout)
+    assert doc["stop_data"] == STOP_DATA
+    assert doc["data_total"] == DATA_TOTAL

@@ -41,6 +41,7 @@ class FakeEspb:
         self.behaviour: dict[str, Behaviour] = {}
         self.next_behaviours: dict[str, list[Behaviour]] = {}  # used once each, before ``behaviour``
         self.records: list[str] = []
+        self.announce_total = False  # like a float that starts each replay with DATA_TOTAL
         self.received: list[str] = []
         self._cond = threading.Condition()
         self._client: socket.socket | None = None
@@ -116,11 +117,11 @@ class FakeEspb:
         lines = list(b.lines)
         if ack == "default":
             if name == "LISTENING":
-                ack, lines = "", [*self.records, "STOP_DATA", *lines]
+                ack, lines = "", [*self._total(self.records), *self.records, "STOP_DATA", *lines]
             elif name == "LISTENING_FROM":  # like ESPA: only the records with seq >= from_seq
                 from_seq = int(line.split()[1])
-                lines = [*(r for r in self.records if json.loads(r).get("seq", 0) >= from_seq), "STOP_DATA"]
-                ack, lines = "", [*lines, *b.lines]
+                sent = [r for r in self.records if json.loads(r).get("seq", 0) >= from_seq]
+                ack, lines = "", [*self._total(sent), *sent, "STOP_DATA", *b.lines]
             elif name == "SEND_PACKAGE":
                 ack = LIVE_PACKET
             else:
@@ -131,6 +132,11 @@ class FakeEspb:
             self._actions.put(
                 (b.exec_s, [b.idle], "CONNECTED_W_DATA" if b.idle.endswith("W_DATA") else "CONNECTED")
             )
+
+    def _total(self, records: list[str]) -> list[str]:
+        if not self.announce_total:
+            return []
+        return [f"DATA_TOTAL {len(records)} {sum(len(r) + 2 for r in records)}"]
 
     def _act(self) -> None:
         while True:

@@ -63,6 +63,7 @@ def make_settings(tmp_path: Path, port: str, **kw: object) -> Settings:
         status_timeout_s=1.0,
         journal_flush_s=0.05,
         serial_handshake_s=0.6,
+        time_sync=False,  # a scripted ESPB answers what each test scripts; clock sync has its own tests
     )
     for k, v in kw.items():
         setattr(s, k, v)

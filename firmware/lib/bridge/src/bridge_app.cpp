@@ -12,6 +12,8 @@
 //   ESPB -> station
 //     <ACK>                     an acceptance ACK verbatim, e.g. GO_RECVD (once per command)
 //     {...}                     a JSON packet verbatim (record replay, live, pre-descent, profile)
+//     DATA_TOTAL <n> <bytes>    start of a LISTENING(_FROM) replay: n record packets follow, <bytes>
+//                               long as printed here (line endings included)
 //     STOP_DATA                 end of a LISTENING replay
 //     FLOAT_IDLE | FLOAT_IDLE_W_DATA
 //                               once each time the cached state changes to idle (completion);

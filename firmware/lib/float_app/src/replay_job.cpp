@@ -13,11 +13,40 @@ void ReplayJob::start(const CommandFrame& cmd, uint32_t now_ms) {
                   : 0;
   reader_.rewind();
   ticket_ = 0;
+  counting_ = true;
   sending_stop_ = false;
   last_seq_ = 0;
   sent_ = 0;
+  total_records_ = 0;
+  total_bytes_ = 0;
   waiting_gap_ = false;
-  sendNext(now_ms);
+  last_send_ms_ = now_ms;
+  count();
+}
+
+size_t ReplayJob::packetFor(const mission_log::Record& r) {
+  if (r.kind == mission_log::RecordKind::Sample || r.seq < from_seq_) return 0;
+  return mission_log::formatJson(r, text_, sizeof text_);
+}
+
+bool ReplayJob::count() {
+  mission_log::Record r;
+  for (uint32_t rows = 0; rows < kCountRowsPerTick; ++rows) {
+    if (!reader_.next(r)) {
+      counting_ = false;
+      reader_.rewind();
+      // ESPB prints each packet as one line ending "\r\n": the bytes the station will receive.
+      std::snprintf(text_, sizeof text_, "%s %lu %lu", kDataTotal, static_cast<unsigned long>(total_records_),
+                    static_cast<unsigned long>(total_bytes_));
+      ticket_ = ctx_.sendData(text_, kPacketRetryMs);
+      return true;
+    }
+    const size_t n = packetFor(r);
+    if (n == 0) continue;
+    ++total_records_;
+    total_bytes_ += static_cast<uint32_t>(n + 2);
+  }
+  return false;
 }
 
 bool ReplayJob::sendNext(uint32_t now_ms) {
@@ -25,7 +54,7 @@ bool ReplayJob::sendNext(uint32_t now_ms) {
   while (reader_.next(r)) {
     if (r.seq > last_seq_) last_seq_ = r.seq;
     if (r.kind == mission_log::RecordKind::Sample || r.seq < from_seq_) continue;
-    if (mission_log::formatJson(r, text_, sizeof text_) == 0) {  // never silently: say which one
+    if (packetFor(r) == 0) {  // never silently: say which one
       ctx_.event("LISTENING: record seq %lu (%s) fits no packet, left out", static_cast<unsigned long>(r.seq),
                  mission_log::kindName(r.kind));
       continue;
@@ -42,6 +71,11 @@ bool ReplayJob::sendNext(uint32_t now_ms) {
 }
 
 bool ReplayJob::tick(uint32_t now_ms) {
+  if (counting_) {
+    count();
+    last_send_ms_ = now_ms;
+    return false;
+  }
   if (waiting_gap_) {
     if (now_ms - last_send_ms_ < kMinGapMs) return false;
     waiting_gap_ = false;

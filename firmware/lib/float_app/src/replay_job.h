@@ -5,6 +5,11 @@
 // marks the log downloaded. LISTENING_FROM from_seq replays only the records with seq >= from_seq (the
 // station resumes a download from the last record it holds); its complete replay marks the log
 // downloaded too, since the station holds the rest.
+//
+// Both first send the replay's total, `DATA_TOTAL <records> <bytes>` (kDataTotal in float_common.h),
+// so the station can show n / N and an ETA. Counting reads the log once before the replay, a few rows
+// per tick (the job never blocks, STOP still ends it at once); the total uses the same filter and the
+// same JSON formatting as the replay itself, so it is exact.
 #pragma once
 
 #include "context.h"
@@ -21,18 +26,25 @@ class ReplayJob final : public Job {
   void abort(uint32_t now_ms) override;
 
   static constexpr uint32_t kPacketRetryMs = 300;
-  static constexpr uint32_t kMinGapMs = 20;  // lets ESPB's 115200-baud USB keep up
+  static constexpr uint32_t kMinGapMs = 20;          // lets ESPB's 115200-baud USB keep up
+  static constexpr uint32_t kCountRowsPerTick = 16;  // rows read per tick while counting the total
 
  private:
+  bool count();  // one slice of the counting pass; true when the total was sent
   bool sendNext(uint32_t now_ms);
+  // Formats record `r` into text_ when the replay sends it; the packet's length, 0 when it does not.
+  size_t packetFor(const mission_log::Record& r);
 
   Context& ctx_;
   mission_log::MissionLog::Reader reader_;
   uint32_t ticket_ = 0;
+  bool counting_ = false;  // the counting pass before the total is sent
   bool sending_stop_ = false;
   uint32_t last_seq_ = 0;
   uint32_t from_seq_ = 0;  // 0 = the whole log
   uint32_t sent_ = 0;
+  uint32_t total_records_ = 0;
+  uint32_t total_bytes_ = 0;
   uint32_t last_send_ms_ = 0;
   bool waiting_gap_ = false;
   char text_[kReplyTextLen] = {};  // the packet in flight (resent when the queue was full)

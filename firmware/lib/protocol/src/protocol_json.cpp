@@ -59,10 +59,14 @@ void writeProtocolJson(std::ostream& out) {
     }
     out << "],\"effect\":";
     writeString(out, c.effect);
+    out << ",\"group\":";
+    writeString(out, c.group);
+    out << ",\"confirm\":";
+    writeString(out, c.confirm);
     out << '}';
   }
   out << "],\"idle\":[\"" << kFloatIdle << "\",\"" << kFloatIdleWithData << "\"],\"stop_data\":\""
-      << kStopData
+      << kStopData << "\",\"data_total\":\"" << kDataTotal
       << "\",\"status_states\":{\"UNKNOWN\":-1,\"CONNECTED\":0,\"CONNECTED_W_DATA\":1,\"EXECUTING_CMD\":2,"
          "\"STATUS_ERROR\":null},\"auto_mode_states\":[\"AUTO_MODE_YES\",\"AUTO_MODE_NO\"],"
          "\"conn_states\":[\"CONN_OK\",\"CONN_LOST\"],"

@@ -1,6 +1,7 @@
 // The command table as JSON, for `float-sim --print-protocol` and the station's cross-check:
 // {"protocol_version":1,"commands":[{"name","number","ack","params":[{"name","kind","min","max",
-// "unit"}],"effect"}],"idle":[...],"stop_data":"STOP_DATA","status_states":{...},...}
+// "unit"}],"effect","group","confirm"}],"idle":[...],"stop_data":"STOP_DATA",
+// "data_total":"DATA_TOTAL","status_states":{...},...}
 #pragma once
 
 #include <ostream>
