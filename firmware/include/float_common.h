@@ -72,6 +72,7 @@ struct ParamSpec {
   double min;    // valid range, checked by ESPA (ESPB checks syntax and the type's own range)
   double max;
   const char* unit;
+  const char* choices = "";  // Text only: the values ESPA accepts, '|'-separated ("" = any valid token)
 };
 
 inline constexpr int kMaxParams = 8;
@@ -257,7 +258,7 @@ inline constexpr CommandSpec kCommands[] = {
      Cmd::ControllerSet,
      "CONTROLLER_SET_RECVD",
      1,
-     {{"name", ParamKind::Text, 0, 1.0, 15.0, ""}},
+     {{"name", ParamKind::Text, 0, 1.0, 15.0, "", "cascade|pid"}},
      "Choose the depth controller for GO and the bench commands: cascade (default) or pid (the seed's) "
      "(persisted)",
      "Tuning",

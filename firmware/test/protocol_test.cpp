@@ -378,9 +378,12 @@ TEST(ProtocolJson, ListsEveryCommandWithParamsAndTheFixedStrings) {
               std::string::npos)
         << spec.name;
   }
-  EXPECT_NE(j.find("{\"name\":\"u\",\"kind\":\"f32\",\"min\":0,\"max\":1,\"unit\":\"\"}"), std::string::npos);
+  EXPECT_NE(j.find("{\"name\":\"u\",\"kind\":\"f32\",\"min\":0,\"max\":1,\"unit\":\"\",\"choices\":[]}"),
+            std::string::npos);
+  EXPECT_NE(j.find("\"unit\":\"\",\"choices\":[\"cascade\",\"pid\"]}"), std::string::npos);
   EXPECT_NE(
-      j.find("{\"name\":\"n\",\"kind\":\"i32\",\"min\":-2147483648,\"max\":2147483647,\"unit\":\"steps\"}"),
+      j.find("{\"name\":\"n\",\"kind\":\"i32\",\"min\":-2147483648,\"max\":2147483647,\"unit\":\"steps\","
+             "\"choices\":[]}"),
       std::string::npos);
   EXPECT_NE(j.find("\"alpha_d\",\"kind\":\"f32\",\"min\":0.05,"), std::string::npos);
   EXPECT_NE(j.find("\"idle\":[\"FLOAT_IDLE\",\"FLOAT_IDLE_W_DATA\"],\"stop_data\":\"STOP_DATA\""),

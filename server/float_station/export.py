@@ -28,6 +28,9 @@ def _exact(raw: str) -> dict[str, Any]:
 
 def mission_csv(records: list[dict[str, Any]]) -> str:
     rows = [_exact(r["raw"]) for r in records]
+    for row, r in zip(rows, records, strict=True):
+        if r.get("utc_ms") is not None and "utc_ms" not in row:
+            row["utc_ms"] = str(r["utc_ms"])  # the flash CSV's column, left out on the radio (utc.py)
     extra: list[str] = []
     for row in rows:
         for key in row:

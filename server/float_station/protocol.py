@@ -40,6 +40,7 @@ class ParamSpec:
     min: float
     max: float
     unit: str = ""
+    choices: tuple[str, ...] = ()  # text only: the values the float accepts (empty: any valid token)
 
 
 @dataclass(frozen=True)
@@ -236,7 +237,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "CONTROLLER_SET",
         23,
         "CONTROLLER_SET_RECVD",
-        (ParamSpec("name", "text", 1.0, 15.0, ""),),
+        (ParamSpec("name", "text", 1.0, 15.0, "", ("cascade", "pid")),),
         "Choose the depth controller for GO and the bench commands: cascade (default) or pid (the seed's)"
         " (persisted)",
         group="Tuning",
@@ -285,6 +286,8 @@ def describe_range(p: ParamSpec) -> str:
     def fmt(v: float) -> str:
         return str(int(v)) if p.kind != "f32" or float(v).is_integer() else f"{v:g}"
 
+    if p.kind == "text" and p.choices:
+        return "one of " + ", ".join(p.choices)
     if p.kind == "text":
         return f"text of {int(p.min)}..{int(p.max)} characters from A-Z a-z 0-9 _ -"
     kind = "a number" if p.kind == "f32" else "an integer"
@@ -296,6 +299,8 @@ def _check_value(spec: CommandSpec, p: ParamSpec, value: Any) -> float | int:
     bad = ParamError(spec.name, p.name, f"{spec.name}: parameter {p.name} must be {describe_range(p)}")
     if p.kind == "text":
         if not isinstance(value, str) or not (p.min <= len(value) <= p.max) or not TEXT_RE.match(value):
+            raise ParamError(spec.name, p.name, f"{bad}; got {value!r}")
+        if p.choices and value not in p.choices:
             raise ParamError(spec.name, p.name, f"{bad}; got {value!r}")
         return value  # type: ignore[return-value]
     if isinstance(value, bool) or not isinstance(value, int | float):
@@ -521,7 +526,15 @@ def table_as_json() -> list[dict[str, Any]]:
             "number": c.number,
             "ack": c.ack,
             "params": [
-                {"name": p.name, "kind": p.kind, "min": p.min, "max": p.max, "unit": p.unit} for p in c.params
+                {
+                    "name": p.name,
+                    "kind": p.kind,
+                    "min": p.min,
+                    "max": p.max,
+                    "unit": p.unit,
+                    "choices": list(p.choices),
+                }
+                for p in c.params
             ],
             "effect": c.effect,
             "group": c.group,

@@ -15,6 +15,8 @@ import time
 from pathlib import Path
 from typing import Any
 
+from .utc import record_utc_ms
+
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS journal (
   id INTEGER PRIMARY KEY,
@@ -200,6 +202,12 @@ class Store:
         for r in cur:
             packet = json.loads(r["raw"])
             out.append({"seq": r["seq"], "received_at": r["received_at"], "packet": packet, "raw": r["raw"]})
+        row = self._db.execute(
+            "SELECT predescent_live_json FROM missions WHERE id = ?", (mission_id,)
+        ).fetchone()
+        live = json.loads(row[0]) if row is not None and row[0] else None
+        for rec, utc in zip(out, record_utc_ms([r["packet"] for r in out], live), strict=True):
+            rec["utc_ms"] = utc  # the packet's own, or derived from the pre-descent packet's (utc.py)
         return out
 
     def _tx(self) -> sqlite3.Connection:

@@ -9,7 +9,7 @@ import pytest
 from playwright.sync_api import Browser, Locator, Page, expect
 
 from .conftest import SIM_SPEED, Station, screenshot
-from .test_dashboard import wait_for_idle_float
+from .test_dashboard import confirm_and_send, wait_for_idle_float
 from .test_mission import MISSION_MS
 
 pytestmark = pytest.mark.browser
@@ -31,6 +31,10 @@ def test_panel_has_every_command_of_the_station_with_its_ranges(page: Page, stat
         f = form(page, command["name"])
         expect(button(page, command["name"])).to_have_text(command["name"])
         for param in command["params"]:
+            if param["choices"]:  # the valid names are known: a select of exactly those
+                options = f.locator(f"select[name={param['name']}] option")
+                assert options.evaluate_all("(os) => os.map((o) => o.value)") == param["choices"]
+                continue
             field = f.locator(f"input[name={param['name']}]")
             # Text parameters (COMPANY_SET) are bounded in length, numbers in value.
             low, high = ("minlength", "maxlength") if param["kind"] == "text" else ("min", "max")
@@ -88,7 +92,7 @@ def test_second_command_refused_while_one_is_in_flight(
     page = context.new_page()
     page.goto(station.url + "/")
     wait_for_idle_float(page)
-    page.locator("#primary-commands button[data-command=GO]").click()
+    confirm_and_send(page, "GO")
     expect(page.locator("#command-result")).to_contain_text("GO_RECVD", timeout=5_000)
     expect(page.locator("#status-bar [data-field=command]")).to_contain_text("GO (executing)")
 
@@ -120,7 +124,7 @@ def test_second_command_refused_while_one_is_in_flight(
     result = page.locator("#command-result")
     expect(result).to_contain_text("STOP_RECVD", timeout=5_000)
     expect(page.locator("#command-panel")).to_have_attribute("data-in-flight", "", timeout=10_000)
-    button(page, "GO").click()
+    confirm_and_send(page, "GO")
     expect(result).to_contain_text("ERR float", timeout=5_000)
     expect(result).to_have_attribute("data-tone", "bad")
     screenshot(page, "04b-refused-by-float")

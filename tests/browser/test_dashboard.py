@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import re
+import time
 
 import pytest
 from playwright.sync_api import Page, expect
@@ -20,6 +21,25 @@ def wait_for_idle_float(page: Page) -> None:
         re.compile(r"^CONNECTED(_W_DATA)?$"), timeout=FLOAT_READY_MS
     )
     expect(page.locator("#status-bar [data-field=connection]")).to_have_text("online")
+    # The station sets the float's clock to UTC by itself once it finds the float idle: let it finish.
+    deadline = time.monotonic() + FLOAT_READY_MS / 1000
+    while time.monotonic() < deadline:
+        status = page.evaluate("fetch('/api/v1/status').then((r) => r.json())")
+        if status["command"] is None and not (
+            status["clock_sync"]["enabled"] and status["clock_sync"]["needed"]
+        ):
+            break
+        time.sleep(0.1)
+    expect(page.locator("#command-panel")).to_have_attribute("data-in-flight", "")
+
+
+def confirm_and_send(page: Page, name: str) -> None:
+    """Clicks command NAME's button and agrees in the confirmation dialog the panel opens for it."""
+    page.locator(f"button[type=submit][data-command={name}]").first.click()
+    dialog = page.locator("#confirm-dialog")
+    expect(dialog).to_be_visible()
+    expect(dialog).to_have_attribute("data-command", name)
+    page.locator("#confirm-ok").click()
 
 
 def test_page_shows_status_line_from_the_bridge(page: Page, station: Station) -> None:
@@ -37,7 +57,7 @@ def test_go_click_shows_go_recvd(page: Page, station: Station) -> None:
     screenshot(page, "01-idle")
     go = page.locator("#primary-commands button[data-command=GO]")
     expect(go).to_be_enabled()
-    go.click()
+    confirm_and_send(page, "GO")
     # The acceptance reply in the command result and, as ESPB sent it, in the event log.
     expect(page.locator("#command-result")).to_contain_text("GO_RECVD", timeout=5_000)
     expect(page.locator("#log-list li.log-rx", has_text="GO_RECVD")).to_have_count(1, timeout=5_000)

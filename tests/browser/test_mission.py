@@ -12,7 +12,7 @@ import pytest
 from playwright.sync_api import Page, expect
 
 from .conftest import SIM_SPEED, Station, screenshot
-from .test_dashboard import wait_for_idle_float
+from .test_dashboard import confirm_and_send, wait_for_idle_float
 
 pytestmark = pytest.mark.browser
 
@@ -48,7 +48,7 @@ def fly_mission_from_the_page(page: Page, station: Station) -> tuple[str, dict]:
     """GO, wait for the float to come back idle with data, LISTENING, until the mission view shows the
     stored mission; returns its id and the station's body for it."""
     wait_for_idle_float(page)
-    page.locator("#primary-commands button[data-command=GO]").click()
+    confirm_and_send(page, "GO")
     expect(page.locator("#command-result")).to_contain_text("GO_RECVD", timeout=5_000)
 
     # The pre-descent packet is shown large for the judges before the float dives.

@@ -15,7 +15,7 @@ import pytest
 from playwright.sync_api import Browser, Locator, Page, expect
 
 from .conftest import SIM_BIN, SIM_SPEED, STATION_BIN, Station, free_port, screenshot
-from .test_dashboard import wait_for_idle_float
+from .test_dashboard import confirm_and_send, wait_for_idle_float
 
 pytestmark = pytest.mark.browser
 
@@ -182,7 +182,7 @@ def test_dashboard_from_another_computer_commands_only_with_the_right_token(
     assert page.evaluate("(k) => sessionStorage.getItem(k)", TOKEN_KEY) == TOKEN
     expect(go_button(page)).to_be_enabled()
 
-    go_button(page).click()
+    confirm_and_send(page, "GO")
     expect(page.locator("#command-result")).to_contain_text("GO_RECVD", timeout=10_000)
     assert station.sent_lines().count("GO") == 1  # the refused attempt never reached ESPB
     screenshot(page, "22-remote-go-acknowledged")

@@ -35,6 +35,7 @@ def _norm(c: dict[str, Any]) -> dict[str, Any]:
                 "min": float(p["min"]),
                 "max": float(p["max"]),
                 "unit": p.get("unit", ""),
+                "choices": list(p["choices"]),
             }
             for p in c.get("params", [])
         ],

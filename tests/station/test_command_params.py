@@ -89,9 +89,12 @@ def test_command_table_route(station: RunningStation) -> None:
     by_name = {c["name"]: c for c in table}
     assert len(table) == 26 and by_name["GO"]["number"] == 1 and by_name["GO"]["ack"] == "GO_RECVD"
     assert by_name["SYRINGE_SET"]["params"] == [
-        {"name": "u", "kind": "f32", "min": 0.0, "max": 1.0, "unit": ""},
-        {"name": "dur_s", "kind": "f32", "min": 0.5, "max": 300.0, "unit": "s"},
+        {"name": "u", "kind": "f32", "min": 0.0, "max": 1.0, "unit": "", "choices": []},
+        {"name": "dur_s", "kind": "f32", "min": 0.5, "max": 300.0, "unit": "s", "choices": []},
     ]
+    assert by_name["SYRINGE_SET"]["group"] == "Bench" and by_name["SYRINGE_SET"]["confirm"] == ""
+    assert by_name["CONTROLLER_SET"]["params"][0]["choices"] == ["cascade", "pid"]
+    assert {c["name"] for c in table if c["confirm"]} == {"GO", "BALANCE", "CLEAR_SD", "TRY_UPLOAD"}
 
 
 def test_openapi_documents_every_command_with_ranges(station: RunningStation) -> None:

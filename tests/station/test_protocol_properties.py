@@ -20,6 +20,8 @@ def test_any_line_parses_to_some_typed_event(text: str) -> None:
 def _value(spec: p.ParamSpec) -> st.SearchStrategy:
     if spec.kind == "f32":
         return st.floats(spec.min, spec.max, allow_nan=False, allow_infinity=False)
+    if spec.kind == "text" and spec.choices:
+        return st.sampled_from(spec.choices)
     if spec.kind == "text":
         return st.from_regex(rf"[A-Za-z0-9_-]{{{int(spec.min)},{int(spec.max)}}}", fullmatch=True)
     return st.integers(int(spec.min), int(spec.max))
@@ -50,6 +52,17 @@ def test_valid_parameters_round_trip_through_the_line(case: tuple[p.CommandSpec,
         else:
             assert int(tok) == params[q.name]
     assert len(line) <= 95  # ESPB's line limit
+
+
+def test_a_text_parameter_with_choices_refuses_any_other_name() -> None:
+    spec = p.COMMANDS_BY_NAME["CONTROLLER_SET"]
+    assert p.command_line(spec, {"name": "pid"}) == "CONTROLLER_SET pid"
+    try:
+        p.command_line(spec, {"name": "lqr"})
+    except p.ParamError as err:
+        assert "one of cascade, pid" in str(err) and "'lqr'" in str(err)
+    else:
+        raise AssertionError("CONTROLLER_SET lqr was accepted")
 
 
 def test_typical_profile_set_fits_the_line() -> None:

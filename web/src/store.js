@@ -2,6 +2,7 @@
 // subscribe to changes; they never look at wire messages.
 
 import { BenchLogParser } from "./bench_log.js";
+import { mergeCascade } from "./command_model.js";
 
 const LOG_LIMIT = 400;
 const LIVE_LIMIT = 2000;
@@ -23,7 +24,13 @@ function initialState() {
     live: [], // {ts, depth_m, packet}: depth as it arrives
     preDescent: null, // {ts, packet, text}
     bench: null, // {title, samples: [{t_s, depth_m, target_m}]}: the latest bench log (SYRINGE_SET, PID_*)
-    download: { active: false, state: null, received: 0, bytes: 0 },
+    // A LISTENING replay: records and bytes so far; total/totalBytes the float announced (DATA_TOTAL; null
+    // from an older float), etaS the station's estimate.
+    download: { active: false, state: null, received: 0, bytes: 0, total: null, totalBytes: null, etaS: null },
+    floatIdle: null, // the last FLOAT_IDLE / FLOAT_IDLE_W_DATA line
+    // The float's own values as it last reported them: profile (PROFILE_GET's packet), cascade
+    // ({name: [value, min, max]} from CASCADE_GET's packets). The command panel pre-fills from them.
+    floatValues: { profile: null, cascade: null },
     consistency: null, // {consistent, reason, auto_mode_risk}: whether ESPB's cached state can be trusted
     missions: [],
     mission: null, // the selected stored mission (full body)
@@ -38,6 +45,19 @@ const STATUS_LINE = /^[A-Z_]+ \| AUTO_MODE_(YES|NO) \| CONN_/;
 function isChatter(event) {
   if (event.direction === "tx") return event.text === "STATUS";
   return HEARTBEATS.has(event.text) || STATUS_LINE.test(event.text);
+}
+
+/** A download progress event (docs/station-api.md) as dashboard state. */
+export function downloadState(event) {
+  return {
+    active: (event.state ?? "running") === "running",
+    state: event.state ?? "running",
+    received: event.records ?? 0,
+    bytes: event.bytes ?? 0,
+    total: event.total_records ?? null,
+    totalBytes: event.total_bytes ?? null,
+    etaS: event.eta_s ?? null,
+  };
 }
 
 export class Store {
@@ -87,7 +107,8 @@ export class Store {
           serial: event.serial ?? null,
           command: event.command ?? null,
           consistency: event.consistency ?? null,
-          download: event.download ? { active: true, state: "running", received: event.download.records ?? 0 } : this.state.download,
+          floatIdle: event.float_idle ?? this.state.floatIdle,
+          download: event.download ? downloadState(event.download) : this.state.download,
         });
         break;
       case "status":
@@ -123,15 +144,10 @@ export class Store {
         this.addLog(event.connected ? "info" : "error", `serial ${event.connected ? "up" : "down"}: ${event.port ?? ""}`, ts);
         break;
       case "download":
-        // Progress of a LISTENING replay; the float does not announce a total, so the count is shown.
-        this.set({
-          download: {
-            active: event.state === "running",
-            state: event.state,
-            received: event.records ?? 0,
-            bytes: event.bytes ?? 0,
-          },
-        });
+        this.set({ download: downloadState(event) });
+        break;
+      case "idle":
+        this.set({ floatIdle: event.text ?? null });
         break;
       case "mission":
         this.addLog("info", `mission #${event.mission?.id} stored${event.duplicate ? " (same data as before)" : ""}`, ts);
@@ -177,6 +193,14 @@ export class Store {
   applyPacket(event, ts) {
     const { packet, kind, text } = event;
     if (!packet || typeof packet !== "object") return;
+    if (kind === "profile") {
+      this.set({ floatValues: { ...this.state.floatValues, profile: packet } });
+      return;
+    }
+    if (kind === "cascade_params") {
+      this.set({ floatValues: { ...this.state.floatValues, cascade: mergeCascade(this.state.floatValues.cascade, packet) } });
+      return;
+    }
     // A replayed record (LISTENING) belongs to the mission view, not to the live view.
     if (this.state.command?.name === "LISTENING" || this.state.download.active) return;
     if (kind === "predescent") this.set({ preDescent: { ts, packet, text } });

@@ -1,16 +1,36 @@
-// Command panel, built from the station's command table (GET /api/v1/commands): one form per command,
-// parameters as validated inputs with the station's ranges. One command at a time, as the float's
-// command cycle demands; STOP is never disabled by a command in flight. A watch-only browser (another
-// computer without the control token, see access_panel.js) has every button disabled.
+// Command panel, built from the station's command table (GET /api/v1/commands): GO, LISTENING and STOP
+// on top, the rest in the table's sections (Mission, Tuning, Bench, Maintenance), one form per command.
+// Parameters are validated inputs with the station's ranges, or selects where the valid names are known
+// (the table's choices, the cascade parameters CASCADE_GET listed); fields are pre-filled with the
+// float's reported values (PROFILE_GET, CASCADE_GET) or what this browser last sent and the float
+// accepted. The commands whose table entry asks for it (GO, BALANCE, CLEAR_SD, TRY_UPLOAD) are
+// confirmed in a modal dialog first; GO's also warns while the float holds data not downloaded.
+// One command at a time, as the float's command cycle demands; STOP is never disabled by a command in
+// flight. A watch-only browser (another computer without the control token, see access_panel.js) has
+// every button disabled.
 
 import { ApiError, api } from "../api.js";
+import { cascadeRange, choicesFor, confirmationFor, groupCommands, PRIMARY, prefill } from "../command_model.js";
 import { el } from "../format.js";
 
-const PRIMARY = ["GO", "LISTENING", "STOP"];
 const ALWAYS_AVAILABLE = new Set(["STOP"]);
-const CONFIRM = {
-  CLEAR_SD: "Erase the float's flash mission log? Data not yet downloaded with LISTENING is lost.",
-};
+const LAST_SENT_KEY = "float-station.last-sent";
+
+function loadLastSent() {
+  try {
+    return JSON.parse(localStorage.getItem(LAST_SENT_KEY) || "{}") || {};
+  } catch {
+    return {};
+  }
+}
+
+function keepLastSent(lastSent) {
+  try {
+    localStorage.setItem(LAST_SENT_KEY, JSON.stringify(lastSent));
+  } catch {
+    // storage disabled: pre-fill from the float's values only
+  }
+}
 
 // How each failure status reads to someone on the deck (docs/station-api.md).
 const FAILURE = {
@@ -48,9 +68,14 @@ export function checkParam(param, raw) {
   return [value, null];
 }
 
-function confirmWith(dialog, text) {
+function confirmWith(dialog, name, { text, warning }) {
   return new Promise((resolve) => {
     dialog.querySelector("#confirm-text").textContent = text;
+    const warn = dialog.querySelector("#confirm-warning");
+    warn.textContent = warning ?? "";
+    warn.hidden = !warning;
+    dialog.dataset.command = name;
+    dialog.querySelector("#confirm-ok").textContent = `Send ${name}`;
     dialog.returnValue = "";
     dialog.addEventListener("close", () => resolve(dialog.returnValue === "ok"), { once: true });
     dialog.showModal();
@@ -62,18 +87,27 @@ export function mountCommandPanel(store, root) {
   const list = document.querySelector("#command-list"); // the setup and bench commands, further down
   const result = root.querySelector("#command-result");
   const dialog = document.querySelector("#confirm-dialog");
-  const forms = new Map(); // name -> {form, inputs, error}
+  const forms = new Map(); // name -> {form, inputs, error, command}
   const sending = new Set(); // commands whose REST call has not answered yet (STOP may join one)
+  const lastSent = loadLastSent(); // {NAME: {param: value}} accepted by the float, from this browser
 
   function showResult(text, tone) {
     result.textContent = text;
     result.dataset.tone = tone;
   }
 
+  // CASCADE_SET's value is checked against the selected parameter's own range (CASCADE_GET).
+  function effectiveParam(command, param, entry) {
+    if (command.name !== "CASCADE_SET" || param.name !== "value") return param;
+    const name = entry.inputs.find(([p]) => p.name === "name")?.[1].value;
+    const range = cascadeRange(store.state.floatValues, name);
+    return range ? { ...param, min: range.min, max: range.max } : param;
+  }
+
   async function submit(command, entry) {
     const params = {};
     for (const [param, input] of entry.inputs) {
-      const [value, error] = checkParam(param, input.value);
+      const [value, error] = checkParam(effectiveParam(command, param, entry), input.value);
       input.setAttribute("aria-invalid", error ? "true" : "false");
       if (error) {
         entry.error.textContent = error;
@@ -87,7 +121,8 @@ export function mountCommandPanel(store, root) {
       showResult(`${command.name} not sent: watch only (enter the control token above)`, "bad");
       return;
     }
-    if (CONFIRM[command.name] && !(await confirmWith(dialog, CONFIRM[command.name]))) {
+    const confirmation = confirmationFor(command, store.state);
+    if (confirmation && !(await confirmWith(dialog, command.name, confirmation))) {
       showResult(`${command.name} cancelled`, "info");
       return;
     }
@@ -102,6 +137,11 @@ export function mountCommandPanel(store, root) {
     try {
       const reply = await api.send(command.name, command.params.length ? params : undefined);
       const took = typeof reply.elapsed_ms === "number" ? ` (${reply.elapsed_ms} ms)` : "";
+      if (command.params.length) {
+        lastSent[command.name] = params;
+        keepLastSent(lastSent);
+        for (const [, input] of entry.inputs) delete input.dataset.dirty; // the float's values may follow
+      }
       store.set({ lastResult: { command: command.name, ok: true, text: `${command.name}: ${reply.ack}${took}` } });
     } catch (err) {
       const status = err instanceof ApiError ? err.status : 0;
@@ -121,12 +161,20 @@ export function mountCommandPanel(store, root) {
   }
 
   function build(command) {
+    const entry = { command };
     const error = el("p", { class: "param-error", role: "alert", id: `error-${command.name}` });
     const inputs = [];
     const fields = command.params.map((param) => {
       const id = `param-${command.name}-${param.name}`;
       const isText = param.kind === "text";
-      const input = el("input", {
+      const choices = choicesFor(command, param, store.state.floatValues);
+      const input = choices
+        ? el(
+            "select",
+            { id, name: param.name, required: true, "aria-describedby": `${id}-range error-${command.name}` },
+            ...choices.map((c) => el("option", { value: c.value, text: c.hint ? `${c.value} (${c.hint})` : c.value })),
+          )
+        : el("input", {
         id,
         name: param.name,
         type: isText ? "text" : "number",
@@ -140,9 +188,18 @@ export function mountCommandPanel(store, root) {
         autocomplete: "off",
         "aria-describedby": `${id}-range error-${command.name}`,
       });
+      input.addEventListener("input", () => (input.dataset.dirty = "1"));
+      input.addEventListener("change", () => {
+        input.dataset.dirty = "1";
+        if (command.name === "CASCADE_SET" && param.name === "name") showCascadeValue(entry, input.value);
+      });
       inputs.push([param, input]);
       const unit = param.unit ? ` ${param.unit}` : "";
-      const range = isText ? `${param.min}…${param.max} chars` : `${param.min}…${param.max}${unit}`;
+      const range = choices
+        ? `one of ${choices.map((c) => c.value).join(", ")}`
+        : isText
+          ? `${param.min}…${param.max} chars`
+          : `${param.min}…${param.max}${unit}`;
       return el(
         "label",
         { class: "param", for: id },
@@ -157,7 +214,9 @@ export function mountCommandPanel(store, root) {
     });
     const button = el("button", {
       type: "submit",
-      class: `command ${command.name === "STOP" ? "danger" : ""} ${command.name === "GO" ? "go" : ""}`,
+      class: `command ${command.name === "STOP" ? "danger" : ""} ${command.name === "GO" ? "go" : ""} ${
+        command.confirm && command.name !== "GO" ? "caution" : ""
+      }`,
       "data-command": command.name,
       title: command.effect || "",
       text: command.name,
@@ -169,7 +228,9 @@ export function mountCommandPanel(store, root) {
       fields.length ? el("div", { class: "params" }, ...fields) : null,
       error,
     );
-    const entry = { form, inputs, error };
+    entry.form = form;
+    entry.inputs = inputs;
+    entry.error = error;
     form.addEventListener("submit", (ev) => {
       ev.preventDefault();
       submit(command, entry);
@@ -186,9 +247,54 @@ export function mountCommandPanel(store, root) {
     return state.access?.control === "watch-only";
   }
 
+  // CASCADE_SET: the selected parameter's range and current value next to the value field.
+  function showCascadeValue(entry, name) {
+    const valueInput = entry.inputs.find(([p]) => p.name === "value")?.[1];
+    const range = cascadeRange(store.state.floatValues, name);
+    if (!valueInput || !range) return;
+    valueInput.min = String(range.min);
+    valueInput.max = String(range.max);
+    valueInput.value = String(range.now);
+    valueInput.dataset.source = "float";
+    delete valueInput.dataset.dirty;
+    const hint = entry.form.querySelector(`#${valueInput.id}-range`);
+    if (hint) hint.textContent = `${range.min}…${range.max} (float: ${range.now})`;
+  }
+
+  // Fields take the float's reported values (or the last accepted ones) unless someone is typing.
+  function applyPrefill(state) {
+    for (const entry of forms.values()) {
+      const values = prefill(entry.command, state.floatValues, lastSent);
+      for (const [param, input] of entry.inputs) {
+        const got = values[param.name];
+        if (!got || input.dataset.dirty || document.activeElement === input) continue;
+        if (input.tagName === "SELECT" && ![...input.options].some((o) => o.value === got.value)) continue;
+        input.value = got.value;
+        input.dataset.source = got.source;
+        const hint = entry.form.querySelector(`#${input.id}-range`);
+        if (hint) hint.dataset.source = got.source;
+      }
+      if (entry.command.name === "CASCADE_SET" && values.name) showCascadeValue(entry, values.name.value);
+    }
+  }
+
   let shown = null;
+  let prefilledFrom = null;
+  let cascadeNames = "";
 
   function render(state) {
+    // The cascade parameter names became known (CASCADE_GET): CASCADE_SET's name becomes a select.
+    const names = Object.keys(state.floatValues?.cascade ?? {}).join(",");
+    if (names !== cascadeNames && forms.has("CASCADE_SET")) {
+      cascadeNames = names;
+      const old = forms.get("CASCADE_SET").form;
+      old.replaceWith(build(forms.get("CASCADE_SET").command));
+      prefilledFrom = null;
+    }
+    if (state.floatValues !== prefilledFrom) {
+      prefilledFrom = state.floatValues;
+      applyPrefill(state);
+    }
     if (state.lastResult && state.lastResult !== shown) {
       shown = state.lastResult;
       showResult(shown.text, shown.ok ? "ok" : "bad");
@@ -198,7 +304,7 @@ export function mountCommandPanel(store, root) {
     for (const [name, entry] of forms) {
       const locked = watching || (inFlight && !ALWAYS_AVAILABLE.has(name));
       entry.form.classList.toggle("locked", locked);
-      for (const control of entry.form.querySelectorAll("button, input")) control.disabled = locked;
+      for (const control of entry.form.querySelectorAll("button, input, select")) control.disabled = locked;
     }
     const who = state.command?.name ?? [...sending][0];
     root.classList.toggle("busy", inFlight);
@@ -226,7 +332,18 @@ export function mountCommandPanel(store, root) {
         const command = commands.find((c) => c.name === name);
         if (command) primary.append(build(command));
       }
-      for (const command of commands) if (!PRIMARY.includes(command.name)) list.append(build(command));
+      for (const { group, commands: members } of groupCommands(commands)) {
+        const id = `group-${group.toLowerCase()}`;
+        list.append(
+          el(
+            "section",
+            { class: "command-group", "data-group": group, "aria-labelledby": id },
+            el("h3", { id, text: group }),
+            el("div", { class: "command-group-items" }, ...members.map(build)),
+          ),
+        );
+      }
+      prefilledFrom = null;
       render(store.state);
     } catch (err) {
       showResult(`could not load the command table: ${err.message}; retrying`, "bad");

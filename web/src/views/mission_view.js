@@ -3,6 +3,7 @@
 // the packets table; CSV download, PNG save and the list of stored missions.
 
 import { api } from "../api.js";
+import { downloadView } from "../download_progress.js";
 import { el, fixed } from "../format.js";
 import { missionLabel, missionModel } from "../mission_model.js";
 import { chartColors, depthAxis, timeAxis } from "./chart_theme.js";
@@ -272,13 +273,14 @@ export function mountMissionView(store, root) {
 
     const d = state.download;
     progress.hidden = !d.active && d.received === 0;
-    // The float does not announce how many records it holds: indeterminate while running, full when done.
-    bar.max = Math.max(d.received, 1);
-    if (d.active) bar.removeAttribute("value");
-    else bar.value = d.state === "stored" ? bar.max : d.received;
+    // With the float's announced total: n / N, bytes and an ETA; from an older float: the count so far.
+    const view = downloadView(d);
+    bar.max = view.max;
+    if (view.value === null) bar.removeAttribute("value");
+    else bar.value = view.value;
     const done = { stored: "Downloaded", incomplete: "Download incomplete", empty: "No data on the float", failed: "Download failed" };
     label.textContent = d.active ? "Downloading mission data" : done[d.state] || "Mission data";
-    count.textContent = `${d.received} packets${d.bytes ? `, ${(d.bytes / 1024).toFixed(1)} kB` : ""}`;
+    count.textContent = view.text;
   });
   refresh();
 }

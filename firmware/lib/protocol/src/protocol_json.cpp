@@ -1,6 +1,7 @@
 #include "protocol/protocol_json.h"
 
 #include <sstream>
+#include <string>
 
 #include "float_common.h"
 #include "protocol/params.h"
@@ -55,7 +56,17 @@ void writeProtocolJson(std::ostream& out) {
       writeNumber(out, p.max);
       out << ",\"unit\":";
       writeString(out, p.unit);
-      out << '}';
+      out << ",\"choices\":[";
+      for (const char *c = p.choices, *start = c;; ++c) {  // "a|b" -> ["a","b"]
+        if (*c != '|' && *c != '\0') continue;
+        if (c > start) {
+          if (start != p.choices) out << ',';
+          out << '"' << std::string(start, static_cast<size_t>(c - start)) << '"';
+        }
+        if (*c == '\0') break;
+        start = c + 1;
+      }
+      out << "]}";
     }
     out << "],\"effect\":";
     writeString(out, c.effect);
