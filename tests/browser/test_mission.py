@@ -68,15 +68,34 @@ def fly_mission_from_the_page(page: Page, station: Station) -> tuple[str, dict]:
     expect(page.locator("#status-bar [data-field=link]")).to_have_text("CONN_OK", timeout=20_000)
     screenshot(page, "06-idle-with-data")
 
+    # GO now would add a mission to a log not yet downloaded: its confirmation says so.
+    page.locator("#primary-commands button[data-command=GO]").click()
+    warning = page.locator("#confirm-warning")
+    expect(warning).to_be_visible()
+    expect(warning).to_contain_text("not downloaded")
+    expect(warning).to_contain_text("CONNECTED_W_DATA")
+    screenshot(page, "06b-go-with-unsent-data")
+    page.locator("#confirm-cancel").click()
+    expect(page.locator("#command-result")).to_have_text("GO cancelled")
+
     page.locator("#primary-commands button[data-command=LISTENING]").click()
     expect(page.locator("#download")).to_be_visible(timeout=10_000)
+    # While it runs: n / N records, kB of kB and an ETA (from the float's DATA_TOTAL).
+    expect(page.locator("#download-count")).to_contain_text(re.compile(r"\d+ / \d+ records"), timeout=10_000)
     screenshot(page, "07-downloading")
 
     mission_view = page.locator("#mission-view")
     expect(mission_view).to_have_attribute("data-mission-id", re.compile(r"^\d+$"), timeout=120_000)
     mission_id = mission_view.get_attribute("data-mission-id")
     assert mission_id is not None
-    return mission_id, station.api("GET", f"/missions/{mission_id}").json()
+    stored = station.api("GET", f"/missions/{mission_id}").json()
+    # The float announced the replay's total: the page counted up to it, with the bytes.
+    n = len(stored["records"])
+    expect(page.locator("#download-count")).to_contain_text(f"{n} / {n} records", timeout=10_000)
+    expect(page.locator("#download-count")).to_contain_text(" kB / ")
+    progress = page.locator("#download-progress")
+    assert progress.evaluate("(p) => p.value === p.max && p.max > 1")
+    return mission_id, stored
 
 
 def test_whole_mission_from_the_page(page: Page, station: Station) -> None:

@@ -160,3 +160,71 @@ def test_mission_model_uses_each_records_reference_and_the_verdicts_evidence(
         ("deep_hold", 1, False),
     ]
     assert model["columns"][:4] == ["profile_id", "time_s", "depth_m", "kind"]
+
+
+def test_command_model_groups_confirms_and_prefills(page: Page, station: Station) -> None:
+    got = run_module(
+        page,
+        "command_model.js",
+        """
+        const table = await (await fetch("/api/v1/commands")).json();
+        const go = table.find((c) => c.name === "GO");
+        const profileSet = table.find((c) => c.name === "PROFILE_SET");
+        const cascadeSet = table.find((c) => c.name === "CASCADE_SET");
+        const params = table.find((c) => c.name === "PARAMS");
+        const floatValues = {
+          profile: {type: "profile", count: 2, deep_bottom_m: 2.5, company_number: "EX07",
+                    surface_offset_m: 0.1},
+          cascade: {kp_outer: [0.8, 0, 5], tau_ms: [250, 20, 2000]},
+        };
+        return {
+          groups: m.groupCommands(table).map((g) => [g.group, g.commands.length]),
+          goIdle: m.confirmationFor(go, {bridge: {state: "CONNECTED"}}),
+          goData: m.confirmationFor(go, {bridge: {state: "CONNECTED_W_DATA"}}),
+          goIdleLine: m.confirmationFor(go, {bridge: null, floatIdle: "FLOAT_IDLE_W_DATA"}).warning !== null,
+          home: m.confirmationFor(table.find((c) => c.name === "HOME_MOTOR"), {}),
+          profile: m.prefill(profileSet, floatValues, {}),
+          gains: m.prefill(params, floatValues, {PARAMS: {kp: 0.25, ki: 0, kd: 0.5}}),
+          cascade: m.prefill(cascadeSet, floatValues, {}),
+          choices: m.choicesFor(cascadeSet, cascadeSet.params[0], floatValues),
+          merged: m.mergeCascade({a: [1, 0, 2]}, {params: {b: [3, 0, 9], bad: [1, "x", 2], short: [1]}}),
+        };
+        """,
+    )
+    assert got["groups"] == [["Mission", 7], ["Tuning", 6], ["Bench", 7], ["Maintenance", 3]]
+    assert got["goIdle"]["warning"] is None and got["goIdle"]["text"].startswith("GO: ")
+    assert "not downloaded" in got["goData"]["warning"] and "CONNECTED_W_DATA" in got["goData"]["warning"]
+    assert got["goIdleLine"] is True and got["home"] is None
+    assert got["profile"]["count"] == {"value": "2", "source": "float"}
+    assert got["profile"]["deep_bottom_m"] == {"value": "2.5", "source": "float"}
+    assert "hold_s" not in got["profile"]  # the float did not report it, nothing was sent
+    assert got["gains"]["kp"] == {"value": "0.25", "source": "last sent"}
+    assert got["cascade"]["name"] == {"value": "kp_outer", "source": "float"}
+    assert got["cascade"]["value"] == {"value": "0.8", "source": "float"}
+    assert got["choices"] == [
+        {"value": "kp_outer", "hint": "0…5, now 0.8"},
+        {"value": "tau_ms", "hint": "20…2000, now 250"},
+    ]
+    assert got["merged"] == {"a": [1, 0, 2], "b": [3, 0, 9]}
+
+
+def test_download_view_counts_to_the_announced_total(page: Page, station: Station) -> None:
+    running = {"active": True, "state": "running"}
+    cases = [
+        {**running, "received": 12, "bytes": 2867, "total": 57, "totalBytes": 13414, "etaS": 9.2},
+        {
+            "active": False,
+            "state": "stored",
+            "received": 57,
+            "bytes": 13414,
+            "total": 57,
+            "totalBytes": 13414,
+        },
+        {**running, "received": 12, "bytes": 2867, "total": None, "totalBytes": None, "etaS": None},
+        {**running, "received": 3, "bytes": 700, "total": 40, "totalBytes": 9000, "etaS": 125},
+    ]
+    views = run_module(page, "download_progress.js", "return arg.map((d) => m.downloadView(d));", cases)
+    assert views[0] == {"max": 13414, "value": 2867, "text": "12 / 57 records · 2.8 kB / 13.1 kB · ETA 10 s"}
+    assert views[1] == {"max": 13414, "value": 13414, "text": "57 / 57 records · 13.1 kB / 13.1 kB"}
+    assert views[2] == {"max": 12, "value": None, "text": "12 records · 2.8 kB"}  # an older float: no total
+    assert views[3]["text"].endswith("ETA 2 min 5 s")
