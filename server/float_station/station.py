@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
+import json
 import logging
 import time
 from typing import Any
@@ -38,6 +39,7 @@ from .serial_link import LinkDown, PortFinder, SerialLink
 from .settings import Settings
 from .sim_process import SimProcess
 from .store import Store
+from .utc import record_utc_ms
 
 log = logging.getLogger(__name__)
 
@@ -372,8 +374,19 @@ class Station:
             self.store.hold_record(ev.ts, ev.text)  # on disk before anything else sees it
             if kind == "predescent" and dl.predescent is None:
                 dl.predescent = ev.text
-            self._emit({"type": "record", "seq": len(dl.records) - 1, "packet": ev.packet, "ts": ev.ts})
+            self._emit(
+                {
+                    "type": "record",
+                    "seq": len(dl.records) - 1,
+                    "packet": ev.packet,
+                    "utc_ms": self._record_utc(dl, ev.packet),
+                    "ts": ev.ts,
+                }
+            )
             self._emit(dl.progress("running"))
+            # The judges' view follows the holds as they arrive: the station's verdict on what is held.
+            packets = [json.loads(raw) for _, raw in dl.records]
+            self._emit({"type": "verdict", "provisional": True, "verdict": mate.verdict(packets, self.rules)})
         elif kind == "predescent":
             if "kind" in ev.packet:
                 # A flash-log record after its download ended, e.g. cut by a replug: it is in the
@@ -384,6 +397,14 @@ class Station:
             cur = self.cycle.current
             if cur is None or cur.spec.name != "GO":
                 self._unsolicited = "the float started a mission this station did not send (Auto Mode?)"
+
+    def _record_utc(self, dl: Download, packet: dict[str, Any]) -> int | None:
+        """A record's UTC as utc.py derives it: its own, or the pre-descent packet's plus its time."""
+        pre = json.loads(dl.predescent) if dl.predescent else None
+        live = json.loads(self._live_predescent[1]) if self._live_predescent else None
+        if pre is None:
+            return record_utc_ms([packet], live)[0]
+        return record_utc_ms([pre, packet], live)[1]
 
     def _check_consistency(self) -> None:
         c = self.consistency()
