@@ -183,6 +183,7 @@ def client(args: argparse.Namespace) -> int:
                 timeout=args.timeout + 10,
             ),
             lambda: _request("GET", f"{base}/status", timeout=5.0).json(),
+            lambda r: int(r.json()["record_count"]),
         )
         m = r.json()
         verdict = "PASS" if m.get("mate_pass") else "FAIL"

@@ -24,10 +24,14 @@ def describe(dl: dict[str, Any]) -> str:
 
 
 def run_with_progress(
-    download: Callable[[], Any], status: Callable[[], dict[str, Any]], console: Console | None = None
+    download: Callable[[], Any],
+    status: Callable[[], dict[str, Any]],
+    stored_records: Callable[[Any], int],
+    console: Console | None = None,
 ) -> Any:
     """Runs ``download`` (the blocking POST) in a thread and shows a bar from ``status()["download"]``
-    until it returns; returns its result or raises its exception."""
+    until it returns; returns its result or raises its exception. ``stored_records(result)`` is how
+    many records the stored mission holds: the bar ends there (full when it is the announced total)."""
     outcome: dict[str, Any] = {}
 
     def work() -> None:
@@ -46,12 +50,17 @@ def run_with_progress(
         transient=False,
     ) as bar:
         task = bar.add_task("waiting for the float…", total=None)
+        last: dict[str, Any] | None = None
         while worker.is_alive():
             worker.join(POLL_S)
-            _update(bar, task, _poll(status))
-        total = bar.tasks[0].total
-        if "result" in outcome and total is not None:
-            bar.update(task, completed=total)  # stored: the last poll may predate the last records
+            last = _poll(status) or last
+            _update(bar, task, last)
+        if "result" in outcome and last is not None:  # the last poll may predate the last records
+            n = stored_records(outcome["result"])
+            done = {**last, "records": n, "eta_s": None}
+            if n == last.get("total_records"):
+                done["bytes"] = last.get("total_bytes") or last.get("bytes", 0)
+            _update(bar, task, done)
     if "error" in outcome:
         raise outcome["error"]
     return outcome["result"]

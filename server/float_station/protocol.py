@@ -453,9 +453,15 @@ class PacketLine(Line):
         phase = str(p.get("phase", ""))
         if typ == "live" or phase == "live":
             return "live"
-        if typ == "pre_descent" or p.get("kind") == "pre_descent" or phase == "deployed":
+        if is_predescent(p):
             return "predescent"
         return typ or "record"
+
+
+def is_predescent(p: dict[str, Any]) -> bool:
+    """The pre-descent packet: sent live at GO ("type"), replayed from the log ("kind"), or the seed's
+    ("phase": "deployed")."""
+    return p.get("type") == "pre_descent" or p.get("kind") == "pre_descent" or p.get("phase") == "deployed"
 
 
 @dataclass(frozen=True)

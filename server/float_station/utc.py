@@ -10,25 +10,23 @@ from __future__ import annotations
 
 from typing import Any
 
+from .protocol import is_predescent
+
 
 def _number(v: Any) -> float | None:
     return float(v) if isinstance(v, int | float) and not isinstance(v, bool) else None
-
-
-def _is_predescent(p: dict[str, Any]) -> bool:
-    return p.get("kind") == "pre_descent" or p.get("type") == "pre_descent"
 
 
 def record_utc_ms(packets: list[dict[str, Any]], live: dict[str, Any] | None = None) -> list[int | None]:
     """UTC in ms for each packet in order (None: no UTC, the float's clock was never set). ``live`` is
     the mission's pre-descent packet as sent at GO: it stands for the last pre-descent record."""
     out: list[int | None] = []
-    last_pre = max((i for i, p in enumerate(packets) if _is_predescent(p)), default=-1)
+    last_pre = max((i for i, p in enumerate(packets) if is_predescent(p)), default=-1)
     base: tuple[float, float] | None = None  # (utc_ms, time_s) of the last pre-descent packet
     for i, p in enumerate(packets):
         own = _number(p.get("utc_ms"))
         t = _number(p.get("time_s"))
-        if _is_predescent(p):
+        if is_predescent(p):
             if not own and i == last_pre and live is not None:
                 own = _number(live.get("utc_ms"))
             base = (own, t or 0.0) if own else None

@@ -228,3 +228,53 @@ def test_download_view_counts_to_the_announced_total(page: Page, station: Statio
     assert views[1] == {"max": 13414, "value": 13414, "text": "57 / 57 records · 13.1 kB / 13.1 kB"}
     assert views[2] == {"max": 12, "value": None, "text": "12 records · 2.8 kB"}  # an older float: no total
     assert views[3]["text"].endswith("ETA 2 min 5 s")
+
+
+def test_judge_model_writes_the_mate_line_and_each_holds_packets(page: Page, station: Station) -> None:
+    got = run_module(
+        page,
+        "judge_model.js",
+        """
+        const pre = {type: "pre_descent", company_number: "EX01", time: "1:51:42 UTC", pressure_kpa: 101.53,
+                     depth_m: -0.02, time_s: 0};
+        const rec = (t, d) => ({packet: {company_number: "EX01", time_s: t, pressure_kpa: 120.26, depth_m: d},
+                                utc_ms: Date.UTC(2026, 5, 1, 1, 51, 42) + t * 1000});
+        const records = [rec(0, 0.5), rec(30, 2.48), rec(35, 2.5)];
+        const verdict = {pass: false, requirements: [], profiles: [{profile_id: 1, requirements: [
+          {id: "deep_hold", pass: false, detail: "longest run 2", evidence: [{seq: 1}, {seq: 2}]},
+          {id: "no_surface_breach", pass: true, detail: "", evidence: []},
+        ]}]};
+        return {
+          pre: m.mateLine(pre),
+          rec: m.mateLine(records[1].packet, records[1].utc_ms),
+          noUtc: m.mateLine({company_number: "EX01", time_s: 35, pressure_kpa: 1, depth_m: 2}),
+          holds: m.holdsOf(verdict, records),
+          checklist: m.checklistOf(verdict).items.map((i) => [i.name, i.pass]),
+        };
+        """,
+    )
+    assert got["pre"] == "EX01 1:51:42 UTC 101.5 kPa -0.02 meters"
+    assert got["rec"] == "EX01 1:52:12 UTC 120.3 kPa 2.48 meters"
+    assert got["noUtc"] == "EX01 t=35 s 1.0 kPa 2.00 meters"
+    assert got["holds"] == [
+        {
+            "profile": 1,
+            "holds": [
+                {
+                    "id": "deep_hold",
+                    "label": "Deep hold",
+                    "pass": False,
+                    "detail": "longest run 2",
+                    "need": 7,
+                    "lines": [
+                        {"seq": 1, "text": "EX01 1:52:12 UTC 120.3 kPa 2.48 meters"},
+                        {"seq": 2, "text": "EX01 1:52:17 UTC 120.3 kPa 2.50 meters"},
+                    ],
+                }
+            ],
+        }
+    ]
+    assert got["checklist"] == [
+        ["deep hold: 7 packets at 2.5 m ±0.33 (bottom)", False],
+        ["no surface breach / ice contact", True],
+    ]

@@ -135,3 +135,24 @@ def test_eta_follows_the_byte_rate_since_the_total() -> None:
         assert dl.eta_s(14.0) == 0.0
 
     asyncio.run(run())
+
+
+def test_each_record_event_carries_its_utc_and_a_provisional_verdict(
+    station: RunningStation, espb: FakeEspb, ws: WsWatcher
+) -> None:
+    records = [json.loads(r) for r in _numbered(crafted.mission())]
+    records[0]["utc_ms"] = 1_800_000_000_000  # the pre-descent packet of a float whose clock was set
+    espb.records = [json.dumps(r, separators=(",", ":")) for r in records]
+    start = len(ws.events)
+    m = station.http.post("/missions/download", params={"timeout_s": 10}).json()
+    assert m["complete"] and m["mate_pass"] is True
+    events = ws.events[start:]
+    got = [e for e in events if e["type"] == "record"]
+    assert len(got) == len(records)
+    for e, r in zip(got, records, strict=True):
+        assert e["utc_ms"] == 1_800_000_000_000 + round((r["time_s"] - records[0]["time_s"]) * 1000)
+    verdicts = [e for e in events if e["type"] == "verdict"]
+    assert len(verdicts) == len(records) and all(v["provisional"] for v in verdicts)
+    assert verdicts[0]["verdict"]["pass"] is False and verdicts[-1]["verdict"]["pass"] is True
+    detail = station.http.get(f"/missions/{m['id']}").json()["records"]
+    assert [r["utc_ms"] for r in detail] == [e["utc_ms"] for e in got]  # REST agrees with the events
