@@ -18,6 +18,7 @@ delivered (both 0 when nothing is lost or doubled).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import csv
 import json
 import os
@@ -327,6 +328,9 @@ def rig(workdir: Path, speed: float = MISSION_SPEED, find_by: str = "by-id") -> 
 
 def _observe(r: Rig, fault: str, cycles: int, mission: dict[str, Any] | None, notes: list[str]) -> dict:
     """The row, from the station's own reports against the float's side of the port."""
+    # A command the station sent by itself after the last reconnect (TIME_SYNC) settles first.
+    with contextlib.suppress(TimeoutError):
+        r.wait_status(lambda b: b["command"] is None, timeout=10)
     status = r.status()["serial"]
     serial = r.events.of_type("serial")
     first_down = next((i for i, e in enumerate(serial) if e.get("connected") is False), len(serial))
@@ -436,6 +440,9 @@ def replug_during_download(workdir: Path, cycles: int = 20, inspect: Inspect | N
                 notes.append(f"the download finished after {i} replugs")
                 break
             r.replug_once(new_name=i % 2 == 0)
+            # Records that arrived before the cable was pulled must not trigger the next replug: the
+            # next one waits for a record of the replay resumed after this replug.
+            mark = r.events.mark()
             done += 1
         t.join(timeout=300)
         resp = result.get("response")

@@ -94,6 +94,12 @@ def test_go_from_the_keyboard(page: Page, station: Station) -> None:
     go = page.locator("#primary-commands button[data-command=GO]")
     expect(go).to_be_focused()
     page.keyboard.press("Enter")
+    # GO asks first; the dialog opens on Cancel (the safe answer), Tab reaches "Send GO".
+    expect(page.locator("#confirm-dialog")).to_be_visible()
+    expect(page.locator("#confirm-cancel")).to_be_focused()
+    page.keyboard.press("Tab")
+    expect(page.locator("#confirm-ok")).to_be_focused()
+    page.keyboard.press("Enter")
     expect(page.locator("#command-result")).to_contain_text("GO_RECVD", timeout=5_000)
 
 

@@ -51,6 +51,7 @@ def check_layout(judge: Page, min_hold_px: float) -> dict:
 def test_judges_follow_the_mission_on_a_projector_and_a_phone(
     browser: Browser, page: Page, station: Station
 ) -> None:
+    expect(page.locator("a.judge-link")).to_have_attribute("href", "judge/")  # from the dashboard
     context = browser.new_context(viewport={"width": 1920, "height": 1080})
     judge = context.new_page()
     errors: list[str] = []

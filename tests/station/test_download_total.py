@@ -3,7 +3,6 @@ over REST and the WebSocket with an ETA, counted right across a resume, and abse
 
 from __future__ import annotations
 
-import asyncio
 import json
 import threading
 import time
@@ -107,34 +106,29 @@ def test_a_resumed_download_totals_the_records_held_plus_the_rest(
     assert resumed["total_bytes"] == size  # 7 held + the 8th.. announced by LISTENING_FROM 8
 
 
-def test_announce_does_not_count_the_record_a_resume_sends_back_to_check() -> None:
-    async def run() -> Download:
-        dl = Download(started_at=time.time())
-        records = _numbered(crafted.mission())
-        for r in records[:4]:
-            dl.add(1.0, r)
-        dl.unconfirmed = True  # the float will send seq 4 again first, only to prove its log is unchanged
-        rest = records[3:]
-        dl.announce(2.0, len(rest), sum(len(r) + 2 for r in rest))
-        assert dl.total_records == len(records)
-        assert dl.total_bytes == sum(len(r) + 2 for r in records)
-        return dl
-
-    asyncio.run(run())
+async def test_announce_does_not_count_the_record_a_resume_sends_back_to_check() -> None:
+    # async: a Download needs a running event loop (its done future)
+    dl = Download(started_at=time.time())
+    records = _numbered(crafted.mission())
+    for r in records[:4]:
+        dl.add(1.0, r)
+    dl.unconfirmed = True  # the float will send seq 4 again first, only to prove its log is unchanged
+    rest = records[3:]
+    dl.announce(2.0, len(rest), sum(len(r) + 2 for r in rest))
+    assert dl.total_records == len(records)
+    assert dl.total_bytes == sum(len(r) + 2 for r in records)
 
 
-def test_eta_follows_the_byte_rate_since_the_total() -> None:
-    async def run() -> None:
-        dl = Download(started_at=0.0)
-        dl.announce(10.0, 4, 400)
-        assert dl.eta_s(11.0) is None  # nothing received yet: no rate
-        dl.add(11.0, "x" * 98)  # 100 bytes with the line ending
-        assert dl.eta_s(12.0) == 6.0  # 100 B in 2 s, 300 B left
-        for _ in range(3):
-            dl.add(13.0, "x" * 98)
-        assert dl.eta_s(14.0) == 0.0
-
-    asyncio.run(run())
+async def test_eta_follows_the_byte_rate_since_the_total() -> None:
+    # async: a Download needs a running event loop (its done future)
+    dl = Download(started_at=0.0)
+    dl.announce(10.0, 4, 400)
+    assert dl.eta_s(11.0) is None  # nothing received yet: no rate
+    dl.add(11.0, "x" * 98)  # 100 bytes with the line ending
+    assert dl.eta_s(12.0) == 6.0  # 100 B in 2 s, 300 B left
+    for _ in range(3):
+        dl.add(13.0, "x" * 98)
+    assert dl.eta_s(14.0) == 0.0
 
 
 def test_each_record_event_carries_its_utc_and_a_provisional_verdict(
