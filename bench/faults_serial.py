@@ -18,7 +18,6 @@ delivered (both 0 when nothing is lost or doubled).
 from __future__ import annotations
 
 import argparse
-import contextlib
 import csv
 import json
 import os
@@ -298,6 +297,10 @@ def rig(workdir: Path, speed: float = MISSION_SPEED, find_by: str = "by-id") -> 
         serial_handshake_s=0.6,
         status_poll_s=0.5,
         journal_flush_s=0.05,
+        # The rows count the bench's own commands against ESPA's commit log, line by line: the
+        # station's automatic TIME_SYNC after every reconnect (tests/station/test_clock_sync.py,
+        # tests/integration/test_utc_by_default.py) would add commands of its own for replugs to cut.
+        time_sync=False,
     )
     server = uvicorn.Server(
         uvicorn.Config(create_app(settings), host="127.0.0.1", port=settings.http_port, log_level="warning")
@@ -328,9 +331,6 @@ def rig(workdir: Path, speed: float = MISSION_SPEED, find_by: str = "by-id") -> 
 
 def _observe(r: Rig, fault: str, cycles: int, mission: dict[str, Any] | None, notes: list[str]) -> dict:
     """The row, from the station's own reports against the float's side of the port."""
-    # A command the station sent by itself after the last reconnect (TIME_SYNC) settles first.
-    with contextlib.suppress(TimeoutError):
-        r.wait_status(lambda b: b["command"] is None, timeout=10)
     status = r.status()["serial"]
     serial = r.events.of_type("serial")
     first_down = next((i for i, e in enumerate(serial) if e.get("connected") is False), len(serial))

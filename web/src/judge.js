@@ -17,6 +17,7 @@ const view = {
 };
 
 const $ = (id) => document.getElementById(id);
+let shownKey = [];
 
 function render() {
   const pre = store.state.preDescent ? { packet: store.state.preDescent.packet } : view.predescent;
@@ -38,6 +39,11 @@ function render() {
     verdict.dataset.pass = String(!!view.verdict.pass);
   }
 
+  // Rebuilt only when the verdict or the records change, not on every status event: a judge may be
+  // pointing at a line, and the phone's scroll position must hold.
+  const key = [view.verdict, view.records.length, view.provisional];
+  if (key.every((v, i) => v === shownKey[i])) return;
+  shownKey = key;
   const profiles = holdsOf(view.verdict, view.records);
   $("judge-holds").replaceChildren(
     ...profiles.map((p) =>
