@@ -3,6 +3,7 @@ over REST and the WebSocket with an ETA, counted right across a resume, and abse
 
 from __future__ import annotations
 
+import asyncio
 import json
 import threading
 import time
@@ -106,9 +107,13 @@ def test_a_resumed_download_totals_the_records_held_plus_the_rest(
     assert resumed["total_bytes"] == size  # 7 held + the 8th.. announced by LISTENING_FROM 8
 
 
-async def test_announce_does_not_count_the_record_a_resume_sends_back_to_check() -> None:
-    # async: a Download needs a running event loop (its done future)
-    dl = Download(started_at=time.time())
+def _download(started_at: float) -> Download:
+    """A Download outside the station: its done future on a loop of its own (none runs here)."""
+    return Download(started_at=started_at, done=asyncio.new_event_loop().create_future())
+
+
+def test_announce_does_not_count_the_record_a_resume_sends_back_to_check() -> None:
+    dl = _download(time.time())
     records = _numbered(crafted.mission())
     for r in records[:4]:
         dl.add(1.0, r)
@@ -117,11 +122,11 @@ async def test_announce_does_not_count_the_record_a_resume_sends_back_to_check()
     dl.announce(2.0, len(rest), sum(len(r) + 2 for r in rest))
     assert dl.total_records == len(records)
     assert dl.total_bytes == sum(len(r) + 2 for r in records)
+    dl.done.get_loop().close()
 
 
-async def test_eta_follows_the_byte_rate_since_the_total() -> None:
-    # async: a Download needs a running event loop (its done future)
-    dl = Download(started_at=0.0)
+def test_eta_follows_the_byte_rate_since_the_total() -> None:
+    dl = _download(0.0)
     dl.announce(10.0, 4, 400)
     assert dl.eta_s(11.0) is None  # nothing received yet: no rate
     dl.add(11.0, "x" * 98)  # 100 bytes with the line ending
@@ -129,6 +134,7 @@ async def test_eta_follows_the_byte_rate_since_the_total() -> None:
     for _ in range(3):
         dl.add(13.0, "x" * 98)
     assert dl.eta_s(14.0) == 0.0
+    dl.done.get_loop().close()
 
 
 def test_each_record_event_carries_its_utc_and_a_provisional_verdict(
