@@ -299,6 +299,10 @@ def rig(workdir: Path, speed: float = MISSION_SPEED, find_by: str = "by-id") -> 
         serial_handshake_s=0.6,
         status_poll_s=0.5,
         journal_flush_s=0.05,
+        # The rows count the bench's own commands against ESPA's commit log, line by line: the
+        # station's automatic TIME_SYNC after every reconnect (tests/station/test_clock_sync.py,
+        # tests/integration/test_utc_by_default.py) would add commands of its own for replugs to cut.
+        time_sync=False,
     )
     server = uvicorn.Server(
         uvicorn.Config(create_app(settings), host="127.0.0.1", port=settings.http_port, log_level="warning")
@@ -438,6 +442,9 @@ def replug_during_download(workdir: Path, cycles: int = 20, inspect: Inspect | N
                 notes.append(f"the download finished after {i} replugs")
                 break
             r.replug_once(new_name=i % 2 == 0)
+            # Records that arrived before the cable was pulled must not trigger the next replug: the
+            # next one waits for a record of the replay resumed after this replug.
+            mark = r.events.mark()
             done += 1
         t.join(timeout=300)
         resp = result.get("response")

@@ -19,6 +19,9 @@ TEXT_RE = re.compile(r"^[A-Za-z0-9_-]+$")  # text parameters: one token ESPB can
 FLOAT_IDLE = "FLOAT_IDLE"
 FLOAT_IDLE_W_DATA = "FLOAT_IDLE_W_DATA"
 STOP_DATA = "STOP_DATA"
+# The first line of a replay (kDataTotal): DATA_TOTAL <records> <bytes>, what the replay will send.
+DATA_TOTAL = "DATA_TOTAL"
+_DATA_TOTAL_RE = re.compile(r"^DATA_TOTAL (\d{1,10}) (\d{1,10})$")
 ERR_PREFIX = "ERR "
 LOG_PREFIX = "# "
 STATUS_REQUEST = "STATUS"
@@ -37,6 +40,7 @@ class ParamSpec:
     min: float
     max: float
     unit: str = ""
+    choices: tuple[str, ...] = ()  # text only: the values the float accepts (empty: any valid token)
 
 
 @dataclass(frozen=True)
@@ -46,6 +50,8 @@ class CommandSpec:
     ack: str
     params: tuple[ParamSpec, ...] = ()
     effect: str = ""
+    group: str = ""  # the dashboard panel's section: Mission, Tuning, Bench or Maintenance
+    confirm: str = ""  # what a person must agree to before it is sent ("" = no confirmation)
 
     @property
     def ack_is_data(self) -> bool:
@@ -55,16 +61,56 @@ class CommandSpec:
 _I32 = (-2147483648.0, 2147483647.0)
 
 COMMANDS: tuple[CommandSpec, ...] = (
-    CommandSpec("GO", 1, "GO_RECVD", (), "Run the two MATE vertical profiles (pre-descent packet first)"),
-    CommandSpec("LISTENING", 2, ACK_IS_DATA, (), "Replay the flash log as JSON data packets, then STOP_DATA"),
     CommandSpec(
-        "BALANCE", 3, "CMD3_RECVD", (), "Purge air: cycle the syringe until the float sinks (needs homing)"
+        "GO",
+        1,
+        "GO_RECVD",
+        (),
+        "Run the two MATE vertical profiles (pre-descent packet first)",
+        group="Mission",
+        confirm="Start the mission now: the float dives and flies both profiles on its own",
     ),
-    CommandSpec("CLEAR_SD", 4, "CMD4_RECVD", (), "Clear the flash CSV log and the legacy buffer"),
-    CommandSpec("SWITCH_AUTO_MODE", 5, "SWITCH_AM_RECVD", (), "Toggle Auto Mode"),
-    CommandSpec("SEND_PACKAGE", 6, ACK_IS_LIVE_PACKET, (), "Send one live JSON snapshot"),
     CommandSpec(
-        "TRY_UPLOAD", 7, "TRY_UPLOAD_RECVD", (), "Open the 5-minute OTA access point, then restore ESP-NOW"
+        "LISTENING",
+        2,
+        ACK_IS_DATA,
+        (),
+        "Replay the flash log as JSON data packets, then STOP_DATA",
+        group="Mission",
+    ),
+    CommandSpec(
+        "BALANCE",
+        3,
+        "CMD3_RECVD",
+        (),
+        "Purge air: cycle the syringe until the float sinks (needs homing)",
+        group="Bench",
+        confirm="Cycle the syringe until the float sinks: it must be homed and in the water",
+    ),
+    CommandSpec(
+        "CLEAR_SD",
+        4,
+        "CMD4_RECVD",
+        (),
+        "Clear the flash CSV log and the legacy buffer",
+        group="Maintenance",
+        confirm="Erase the float's flash mission log: records not yet downloaded are lost",
+    ),
+    CommandSpec(
+        "SWITCH_AUTO_MODE", 5, "SWITCH_AM_RECVD", (), "Toggle Auto Mode", group="Mission", confirm=""
+    ),
+    CommandSpec(
+        "SEND_PACKAGE", 6, ACK_IS_LIVE_PACKET, (), "Send one live JSON snapshot", group="Mission", confirm=""
+    ),
+    CommandSpec(
+        "TRY_UPLOAD",
+        7,
+        "TRY_UPLOAD_RECVD",
+        (),
+        "Open the 5-minute OTA access point, then restore ESP-NOW",
+        group="Maintenance",
+        confirm="Open the OTA access point for 5 minutes: ESP-NOW is off meanwhile, so no command"
+        " (not even STOP) reaches the float",
     ),
     CommandSpec(
         "PARAMS",
@@ -76,6 +122,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
             ParamSpec("kd", "f32", 0.0, 100.0, "s/m"),
         ),
         "Set the PID gains (travel fraction per metre)",
+        group="Tuning",
     ),
     CommandSpec(
         "TEST_FREQ",
@@ -83,6 +130,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "TEST_FREQ_RECVD",
         (ParamSpec("freq", "u16", 0.0, 65535.0, "steps/s"),),
         "Set the test-move speed, clamped to 10..1200 steps/s",
+        group="Bench",
     ),
     CommandSpec(
         "TEST_STEPS",
@@ -90,16 +138,27 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "TEST_STEPS_RECVD",
         (ParamSpec("n", "i32", *_I32, "steps"),),
         "Move the motor by n relative steps at the test speed",
+        group="Bench",
     ),
-    CommandSpec("DEBUG", 11, "DEBUG_MODE_RECVD", (), "Toggle debug forwarding"),
-    CommandSpec("HOME_MOTOR", 12, "HOME_RECVD", (), "Run TOF homing"),
-    CommandSpec("STOP", 13, "STOP_RECVD", (), "Emergency stop: motor stopped, outputs off, back to idle"),
+    CommandSpec(
+        "DEBUG", 11, "DEBUG_MODE_RECVD", (), "Toggle debug forwarding", group="Maintenance", confirm=""
+    ),
+    CommandSpec("HOME_MOTOR", 12, "HOME_RECVD", (), "Run TOF homing", group="Bench", confirm=""),
+    CommandSpec(
+        "STOP",
+        13,
+        "STOP_RECVD",
+        (),
+        "Emergency stop: motor stopped, outputs off, back to idle",
+        group="Mission",
+    ),
     CommandSpec(
         "PARAMS_EXT",
         14,
         "CHNG_PID_EXT_RECVD",
         (ParamSpec("period_ms", "f32", 20.0, 500.0, "ms"), ParamSpec("alpha_d", "f32", 0.05, 1.0, "")),
         "Set the PID tick period and derivative filter coefficient",
+        group="Tuning",
     ),
     CommandSpec(
         "SYRINGE_SET",
@@ -107,6 +166,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "SYRINGE_SET_RECVD",
         (ParamSpec("u", "f32", 0.0, 1.0, ""), ParamSpec("dur_s", "f32", 0.5, 300.0, "s")),
         "Bench: drive the syringe to u for dur_s seconds, logging depth (no PID)",
+        group="Bench",
     ),
     CommandSpec(
         "PID_HOLD",
@@ -114,6 +174,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "PID_HOLD_RECVD",
         (ParamSpec("depth_m", "f32", 0.1, 5.0, "m"), ParamSpec("dur_s", "f32", 1.0, 600.0, "s")),
         "Bench: hold depth_m (bottom reference) for dur_s seconds with the PID, logging at 5 Hz",
+        group="Bench",
     ),
     CommandSpec(
         "PID_STEP",
@@ -121,6 +182,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "PID_STEP_RECVD",
         (ParamSpec("depth_m", "f32", 0.1, 5.0, "m"),),
         "Bench: PID step response to depth_m for up to 60 s, logging at 10 Hz",
+        group="Bench",
     ),
     CommandSpec(
         "SURFACE_OFFSET",
@@ -128,6 +190,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "SURFACE_OFF_RECVD",
         (ParamSpec("m", "f32", 0.0, 1.0, "m"),),
         "Set how far below the waterline the top of the float rests when floating",
+        group="Tuning",
     ),
     # Extensions (append-only, float_common.h).
     CommandSpec(
@@ -144,6 +207,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
             ParamSpec("ascent_timeout_s", "f32", 5.0, 900.0, "s"),
         ),
         "Set the mission profile (persisted); the shallow band must lie above the deep band",
+        group="Mission",
     ),
     CommandSpec(
         "PROFILE_GET",
@@ -151,6 +215,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "PROFILE_GET_RECVD",
         (),
         "Send the mission profile, company number and surface offset as one JSON packet",
+        group="Mission",
     ),
     CommandSpec(
         "TIME_SYNC",
@@ -158,6 +223,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "TIME_SYNC_RECVD",
         (ParamSpec("unix_ms", "u64", 1577836800000.0, 4102444800000.0, "ms"),),
         "Set the float's UTC clock (packets then carry UTC)",
+        group="Mission",
     ),
     CommandSpec(
         "COMPANY_SET",
@@ -165,14 +231,16 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "COMPANY_SET_RECVD",
         (ParamSpec("company", "text", 1.0, 15.0, ""),),
         "Set the MATE company number carried in every packet (persisted)",
+        group="Mission",
     ),
     CommandSpec(
         "CONTROLLER_SET",
         23,
         "CONTROLLER_SET_RECVD",
-        (ParamSpec("name", "text", 1.0, 15.0, ""),),
+        (ParamSpec("name", "text", 1.0, 15.0, "", ("cascade", "pid")),),
         "Choose the depth controller for GO and the bench commands: cascade (default) or pid (the seed's)"
         " (persisted)",
+        group="Tuning",
     ),
     CommandSpec(
         "LISTENING_FROM",
@@ -180,6 +248,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         ACK_IS_DATA,
         (ParamSpec("from_seq", "i32", 1.0, 2147483647.0, ""),),
         "Resume a download: replay the flash log's records with seq >= from_seq, then STOP_DATA",
+        group="Mission",
     ),
     CommandSpec(
         "CASCADE_SET",
@@ -188,6 +257,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         (ParamSpec("name", "text", 1.0, 15.0, ""), ParamSpec("value", "f32", -1.0e6, 1.0e6, "")),
         "Set one cascade-controller parameter by name; the float checks it against that parameter's own "
         "range (RAM until reboot; CASCADE_GET lists names and ranges)",
+        group="Tuning",
     ),
     CommandSpec(
         "CASCADE_GET",
@@ -195,6 +265,7 @@ COMMANDS: tuple[CommandSpec, ...] = (
         "CASCADE_GET_RECVD",
         (),
         "Send every cascade-controller parameter with its value and valid range as JSON packets",
+        group="Tuning",
     ),
 )
 
@@ -215,6 +286,8 @@ def describe_range(p: ParamSpec) -> str:
     def fmt(v: float) -> str:
         return str(int(v)) if p.kind != "f32" or float(v).is_integer() else f"{v:g}"
 
+    if p.kind == "text" and p.choices:
+        return "one of " + ", ".join(p.choices)
     if p.kind == "text":
         return f"text of {int(p.min)}..{int(p.max)} characters from A-Z a-z 0-9 _ -"
     kind = "a number" if p.kind == "f32" else "an integer"
@@ -226,6 +299,8 @@ def _check_value(spec: CommandSpec, p: ParamSpec, value: Any) -> float | int:
     bad = ParamError(spec.name, p.name, f"{spec.name}: parameter {p.name} must be {describe_range(p)}")
     if p.kind == "text":
         if not isinstance(value, str) or not (p.min <= len(value) <= p.max) or not TEXT_RE.match(value):
+            raise ParamError(spec.name, p.name, f"{bad}; got {value!r}")
+        if p.choices and value not in p.choices:
             raise ParamError(spec.name, p.name, f"{bad}; got {value!r}")
         return value  # type: ignore[return-value]
     if isinstance(value, bool) or not isinstance(value, int | float):
@@ -381,14 +456,28 @@ class PacketLine(Line):
         phase = str(p.get("phase", ""))
         if typ == "live" or phase == "live":
             return "live"
-        if typ == "pre_descent" or p.get("kind") == "pre_descent" or phase == "deployed":
+        if is_predescent(p):
             return "predescent"
         return typ or "record"
+
+
+def is_predescent(p: dict[str, Any]) -> bool:
+    """The pre-descent packet: sent live at GO ("type"), replayed from the log ("kind"), or the seed's
+    ("phase": "deployed")."""
+    return p.get("type") == "pre_descent" or p.get("kind") == "pre_descent" or p.get("phase") == "deployed"
 
 
 @dataclass(frozen=True)
 class StopDataLine(Line):
     pass
+
+
+@dataclass(frozen=True)
+class DataTotalLine(Line):
+    """A replay's announced total: its record packets and their bytes on USB (line endings included)."""
+
+    records: int = 0
+    bytes: int = 0
 
 
 @dataclass(frozen=True)
@@ -408,6 +497,8 @@ def parse_line(text: str, ts: float) -> Line:
         return IdleLine(text, ts, has_data=text == FLOAT_IDLE_W_DATA)
     if text == STOP_DATA:
         return StopDataLine(text, ts)
+    if m := _DATA_TOTAL_RE.match(text):
+        return DataTotalLine(text, ts, records=int(m[1]), bytes=int(m[2]))
     if text in ACKS:
         return AckLine(text, ts, command=ACKS[text].name)
     if text.startswith(ERR_PREFIX) or text == "ERR":
@@ -445,9 +536,19 @@ def table_as_json() -> list[dict[str, Any]]:
             "number": c.number,
             "ack": c.ack,
             "params": [
-                {"name": p.name, "kind": p.kind, "min": p.min, "max": p.max, "unit": p.unit} for p in c.params
+                {
+                    "name": p.name,
+                    "kind": p.kind,
+                    "min": p.min,
+                    "max": p.max,
+                    "unit": p.unit,
+                    "choices": list(p.choices),
+                }
+                for p in c.params
             ],
             "effect": c.effect,
+            "group": c.group,
+            "confirm": c.confirm,
         }
         for c in COMMANDS
     ]
