@@ -1,39 +1,11 @@
 // The cascade controller runs in fixed memory: not one heap allocation after construction, through
-// phases, fail-safe, supervisor overrides and parameter changes. Counts every operator new of this
-// test binary (the only replacement of the global operators in core_tests).
+// phases, fail-safe, supervisor overrides and parameter changes. Counted by alloc/alloc_count.cpp,
+// core_tests' one replacement of the global operator new.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "alloc/alloc_count.h"
 #include "control/cascade_controller.h"
 #include "support/control_plant.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  return operator new(size);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace {
 
@@ -47,9 +19,9 @@ TEST(CascadeMemory, NoAllocationAfterConstruction) {
   // Only the controller's own calls count (the simulated pool may allocate, the firmware may not).
   long controller_allocations = 0;
   auto counted = [&](auto&& call) {
-    const long before = g_allocations.load();
+    const long before = heapAllocations();
     call();
-    controller_allocations += g_allocations.load() - before;
+    controller_allocations += heapAllocations() - before;
   };
   plant.warmUpSensor();
   counted([&] { c.reset(fs::test::firmwareInput(plant, 2.5f)); });
@@ -72,9 +44,9 @@ TEST(CascadeMemory, NoAllocationAfterConstruction) {
 }
 
 TEST(CascadeMemory, TheCounterSeesAllocations) {
-  const long before = g_allocations.load();
+  const long before = heapAllocations();
   int* leak_check = new int(3);
-  EXPECT_EQ(g_allocations.load() - before, 1);
+  EXPECT_EQ(heapAllocations() - before, 1);
   delete leak_check;
 }
 

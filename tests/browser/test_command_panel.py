@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import re
+import time
 
 import pytest
 from playwright.sync_api import Page, expect
@@ -109,11 +110,20 @@ def test_cascade_get_turns_the_parameter_name_into_a_select_with_ranges(page: Pa
     expect(page.locator("#command-result")).to_contain_text("CASCADE_GET_RECVD", timeout=5_000)
     select = form(page, "CASCADE_SET").locator("select[name=name]")
     expect(select).to_have_count(1, timeout=10_000)
+    # CASCADE_GET's reply spans several packets and the journal is written in batches: poll until the
+    # journal holds every packet whose parameters the select offers.
     params: dict[str, list[float]] = {}
-    for packet in reported(station, "cascade_params"):
-        params.update(packet["params"])
-    expect(select.locator("option")).to_have_count(len(params), timeout=10_000)
-    assert select.evaluate("(s) => [...s.options].map((o) => o.value)") == list(params)
+    options: list[str] = []
+    deadline = time.monotonic() + 10
+    while time.monotonic() < deadline:
+        params = {}
+        for packet in reported(station, "cascade_params"):
+            params.update(packet["params"])
+        options = select.evaluate("(s) => [...s.options].map((o) => o.value)")
+        if params and options == list(params):
+            break
+        page.wait_for_timeout(250)
+    assert options == list(params)
     name = list(params)[1]
     value, low, high = params[name]
     select.select_option(name)

@@ -67,8 +67,9 @@ def test_judges_follow_the_mission_on_a_projector_and_a_phone(
     # The pre-descent packet in the rulebook's form, with the float's UTC time (set by the station).
     pre = stored["predescent_live"]
     line = judge.locator("#judge-predescent")
+    depth = f"{pre['depth_m']:.2f}".replace("-0.00", "0.00")  # the rulebook line has no negative zero
     expect(line).to_have_text(
-        f"{pre['company_number']} {pre['time']} {pre['pressure_kpa']:.1f} kPa {pre['depth_m']:.2f} meters"
+        f"{pre['company_number']} {pre['time']} {pre['pressure_kpa']:.1f} kPa {depth} meters"
     )
     assert pre["time"].endswith(" UTC")
     expect(judge.locator("#judge-company")).to_have_text(f"company {pre['company_number']}")

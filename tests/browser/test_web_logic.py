@@ -269,6 +269,7 @@ def test_judge_model_writes_the_mate_line_and_each_holds_packets(page: Page, sta
           pre: m.mateLine(pre),
           rec: m.mateLine(records[1].packet, records[1].utc_ms),
           noUtc: m.mateLine({company_number: "EX01", time_s: 35, pressure_kpa: 1, depth_m: 2}),
+          negativeZero: m.mateLine({company_number: "EX01", time_s: 0, pressure_kpa: 101.3, depth_m: -0.004}),
           holds: m.holdsOf(verdict, records),
           checklist: m.checklistOf(verdict).items.map((i) => [i.name, i.pass]),
         };
@@ -277,6 +278,7 @@ def test_judge_model_writes_the_mate_line_and_each_holds_packets(page: Page, sta
     assert got["pre"] == "EX01 1:51:42 UTC 101.5 kPa -0.02 meters"
     assert got["rec"] == "EX01 1:52:12 UTC 120.3 kPa 2.48 meters"
     assert got["noUtc"] == "EX01 t=35 s 1.0 kPa 2.00 meters"
+    assert got["negativeZero"] == "EX01 t=0 s 101.3 kPa 0.00 meters"
     assert got["holds"] == [
         {
             "profile": 1,

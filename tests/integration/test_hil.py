@@ -142,6 +142,11 @@ def test_a_hil_mission_through_the_station_passes_and_is_marked_hil(
     assert "hil" in dumped[0]
     kind = dumped[0].index("kind")
     not_samples = [row for row in dumped[1:] if row[kind] != "sample"]
-    assert not_samples == exported[1:]
+    # utc_ms: the flash row's own stamp in the dump; in the export the station's derivation from the
+    # pre-descent packet and the record's time (utc.py), the same instant to the 0.01 s of time_s.
+    utc = dumped[0].index("utc_ms")
+    assert [r[:utc] + r[utc + 1 :] for r in not_samples] == [r[:utc] + r[utc + 1 :] for r in exported[1:]]
+    for ours, theirs in zip(not_samples, exported[1:], strict=True):
+        assert abs(int(ours[utc]) - int(theirs[utc])) <= 20, (ours, theirs)
     assert len(dumped) - 1 > len(exported) - 1, "the dump also has the sample rows"
     assert all(len(row) == len(dumped[0]) for row in dumped)

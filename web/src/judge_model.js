@@ -16,6 +16,12 @@ const num = (v) => (typeof v === "number" && Number.isFinite(v) ? v : null);
 
 /** The rulebook's human form of a packet: "EX01 1:51:42 UTC 9.8 kPa 1.00 meters". Time: the packet's own
  * text (the pre-descent packet), else its UTC, else mission time. */
+// A depth of -0.004 m rounds to "-0.00": the rulebook line says "0.00".
+function fixed(value, digits) {
+  const text = value.toFixed(digits);
+  return /^-0(\.0+)?$/.test(text) ? text.slice(1) : text;
+}
+
 export function mateLine(packet, utcMs = null) {
   if (!packet) return "—";
   let time;
@@ -23,8 +29,8 @@ export function mateLine(packet, utcMs = null) {
   else if (num(utcMs) !== null && utcMs > 0) time = clockUtc(utcMs);
   else if (num(packet.time_s) !== null) time = `t=${packet.time_s.toFixed(0)} s`;
   else time = "—";
-  const kpa = num(packet.pressure_kpa) !== null ? `${packet.pressure_kpa.toFixed(1)} kPa` : "— kPa";
-  const depth = num(packet.depth_m) !== null ? `${packet.depth_m.toFixed(2)} meters` : "— meters";
+  const kpa = num(packet.pressure_kpa) !== null ? `${fixed(packet.pressure_kpa, 1)} kPa` : "— kPa";
+  const depth = num(packet.depth_m) !== null ? `${fixed(packet.depth_m, 2)} meters` : "— meters";
   return `${packet.company_number ?? "—"} ${time} ${kpa} ${depth}`;
 }
 

@@ -10,6 +10,18 @@ namespace fs::espa {
 namespace {
 
 constexpr size_t kSpecColumns = 7;  // export.py SPEC_COLUMNS: the flash header's first seven
+// A replay packet plus the utc_ms the radio had no room for (formatJson leaves it out first).
+constexpr size_t kDumpJsonLen = kReplyTextLen + 32;
+
+// export.py mission_csv: a record the radio sent without its utc_ms gets it as its last key. The
+// station derives it from the pre-descent packet (utc.py); here it is the flash row's own stamp.
+void appendUtc(const mission_log::Record& r, char* json, size_t cap) {
+  if (r.utc_ms == 0 || std::strstr(json, "\"utc_ms\"") != nullptr) return;
+  const size_t len = std::strlen(json);
+  if (len < 2 || json[len - 1] != '}') return;
+  std::snprintf(json + len - 1, cap - (len - 1), ",\"utc_ms\":%llu}",
+                static_cast<unsigned long long>(r.utc_ms));
+}
 
 // A flat JSON object's members, in order. Keys and values are pointers into `buf` (NUL-terminated
 // in place); string values lose their quotes. The float's packets have no escapes or nesting.
@@ -102,7 +114,7 @@ void LogDump::abort() {
 }
 
 bool LogDump::addKeysOf(const char* json) {
-  char buf[kReplyTextLen];
+  char buf[kDumpJsonLen];
   std::snprintf(buf, sizeof buf, "%s", json);
   Member m[kMaxColumns];
   const size_t n = members(buf, m, kMaxColumns);
@@ -117,7 +129,7 @@ bool LogDump::addKeysOf(const char* json) {
 }
 
 bool LogDump::rowFromPacket(const char* json, char* out, size_t cap) const {
-  char buf[kReplyTextLen];
+  char buf[kDumpJsonLen];
   std::snprintf(buf, sizeof buf, "%s", json);
   Member m[kMaxColumns];
   const size_t n = members(buf, m, kMaxColumns);
@@ -138,7 +150,7 @@ bool LogDump::rowFromPacket(const char* json, char* out, size_t cap) const {
 
 void LogDump::tick(uint32_t now_ms) {
   mission_log::Record r;
-  char json[kReplyTextLen];
+  char json[kDumpJsonLen];
   if (stage_ == Stage::Scan) {
     for (uint32_t i = 0; i < kScanRowsPerTick; ++i) {
       if (!reader_.next(r)) {
@@ -152,7 +164,10 @@ void LogDump::tick(uint32_t now_ms) {
         stage_ = Stage::Rows;
         return;
       }
-      if (mission_log::formatJson(r, json, sizeof json) > 0) addKeysOf(json);
+      if (mission_log::formatJson(r, json, kReplyTextLen) > 0) {
+        appendUtc(r, json, sizeof json);
+        addKeysOf(json);
+      }
     }
     return;
   }
@@ -167,8 +182,10 @@ void LogDump::tick(uint32_t now_ms) {
       stage_ = Stage::Idle;
       return;
     }
-    char row[kReplyTextLen + 32];
-    if (mission_log::formatJson(r, json, sizeof json) == 0 || !rowFromPacket(json, row, sizeof row)) continue;
+    char row[kDumpJsonLen];
+    if (mission_log::formatJson(r, json, kReplyTextLen) == 0) continue;
+    appendUtc(r, json, sizeof json);
+    if (!rowFromPacket(json, row, sizeof row)) continue;
     writeLine(row);
     ++rows_;
     return;

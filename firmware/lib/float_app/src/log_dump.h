@@ -2,7 +2,8 @@
 // the station's export columns (server/float_station/export.py): the spec's seven columns, which
 // are the first seven of the flash header (mission_log::kCsvHeader), then every other key of the
 // records' replay packets (mission_log::formatJson, what the station stores) in first-seen order,
-// cells made formula-safe the same way. Unlike a download it includes the 1-Hz sample rows.
+// plus utc_ms where the radio left it out (the export adds it too), cells made formula-safe the
+// same way. Unlike a download it includes the 1-Hz sample rows.
 //
 // Non-blocking: a first pass collects the columns (kScanRowsPerTick rows a tick), then one row
 // goes out every kRowGapMs, so the console's TX buffer never blocks the loop and STOP stays live.

@@ -1,45 +1,17 @@
 // HIL runs in fixed memory on ESPA: not one heap allocation after the pool is constructed, through
 // SIM_CONFIG (both forms, and rejected lines), SIM_ON/SIM_OFF and hours of plant steps with ice and
-// floor contacts. Its own executable: it replaces the global operator new to count.
+// floor contacts. Counted by alloc/alloc_count.cpp, core_tests' one replacement of operator new.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "alloc/alloc_count.h"
 #include "config.h"
 #include "hil_pool.h"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  return operator new(size);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace {
 
 TEST(HilMemory, NoAllocationAfterConstruction) {
   static fs::espa::HilPool pool;  // static: constructed before counting, as at ESPA's boot
-  const long before = g_allocations.load();
+  const long before = heapAllocations();
   char err[600];
   fs::espa::HilConfig cfg;
   ASSERT_TRUE(
@@ -66,7 +38,7 @@ TEST(HilMemory, NoAllocationAfterConstruction) {
     pool.stop();
   }
   EXPECT_GT(pool.plant().contacts().size(), 0u) << "the run touched the floor or the ice";
-  EXPECT_EQ(g_allocations.load() - before, 0) << "allocations after construction";
+  EXPECT_EQ(heapAllocations() - before, 0) << "allocations after construction";
 }
 
 }  // namespace
