@@ -1,13 +1,20 @@
-"""Who may command the float: the control-token and same-origin rules for every mutating request.
+"""Who may reach the station and who may command the float.
 
+- Every request and the WebSocket handshake must name the station by an allowed host (``Host``):
+  the loopback names, the ``--host`` address (any address of this computer when serving 0.0.0.0) and
+  names given with ``--allow-host``. A hostile page whose own DNS name was re-pointed at this computer
+  (DNS rebinding) sends its own name, so it is refused before any route runs.
 - Watching (GET, the WebSocket, which carries no commands: it is server to client only) is open to
   every client that can reach the station; the station binds 127.0.0.1 unless told otherwise.
-- Commanding (POST/PUT/PATCH/DELETE under /api) is allowed to clients on this computer (loopback) and
-  to clients presenting the control token (``Authorization: Bearer <token>`` or ``X-Float-Token``),
-  set with ``--token`` or FLOAT_STATION_TOKEN. Served on the LAN without a token, the station is watch
-  only for every other client.
-- A browser request from another origin (a web page the operator happens to open) is refused even on
-  loopback unless that origin was allowed with ``--cors-origin``: no cross-site GO.
+- Commanding (POST/PUT/PATCH/DELETE under /api, and ``GET /status?refresh=true``, which writes to
+  ESPB) is allowed to clients on this computer (loopback) and to clients presenting the control token
+  (``Authorization: Bearer <token>`` or ``X-Float-Token``), set with FLOAT_STATION_TOKEN or
+  ``--token``. Served on the LAN without a token, the station is watch only for every other client.
+- A browser request from a page that is not the station's own (its Origin is not an allowed host on
+  the station's port) is refused, even on loopback, unless that origin was allowed with
+  ``--cors-origin``: no cross-site GO. The WebSocket refuses such pages too.
+- Wrong tokens are slowed down per client: after a few, that client must wait (429, Retry-After)
+  before any token of its is checked again, so the token cannot be guessed at network speed.
 - ``GET /api/v1/access`` tells a client which of these applies to it (``control_mode``), so the
   dashboard can show "watch only" and check a token before keeping it.
 """
@@ -16,13 +23,21 @@ from __future__ import annotations
 
 import hmac
 import ipaddress
+import time
+from dataclasses import dataclass, field
 from typing import Any, Literal
+from urllib.parse import urlsplit
 
 from .settings import Settings
 
 Control = Literal["local", "token", "watch-only"]
 
 SAFE_METHODS = frozenset({"GET", "HEAD", "OPTIONS"})
+LOOPBACK_NAMES = frozenset({"localhost", "127.0.0.1", "::1"})
+WILDCARD_HOSTS = frozenset({"0.0.0.0", "::", ""})
+MIN_TOKEN_LENGTH = 12  # characters; with the back-off below, far beyond guessing on a pool deck
+FREE_WRONG_TOKENS = 5  # typos allowed before a client has to wait
+MAX_LOCKOUT_S = 60.0
 
 
 def is_loopback(host: str | None) -> bool:
@@ -36,6 +51,103 @@ def is_loopback(host: str | None) -> bool:
         return False
 
 
+def token_problem(token: str | None) -> str | None:
+    """Why a control token cannot be used (None when it can, or when there is none)."""
+    if token is None:
+        return None
+    if len(token) < MIN_TOKEN_LENGTH:
+        return (
+            f"the control token must be at least {MIN_TOKEN_LENGTH} characters (got {len(token)}); "
+            "pick a long random one, e.g. `python3 -c 'import secrets; print(secrets.token_urlsafe(18))'`"
+        )
+    if not token.isprintable() or token != token.strip():
+        return "the control token must be printable characters without leading or trailing spaces"
+    return None
+
+
+# ---- hosts and origins --------------------------------------------------------------------------------
+
+
+def split_host(host: str) -> tuple[str, int | None]:
+    """``Host`` header (or an origin's netloc) -> (lower-case name without brackets, port or None)."""
+    host = host.strip().lower()
+    port: int | None = None
+    if host.startswith("["):
+        name, _, rest = host[1:].partition("]")
+        if rest.startswith(":") and rest[1:].isdigit():
+            port = int(rest[1:])
+    else:
+        name, sep, tail = host.rpartition(":")
+        if sep and tail.isdigit() and ":" not in name:
+            port = int(tail)
+        else:
+            name = host
+    return name.rstrip("."), port
+
+
+def host_allowed(settings: Settings, host: str | None) -> bool:
+    """Whether a request naming the station ``host`` (its Host header) is for this station."""
+    if host is None:
+        return True  # HTTP/1.0 without Host: no browser sends that, and it names no foreign site
+    name, _ = split_host(host)
+    if name in LOOPBACK_NAMES or name in settings.allowed_hosts or name == settings.host.lower():
+        return True
+    try:
+        addr = ipaddress.ip_address(name)
+    except ValueError:
+        return False  # a DNS name nobody allowed: what a rebinding page sends
+    # An address is never rebound (only a name can be), so any address of this computer is fine; which
+    # one a LAN client uses is only known when the station serves one address.
+    return addr.is_loopback or settings.host in WILDCARD_HOSTS
+
+
+def origin_allowed(settings: Settings, origin: str, host: str | None) -> bool:
+    """Whether a page at ``origin`` is the station's own: an allowed host on the port the request came
+    to (a page on another local port, or on a rebound name, is not), or a --cors-origin."""
+    if origin in settings.cors_origins:
+        return True
+    try:
+        parts = urlsplit(origin)
+        port = parts.port
+    except ValueError:
+        return False
+    if parts.scheme not in ("http", "https") or not parts.hostname or parts.path not in ("", "/"):
+        return False
+    if not host_allowed(settings, parts.netloc):
+        return False
+    default = 443 if parts.scheme == "https" else 80
+    _, req_port = split_host(host or "")
+    return (port or default) == (req_port or default)
+
+
+# ---- wrong tokens -------------------------------------------------------------------------------------
+
+
+@dataclass
+class TokenGuard:
+    """Wrong control tokens per client address: after FREE_WRONG_TOKENS, each further one doubles the
+    wait (1 s, 2 s, ... up to MAX_LOCKOUT_S) before that client's tokens are checked again."""
+
+    clock: Any = time.monotonic
+    _wrong: dict[str, int] = field(default_factory=dict)
+    _until: dict[str, float] = field(default_factory=dict)
+
+    def wait_s(self, client: str | None) -> float:
+        return max(0.0, self._until.get(client or "", 0.0) - self.clock())
+
+    def wrong(self, client: str | None) -> None:
+        key = client or ""
+        n = self._wrong[key] = self._wrong.get(key, 0) + 1
+        if n > FREE_WRONG_TOKENS:
+            self._until[key] = self.clock() + min(MAX_LOCKOUT_S, 2.0 ** (n - FREE_WRONG_TOKENS - 1))
+        if len(self._wrong) > 10000:  # bounded memory under a spray of source addresses
+            self._wrong.clear()
+
+    def right(self, client: str | None) -> None:
+        self._wrong.pop(client or "", None)
+        self._until.pop(client or "", None)
+
+
 def presented_token(headers: dict[str, str]) -> str | None:
     auth = headers.get("authorization", "")
     if auth.lower().startswith("bearer "):
@@ -44,24 +156,40 @@ def presented_token(headers: dict[str, str]) -> str | None:
 
 
 def refusal(
-    settings: Settings, method: str, path: str, client_host: str | None, headers: dict[str, str]
+    settings: Settings,
+    method: str,
+    path: str,
+    client_host: str | None,
+    headers: dict[str, str],
+    guard: TokenGuard | None = None,
+    *,
+    commands: bool = False,
 ) -> tuple[int, str] | None:
-    """None when the request may go on; else (status, message saying what is needed)."""
-    if method.upper() in SAFE_METHODS or not path.startswith("/api/"):
+    """None when the request may go on; else (status, message saying what is needed). ``commands``:
+    the request needs command rights although it is a GET (it writes to ESPB)."""
+    if not commands and (method.upper() in SAFE_METHODS or not path.startswith("/api/")):
         return None
     origin = headers.get("origin")
-    if origin is not None:
-        own = {f"http://{headers.get('host', '')}", f"https://{headers.get('host', '')}"}
-        if origin not in own and origin not in settings.cors_origins:
-            return 403, (
-                f"cross-origin command refused: origin {origin} is not this station's; "
-                "allow it with --cors-origin if it is yours"
-            )
+    if origin is not None and not origin_allowed(settings, origin, headers.get("host")):
+        return 403, (
+            f"cross-origin command refused: origin {origin[:100]} is not this station's; "
+            "allow it with --cors-origin if it is yours"
+        )
     token = settings.control_token
     given = presented_token(headers)
     if token and given is not None:
+        guard = guard or TokenGuard()
+        wait = guard.wait_s(client_host)
+        if wait > 0:
+            return 429, (
+                f"too many wrong control tokens from this client: try again in {wait:.0f} s"
+                if wait >= 1
+                else f"too many wrong control tokens from this client: try again in {wait:.1f} s"
+            )
         if hmac.compare_digest(given.encode(), token.encode()):
+            guard.right(client_host)
             return None
+        guard.wrong(client_host)
         return 401, "wrong control token (send Authorization: Bearer <the station's --token>)"
     if is_loopback(client_host):
         return None
@@ -76,14 +204,16 @@ def refusal(
     )
 
 
-def control_mode(settings: Settings, client_host: str | None, headers: dict[str, str]) -> dict[str, Any]:
+def control_mode(
+    settings: Settings, client_host: str | None, headers: dict[str, str], guard: TokenGuard | None = None
+) -> dict[str, Any]:
     """What a command from this client, with these headers, would get; never the token itself.
 
     Derived from ``refusal`` so the answer cannot drift from what the middleware does. The Origin
     check is left out: it concerns the page a command comes from, not who the client is.
     """
     same_client = {k: v for k, v in headers.items() if k != "origin"}
-    why = refusal(settings, "POST", "/api/v1/commands", client_host, same_client)
+    why = refusal(settings, "POST", "/api/v1/commands", client_host, same_client, guard)
     offered = presented_token(headers) is not None and bool(settings.control_token)
     control: Control
     if why is None:

@@ -1,8 +1,11 @@
-"""The FastAPI app: routers under /api/v1, error shapes, the dashboard at /."""
+"""The FastAPI app: routers under /api/v1, error shapes, the dashboard at /, the API page at /docs."""
 
 from __future__ import annotations
 
+import base64
+import hashlib
 import mimetypes
+import re
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 from typing import Any
@@ -11,12 +14,14 @@ from fastapi import FastAPI, Request
 from fastapi.encoders import jsonable_encoder
 from fastapi.exceptions import RequestValidationError
 from fastapi.middleware.cors import CORSMiddleware
+from fastapi.openapi.docs import get_swagger_ui_html
 from fastapi.responses import FileResponse, HTMLResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
 
 from . import access
 from .api import commands, missions, status, ws
 from .errors import StationError
+from .guard import StationGuard
 from .hub import Hub
 from .protocol import COMMANDS_BY_NAME, ParamError, describe_range
 from .settings import Settings
@@ -24,9 +29,17 @@ from .station import Station
 from .store import Store
 
 API = "/api/v1"
+DOCS_ASSETS = "/docs-assets"
+MAX_ERRORS_SHOWN = 20  # a body with 700 000 bad keys gets the first few, not a 27 MB answer
 
 
 def create_app(settings: Settings) -> FastAPI:
+    problem = access.token_problem(settings.control_token)
+    if problem is not None:
+        raise ValueError(problem)
+    settings.allowed_hosts = tuple(h.strip().lower().rstrip(".") for h in settings.allowed_hosts)
+    token_guard = access.TokenGuard()
+
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         store = Store(settings.db_path)
@@ -44,7 +57,10 @@ def create_app(settings: Settings) -> FastAPI:
         version="1",
         summary="Control station of the MATE ROV 2026 profiling float: ESPB's serial port as REST + WS",
         lifespan=lifespan,
+        docs_url=None,  # served below with local Swagger UI files, not a CDN's
+        redoc_url=None,
     )
+    app.state.token_guard = token_guard
     for r in (commands.router, status.router, missions.router, ws.router):
         app.include_router(r, prefix=API)
 
@@ -56,9 +72,10 @@ def create_app(settings: Settings) -> FastAPI:
             request.url.path,
             request.client.host if request.client else None,
             {k.lower(): v for k, v in request.headers.items()},
+            token_guard,
         )
         if why is not None:
-            return JSONResponse({"detail": why[1]}, status_code=why[0])
+            return _refused(why)
         return await call_next(request)
 
     if settings.cors_origins:  # closed by default: no CORS headers at all
@@ -81,15 +98,58 @@ def create_app(settings: Settings) -> FastAPI:
 
     @app.exception_handler(RequestValidationError)
     async def validation_error(request: Request, exc: RequestValidationError) -> JSONResponse:
-        errors = jsonable_encoder(exc.errors())
+        all_errors = exc.errors()
+        errors = jsonable_encoder(all_errors[:MAX_ERRORS_SHOWN])
         detail = _human(request.url.path, errors)
         for e in errors:  # echo a bad input back as text: not a megabyte of it, nor a NaN JSON cannot carry
             if "input" in e:
                 e["input"] = _short(e["input"], 200)
-        return JSONResponse({"detail": detail, "errors": errors}, status_code=422)
+        if len(all_errors) > MAX_ERRORS_SHOWN:
+            detail += f"; and {len(all_errors) - MAX_ERRORS_SHOWN} more errors not shown"
+        return JSONResponse(
+            {"detail": detail, "errors": errors, "error_count": len(all_errors)}, status_code=422
+        )
 
+    _mount_docs(app)
     _mount_web(app, settings)
+    # Outermost: host allow-list, WebSocket origins, body limit and security headers for everything.
+    app.add_middleware(StationGuard, settings=settings)
     return app
+
+
+def _refused(why: tuple[int, str]) -> JSONResponse:
+    status_code, detail = why
+    headers = {}
+    if status_code == 429 and (m := re.search(r"in ([\d.]+) s", detail)):
+        headers["Retry-After"] = str(max(1, round(float(m[1]) + 0.49)))
+    return JSONResponse({"detail": detail}, status_code=status_code, headers=headers)
+
+
+def _mount_docs(app: FastAPI) -> None:
+    """/docs with the Swagger UI files from the swagger-ui-bundle package: no CDN, so the API page
+    works on an offline pool deck. Its one inline script is allowed by hash, nothing else inline."""
+    import swagger_ui_bundle
+
+    app.mount(DOCS_ASSETS, StaticFiles(directory=swagger_ui_bundle.swagger_ui_path), name="docs-assets")
+    page = get_swagger_ui_html(
+        openapi_url=app.openapi_url or "/openapi.json",
+        title=f"{app.title} - API",
+        swagger_js_url=f"{DOCS_ASSETS}/swagger-ui-bundle.js",
+        swagger_css_url=f"{DOCS_ASSETS}/swagger-ui.css",
+        swagger_favicon_url=f"{DOCS_ASSETS}/favicon-32x32.png",
+    ).body.decode()
+    hashes = " ".join(
+        "'sha256-" + base64.b64encode(hashlib.sha256(code.encode()).digest()).decode() + "'"
+        for code in re.findall(r"<script>(.*?)</script>", page, flags=re.S)
+    )
+    csp = (
+        f"default-src 'self'; script-src 'self' {hashes}; style-src 'self' 'unsafe-inline'; "
+        "img-src 'self' data:; frame-ancestors 'none'"
+    )
+
+    @app.get("/docs", include_in_schema=False)
+    def docs() -> HTMLResponse:
+        return HTMLResponse(page, headers={"Content-Security-Policy": csp})
 
 
 def _human(path: str, errors: list[dict[str, Any]]) -> str:

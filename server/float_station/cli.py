@@ -59,7 +59,16 @@ def _serve_args(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--token",
-        help="control token other computers must send to command (default env FLOAT_STATION_TOKEN)",
+        help="control token other computers must send to command; prefer the environment variable "
+        "FLOAT_STATION_TOKEN (a flag is visible to every user in the process list)",
+    )
+    p.add_argument(
+        "--allow-host",
+        action="append",
+        default=[],
+        metavar="NAME",
+        help="a name browsers may use for this station besides loopback and --host, e.g. "
+        "deck-laptop.local (repeatable; other names are refused: DNS rebinding)",
     )
     p.add_argument(
         "--cors-origin",
@@ -79,8 +88,9 @@ def _serve_args(p: argparse.ArgumentParser) -> None:
 def serve(args: argparse.Namespace) -> int:
     import uvicorn
 
-    from .access import is_loopback
+    from .access import is_loopback, token_problem
     from .app import create_app
+    from .serving import raise_open_file_limit, server_config
     from .sim_process import SimProcess
 
     settings = Settings(
@@ -94,6 +104,11 @@ def serve(args: argparse.Namespace) -> int:
     if args.token:
         settings.control_token = args.token
     settings.cors_origins = tuple(args.cors_origin)
+    settings.allowed_hosts = tuple(args.allow_host)
+    problem = token_problem(settings.control_token)
+    if problem is not None:
+        print(f"float-station: {problem}", file=sys.stderr)
+        return 2
     if args.sim_binary:
         settings.sim_binary = args.sim_binary
     if args.db:
@@ -119,15 +134,8 @@ def serve(args: argparse.Namespace) -> int:
             file=sys.stderr,
             flush=True,
         )
-    # No per-message deflate: the dashboard is on loopback or the deck LAN, and compressing every small
-    # event costs more CPU than the bytes saved when 50 clients listen.
-    uvicorn.run(
-        create_app(settings),
-        host=settings.host,
-        port=settings.http_port,
-        log_level=args.log_level,
-        ws_per_message_deflate=False,
-    )
+    raise_open_file_limit()  # 1 024 open files is a few hundred idle sockets from the LAN
+    uvicorn.Server(server_config(create_app(settings), settings, log_level=args.log_level)).run()
     return 0
 
 

@@ -1,7 +1,9 @@
 """The command cycle as the spec's sequence diagrams describe it from the Control Station's side.
 
 One command at a time: sent -> awaiting its acceptance ACK -> executing -> done on FLOAT_IDLE /
-FLOAT_IDLE_W_DATA. No ACK in time, a wrong ACK or an ``ERR`` line -> failed, not committed. Only STOP
+FLOAT_IDLE_W_DATA. No ACK in time, a wrong ACK or an ``ERR`` line about this command -> failed, not
+committed. An ``ERR`` about another line (``ERR busy: bridge queue full, STATUS dropped``) or about no
+command at all is journaled and shown, and the command goes on waiting for its ACK. Only STOP
 may be sent while another command executes (the float polls it even mid-mission); it takes over the
 cycle once STOP_RECVD arrives.
 """
@@ -175,7 +177,7 @@ class CommandCycle:
                 self._accept(cur, ev.text, ev.ts)
             else:
                 self._fail(cur, f"wrong ACK: expected {spec.ack}, got {ev.text}; not committed", "wrong_ack")
-        elif isinstance(ev, ErrorLine):
+        elif isinstance(ev, ErrorLine) and ev.command == spec.name:
             self._fail(cur, f"ESPB answered {ev.text!r}: not committed", _error_kind(ev.text))
         elif isinstance(ev, LogLine) and (m := _FLOAT_BUSY.match(ev.text)) and m["name"] == spec.name:
             # ESPA ignores commands while it boots or executes (and says so): fail now, not at timeout.

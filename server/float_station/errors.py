@@ -38,3 +38,11 @@ class Rejected(StationError):
 
 class NoData(StationError):
     status_code = 404
+
+
+class Refused(StationError):
+    """Not allowed for this client (401 wrong token, 403 watch only, 429 too many wrong tokens)."""
+
+    def __init__(self, detail: str, status_code: int) -> None:
+        super().__init__(detail)
+        self.status_code = status_code

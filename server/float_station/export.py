@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import math
 import re
 from typing import Any
 
@@ -22,8 +23,17 @@ SPEC_COLUMNS = (
 
 
 def _exact(raw: str) -> dict[str, Any]:
-    """The packet with numbers kept as the float wrote them (``35.00`` stays ``35.00``)."""
-    return json.loads(raw, parse_float=str, parse_int=str)
+    """The packet with numbers kept as the float wrote them (``35.00`` stays ``35.00``); a NaN or
+    Infinity an older station stored is an empty cell, like any missing value."""
+    try:
+        obj = json.loads(raw, parse_float=_finite_text, parse_int=str, parse_constant=lambda _: None)
+    except ValueError:
+        return {}
+    return obj if isinstance(obj, dict) else {}
+
+
+def _finite_text(text: str) -> str | None:
+    return text if math.isfinite(float(text)) else None  # 1e999 reads as infinity
 
 
 def mission_csv(records: list[dict[str, Any]]) -> str:
@@ -36,7 +46,7 @@ def mission_csv(records: list[dict[str, Any]]) -> str:
     columns = list(SPEC_COLUMNS) + extra
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\r\n")  # RFC 4180, like the float's own CSV
-    writer.writerow(columns)
+    writer.writerow([_safe_cell(c) for c in columns])  # keys come from the float: neutralised too
     for row in rows:
         writer.writerow([_safe_cell(row.get(c)) for c in columns])
     return out.getvalue()

@@ -7,11 +7,14 @@ import json
 import time
 from typing import Any
 
+from .protocol import finite_or_none
+
 
 class Subscription:
-    def __init__(self, size: int) -> None:
+    def __init__(self, size: int, client: str | None = None) -> None:
         self.queue: asyncio.Queue[str] = asyncio.Queue(size)
         self.overflowed = False
+        self.client = client  # the address it came from, for the per-client cap
 
 
 class Hub:
@@ -24,9 +27,12 @@ class Hub:
     def clients(self) -> int:
         return len(self._subs)
 
-    def subscribe(self, first: dict[str, Any] | None = None) -> Subscription:
+    def clients_from(self, client: str | None) -> int:
+        return sum(1 for s in self._subs if s.client == client)
+
+    def subscribe(self, first: dict[str, Any] | None = None, client: str | None = None) -> Subscription:
         """A new client; ``first`` (the snapshot) is queued before any later event."""
-        sub = Subscription(self._queue_size)
+        sub = Subscription(self._queue_size, client)
         if first is not None:
             sub.queue.put_nowait(_encode(first))
         self._subs.add(sub)
@@ -51,5 +57,10 @@ class Hub:
 
 
 def _encode(event: dict[str, Any]) -> str:
+    """One event as strict JSON: a bare NaN or Infinity, which ``JSON.parse`` rejects, never goes out
+    (a non-finite number becomes null)."""
     event.setdefault("ts", time.time())
-    return json.dumps(event, separators=(",", ":"))
+    try:
+        return json.dumps(event, separators=(",", ":"), allow_nan=False)
+    except ValueError:
+        return json.dumps(finite_or_none(event), separators=(",", ":"), allow_nan=False)

@@ -16,6 +16,7 @@ mark them on the plot.
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass
 from typing import Any
 
@@ -58,10 +59,14 @@ class Sample:
 
 
 def _num(v: Any) -> float | None:
-    try:
-        return float(v)
-    except (TypeError, ValueError):
+    """A number, or None when missing, not a number or not finite (a bad value counts as missing)."""
+    if isinstance(v, bool):
         return None
+    try:
+        x = float(v)
+    except (TypeError, ValueError, OverflowError):
+        return None
+    return x if math.isfinite(x) else None
 
 
 def to_sample(seq: int, packet: dict[str, Any], rules: Rules) -> Sample | None:

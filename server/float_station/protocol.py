@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 ParamKind = Literal["f32", "i32", "u16", "u64", "text"]
-TEXT_RE = re.compile(r"^[A-Za-z0-9_-]+$")  # text parameters: one token ESPB can carry
+TEXT_RE = re.compile(r"[A-Za-z0-9_-]+")  # text parameters: one token ESPB can carry (always fullmatch)
 
 FLOAT_IDLE = "FLOAT_IDLE"
 FLOAT_IDLE_W_DATA = "FLOAT_IDLE_W_DATA"
@@ -225,7 +225,7 @@ def describe_range(p: ParamSpec) -> str:
 def _check_value(spec: CommandSpec, p: ParamSpec, value: Any) -> float | int:
     bad = ParamError(spec.name, p.name, f"{spec.name}: parameter {p.name} must be {describe_range(p)}")
     if p.kind == "text":
-        if not isinstance(value, str) or not (p.min <= len(value) <= p.max) or not TEXT_RE.match(value):
+        if not isinstance(value, str) or not (p.min <= len(value) <= p.max) or not TEXT_RE.fullmatch(value):
             raise ParamError(spec.name, p.name, f"{bad}; got {value!r}")
         return value  # type: ignore[return-value]
     if isinstance(value, bool) or not isinstance(value, int | float):
@@ -390,7 +390,17 @@ class StopDataLine(Line):
 
 @dataclass(frozen=True)
 class ErrorLine(Line):
-    pass
+    """An ``ERR`` line; ``command`` is the command it is about, when it names one (see error_subject)."""
+
+    command: str | None = None
+
+
+@dataclass(frozen=True)
+class RejectedLine(Line):
+    """A line in ESPB's grammar carrying a value no float can send (NaN, infinity, out of range):
+    journaled with ``reason``, shown, and never turned into a status, packet or record."""
+
+    reason: str = ""
 
 
 @dataclass(frozen=True)
@@ -408,29 +418,139 @@ def parse_line(text: str, ts: float) -> Line:
     if text in ACKS:
         return AckLine(text, ts, command=ACKS[text].name)
     if text.startswith(ERR_PREFIX) or text == "ERR":
-        return ErrorLine(text, ts)
+        return ErrorLine(text, ts, command=error_subject(text))
     if text.startswith("{"):
         try:
-            obj = json.loads(text)
+            obj = json.loads(text, parse_constant=_no_constant)
+        except _NonFinite as exc:
+            return RejectedLine(text, ts, reason=f"packet rejected: {exc} is not a number a float can send")
         except (ValueError, RecursionError):  # not JSON, or nested deeper than the parser goes
             obj = None
         if isinstance(obj, dict):
+            why = packet_problem(obj)
+            if why is not None:
+                return RejectedLine(text, ts, reason=f"packet rejected: {why}")
             return PacketLine(text, ts, packet=obj)
     m = _STATUS_RE.match(text)
     if m:
+        battery, rssi = int(m["batt"]), int(m["rssi"])
+        if not (0 <= battery <= BATTERY_MV_MAX and RSSI_DBM_MIN <= rssi <= RSSI_DBM_MAX):
+            return RejectedLine(
+                text,
+                ts,
+                reason=f"STATUS rejected: BATTERY must be 0..{BATTERY_MV_MAX} mV and RSSI "
+                f"{RSSI_DBM_MIN}..{RSSI_DBM_MAX} dBm; got {_clip(m['batt'])} and {_clip(m['rssi'])}",
+            )
         state = m["state"]
         status = BridgeStatus(
             state=state,
             state_number=BRIDGE_STATES.get(state),
             auto_mode=m["am"] == "AUTO_MODE_YES",
             link=m["conn"],
-            battery_mv=int(m["batt"]),
-            rssi_dbm=int(m["rssi"]),
+            battery_mv=battery,
+            rssi_dbm=rssi,
             line=text,
             received_at=ts,
         )
         return StatusLine(text, ts, status=status)
     return LogLine(text, ts, known=text.startswith(LOG_PREFIX) or text == "#")
+
+
+# ---- which command an ERR line is about ------------------------------------------------------------
+# ESPB's and ESPA's error lines name the command they concern (firmware/lib/bridge/src/bridge_app.cpp,
+# float_app.cpp precondition(), protocol/src/command_line.cpp and params.cpp):
+#   ERR busy: bridge queue full, <NAME> dropped      ESPB's queue had no room for that line
+#   ERR link: <NAME> not delivered to the float      ESPB's radio retries ran out
+#   ERR float: <NAME> ...                            ESPA refused it (range, precondition)
+#   ERR <NAME> ...                                   ESPB could not parse that line
+# Anything else ("ERR line too long", "ERR float: unknown command number 99") names no command.
+_ERR_SUBJECT = (
+    re.compile(r"ERR busy: bridge queue full, (?P<name>[A-Z_]+) dropped"),
+    re.compile(r"ERR link: (?P<name>[A-Z_]+) not delivered to the float"),
+    re.compile(r"ERR float: (?P<name>[A-Z_]+)\b.*"),
+    re.compile(r"ERR (?P<name>[A-Z_]+)\b(?!:).*"),
+)
+
+
+def error_subject(text: str) -> str | None:
+    """The command (or STATUS) an ERR line is about, or None when it names none."""
+    for pattern in _ERR_SUBJECT:
+        m = pattern.fullmatch(text)
+        if m is not None:
+            name = m["name"]
+            return name if name in COMMANDS_BY_NAME or name == STATUS_REQUEST else None
+    return None
+
+
+# ---- values a float can send ------------------------------------------------------------------------
+# ESPB's STATUS fields: battery_mv is a uint16_t, RSSI an 8-bit dBm (protocol/status_line.h).
+BATTERY_MV_MAX = 65535
+RSSI_DBM_MIN, RSSI_DBM_MAX = -128, 127
+# No packet field is larger than a UTC time in milliseconds (TIME_SYNC allows up to 4.1e12); beyond
+# this a value is garbage, and a float64 stops holding integers exactly near 9e15.
+PACKET_NUMBER_MAX = 1e15
+# The judge columns have physical bounds far wider than the pool (4 m deep, a 2-bar sensor), so only
+# a broken sensor or a corrupted line falls outside them.
+PACKET_LIMITS: dict[str, tuple[float, float]] = {
+    "depth_m": (-100.0, 1000.0),
+    "depth_top_m": (-100.0, 1000.0),
+    "depth_bottom_m": (-100.0, 1000.0),
+    "sensor_depth_m": (-100.0, 1000.0),
+    "pressure_kpa": (-1000.0, 100000.0),
+    "time_s": (-1.0, 1e10),
+    "profile_id": (-1.0, 1000.0),
+}
+
+
+class _NonFinite(ValueError):
+    pass
+
+
+def _no_constant(name: str) -> Any:
+    raise _NonFinite(name)
+
+
+def _clip(text: str, limit: int = 24) -> str:
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def packet_problem(packet: Any, path: str = "") -> str | None:
+    """Why a decoded packet holds a number no float can send, or None. ``json.loads`` turns 1e999 into
+    infinity, so finiteness is checked here too, not only the NaN/Infinity literals."""
+    if isinstance(packet, dict):
+        for key, value in packet.items():
+            why = packet_problem(value, f"{path}.{key}" if path else str(key))
+            if why is not None:
+                return why
+        return None
+    if isinstance(packet, list):
+        for i, value in enumerate(packet):
+            why = packet_problem(value, f"{path}[{i}]")
+            if why is not None:
+                return why
+        return None
+    if isinstance(packet, bool) or not isinstance(packet, int | float):
+        return None
+    if not math.isfinite(packet):
+        return f"{path} is {packet!r}, not a finite number"
+    if abs(packet) > PACKET_NUMBER_MAX:
+        return f"{path} = {_clip(repr(packet))} is beyond +/-{PACKET_NUMBER_MAX:g}"
+    lo, hi = PACKET_LIMITS.get(path, (-math.inf, math.inf))
+    if not lo <= packet <= hi:
+        return f"{path} = {packet!r} is outside [{lo:g}, {hi:g}]"
+    return None
+
+
+def finite_or_none(value: Any, path: str = "") -> Any:
+    """The value with every number ``packet_problem`` would reject replaced by None (missing): what
+    the store hands out for a bad value an older station wrote."""
+    if isinstance(value, dict):
+        return {k: finite_or_none(v, f"{path}.{k}" if path else str(k)) for k, v in value.items()}
+    if isinstance(value, list):
+        return [finite_or_none(v, f"{path}[{i}]") for i, v in enumerate(value)]
+    if isinstance(value, int | float) and packet_problem(value, path) is not None:
+        return None
+    return value
 
 
 def table_as_json() -> list[dict[str, Any]]:

@@ -118,6 +118,7 @@ class SerialLink:
         self._serial: serial.SerialBase | None = None
         self._port: str | None = None
         self._write_lock = threading.Lock()
+        self._post_lock = threading.Lock()  # orders a written line before the lines read after it
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
         self.bytes_rx = 0
@@ -153,17 +154,19 @@ class SerialLink:
     # ---- reader thread ----------------------------------------------------------------------------
 
     def _write_blocking(self, text: str) -> float:
-        with self._write_lock:
+        # The reader posts nothing while a line is being written (_post_lock), so ESPB's reply to it,
+        # however fast, is journaled after the line itself.
+        with self._write_lock, self._post_lock:
             s = self._serial
             if s is None:
                 raise LinkDown("serial link to ESPB is down")
+            ts = time.time()
             try:
                 s.write(text.encode() + b"\n")
                 s.flush()
             except (serial.SerialException, OSError) as exc:
                 raise LinkDown(f"serial write failed: {exc}") from exc
-            ts = time.time()
-        self._post([("tx", text, ts)])
+            self._post([("tx", text, ts)])
         return ts
 
     def _post(self, batch: list[tuple[str, str, float]]) -> None:
@@ -306,7 +309,8 @@ class SerialLink:
                     batch.append(("rx", text, now))
             if batch:
                 self.lines_rx += len(batch)
-                self._post(batch)
+                with self._post_lock:
+                    self._post(batch)
 
 
 def _read_available(s: serial.SerialBase, wait_s: float) -> bytes:

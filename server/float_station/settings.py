@@ -34,6 +34,8 @@ class Settings:
     ack_timeout_s: float = 3.0
     status_poll_s: float = 3.0  # the reference GUI polled every 3 s
     status_timeout_s: float = 2.0
+    # GET /status?refresh=true writes STATUS at most this often, whoever asks (refreshes share it).
+    status_refresh_min_s: float = 1.0
     download_timeout_s: float = 300.0
     serial_by_id_dir: str = "/dev/serial/by-id"
     serial_scan_globs: tuple[str, ...] = ("/dev/ttyUSB*", "/dev/ttyACM*")
@@ -42,6 +44,12 @@ class Settings:
     # Security (see access.py): the token that lets other computers command; origins allowed by CORS.
     control_token: str | None = field(default_factory=lambda: os.environ.get("FLOAT_STATION_TOKEN") or None)
     cors_origins: tuple[str, ...] = ()
+    # Names (besides loopback and --host) browsers may use for the station, e.g. "deck-laptop.local".
+    allowed_hosts: tuple[str, ...] = ()
+    # Limits (README, Security): request bodies, WebSocket clients per address and in all.
+    max_body_bytes: int = 64 * 1024
+    ws_per_client: int = 16
+    ws_total: int = 256
 
     @property
     def embedded_sim(self) -> bool:

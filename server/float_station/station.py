@@ -27,6 +27,7 @@ from .protocol import (
     Line,
     LogLine,
     PacketLine,
+    RejectedLine,
     StatusLine,
     StopDataLine,
     command_line,
@@ -59,6 +60,8 @@ class Station:
         self._live_predescent: tuple[float, str] | None = None
         self._unsolicited: str | None = None  # float activity this station did not command
         self._status_waiters: list[asyncio.Future[BridgeStatus]] = []
+        self._refresh: asyncio.Future[BridgeStatus] | None = None  # the STATUS request refreshes share
+        self._refresh_at = 0.0  # monotonic time it was made
         self._tasks: list[asyncio.Task[None]] = []
         self._probes: set[asyncio.Task[None]] = set()
         self.lines_rx = 0  # lines received and dispatched (journal, events) since start
@@ -266,11 +269,13 @@ class Station:
                 self.lines_rx += 1
             else:
                 self.lines_tx += 1
-            self.store.journal(ts, direction, text)
+            ev = parse_line(text, ts) if direction == "rx" else None
+            note = ev.reason if isinstance(ev, RejectedLine) else None
+            self.store.journal(ts, direction, text, note)
             self._emit({"type": "line", "direction": direction, "text": text, "ts": ts})
-            if direction == "rx":
+            if ev is not None:
                 try:
-                    self._dispatch(parse_line(text, ts))
+                    self._dispatch(ev)
                 except Exception:  # one bad line must not cost the rest of the batch; it is journaled
                     log.exception("could not handle line %r", text[:200])
 
@@ -294,7 +299,11 @@ class Station:
         elif isinstance(ev, StopDataLine):
             self._emit({"type": "stop_data", "ts": ev.ts})
         elif isinstance(ev, ErrorLine):
-            self._emit({"type": "error", "text": ev.text, "ts": ev.ts})
+            # "command": the command the error is about (None: it names none); only an error about the
+            # command awaiting its ACK fails it (cycle.py), any other is shown and journaled only.
+            self._emit({"type": "error", "text": ev.text, "command": ev.command, "ts": ev.ts})
+        elif isinstance(ev, RejectedLine):
+            self._emit({"type": "rejected", "text": ev.text, "reason": ev.reason, "ts": ev.ts})
         elif isinstance(ev, LogLine):
             self._emit({"type": "log", "text": ev.text, "known": ev.known, "ts": ev.ts})
         elif isinstance(ev, AckLine) and (cur_before is None or cur_before.phase is not Phase.AWAITING_ACK):
@@ -403,7 +412,16 @@ class Station:
             release_held=complete,  # an incomplete one stays held: the next download resumes it
         )
         self._held = None if complete else dl
-        summary = self.mission_summary(mission_id)
+        try:
+            summary = self.mission_summary(mission_id)
+        except Exception:  # the mission is stored: whoever waits for it must hear so, not time out
+            log.exception("mission %s stored, but its summary failed", mission_id)
+            summary = {
+                "id": mission_id,
+                "complete": complete,
+                "record_count": len(dl.records),
+                "mate_pass": None,
+            }
         self._emit(dl.progress("stored" if complete else "incomplete"))
         self._emit({"type": "mission", "mission": summary, "duplicate": duplicate})
         if not dl.done.done():
@@ -576,6 +594,18 @@ class Station:
         return body
 
     async def refresh_status(self) -> BridgeStatus:
+        """A fresh STATUS from ESPB, written at most once per ``status_refresh_min_s`` on anyone's
+        behalf: concurrent callers share one request, and a caller within that interval of the last
+        request gets its answer (or its error) without another line going to ESPB."""
+        task = self._refresh
+        stale = time.monotonic() - self._refresh_at >= self.settings.status_refresh_min_s
+        if task is None or (task.done() and stale):
+            self._refresh_at = time.monotonic()
+            task = self._refresh = asyncio.ensure_future(self._request_status())
+            task.add_done_callback(_consume)
+        return await asyncio.shield(task)
+
+    async def _request_status(self) -> BridgeStatus:
         """Send STATUS now and wait for ESPB's reply."""
         link = self._link()
         fut: asyncio.Future[BridgeStatus] = asyncio.get_running_loop().create_future()

@@ -10,17 +10,21 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import sqlite3
 import time
 from pathlib import Path
 from typing import Any
+
+from .protocol import finite_or_none
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS journal (
   id INTEGER PRIMARY KEY,
   ts REAL NOT NULL,            -- unix seconds when the line was received or written
   direction TEXT NOT NULL CHECK (direction IN ('rx', 'tx')),
-  text TEXT NOT NULL
+  text TEXT NOT NULL,
+  note TEXT                    -- why the station rejected the line (a NaN, a value out of range), if it did
 );
 CREATE TABLE IF NOT EXISTS missions (
   id INTEGER PRIMARY KEY,
@@ -68,7 +72,10 @@ class Store:
         self._db.execute("PRAGMA journal_mode=WAL")
         self._db.execute("PRAGMA synchronous=NORMAL")
         self._db.executescript(SCHEMA)
-        self._pending: list[tuple[float, str, str]] = []
+        columns = {r["name"] for r in self._db.execute("PRAGMA table_info(journal)")}
+        if "note" not in columns:  # a database from before notes
+            self._db.execute("ALTER TABLE journal ADD COLUMN note TEXT")
+        self._pending: list[tuple[float, str, str, str | None]] = []
 
     def close(self) -> None:
         self.flush()
@@ -76,22 +83,29 @@ class Store:
 
     # ---- journal ----------------------------------------------------------------------------------
 
-    def journal(self, ts: float, direction: str, text: str) -> None:
-        self._pending.append((ts, direction, text))
+    def journal(self, ts: float, direction: str, text: str, note: str | None = None) -> None:
+        self._pending.append((ts, direction, text, note))
 
     def flush(self) -> None:
         if not self._pending:
             return
         rows, self._pending = self._pending, []
         with self._tx():
-            self._db.executemany("INSERT INTO journal (ts, direction, text) VALUES (?, ?, ?)", rows)
+            self._db.executemany("INSERT INTO journal (ts, direction, text, note) VALUES (?, ?, ?, ?)", rows)
 
     def journal_lines(self, after_id: int = 0, limit: int = 200) -> list[dict[str, Any]]:
         self.flush()
         cur = self._db.execute(
-            "SELECT id, ts, direction, text FROM journal WHERE id > ? ORDER BY id LIMIT ?", (after_id, limit)
+            "SELECT id, ts, direction, text, note FROM journal WHERE id > ? ORDER BY id LIMIT ?",
+            (after_id, limit),
         )
-        return [dict(r) for r in cur]
+        out = []
+        for r in cur:
+            row = dict(r)
+            if row["note"] is None:
+                del row["note"]
+            out.append(row)
+        return out
 
     # ---- missions ---------------------------------------------------------------------------------
 
@@ -165,7 +179,7 @@ class Store:
         station being killed (WAL: a committed transaction outlives the process)."""
         rows, self._pending = self._pending, []
         with self._tx():
-            self._db.executemany("INSERT INTO journal (ts, direction, text) VALUES (?, ?, ?)", rows)
+            self._db.executemany("INSERT INTO journal (ts, direction, text, note) VALUES (?, ?, ?, ?)", rows)
             self._db.execute("INSERT INTO held_records (received_at, raw) VALUES (?, ?)", (received_at, raw))
 
     def held(self) -> tuple[float, list[tuple[float, str]]] | None:
@@ -198,7 +212,9 @@ class Store:
         )
         out = []
         for r in cur:
-            packet = json.loads(r["raw"])
+            packet = _packet(r["raw"])
+            if packet is None:
+                continue  # not a JSON object at all: nothing of it can be shown (its raw line is journaled)
             out.append({"seq": r["seq"], "received_at": r["received_at"], "packet": packet, "raw": r["raw"]})
         return out
 
@@ -220,18 +236,30 @@ class _Tx:
 
 
 def _company(raw: str) -> str | None:
-    try:
-        value = json.loads(raw).get("company_number")
-    except (ValueError, AttributeError):
-        return None
+    packet = _packet(raw)
+    value = packet.get("company_number") if packet else None
     return str(value) if value else None
+
+
+def _packet(raw: str | None) -> dict[str, Any] | None:
+    """A stored JSON line as a packet, with any value an older station let through (NaN, Infinity,
+    1e999, out of range) read as missing (None): one bad value never costs the mission."""
+    if not raw:
+        return None
+    try:
+        obj = json.loads(raw)
+    except (ValueError, RecursionError):
+        return None
+    return finite_or_none(obj) if isinstance(obj, dict) else None
 
 
 def _mission_row(r: sqlite3.Row) -> dict[str, Any]:
     d = dict(r)
     d["complete"] = bool(d["complete"])
     for key in ("predescent", "predescent_live"):
-        raw = d.pop(f"{key}_json")
-        d[key] = json.loads(raw) if raw else None
+        d[key] = _packet(d.pop(f"{key}_json"))
     d.pop("content_sha256")
+    for key, value in d.items():  # REAL columns: SQLite may hand back an infinity written earlier
+        if isinstance(value, float) and not math.isfinite(value):
+            d[key] = None
     return d

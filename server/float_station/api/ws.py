@@ -14,6 +14,8 @@ import time
 
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 
+from ..access import is_loopback
+from ..station import Station
 from .deps import StationWsDep
 
 router = APIRouter(tags=["websocket"])
@@ -24,10 +26,26 @@ WATCH_ONLY_NOTICE = (
 )
 
 
+def _over_cap(station: Station, client: str | None) -> str | None:
+    """Why one more WebSocket from ``client`` is refused, or None. Another computer gets a few (a
+    watcher's tabs); this computer only the overall cap (the dashboard, benches, scripts)."""
+    s = station.settings
+    if station.hub.clients >= s.ws_total:
+        return f"the station serves at most {s.ws_total} WebSockets; try again later"
+    if not is_loopback(client) and station.hub.clients_from(client) >= s.ws_per_client:
+        return f"at most {s.ws_per_client} WebSockets per computer; close other tabs"
+    return None
+
+
 @router.websocket("/ws")
 async def events(websocket: WebSocket, station: StationWsDep) -> None:
     await websocket.accept()
-    sub = station.hub.subscribe(station.snapshot())
+    client = websocket.client.host if websocket.client else None
+    full = _over_cap(station, client)
+    if full is not None:
+        await websocket.close(code=1013, reason=full)  # 1013: try again later
+        return
+    sub = station.hub.subscribe(station.snapshot(), client)
 
     async def pump() -> None:
         while True:

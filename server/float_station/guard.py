@@ -1,0 +1,137 @@
+"""The station's outer wall, as plain ASGI so it covers every route, the dashboard's files, 404s and the
+WebSocket handshake alike:
+
+- a request naming a host that is not this station's (DNS rebinding) is refused before any route runs;
+- a WebSocket from a foreign page (its Origin) is refused at the handshake;
+- request bodies are limited (a command body is a few hundred bytes);
+- every HTTP response carries the security headers (no framing, no sniffing, no referrer).
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Awaitable, Callable, MutableMapping
+from typing import Any
+
+from . import access
+from .settings import Settings
+
+Scope = MutableMapping[str, Any]
+Message = MutableMapping[str, Any]
+Receive = Callable[[], Awaitable[Message]]
+Send = Callable[[Message], Awaitable[None]]
+ASGIApp = Callable[[Scope, Receive, Send], Awaitable[None]]
+
+CSP = "default-src 'self'; frame-ancestors 'none'"
+SECURITY_HEADERS: tuple[tuple[bytes, bytes], ...] = (
+    (b"x-frame-options", b"DENY"),
+    (b"x-content-type-options", b"nosniff"),
+    (b"referrer-policy", b"no-referrer"),
+)
+
+
+class StationGuard:
+    def __init__(self, app: ASGIApp, settings: Settings) -> None:
+        self.app = app
+        self.settings = settings
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        kind = scope["type"]
+        if kind not in ("http", "websocket"):
+            await self.app(scope, receive, send)
+            return
+        headers = _headers(scope)
+        host = headers.get("host")
+        if not access.host_allowed(self.settings, host):
+            why = (
+                f"this station is not {host[:100]!r}: use http://127.0.0.1:{self.settings.http_port}/ "
+                f"or an allowed name; start the station with --allow-host NAME to add one"
+            )
+            await (_refuse_ws(send) if kind == "websocket" else _answer(send, 403, why))
+            return
+        if kind == "websocket":
+            origin = headers.get("origin")
+            if origin is not None and not access.origin_allowed(self.settings, origin, host):
+                await _refuse_ws(send)  # a page on another origin may not watch through the user's browser
+                return
+            await self.app(scope, receive, send)
+            return
+        body_receive = await self._limited_body(scope, headers, receive, send)
+        if body_receive is None:
+            return
+        await self.app(scope, body_receive, _with_security_headers(send))
+
+    async def _limited_body(
+        self, scope: Scope, headers: dict[str, str], receive: Receive, send: Send
+    ) -> Receive | None:
+        """The request's receive, or None when the body was too large (413 already sent). A body
+        without a length (chunked) is read here first, up to the limit, then handed on."""
+        limit = self.settings.max_body_bytes
+        too_big = (
+            f"request body too large: at most {limit} bytes (a command body is a few hundred); "
+            "nothing was done"
+        )
+        length = headers.get("content-length")
+        if length is not None:
+            if not length.isdigit():
+                await _answer(send, 400, "Content-Length must be a number of bytes")
+                return None
+            if int(length) > limit:
+                await _answer(send, 413, too_big)
+                return None
+            return receive  # the server never hands on more than Content-Length
+        if "transfer-encoding" not in headers:
+            return receive
+        chunks: list[bytes] = []
+        size = 0
+        while True:
+            message = await receive()
+            if message["type"] != "http.request":
+                return receive  # disconnected: let the app see it
+            size += len(message.get("body", b""))
+            if size > limit:
+                await _answer(send, 413, too_big)
+                return None
+            chunks.append(message.get("body", b""))
+            if not message.get("more_body", False):
+                break
+        replay = [{"type": "http.request", "body": b"".join(chunks), "more_body": False}]
+
+        async def replayed() -> Message:
+            return replay.pop() if replay else await receive()
+
+        return replayed
+
+
+def _headers(scope: Scope) -> dict[str, str]:
+    return {k.decode("latin-1").lower(): v.decode("latin-1") for k, v in scope.get("headers", ())}
+
+
+def _with_security_headers(send: Send) -> Send:
+    async def wrapped(message: Message) -> None:
+        if message["type"] == "http.response.start":
+            present = {k.lower() for k, _ in message.get("headers", ())}
+            extra = [(k, v) for k, v in SECURITY_HEADERS if k not in present]
+            if b"content-security-policy" not in present:  # /docs sets its own, stricter for scripts
+                extra.append((b"content-security-policy", CSP.encode()))
+            message["headers"] = [*message.get("headers", ()), *extra]
+        await send(message)
+
+    return wrapped
+
+
+async def _answer(send: Send, status: int, detail: str) -> None:
+    body = json.dumps({"detail": detail}).encode()
+    await _with_security_headers(send)(
+        {
+            "type": "http.response.start",
+            "status": status,
+            "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())],
+        }
+    )
+    await send({"type": "http.response.body", "body": body})
+
+
+async def _refuse_ws(send: Send) -> None:
+    # Closing before accepting: the server answers the handshake with HTTP 403.
+    await send({"type": "websocket.close", "code": 1008})
