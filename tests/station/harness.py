@@ -16,6 +16,7 @@ import uvicorn
 from websockets.sync.client import connect
 
 from float_station.app import create_app
+from float_station.serving import server_config
 from float_station.settings import Settings
 
 
@@ -70,12 +71,13 @@ def make_settings(tmp_path: Path, port: str, **kw: object) -> Settings:
 
 
 @contextmanager
-def run_station(settings: Settings, startup_timeout: float = 20.0) -> Iterator[RunningStation]:
+def run_station(
+    settings: Settings, startup_timeout: float = 20.0, bind: str = "127.0.0.1"
+) -> Iterator[RunningStation]:
+    """The station as `float-station serve` runs it (serving.server_config), bound to ``bind``."""
     settings.http_port = settings.http_port if settings.http_port not in (0, 8000) else free_port()
     app = create_app(settings)
-    config = uvicorn.Config(
-        app, host="127.0.0.1", port=settings.http_port, log_level="warning", lifespan="on"
-    )
+    config = server_config(app, settings, host=bind, log_level="warning", lifespan="on")
     server = uvicorn.Server(config)
     thread = threading.Thread(target=server.run, daemon=True)
     thread.start()
