@@ -226,6 +226,41 @@ def test_the_websocket_carries_no_commands_even_with_the_token(token_lan: Served
     assert _sent(token_lan, "DEBUG") == before + 1
 
 
+@needs_lan
+def test_a_flood_of_watchers_never_fails_an_operators_commands(token_lan: Served) -> None:
+    """Issue 15: 12 watch-only loops asking for forced refreshes (and plain status) from another
+    computer while the operator commands from the station's own: ESPB's queue never sees a watcher's
+    STATUS, so every command is accepted (before, ~5 000 STATUS lines in 15 s filled ESPB's queue and
+    commands failed with 503, or with a false "not committed" on ERR busy ... STATUS dropped)."""
+    remote, local = token_lan.url(LAN), token_lan.url("127.0.0.1")
+    stop = threading.Event()
+    refused: list[int] = []
+
+    def watcher() -> None:
+        with httpx.Client(timeout=10) as c:
+            while not stop.is_set():
+                refused.append(c.get(remote + "/status", params={"refresh": "true"}).status_code)
+                c.get(remote + "/status")
+
+    status_before = _sent(token_lan, "STATUS")
+    started = time.monotonic()
+    watchers = [threading.Thread(target=watcher) for _ in range(12)]
+    for t in watchers:
+        t.start()
+    try:
+        time.sleep(1.0)  # the flood is under way before the first command
+        results = [httpx.post(local + "/commands/DEBUG", timeout=15) for _ in range(10)]
+    finally:
+        stop.set()
+        for t in watchers:
+            t.join(timeout=15)
+    elapsed = time.monotonic() - started
+    assert [r.status_code for r in results] == [200] * 10, [r.text for r in results if r.status_code != 200]
+    assert len(refused) > 100 and set(refused) == {401}
+    # Only the station's own poll (every 0.5 s here) wrote STATUS meanwhile, never a watcher.
+    assert _sent(token_lan, "STATUS") - status_before <= elapsed / 0.5 + 3
+
+
 def test_cross_origin_commands_are_refused_and_cors_is_closed(open_lan: Served) -> None:
     local = open_lan.url("127.0.0.1")
     evil = {"Origin": "http://evil.example"}

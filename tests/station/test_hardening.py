@@ -115,7 +115,7 @@ def test_concurrent_refreshes_share_one_rate_limited_status_request(tmp_path: Pa
             t.join()
         elapsed = time.monotonic() - t0
         # 120 refreshes: at most one STATUS line per second (status_refresh_min_s), plus the first.
-        assert _status_lines(espb, start) <= int(elapsed / st.settings.status_refresh_min_s) + 2
+        assert _status_lines(espb, start) <= int(elapsed / 1.0) + 2  # status_refresh_min_s = 1 s
 
 
 @needs_lan
