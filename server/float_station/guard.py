@@ -22,7 +22,8 @@ Receive = Callable[[], Awaitable[Message]]
 Send = Callable[[Message], Awaitable[None]]
 ASGIApp = Callable[[Scope, Receive, Send], Awaitable[None]]
 
-CSP = "default-src 'self'; frame-ancestors 'none'"
+# data: images only for the dashboard's blank favicon (`<link rel="icon" href="data:,">`): no script.
+CSP = "default-src 'self'; img-src 'self' data:; frame-ancestors 'none'"
 SECURITY_HEADERS: tuple[tuple[bytes, bytes], ...] = (
     (b"x-frame-options", b"DENY"),
     (b"x-content-type-options", b"nosniff"),

@@ -217,7 +217,10 @@ def test_the_websocket_refuses_foreign_origins_and_hosts(station: RunningStation
 )
 def test_every_response_carries_the_security_headers(station: RunningStation, path: str) -> None:
     r = httpx.get(station.base + path, timeout=5)
-    assert r.headers["content-security-policy"] == "default-src 'self'; frame-ancestors 'none'"
+    assert (
+        r.headers["content-security-policy"]
+        == "default-src 'self'; img-src 'self' data:; frame-ancestors 'none'"
+    )
     assert r.headers["x-frame-options"] == "DENY"
     assert r.headers["x-content-type-options"] == "nosniff"
     assert r.headers["referrer-policy"] == "no-referrer"
