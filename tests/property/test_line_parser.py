@@ -86,27 +86,44 @@ def test_idle_and_stop_data_lines() -> None:
     assert isinstance(p.parse_line("STOP_DATA", 0.0), p.StopDataLine)
 
 
+# Numbers a float can send: finite and within PACKET_NUMBER_MAX (keys with their own limits excluded).
 json_scalars = (
     st.none()
     | st.booleans()
-    | st.integers(-(2**53), 2**53)
-    | st.floats(allow_nan=False, allow_infinity=False)
+    | st.integers(-(2**49), 2**49)
+    | st.floats(min_value=-p.PACKET_NUMBER_MAX, max_value=p.PACKET_NUMBER_MAX, allow_nan=False)
     | st.text()
 )
+free_keys = st.text(max_size=12).filter(lambda k: k not in p.PACKET_LIMITS)
 json_values = st.recursive(
     json_scalars,
-    lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=8), inner, max_size=4),
+    lambda inner: st.lists(inner, max_size=4) | st.dictionaries(free_keys, inner, max_size=4),
     max_leaves=12,
 )
 
 
 @BOUNDED
-@given(st.dictionaries(st.text(max_size=12), json_values, max_size=8))
+@given(st.dictionaries(free_keys, json_values, max_size=8))
 def test_a_json_object_line_is_a_packet_with_that_object(obj: dict) -> None:
     line = json.dumps(obj, allow_nan=False)
     ev = p.parse_line(line, 1.0)
     assert isinstance(ev, p.PacketLine) and ev.packet == obj
     assert isinstance(ev.kind, str) and ev.kind
+
+
+@BOUNDED
+@given(
+    st.dictionaries(free_keys, json_values, max_size=6),
+    free_keys,
+    st.sampled_from(["NaN", "Infinity", "-Infinity", "1e999", "-2e15", "123456789012345678"]),
+)
+def test_a_packet_with_a_number_no_float_can_send_is_rejected_with_a_reason(
+    obj: dict, key: str, bad: str
+) -> None:
+    obj.pop(key, None)
+    line = json.dumps(obj, allow_nan=False)[:-1] + ("," if obj else "") + json.dumps(key) + ":" + bad + "}"
+    ev = p.parse_line(line, 1.0)
+    assert isinstance(ev, p.RejectedLine) and ev.reason.startswith("packet rejected: ")
 
 
 @BOUNDED
