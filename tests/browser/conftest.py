@@ -167,6 +167,9 @@ def screenshot(target: Page | Locator, name: str) -> Path:
         target.screenshot(path=str(path), full_page=True)
     else:
         # The sticky status bar would cover the top of an element scrolled into view.
-        target.page.add_style_tag(content="#status-bar { position: static !important; }")
+        # Through the CSSOM: the page's CSP (default-src 'self') refuses an injected <style>.
+        target.page.evaluate(
+            "document.getElementById('status-bar')?.style.setProperty('position', 'static', 'important')"
+        )
         target.screenshot(path=str(path))
     return path
