@@ -5,6 +5,7 @@ missing where stored, and the limits."""
 
 from __future__ import annotations
 
+import contextlib
 import json
 import re
 import socket
@@ -392,8 +393,8 @@ def test_websockets_per_client_are_capped(tmp_path: Path, espb: FakeEspb) -> Non
     settings = make_settings(tmp_path, espb.url, host="0.0.0.0", ws_per_client=3)
     with run_station(settings, bind="0.0.0.0") as st:
         url = f"ws://{LAN}:{settings.http_port}/api/v1/ws"
-        conns = [connect(url, open_timeout=5) for _ in range(3)]
-        try:
+        with contextlib.ExitStack() as stack:
+            conns = [stack.enter_context(connect(url, open_timeout=5)) for _ in range(3)]
             for c in conns:
                 assert json.loads(c.recv(timeout=5))["type"] == "snapshot"
             with connect(url, open_timeout=5) as extra:
@@ -402,9 +403,6 @@ def test_websockets_per_client_are_capped(tmp_path: Path, espb: FakeEspb) -> Non
                 assert extra.close_code == 1013 and "per computer" in (extra.close_reason or "")
             with connect(st.ws_url, open_timeout=5) as local:  # this computer is not capped per client
                 assert json.loads(local.recv(timeout=5))["type"] == "snapshot"
-        finally:
-            for c in conns:
-                c.close()
 
 
 def test_csv_header_cells_are_neutralised_like_data_cells() -> None:
@@ -522,3 +520,23 @@ def test_the_open_file_limit_is_raised() -> None:
         assert resource.getrlimit(resource.RLIMIT_NOFILE)[0] == new
     finally:
         resource.setrlimit(resource.RLIMIT_NOFILE, (soft, hard))
+
+
+def test_the_cli_refuses_a_short_token_and_takes_allowed_hosts(tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    from float_station.cli import _parser
+
+    for how in (["--token", "short"], []):
+        env = {"FLOAT_STATION_TOKEN": "short-too"} if not how else {}
+        r = subprocess.run(
+            [sys.executable, "-m", "float_station.cli", "serve", "--port", "socket://127.0.0.1:9", *how],
+            capture_output=True,
+            text=True,
+            timeout=30,
+            env={"PATH": "/usr/bin:/bin", **env, "FLOAT_STATION_DB": str(tmp_path / "db.sqlite3")},
+        )
+        assert r.returncode == 2 and "at least 12 characters" in r.stderr, r.stderr
+    args = _parser().parse_args(["serve", "--allow-host", "deck.local", "--allow-host", "judge.lan"])
+    assert args.allow_host == ["deck.local", "judge.lan"]
