@@ -1,8 +1,8 @@
 """Who may reach the station and who may command the float.
 
 - Every request and the WebSocket handshake must name the station by an allowed host (``Host``):
-  the loopback names, the ``--host`` address (any address of this computer when serving 0.0.0.0) and
-  names given with ``--allow-host``. A hostile page whose own DNS name was re-pointed at this computer
+  the loopback names, the ``--host`` address (when serving 0.0.0.0: the address the request reached,
+  never another IP literal) and names given with ``--allow-host``. A hostile page whose own DNS name was re-pointed at this computer
   (DNS rebinding) sends its own name, so it is refused before any route runs.
 - Watching (GET, the WebSocket, which carries no commands: it is server to client only) is open to
   every client that can reach the station; the station binds 127.0.0.1 unless told otherwise.
@@ -10,8 +10,8 @@
   ESPB) is allowed to clients on this computer (loopback) and to clients presenting the control token
   (``Authorization: Bearer <token>`` or ``X-Float-Token``), set with FLOAT_STATION_TOKEN or
   ``--token``. Served on the LAN without a token, the station is watch only for every other client.
-- A browser request from a page that is not the station's own (its Origin is not an allowed host on
-  the station's port) is refused, even on loopback, unless that origin was allowed with
+- A browser request from a page that is not the station's own (its Origin is not the host and port
+  the request names) is refused, even on loopback, unless that origin was allowed with
   ``--cors-origin``: no cross-site GO. The WebSocket refuses such pages too.
 - Wrong tokens are slowed down per client: after a few, that client must wait (429, Retry-After)
   before any token of its is checked again, so the token cannot be guessed at network speed.
@@ -40,15 +40,24 @@ FREE_WRONG_TOKENS = 5  # typos allowed before a client has to wait
 MAX_LOCKOUT_S = 60.0
 
 
+def ip_of(name: str | None) -> ipaddress.IPv4Address | ipaddress.IPv6Address | None:
+    """An IP literal as an address (an IPv4-mapped IPv6 one as the IPv4 it carries), else None."""
+    if not name:
+        return None
+    try:
+        addr = ipaddress.ip_address(name.split("%", 1)[0])
+    except ValueError:
+        return None
+    if isinstance(addr, ipaddress.IPv6Address) and addr.ipv4_mapped is not None:
+        return addr.ipv4_mapped
+    return addr
+
+
 def is_loopback(host: str | None) -> bool:
-    if not host:
-        return False
     if host == "localhost":
         return True
-    try:
-        return ipaddress.ip_address(host.split("%", 1)[0]).is_loopback
-    except ValueError:
-        return False
+    addr = ip_of(host)
+    return addr is not None and addr.is_loopback
 
 
 def token_problem(token: str | None) -> str | None:
@@ -85,25 +94,30 @@ def split_host(host: str) -> tuple[str, int | None]:
     return name.rstrip("."), port
 
 
-def host_allowed(settings: Settings, host: str | None) -> bool:
-    """Whether a request naming the station ``host`` (its Host header) is for this station."""
+def host_allowed(settings: Settings, host: str | None, arrived_on: str | None = None) -> bool:
+    """Whether a request naming the station ``host`` (its Host header) is for this station.
+    ``arrived_on``: the local address the connection came in on (ASGI ``scope["server"][0]``)."""
     if host is None:
         return True  # HTTP/1.0 without Host: no browser sends that, and it names no foreign site
     name, _ = split_host(host)
     if name in LOOPBACK_NAMES or name in settings.allowed_hosts or name == settings.host.lower():
         return True
-    try:
-        addr = ipaddress.ip_address(name)
-    except ValueError:
+    addr = ip_of(name)
+    if addr is None:
         return False  # a DNS name nobody allowed: what a rebinding page sends
-    # An address is never rebound (only a name can be), so any address of this computer is fine; which
-    # one a LAN client uses is only known when the station serves one address.
-    return addr.is_loopback or settings.host in WILDCARD_HOSTS
+    if addr.is_loopback:
+        return True
+    # Serving every address: only the one this request reached is this computer's. Any other IP
+    # literal is some other machine's, e.g. the page of a hostile server the browser is on.
+    return settings.host in WILDCARD_HOSTS and addr == ip_of(arrived_on)
 
 
-def origin_allowed(settings: Settings, origin: str, host: str | None) -> bool:
-    """Whether a page at ``origin`` is the station's own: an allowed host on the port the request came
-    to (a page on another local port, or on a rebound name, is not), or a --cors-origin."""
+def origin_allowed(
+    settings: Settings, origin: str, host: str | None, arrived_on: str | None = None
+) -> bool:
+    """Whether a page at ``origin`` is the station's own: the very host and port the request names
+    (a page on another local port, on a rebound name or on another machine's address is not), or a
+    --cors-origin."""
     if origin in settings.cors_origins:
         return True
     try:
@@ -113,11 +127,16 @@ def origin_allowed(settings: Settings, origin: str, host: str | None) -> bool:
         return False
     if parts.scheme not in ("http", "https") or not parts.hostname or parts.path not in ("", "/"):
         return False
-    if not host_allowed(settings, parts.netloc):
+    if not host_allowed(settings, parts.netloc, arrived_on):
         return False
     default = 443 if parts.scheme == "https" else 80
-    _, req_port = split_host(host or "")
-    return (port or default) == (req_port or default)
+    name, _ = split_host(parts.netloc)
+    if host is None:
+        req_name, req_port = name, settings.http_port
+    else:
+        req_name, req_port = split_host(host)
+    same_name = name == req_name or (is_loopback(name) and is_loopback(req_name))
+    return same_name and (port or default) == (req_port or default)
 
 
 # ---- wrong tokens -------------------------------------------------------------------------------------
@@ -164,13 +183,14 @@ def refusal(
     guard: TokenGuard | None = None,
     *,
     commands: bool = False,
+    arrived_on: str | None = None,
 ) -> tuple[int, str] | None:
     """None when the request may go on; else (status, message saying what is needed). ``commands``:
     the request needs command rights although it is a GET (it writes to ESPB)."""
     if not commands and (method.upper() in SAFE_METHODS or not path.startswith("/api/")):
         return None
     origin = headers.get("origin")
-    if origin is not None and not origin_allowed(settings, origin, headers.get("host")):
+    if origin is not None and not origin_allowed(settings, origin, headers.get("host"), arrived_on):
         return 403, (
             f"cross-origin command refused: origin {origin[:100]} is not this station's; "
             "allow it with --cors-origin if it is yours"

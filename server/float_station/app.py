@@ -73,6 +73,7 @@ def create_app(settings: Settings) -> FastAPI:
             request.client.host if request.client else None,
             {k.lower(): v for k, v in request.headers.items()},
             token_guard,
+            arrived_on=(request.scope.get("server") or (None,))[0],
         )
         if why is not None:
             return _refused(why)

@@ -43,7 +43,8 @@ class StationGuard:
             return
         headers = _headers(scope)
         host = headers.get("host")
-        if not access.host_allowed(self.settings, host):
+        arrived_on = (scope.get("server") or (None,))[0]
+        if not access.host_allowed(self.settings, host, arrived_on):
             why = (
                 f"this station is not {host[:100]!r}: use http://127.0.0.1:{self.settings.http_port}/ "
                 f"or an allowed name; start the station with --allow-host NAME to add one"
@@ -52,7 +53,7 @@ class StationGuard:
             return
         if kind == "websocket":
             origin = headers.get("origin")
-            if origin is not None and not access.origin_allowed(self.settings, origin, host):
+            if origin is not None and not access.origin_allowed(self.settings, origin, host, arrived_on):
                 await _refuse_ws(send)  # a page on another origin may not watch through the user's browser
                 return
             await self.app(scope, receive, send)

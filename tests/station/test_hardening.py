@@ -540,3 +540,58 @@ def test_the_cli_refuses_a_short_token_and_takes_allowed_hosts(tmp_path: Path) -
         assert r.returncode == 2 and "at least 12 characters" in r.stderr, r.stderr
     args = _parser().parse_args(["serve", "--allow-host", "deck.local", "--allow-host", "judge.lan"])
     assert args.allow_host == ["deck.local", "judge.lan"]
+
+
+# ---- review of c6a8783 ---------------------------------------------------------------------------------
+
+
+def test_ipv4_mapped_loopback_is_loopback() -> None:
+    from float_station.access import is_loopback
+
+    assert is_loopback("::ffff:127.0.0.1") and is_loopback("127.0.0.2") and is_loopback("::1")
+    assert not is_loopback("::ffff:192.0.2.1") and not is_loopback(None)
+
+
+@needs_lan
+def test_a_page_on_another_machines_address_cannot_command_a_wildcard_station(
+    tmp_path: Path, espb: FakeEspb
+) -> None:
+    settings = make_settings(tmp_path, espb.url, host="0.0.0.0", control_token=TOKEN, status_poll_s=3600)
+    with run_station(settings, bind="0.0.0.0") as st:
+        port = settings.http_port
+        foreign = f"203.0.113.5:{port}"  # a hostile server's page (TEST-NET-3: only ever a header here)
+        start = len(espb.received)
+        # The no-cors POST such a page sends through the operator's browser to the station.
+        for base in (st.base, f"http://{LAN}:{port}"):
+            r = httpx.post(
+                base + "/api/v1/commands/DEBUG",
+                headers={"Origin": f"http://{foreign}", "Content-Type": "text/plain"},
+                content=b"",
+                timeout=5,
+            )
+            assert r.status_code == 403 and "cross-origin" in r.json()["detail"], r.text
+        assert _raw_get(port, "/api/v1/status", foreign)[0] == 403  # nor named as the Host
+        with pytest.raises(InvalidStatus) as refused:
+            connect(st.ws_url, additional_headers={"Origin": f"http://{foreign}"}, open_timeout=5)
+        assert refused.value.response.status_code == 403
+        # A loopback Origin on a request that reached the LAN address is another computer's own page.
+        r = httpx.post(
+            f"http://{LAN}:{port}/api/v1/commands/DEBUG",
+            headers={"Origin": f"http://127.0.0.1:{port}", "Authorization": f"Bearer {TOKEN}"},
+            timeout=5,
+        )
+        assert r.status_code == 403
+        time.sleep(0.2)
+        assert "DEBUG" not in espb.received[start:]
+        # This machine's own address is the station's: its page commands (with the token) and watches.
+        own = f"http://{LAN}:{port}"
+        r = httpx.post(
+            own + "/api/v1/commands/DEBUG",
+            headers={"Origin": own, "Authorization": f"Bearer {TOKEN}"},
+            timeout=5,
+        )
+        assert r.status_code == 200, r.text
+        with connect(f"ws://{LAN}:{port}/api/v1/ws", additional_headers={"Origin": own}, open_timeout=5) as w:
+            assert json.loads(w.recv(timeout=5))["type"] == "snapshot"
+        r = httpx.post(st.base + "/api/v1/commands/STOP", headers={"Origin": st.base}, timeout=5)
+        assert r.status_code == 200, r.text

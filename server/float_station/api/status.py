@@ -34,6 +34,7 @@ async def get_status(
             {k.lower(): v for k, v in request.headers.items()},
             request.app.state.token_guard,
             commands=True,
+            arrived_on=(request.scope.get("server") or (None,))[0],
         )
         if why is not None:
             raise Refused(
