@@ -27,6 +27,7 @@ from .protocol import (
     Line,
     LogLine,
     PacketLine,
+    RejectedLine,
     StatusLine,
     StopDataLine,
 )
@@ -60,6 +61,9 @@ class InFlight:
     # timeout, wrong_ack, busy, link; from ERR lines: refused (ERR float:), not_delivered (ERR link:),
     # bridge_busy (ERR busy:), error (any other ERR)
     failure: str | None = None
+    # The reply was a packet the station rejected (a NaN, a value out of range): why. The float did
+    # answer, so the command is committed all the same.
+    rejected: str | None = None
     # Resolved when the command is accepted or fails before acceptance.
     settled: asyncio.Future[InFlight] = field(
         default_factory=lambda: asyncio.get_running_loop().create_future()
@@ -80,6 +84,7 @@ class InFlight:
             "ended_at": self.ended_at,
             "reason": self.reason,
             "failure": self.failure,
+            "rejected": self.rejected,
         }
 
 
@@ -188,14 +193,24 @@ class CommandCycle:
             self._accept(cur, "STOP_DATA" if isinstance(ev, StopDataLine) else "first data packet", ev.ts)
         elif spec.name == "SEND_PACKAGE" and isinstance(ev, PacketLine):
             self._accept(cur, "live packet", ev.ts)
+        elif isinstance(ev, RejectedLine) and ev.packet is not None:
+            # The float answered with a packet carrying a value no float can send: that is the reply.
+            if spec.name in DOWNLOAD_COMMANDS:
+                self._accept(cur, "first data packet", ev.ts, rejected=ev.reason)
+            elif spec.name == "SEND_PACKAGE":
+                self._accept(cur, "live packet", ev.ts, rejected=ev.reason)
 
     # ---- transitions ------------------------------------------------------------------------------
 
-    def _accept(self, cur: InFlight, ack: str, ts: float) -> None:
+    def _accept(self, cur: InFlight, ack: str, ts: float, rejected: str | None = None) -> None:
         cur.phase = Phase.EXECUTING
         cur.ack = ack
         cur.accepted_at = ts
-        self._emit({"type": "ack", "command": cur.spec.name, "ack": ack})
+        cur.rejected = rejected
+        ev: dict[str, Any] = {"type": "ack", "command": cur.spec.name, "ack": ack}
+        if rejected is not None:
+            ev["rejected"] = rejected
+        self._emit(ev)
         interrupted, self._interrupted = self._interrupted, None
         if interrupted is not None:
             interrupted.phase = Phase.DONE

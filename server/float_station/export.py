@@ -9,6 +9,8 @@ import math
 import re
 from typing import Any
 
+from .protocol import packet_problem
+
 # The flash CSV's columns (spec: company number, profile id, time, pressure, judge/reference depth,
 # phase, raw sensor depth). Keys a record carries beyond these follow, in first-seen order.
 SPEC_COLUMNS = (
@@ -23,17 +25,26 @@ SPEC_COLUMNS = (
 
 
 def _exact(raw: str) -> dict[str, Any]:
-    """The packet with numbers kept as the float wrote them (``35.00`` stays ``35.00``); a NaN or
-    Infinity an older station stored is an empty cell, like any missing value."""
+    """The packet with numbers kept as the float wrote them (``35.00`` stays ``35.00``); a NaN,
+    Infinity or out-of-range value (stored as received) is an empty cell, like any missing value."""
     try:
-        obj = json.loads(raw, parse_float=_finite_text, parse_int=str, parse_constant=lambda _: None)
+        obj = json.loads(raw, parse_float=_finite_text, parse_int=_Number, parse_constant=lambda _: None)
     except ValueError:
         return {}
-    return obj if isinstance(obj, dict) else {}
+    if not isinstance(obj, dict):
+        return {}
+    return {
+        k: None if isinstance(v, _Number) and packet_problem(float(v), str(k)) is not None else v
+        for k, v in obj.items()
+    }
+
+
+class _Number(str):
+    """A number's text as the float wrote it."""
 
 
 def _finite_text(text: str) -> str | None:
-    return text if math.isfinite(float(text)) else None  # 1e999 reads as infinity
+    return _Number(text) if math.isfinite(float(text)) else None  # 1e999 reads as infinity
 
 
 def mission_csv(records: list[dict[str, Any]]) -> str:

@@ -398,9 +398,12 @@ class ErrorLine(Line):
 @dataclass(frozen=True)
 class RejectedLine(Line):
     """A line in ESPB's grammar carrying a value no float can send (NaN, infinity, out of range):
-    journaled with ``reason``, shown, and never turned into a status, packet or record."""
+    journaled with ``reason``, shown, and never turned into a status or live packet. ``packet``: for a
+    JSON object, the object with each bad value as missing (None): a reply all the same (SEND_PACKAGE
+    is answered, LISTENING has started), and in a download a record whose good values are kept."""
 
     reason: str = ""
+    packet: dict[str, Any] | None = None
 
 
 @dataclass(frozen=True)
@@ -423,13 +426,18 @@ def parse_line(text: str, ts: float) -> Line:
         try:
             obj = json.loads(text, parse_constant=_no_constant)
         except _NonFinite as exc:
-            return RejectedLine(text, ts, reason=f"packet rejected: {exc} is not a number a float can send")
+            return RejectedLine(
+                text,
+                ts,
+                reason=f"packet rejected: {exc} is not a number a float can send",
+                packet=_as_missing(text),
+            )
         except (ValueError, RecursionError):  # not JSON, or nested deeper than the parser goes
             obj = None
         if isinstance(obj, dict):
             why = packet_problem(obj)
             if why is not None:
-                return RejectedLine(text, ts, reason=f"packet rejected: {why}")
+                return RejectedLine(text, ts, reason=f"packet rejected: {why}", packet=finite_or_none(obj))
             return PacketLine(text, ts, packet=obj)
     m = _STATUS_RE.match(text)
     if m:
@@ -508,6 +516,15 @@ class _NonFinite(ValueError):
 
 def _no_constant(name: str) -> Any:
     raise _NonFinite(name)
+
+
+def _as_missing(text: str) -> dict[str, Any] | None:
+    """A JSON object holding NaN / Infinity literals, with those values as missing (None)."""
+    try:
+        obj = json.loads(text, parse_constant=lambda _: None)
+    except (ValueError, RecursionError):
+        return None
+    return finite_or_none(obj) if isinstance(obj, dict) else None
 
 
 def _clip(text: str, limit: int = 24) -> str:

@@ -269,8 +269,17 @@ class Station:
                 self.lines_rx += 1
             else:
                 self.lines_tx += 1
-            ev = parse_line(text, ts) if direction == "rx" else None
-            note = ev.reason if isinstance(ev, RejectedLine) else None
+            ev: Line | None = None
+            note: str | None = None
+            try:
+                ev = parse_line(text, ts) if direction == "rx" else None
+                if isinstance(ev, RejectedLine):
+                    note = ev.reason
+                    if ev.packet is not None and self.download is not None:
+                        note += "; the record is stored with that value as missing"
+            except Exception:  # never lose the line: it is journaled below, unparsed
+                log.exception("could not parse line %r", text[:200])
+                note = "the station could not parse this line"
             self.store.journal(ts, direction, text, note)
             self._emit({"type": "line", "direction": direction, "text": text, "ts": ts})
             if ev is not None:
@@ -304,6 +313,10 @@ class Station:
             self._emit({"type": "error", "text": ev.text, "command": ev.command, "ts": ev.ts})
         elif isinstance(ev, RejectedLine):
             self._emit({"type": "rejected", "text": ev.text, "reason": ev.reason, "ts": ev.ts})
+            if ev.packet is not None and self.download is not None:
+                # A replayed record with one bad value: its good values (time, depth) still belong to
+                # the mission; stored as received, the bad value reads as missing (store._packet).
+                self._on_packet(PacketLine(ev.text, ev.ts, packet=ev.packet))
         elif isinstance(ev, LogLine):
             self._emit({"type": "log", "text": ev.text, "known": ev.known, "ts": ev.ts})
         elif isinstance(ev, AckLine) and (cur_before is None or cur_before.phase is not Phase.AWAITING_ACK):
@@ -577,6 +590,7 @@ class Station:
             "accepted": inflight.phase in (Phase.EXECUTING, Phase.DONE),
             "phase": str(inflight.phase),
             "reason": inflight.reason,
+            "rejected": inflight.rejected,  # the reply packet was rejected: why (its line is journaled)
             "elapsed_ms": round(
                 ((inflight.accepted_at or inflight.ended_at or time.time()) - inflight.sent_at) * 1000
             ),

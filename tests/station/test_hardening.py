@@ -264,20 +264,50 @@ def test_a_non_finite_or_out_of_range_line_is_rejected_with_a_journaled_reason(
         assert station.status()["bridge"]["battery_mv"] == before["battery_mv"]
 
 
-def test_a_bad_record_in_a_download_is_rejected_and_the_rest_stored(
+def test_a_bad_value_in_a_downloaded_record_is_missing_and_the_record_kept(
     station: RunningStation, espb: FakeEspb
 ) -> None:
     espb.records = [
         RECORD.format(t="0.0", d="0.5", seq=1),
         RECORD.format(t="NaN", d="0.6", seq=2),
-        RECORD.format(t="10.0", d="0.7", seq=3),
+        RECORD.format(t="10.0", d="1500", seq=3),  # beyond any pool: that value only is missing
+        RECORD.format(t="15.0", d="0.8", seq=4),
     ]
     r = station.http.post("/missions/download", params={"timeout_s": 20})
     assert r.status_code == 200, r.text
+    assert r.json()["complete"] and r.json()["record_count"] == 4
     m = station.http.get(f"/missions/{r.json()['id']}").json()
-    assert [rec["packet"]["seq"] for rec in m["records"]] == [1, 3]
+    packets = [rec["packet"] for rec in m["records"]]
+    assert [p["seq"] for p in packets] == [1, 2, 3, 4]
+    assert packets[1]["time_s"] is None and packets[1]["depth_m"] == 0.6  # the valid depth stays
+    assert packets[2]["depth_m"] is None and packets[2]["time_s"] == 10.0  # the valid time stays
+    csv_rows = station.http.get(f"/missions/{r.json()['id']}.csv").text.splitlines()
+    assert csv_rows[2].split(",")[2:5] == ["", "101.30", "0.6"]
+    assert csv_rows[3].split(",")[2:5] == ["10.0", "101.30", ""] and "1500" not in csv_rows[3]
     journal = station.http.get("/journal", params={"limit": 5000}).json()
-    assert "NaN" in next(j["note"] for j in journal if '"seq":2' in j["text"])
+    note = next(j["note"] for j in journal if '"seq":2' in j["text"])
+    assert "NaN" in note and "stored with that value as missing" in note
+    assert "1500" in next(j["note"] for j in journal if '"seq":3' in j["text"])
+
+
+@pytest.mark.parametrize(
+    ("reply", "why"),
+    [
+        ('{"type":"live","company_number":"EX01","time_s":12.0,"depth_m":1500}', "depth_m = 1500"),
+        ('{"type":"live","company_number":"EX01","time_s":NaN,"depth_m":0.5}', "NaN"),
+    ],
+)
+def test_a_rejected_live_packet_answers_send_package_with_the_reason(
+    station: RunningStation, espb: FakeEspb, ws: WsWatcher, reply: str, why: str
+) -> None:
+    espb.behaviour["SEND_PACKAGE"] = Behaviour(ack=reply)
+    r = station.http.post("/commands/SEND_PACKAGE")
+    assert r.status_code == 200, r.text  # the float answered: committed, not a 504
+    body = r.json()
+    assert body["accepted"] and body["ack"] == "live packet" and why in body["rejected"]
+    ack = ws.wait_for(of_type("ack", command="SEND_PACKAGE"))
+    assert why in ack["rejected"]  # what the dashboard shows
+    assert why in ws.wait_for(of_type("rejected", text=reply))["reason"]
 
 
 def _store_bad_missions(db: Path) -> None:

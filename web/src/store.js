@@ -105,8 +105,15 @@ export class Store {
           this.addLog("error", `unexpected ${event.ack} (no such command in flight)`, ts);
           break;
         }
-        this.set({ lastResult: { command: event.command, ok: true, text: `${event.command}: ${event.ack}` } });
-        this.addLog("ack", `${event.command} accepted: ${event.ack}`, ts);
+        {
+          // The reply was a packet the station rejected (a NaN, a value out of range): say so and why.
+          const why = event.rejected ? ` (packet rejected: ${event.rejected.replace(/^packet rejected: /, "")})` : "";
+          this.set({ lastResult: { command: event.command, ok: true, text: `${event.command}: ${event.ack}${why}` } });
+          this.addLog("ack", `${event.command} accepted: ${event.ack}${why}`, ts);
+        }
+        break;
+      case "rejected":
+        this.addLog("error", `${event.reason}: ${event.text}`, ts);
         break;
       case "command":
         this.applyCommand(event, ts);

@@ -22,6 +22,9 @@ class CommandResult(BaseModel):
     accepted: bool
     phase: str = Field(description="awaiting_ack, executing, done or failed")
     reason: str | None = None
+    rejected: str | None = Field(
+        None, description="the reply packet held a value no float can send (NaN, out of range): why"
+    )
     elapsed_ms: int = Field(description="from writing the line to the acceptance reply")
 
 
