@@ -2,8 +2,9 @@
 
 - Every request and the WebSocket handshake must name the station by an allowed host (``Host``):
   the loopback names, the ``--host`` address (when serving 0.0.0.0: the address the request reached,
-  never another IP literal) and names given with ``--allow-host``. A hostile page whose own DNS name was re-pointed at this computer
-  (DNS rebinding) sends its own name, so it is refused before any route runs.
+  never another IP literal) and names given with ``--allow-host``. A hostile page whose own DNS name
+  was re-pointed at this computer (DNS rebinding) sends its own name, so it is refused before any
+  route runs.
 - Watching (GET, the WebSocket, which carries no commands: it is server to client only) is open to
   every client that can reach the station; the station binds 127.0.0.1 unless told otherwise.
 - Commanding (POST/PUT/PATCH/DELETE under /api, and ``GET /status?refresh=true``, which writes to
@@ -112,9 +113,7 @@ def host_allowed(settings: Settings, host: str | None, arrived_on: str | None = 
     return settings.host in WILDCARD_HOSTS and addr == ip_of(arrived_on)
 
 
-def origin_allowed(
-    settings: Settings, origin: str, host: str | None, arrived_on: str | None = None
-) -> bool:
+def origin_allowed(settings: Settings, origin: str, host: str | None, arrived_on: str | None = None) -> bool:
     """Whether a page at ``origin`` is the station's own: the very host and port the request names
     (a page on another local port, on a rebound name or on another machine's address is not), or a
     --cors-origin."""

@@ -1,6 +1,9 @@
 """SQLite on disk (WAL): the journal of every serial line, and the missions downloaded with LISTENING.
 
-Used from the event loop thread only. Journal lines are buffered and committed in small batches (a
+Used from the event loop and from FastAPI's threadpool (the sync routes in api/missions.py) alike:
+one connection, so every method holds one lock (an SQLite transaction is per connection, and two
+threads interleaving BEGINs fail with "cannot start a transaction within a transaction"). Journal
+lines are buffered and committed in small batches (a
 few per second) so a burst of serial lines never waits on the disk; ``flush()`` runs on shutdown.
 The records of a download in progress are the exception: each is committed as it arrives (the "held"
 download), so a station killed mid-download resumes from them.
@@ -12,11 +15,26 @@ import hashlib
 import json
 import math
 import sqlite3
+import threading
 import time
+from collections.abc import Callable
+from functools import wraps
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 from .protocol import finite_or_none
+
+F = TypeVar("F")
+
+
+def _locked(method: Callable[..., F]) -> Callable[..., F]:
+    @wraps(method)
+    def run(self: Store, *args: Any, **kwargs: Any) -> F:
+        with self._lock:
+            return method(self, *args, **kwargs)
+
+    return run
+
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS journal (
@@ -66,6 +84,7 @@ CREATE TABLE IF NOT EXISTS held_records (
 class Store:
     def __init__(self, path: Path) -> None:
         self.path = path
+        self._lock = threading.RLock()
         path.parent.mkdir(parents=True, exist_ok=True)
         self._db = sqlite3.connect(path, check_same_thread=False, isolation_level=None)
         self._db.row_factory = sqlite3.Row
@@ -77,22 +96,32 @@ class Store:
             self._db.execute("ALTER TABLE journal ADD COLUMN note TEXT")
         self._pending: list[tuple[float, str, str, str | None]] = []
 
+    @_locked
     def close(self) -> None:
         self.flush()
         self._db.close()
 
     # ---- journal ----------------------------------------------------------------------------------
 
+    @_locked
     def journal(self, ts: float, direction: str, text: str, note: str | None = None) -> None:
         self._pending.append((ts, direction, text, note))
 
+    @_locked
     def flush(self) -> None:
         if not self._pending:
             return
         rows, self._pending = self._pending, []
-        with self._tx():
-            self._db.executemany("INSERT INTO journal (ts, direction, text, note) VALUES (?, ?, ?, ?)", rows)
+        try:
+            with self._tx():
+                self._db.executemany(
+                    "INSERT INTO journal (ts, direction, text, note) VALUES (?, ?, ?, ?)", rows
+                )
+        except BaseException:
+            self._pending[:0] = rows  # not written: kept, in order, for the next flush
+            raise
 
+    @_locked
     def journal_lines(self, after_id: int = 0, limit: int = 200) -> list[dict[str, Any]]:
         self.flush()
         cur = self._db.execute(
@@ -109,6 +138,7 @@ class Store:
 
     # ---- missions ---------------------------------------------------------------------------------
 
+    @_locked
     def add_mission(
         self,
         *,
@@ -168,20 +198,31 @@ class Store:
 
     # ---- the download in progress -----------------------------------------------------------------
 
+    @_locked
     def hold_begin(self, started_at: float) -> None:
         """A new download starts: no record held yet (the caller stored any older held ones)."""
         with self._tx():
             self._release_held()
             self._db.execute("INSERT INTO held_download (id, started_at) VALUES (1, ?)", (started_at,))
 
+    @_locked
     def hold_record(self, received_at: float, raw: str) -> None:
         """One replayed record, committed at once with the journal lines before it: it survives the
         station being killed (WAL: a committed transaction outlives the process)."""
         rows, self._pending = self._pending, []
-        with self._tx():
-            self._db.executemany("INSERT INTO journal (ts, direction, text, note) VALUES (?, ?, ?, ?)", rows)
-            self._db.execute("INSERT INTO held_records (received_at, raw) VALUES (?, ?)", (received_at, raw))
+        try:
+            with self._tx():
+                self._db.executemany(
+                    "INSERT INTO journal (ts, direction, text, note) VALUES (?, ?, ?, ?)", rows
+                )
+                self._db.execute(
+                    "INSERT INTO held_records (received_at, raw) VALUES (?, ?)", (received_at, raw)
+                )
+        except BaseException:
+            self._pending[:0] = rows
+            raise
 
+    @_locked
     def held(self) -> tuple[float, list[tuple[float, str]]] | None:
         """The download a killed or stopped station left unfinished: (started_at, records)."""
         row = self._db.execute("SELECT started_at FROM held_download WHERE id = 1").fetchone()
@@ -190,6 +231,7 @@ class Store:
         cur = self._db.execute("SELECT received_at, raw FROM held_records ORDER BY pos")
         return float(row["started_at"]), [(float(r["received_at"]), str(r["raw"])) for r in cur]
 
+    @_locked
     def release_held(self) -> None:
         with self._tx():
             self._release_held()
@@ -198,14 +240,17 @@ class Store:
         self._db.execute("DELETE FROM held_records")
         self._db.execute("DELETE FROM held_download")
 
+    @_locked
     def missions(self) -> list[dict[str, Any]]:
         cur = self._db.execute("SELECT * FROM missions ORDER BY id")
         return [_mission_row(r) for r in cur]
 
+    @_locked
     def mission(self, mission_id: int) -> dict[str, Any] | None:
         row = self._db.execute("SELECT * FROM missions WHERE id = ?", (mission_id,)).fetchone()
         return None if row is None else _mission_row(row)
 
+    @_locked
     def records(self, mission_id: int) -> list[dict[str, Any]]:
         cur = self._db.execute(
             "SELECT seq, received_at, raw FROM records WHERE mission_id = ? ORDER BY seq", (mission_id,)

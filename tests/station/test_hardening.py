@@ -625,3 +625,70 @@ def test_a_page_on_another_machines_address_cannot_command_a_wildcard_station(
             assert json.loads(w.recv(timeout=5))["type"] == "snapshot"
         r = httpx.post(st.base + "/api/v1/commands/STOP", headers={"Origin": st.base}, timeout=5)
         assert r.status_code == 200, r.text
+
+
+def test_watchers_reading_while_lines_are_journaled_never_fail_nor_lose_a_line(
+    station: RunningStation, espb: FakeEspb
+) -> None:
+    # FastAPI runs the missions/journal routes in its threadpool while the event loop journals lines:
+    # the same SQLite connection from two threads at once.
+    stop = time.monotonic() + 3.0
+    codes: dict[int | str, int] = {}
+    lock = threading.Lock()
+
+    def watch() -> None:
+        with httpx.Client(base_url=station.base + "/api/v1", timeout=10) as c:
+            while time.monotonic() < stop:
+                for path in ("/journal?limit=1&after_id=999999999", "/missions", "/journal?limit=50"):
+                    try:
+                        code: int | str = c.get(path).status_code
+                    except httpx.HTTPError as exc:
+                        code = type(exc).__name__
+                    with lock:
+                        codes[code] = codes.get(code, 0) + 1
+
+    watchers = [threading.Thread(target=watch) for _ in range(6)]
+    for t in watchers:
+        t.start()
+    sent = 0
+    while time.monotonic() < stop:
+        for _ in range(20):
+            espb.send(f"# spray {sent}")
+            sent += 1
+        time.sleep(0.01)
+    for t in watchers:
+        t.join()
+    assert set(codes) == {200}, codes
+    espb.send("# spray end")
+    deadline = time.monotonic() + 10
+    while True:
+        rows = station.http.get("/journal", params={"limit": 5000, "after_id": 0}).json()
+        texts = [j["text"] for j in rows if j["text"].startswith("# spray")]
+        after = [j for j in rows if j["text"] == "# spray end"]
+        if after or time.monotonic() > deadline:
+            break
+        time.sleep(0.1)
+    db_count = (
+        sqlite3.connect(station.settings.db_path)
+        .execute("SELECT COUNT(*) FROM journal WHERE text LIKE '# spray %' AND text != '# spray end'")
+        .fetchone()[0]
+    )
+    assert db_count == sent, (db_count, sent, len(texts))
+
+
+def test_a_failed_journal_flush_keeps_its_lines(tmp_path: Path) -> None:
+    store = Store(tmp_path / "s.sqlite3")
+    store.journal(1.0, "rx", "# one")
+    store.journal(2.0, "rx", "# two")
+    real_tx = store._tx
+
+    def failing() -> Any:
+        raise sqlite3.OperationalError("cannot start a transaction within a transaction")
+
+    store._tx = failing  # type: ignore[method-assign]
+    with pytest.raises(sqlite3.OperationalError):
+        store.flush()
+    store._tx = real_tx  # type: ignore[method-assign]
+    store.journal(3.0, "rx", "# three")
+    assert [j["text"] for j in store.journal_lines()] == ["# one", "# two", "# three"]
+    store.close()
