@@ -166,6 +166,17 @@ class TokenGuard:
         self._until.pop(client or "", None)
 
 
+def is_operator(settings: Settings, client_host: str | None, headers: dict[str, str]) -> bool:
+    """The station's own computer, or a client presenting the right control token: never throttled
+    (a watcher's flood must not slow the operator's commands)."""
+    if is_loopback(client_host):
+        return True
+    token, given = settings.control_token, presented_token(headers)
+    if not token or given is None:
+        return False
+    return hmac.compare_digest(given.encode(), token.encode())
+
+
 def presented_token(headers: dict[str, str]) -> str | None:
     auth = headers.get("authorization", "")
     if auth.lower().startswith("bearer "):

@@ -4,12 +4,16 @@ WebSocket handshake alike:
 - a request naming a host that is not this station's (DNS rebinding) is refused before any route runs;
 - a WebSocket from a foreign page (its Origin) is refused at the handshake;
 - request bodies are limited (a command body is a few hundred bytes);
+- another computer without the control token may have only ``requests_per_client`` requests in
+  flight at once (429 beyond), so a watcher's flood cannot slow the operator's commands; the
+  station's own computer and token holders are never throttled;
 - every HTTP response carries the security headers (no framing, no sniffing, no referrer).
 """
 
 from __future__ import annotations
 
 import json
+from collections import Counter
 from collections.abc import Awaitable, Callable, MutableMapping
 from typing import Any
 
@@ -35,6 +39,7 @@ class StationGuard:
     def __init__(self, app: ASGIApp, settings: Settings) -> None:
         self.app = app
         self.settings = settings
+        self._in_flight: Counter[str] = Counter()  # requests running per watching client address
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         kind = scope["type"]
@@ -58,6 +63,28 @@ class StationGuard:
                 return
             await self.app(scope, receive, send)
             return
+        client = (scope.get("client") or ("",))[0] or ""
+        if access.is_operator(self.settings, client, headers):
+            await self._serve(scope, headers, receive, send)
+            return
+        cap = self.settings.requests_per_client
+        if self._in_flight[client] >= cap:
+            await _answer(
+                send,
+                429,
+                f"too many requests at once from this computer: at most {cap} in flight; try again shortly",
+                [(b"retry-after", b"1")],
+            )
+            return
+        self._in_flight[client] += 1
+        try:
+            await self._serve(scope, headers, receive, send)
+        finally:
+            self._in_flight[client] -= 1
+            if self._in_flight[client] <= 0:
+                del self._in_flight[client]
+
+    async def _serve(self, scope: Scope, headers: dict[str, str], receive: Receive, send: Send) -> None:
         body_receive = await self._limited_body(scope, headers, receive, send)
         if body_receive is None:
             return
@@ -122,13 +149,19 @@ def _with_security_headers(send: Send) -> Send:
     return wrapped
 
 
-async def _answer(send: Send, status: int, detail: str) -> None:
+async def _answer(
+    send: Send, status: int, detail: str, extra: list[tuple[bytes, bytes]] | None = None
+) -> None:
     body = json.dumps({"detail": detail}).encode()
     await _with_security_headers(send)(
         {
             "type": "http.response.start",
             "status": status,
-            "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())],
+            "headers": [
+                (b"content-type", b"application/json"),
+                (b"content-length", str(len(body)).encode()),
+                *(extra or ()),
+            ],
         }
     )
     await send({"type": "http.response.body", "body": body})

@@ -50,6 +50,10 @@ class Settings:
     max_body_bytes: int = 64 * 1024
     ws_per_client: int = 16
     ws_total: int = 256
+    # Requests one other computer without the token may have in flight (a browser opens 6 connections).
+    requests_per_client: int = 8
+    # Journal rows per page for watch-only clients (the operator may ask up to 5000).
+    watcher_journal_rows: int = 500
 
     @property
     def embedded_sim(self) -> bool:

@@ -256,7 +256,8 @@ def test_a_flood_of_watchers_never_fails_an_operators_commands(token_lan: Served
             t.join(timeout=15)
     elapsed = time.monotonic() - started
     assert [r.status_code for r in results] == [200] * 10, [r.text for r in results if r.status_code != 200]
-    assert len(refused) > 100 and set(refused) == {401}
+    # 401: no command rights; 429: beyond the requests one watching computer may have in flight.
+    assert len(refused) > 100 and 401 in refused and set(refused) <= {401, 429}
     # Only the station's own poll (every 0.5 s here) wrote STATUS meanwhile, never a watcher.
     assert _sent(token_lan, "STATUS") - status_before <= elapsed / 0.5 + 3
 

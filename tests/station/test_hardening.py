@@ -692,3 +692,73 @@ def test_a_failed_journal_flush_keeps_its_lines(tmp_path: Path) -> None:
     store.journal(3.0, "rx", "# three")
     assert [j["text"] for j in store.journal_lines()] == ["# one", "# two", "# three"]
     store.close()
+
+
+def _held_requests(port: int, n: int) -> list[socket.socket]:
+    """``n`` requests from this machine's LAN address, each stuck mid-body (in flight until closed)."""
+    held = []
+    for _ in range(n):
+        s = socket.create_connection((LAN, port), timeout=5)
+        s.sendall(
+            f"POST /api/v1/commands/DEBUG HTTP/1.1\r\nHost: {LAN}:{port}\r\n"
+            "Transfer-Encoding: chunked\r\nContent-Type: application/json\r\n\r\n1\r\n{\r\n".encode()
+        )
+        held.append(s)
+    return held
+
+
+@needs_lan
+def test_a_watcher_gets_429_beyond_its_requests_in_flight_and_the_operator_never(
+    tmp_path: Path, espb: FakeEspb
+) -> None:
+    settings = make_settings(tmp_path, espb.url, host="0.0.0.0", control_token=TOKEN, requests_per_client=3)
+    with run_station(settings, bind="0.0.0.0") as st:
+        port = settings.http_port
+        remote = f"http://{LAN}:{port}/api/v1"
+        held = _held_requests(port, 3)
+        try:
+            time.sleep(0.3)
+            r = httpx.get(remote + "/status", timeout=5)
+            assert r.status_code == 429 and "at most 3 in flight" in r.json()["detail"]
+            assert r.headers["retry-after"] == "1" and r.headers["x-frame-options"] == "DENY"
+            # The token holder on the same computer and the station's own computer are not throttled.
+            right = {"Authorization": f"Bearer {TOKEN}"}
+            assert httpx.get(remote + "/status", headers=right, timeout=5).status_code == 200
+            assert st.http.post("/commands/STOP").status_code == 200
+        finally:
+            for s in held:
+                s.close()
+        time.sleep(0.3)
+        assert httpx.get(remote + "/status", timeout=5).status_code == 200  # the slots are free again
+
+        # A flood of watchers: beyond the cap they get 429, never a 500; every operator command goes.
+        for i in range(600):
+            espb.send(f"# journal line {i}")
+        stop = time.monotonic() + 3.0
+        codes: dict[int | str, int] = {}
+        lock = threading.Lock()
+
+        def flood() -> None:
+            with httpx.Client(base_url=remote, timeout=10) as c:
+                while time.monotonic() < stop:
+                    try:
+                        code: int | str = c.get("/journal", params={"limit": 5000}).status_code
+                    except httpx.HTTPError as exc:
+                        code = type(exc).__name__
+                    with lock:
+                        codes[code] = codes.get(code, 0) + 1
+
+        threads = [threading.Thread(target=flood) for _ in range(10)]
+        for t in threads:
+            t.start()
+        results = []
+        while time.monotonic() < stop - 0.5:
+            results.append(st.http.post("/commands/STOP").status_code)
+            time.sleep(0.2)
+        for t in threads:
+            t.join()
+        assert results and set(results) == {200}, results
+        assert set(codes) <= {200, 429} and codes.get(429, 0) > 0, codes
+        page = httpx.get(remote + "/journal", params={"limit": 5000}, timeout=10).json()
+        assert len(page) == 500  # a watcher's page is capped
+        assert len(st.http.get("/journal", params={"limit": 5000}).json()) > 600

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from typing import Any
 
-from fastapi import APIRouter, Query
+from fastapi import APIRouter, Query, Request
 from fastapi.responses import JSONResponse, Response
 
+from .. import access
 from ..errors import NoData
 from ..export import mission_csv
 from .deps import StationDep
@@ -92,7 +93,17 @@ def get_json(station: StationDep, mission_id: int) -> JSONResponse:
 @router.get("/journal", tags=["journal"], summary="Every serial line received and sent, with timestamps")
 def journal(
     station: StationDep,
+    request: Request,
     after_id: int = Query(0, ge=0, le=SQLITE_MAX_INT, description="only lines with a larger id"),
-    limit: int = Query(200, ge=1, le=5000),
+    limit: int = Query(
+        200,
+        ge=1,
+        le=5000,
+        description="lines per page; watch-only clients get at most 500 (page on with after_id)",
+    ),
 ) -> list[dict[str, Any]]:
+    client = request.client.host if request.client else None
+    headers = {k.lower(): v for k, v in request.headers.items()}
+    if not access.is_operator(station.settings, client, headers):
+        limit = min(limit, station.settings.watcher_journal_rows)  # a page costs the station's CPU
     return station.store.journal_lines(after_id, limit)
