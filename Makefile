@@ -16,7 +16,7 @@ CXX_SOURCES = $(shell git ls-files -co --exclude-standard 'firmware/*.h' 'firmwa
 PY_PATHS    = server tests tools bench
 
 .PHONY: run serve setup system-deps venv web-deps build test test-cpp test-py lint format \
-        bench bench-control bench-station bench-sim faults fuzz chromium clean
+        bench bench-control bench-station bench-watchers bench-sim faults fuzz chromium clean
 
 ## ---- setup ---------------------------------------------------------------------------------
 # Debian packages the host build needs; installed only when missing.
@@ -92,6 +92,11 @@ bench-control: build
 bench-station: setup
 	mkdir -p bench/out
 	$(PY) bench/station_bench.py --json bench/out/station.json
+
+# The operator's command latency with and without a watcher flood from this machine's LAN address.
+bench-watchers: setup
+	mkdir -p bench/out
+	$(PY) bench/watcher_flood.py --json bench/out/watcher_flood.json
 
 bench-sim: build
 	mkdir -p bench/out

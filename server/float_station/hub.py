@@ -11,10 +11,11 @@ from .protocol import finite_or_none
 
 
 class Subscription:
-    def __init__(self, size: int, client: str | None = None) -> None:
+    def __init__(self, size: int, client: str | None = None, operator: bool = False) -> None:
         self.queue: asyncio.Queue[str] = asyncio.Queue(size)
         self.overflowed = False
         self.client = client  # the address it came from, for the per-client cap
+        self.operator = operator  # the station's own computer or a token holder: its own pool of slots
 
 
 class Hub:
@@ -30,9 +31,14 @@ class Hub:
     def clients_from(self, client: str | None) -> int:
         return sum(1 for s in self._subs if s.client == client)
 
-    def subscribe(self, first: dict[str, Any] | None = None, client: str | None = None) -> Subscription:
+    def clients_of(self, *, operator: bool) -> int:
+        return sum(1 for s in self._subs if s.operator == operator)
+
+    def subscribe(
+        self, first: dict[str, Any] | None = None, client: str | None = None, operator: bool = False
+    ) -> Subscription:
         """A new client; ``first`` (the snapshot) is queued before any later event."""
-        sub = Subscription(self._queue_size, client)
+        sub = Subscription(self._queue_size, client, operator)
         if first is not None:
             sub.queue.put_nowait(_encode(first))
         self._subs.add(sub)

@@ -762,3 +762,22 @@ def test_a_watcher_gets_429_beyond_its_requests_in_flight_and_the_operator_never
         page = httpx.get(remote + "/journal", params={"limit": 5000}, timeout=10).json()
         assert len(page) == 500  # a watcher's page is capped
         assert len(st.http.get("/journal", params={"limit": 5000}).json()) > 600
+
+
+@needs_lan
+def test_watchers_filling_every_websocket_never_lock_out_the_operator(tmp_path: Path, espb: FakeEspb) -> None:
+    settings = make_settings(tmp_path, espb.url, host="0.0.0.0", ws_total=4, ws_per_client=8)
+    with run_station(settings, bind="0.0.0.0") as st:
+        url = f"ws://{LAN}:{settings.http_port}/api/v1/ws"
+        with contextlib.ExitStack() as stack:
+            watchers = [stack.enter_context(connect(url, open_timeout=5)) for _ in range(4)]
+            for w in watchers:
+                assert json.loads(w.recv(timeout=5))["type"] == "snapshot"
+            with connect(url, open_timeout=5) as extra:  # the watchers' slots are full
+                with pytest.raises(Exception):  # noqa: B017 - closed with 1013 instead of a snapshot
+                    extra.recv(timeout=5)
+                assert extra.close_code == 1013
+            # The dashboard on the station's own computer still connects, twice (two tabs).
+            locals_ = [stack.enter_context(connect(st.ws_url, open_timeout=5)) for _ in range(2)]
+            for c in locals_:
+                assert json.loads(c.recv(timeout=5))["type"] == "snapshot"

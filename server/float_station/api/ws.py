@@ -14,7 +14,7 @@ import time
 
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 
-from ..access import is_loopback
+from ..access import is_operator
 from ..station import Station
 from .deps import StationWsDep
 
@@ -26,13 +26,14 @@ WATCH_ONLY_NOTICE = (
 )
 
 
-def _over_cap(station: Station, client: str | None) -> str | None:
-    """Why one more WebSocket from ``client`` is refused, or None. Another computer gets a few (a
-    watcher's tabs); this computer only the overall cap (the dashboard, benches, scripts)."""
+def _over_cap(station: Station, client: str | None, operator: bool) -> str | None:
+    """Why one more WebSocket from ``client`` is refused, or None. Watchers share ``ws_total`` slots
+    and another computer gets a few of them (a watcher's tabs); the operator (this computer, a token
+    holder) has ``ws_total`` slots of its own, so watchers filling theirs never lock the dashboard out."""
     s = station.settings
-    if station.hub.clients >= s.ws_total:
+    if station.hub.clients_of(operator=operator) >= s.ws_total:
         return f"the station serves at most {s.ws_total} WebSockets; try again later"
-    if not is_loopback(client) and station.hub.clients_from(client) >= s.ws_per_client:
+    if not operator and station.hub.clients_from(client) >= s.ws_per_client:
         return f"at most {s.ws_per_client} WebSockets per computer; close other tabs"
     return None
 
@@ -41,11 +42,13 @@ def _over_cap(station: Station, client: str | None) -> str | None:
 async def events(websocket: WebSocket, station: StationWsDep) -> None:
     await websocket.accept()
     client = websocket.client.host if websocket.client else None
-    full = _over_cap(station, client)
+    headers = {k.lower(): v for k, v in websocket.headers.items()}
+    operator = is_operator(station.settings, client, headers)
+    full = _over_cap(station, client, operator)
     if full is not None:
         await websocket.close(code=1013, reason=full)  # 1013: try again later
         return
-    sub = station.hub.subscribe(station.snapshot(), client)
+    sub = station.hub.subscribe(station.snapshot(), client, operator)
 
     async def pump() -> None:
         while True:
