@@ -28,7 +28,7 @@ from typing import Any
 import httpx
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from station_bench import OUT, pct, start_station  # noqa: E402
+from station_bench import OUT, _wait_idle, pct, start_station  # noqa: E402
 
 WATCHER_PATHS = ("/api/v1/journal?limit=5000", "/api/v1/missions", "/api/v1/status")
 
@@ -106,9 +106,13 @@ def main() -> int:
         proc, base = start_station(["--host", "0.0.0.0"], Path(tmp) / "station.sqlite3")
         try:
             remote = base.replace("127.0.0.1", lan)
-            with httpx.Client(base_url=base + "/api/v1", timeout=10) as c:
-                for _ in range(30):  # a journal worth paging through
-                    c.post("/commands/PROFILE_GET")
+            with httpx.Client(base_url=base + "/api/v1", timeout=30) as c:
+                _wait_idle(c)
+                deadline = time.monotonic() + 60
+                while c.post("/commands/PROFILE_GET").status_code != 200:  # the float has booted
+                    if time.monotonic() > deadline:
+                        raise TimeoutError("the float never accepted PROFILE_GET")
+                    time.sleep(0.5)
             quiet = summary(*operator_latencies(base, args.seconds))
             stop = threading.Event()
             watcher_codes: Counter[int | str] = Counter()

@@ -14,7 +14,9 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 ParamKind = Literal["f32", "i32", "u16", "u64", "text"]
-TEXT_RE = re.compile(r"[A-Za-z0-9_-]+")  # text parameters: one token ESPB can carry (always fullmatch)
+# Text parameters: one token ESPB can carry. Anchored for the schema (Pydantic and OpenAPI search with
+# a pattern, they do not match it whole); Python still uses fullmatch (``$`` allows a final newline).
+TEXT_RE = re.compile(r"^[A-Za-z0-9_-]+$")
 
 FLOAT_IDLE = "FLOAT_IDLE"
 FLOAT_IDLE_W_DATA = "FLOAT_IDLE_W_DATA"

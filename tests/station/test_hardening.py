@@ -781,3 +781,20 @@ def test_watchers_filling_every_websocket_never_lock_out_the_operator(tmp_path: 
             locals_ = [stack.enter_context(connect(st.ws_url, open_timeout=5)) for _ in range(2)]
             for c in locals_:
                 assert json.loads(c.recv(timeout=5))["type"] == "snapshot"
+
+
+def test_a_text_parameter_is_matched_whole_by_the_request_model(
+    station: RunningStation, espb: FakeEspb
+) -> None:
+    start = len(espb.received)
+    for bad in ("EX 01", "EX01!", "x;GO"):
+        r = station.http.post("/commands/COMPANY_SET", json={"params": {"company": bad}})
+        assert r.status_code == 422, (bad, r.text)
+        out = r.json()
+        assert out["errors"] and out["errors"][0]["loc"][-1] == "company"  # the request model's error
+    pattern = httpx.get(station.base + "/openapi.json", timeout=5).json()["components"]["schemas"][
+        "CompanySetParams"
+    ]["properties"]["company"]["pattern"]
+    assert pattern.startswith("^") and pattern.endswith("$")
+    time.sleep(0.1)
+    assert not any(line.startswith("COMPANY_SET") for line in espb.received[start:])
