@@ -113,8 +113,10 @@ def create_app(settings: Settings) -> FastAPI:
 
     _mount_docs(app)
     _mount_web(app, settings)
-    # Outermost: host allow-list, WebSocket origins, body limit and security headers for everything.
-    app.add_middleware(StationGuard, settings=settings)
+    # Outermost, outside even Starlette's ServerErrorMiddleware (so a 500 carries the security headers
+    # too): host allow-list, WebSocket origins, watchers' requests in flight, body limit, headers.
+    build_stack = app.build_middleware_stack
+    app.build_middleware_stack = lambda: StationGuard(build_stack(), settings=settings)  # type: ignore[method-assign]
     return app
 
 

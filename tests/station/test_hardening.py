@@ -798,3 +798,15 @@ def test_a_text_parameter_is_matched_whole_by_the_request_model(
     assert pattern.startswith("^") and pattern.endswith("$")
     time.sleep(0.1)
     assert not any(line.startswith("COMPANY_SET") for line in espb.received[start:])
+
+
+def test_a_500_carries_the_security_headers(station: RunningStation, monkeypatch: pytest.MonkeyPatch) -> None:
+    def broken() -> None:
+        raise RuntimeError("a bug in a route")
+
+    monkeypatch.setattr(station.station.store, "missions", broken)
+    r = httpx.get(station.base + "/api/v1/missions", timeout=5)
+    assert r.status_code == 500
+    assert r.headers["x-frame-options"] == "DENY" and r.headers["x-content-type-options"] == "nosniff"
+    assert "frame-ancestors 'none'" in r.headers["content-security-policy"]
+    assert r.headers["referrer-policy"] == "no-referrer"
