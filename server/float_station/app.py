@@ -31,6 +31,7 @@ from .store import Store
 API = "/api/v1"
 DOCS_ASSETS = "/docs-assets"
 MAX_ERRORS_SHOWN = 20  # a body with 700 000 bad keys gets the first few, not a 27 MB answer
+ECHO_CHARS = 200  # of any one piece of a bad request echoed back (a key, a value, a sentence)
 
 
 def create_app(settings: Settings) -> FastAPI:
@@ -101,10 +102,15 @@ def create_app(settings: Settings) -> FastAPI:
     async def validation_error(request: Request, exc: RequestValidationError) -> JSONResponse:
         all_errors = exc.errors()
         errors = jsonable_encoder(all_errors[:MAX_ERRORS_SHOWN])
+        for e in errors:  # echo a bad request back as text: not a megabyte of it, nor a NaN JSON cannot carry
+            e["loc"] = [x if isinstance(x, int) else _cut(str(x)) for x in e.get("loc", ())]
+            e["msg"] = _cut(str(e.get("msg", "")))
+            e.pop("ctx", None)  # repeats the pattern or limit the msg already names
+            e.pop("url", None)
         detail = _human(request.url.path, errors)
-        for e in errors:  # echo a bad input back as text: not a megabyte of it, nor a NaN JSON cannot carry
+        for e in errors:
             if "input" in e:
-                e["input"] = _short(e["input"], 200)
+                e["input"] = _short(e["input"], ECHO_CHARS)
         if len(all_errors) > MAX_ERRORS_SHOWN:
             detail += f"; and {len(all_errors) - MAX_ERRORS_SHOWN} more errors not shown"
         return JSONResponse(
@@ -161,7 +167,7 @@ def _human(path: str, errors: list[dict[str, Any]]) -> str:
     spec = COMMANDS_BY_NAME.get(name) if path.startswith(f"{API}/commands/") else None
     msgs = []
     for e in errors:
-        loc = [str(x) for x in e.get("loc", ()) if x not in ("body", "query", "path")]
+        loc = [_cut(str(x), 80) for x in e.get("loc", ()) if x not in ("body", "query", "path")]
         got = f"; got {_short(e['input'])}" if "input" in e and e.get("type") != "missing" else ""
         if spec is not None:
             params = {p.name: p for p in spec.params}
@@ -183,7 +189,11 @@ def _human(path: str, errors: list[dict[str, Any]]) -> str:
                 msgs.append(f'{spec.name}: body {{"params": {{...}}}} is required with {need}')
                 continue
         msgs.append(f"{'.'.join(loc) or 'request'}: {e.get('msg', 'invalid')}{got}")
-    return "; ".join(msgs)
+    return "; ".join(_cut(m, 2 * ECHO_CHARS) for m in msgs)
+
+
+def _cut(text: str, limit: int = ECHO_CHARS) -> str:
+    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 def _short(value: Any, limit: int = 80) -> str:

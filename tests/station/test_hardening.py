@@ -810,3 +810,15 @@ def test_a_500_carries_the_security_headers(station: RunningStation, monkeypatch
     assert r.headers["x-frame-options"] == "DENY" and r.headers["x-content-type-options"] == "nosniff"
     assert "frame-ancestors 'none'" in r.headers["content-security-policy"]
     assert r.headers["referrer-policy"] == "no-referrer"
+
+
+def test_a_validation_error_never_echoes_a_long_key_or_message_whole(station: RunningStation) -> None:
+    key = "k" * 30_000  # a body under the size limit whose one bad key is most of it
+    r = station.http.post("/commands/PARAMS", json={"params": {key: 1, "kp": 1, "ki": 1, "kd": 1}})
+    assert r.status_code == 422
+    out = r.json()
+    assert "unknown parameter" in out["detail"] and "valid parameters: kp, ki, kd" in out["detail"]
+    assert len(out["detail"]) <= 400
+    assert all(len(str(x)) <= 200 for e in out["errors"] for x in e["loc"])
+    assert all(len(e["msg"]) <= 200 for e in out["errors"])
+    assert len(r.content) < 2_000
