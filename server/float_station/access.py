@@ -39,6 +39,7 @@ WILDCARD_HOSTS = frozenset({"0.0.0.0", "::", ""})
 MIN_TOKEN_LENGTH = 12  # characters; with the back-off below, far beyond guessing on a pool deck
 FREE_WRONG_TOKENS = 5  # typos allowed before a client has to wait
 MAX_LOCKOUT_S = 60.0
+MAX_TRACKED = 10_000  # client addresses whose wrong tokens are remembered
 
 
 def ip_of(name: str | None) -> ipaddress.IPv4Address | ipaddress.IPv6Address | None:
@@ -144,10 +145,12 @@ def origin_allowed(settings: Settings, origin: str, host: str | None, arrived_on
 @dataclass
 class TokenGuard:
     """Wrong control tokens per client address: after FREE_WRONG_TOKENS, each further one doubles the
-    wait (1 s, 2 s, ... up to MAX_LOCKOUT_S) before that client's tokens are checked again."""
+    wait (1 s, 2 s, ... up to MAX_LOCKOUT_S) before that client's tokens are checked again. At most
+    MAX_TRACKED addresses are remembered: beyond that the one whose last wrong token is oldest is
+    forgotten, preferring one whose wait is over, so a spray of addresses never resets everyone."""
 
     clock: Any = time.monotonic
-    _wrong: dict[str, int] = field(default_factory=dict)
+    _wrong: dict[str, int] = field(default_factory=dict)  # in order of the last wrong token (LRU)
     _until: dict[str, float] = field(default_factory=dict)
 
     def wait_s(self, client: str | None) -> float:
@@ -155,15 +158,27 @@ class TokenGuard:
 
     def wrong(self, client: str | None) -> None:
         key = client or ""
-        n = self._wrong[key] = self._wrong.get(key, 0) + 1
+        n = self._wrong[key] = self._wrong.pop(key, 0) + 1  # re-inserted: now the most recent
         if n > FREE_WRONG_TOKENS:
             self._until[key] = self.clock() + min(MAX_LOCKOUT_S, 2.0 ** (n - FREE_WRONG_TOKENS - 1))
-        if len(self._wrong) > 10000:  # bounded memory under a spray of source addresses
-            self._wrong.clear()
+        while len(self._wrong) > MAX_TRACKED:  # bounded memory under a spray of source addresses
+            self._forget(self._least_recent())
 
     def right(self, client: str | None) -> None:
-        self._wrong.pop(client or "", None)
-        self._until.pop(client or "", None)
+        self._forget(client or "")
+
+    def _least_recent(self) -> str:
+        now = self.clock()
+        for i, key in enumerate(self._wrong):
+            if self._until.get(key, 0.0) <= now:
+                return key
+            if i >= 100:  # a bounded look: past that, the oldest goes even if still waiting
+                break
+        return next(iter(self._wrong))
+
+    def _forget(self, key: str) -> None:
+        self._wrong.pop(key, None)
+        self._until.pop(key, None)
 
 
 def is_operator(settings: Settings, client_host: str | None, headers: dict[str, str]) -> bool:
@@ -207,6 +222,11 @@ def refusal(
         )
     token = settings.control_token
     given = presented_token(headers)
+    if token and given is not None and is_loopback(client_host):
+        # This computer needs no token, so it is never slowed down; a wrong one is still named wrong.
+        if hmac.compare_digest(given.encode(), token.encode()):
+            return None
+        return 401, "wrong control token (send Authorization: Bearer <the station's --token>)"
     if token and given is not None:
         guard = guard or TokenGuard()
         wait = guard.wait_s(client_host)

@@ -394,21 +394,46 @@ def test_validation_errors_are_bounded(station: RunningStation) -> None:
     assert "more errors not shown" in out["detail"] and len(r.content) < 20_000
 
 
+@needs_lan
 def test_wrong_tokens_are_slowed_down_per_client(tmp_path: Path, espb: FakeEspb) -> None:
-    with run_station(make_settings(tmp_path, espb.url, control_token=TOKEN)) as st:
+    settings = make_settings(tmp_path, espb.url, host="0.0.0.0", control_token=TOKEN)
+    with run_station(settings, bind="0.0.0.0") as st:
+        remote = httpx.Client(base_url=f"http://{LAN}:{settings.http_port}/api/v1", timeout=10)
         wrong = {"Authorization": "Bearer not-the-token-0000"}
-        codes = [st.http.get("/access", headers=wrong).json()["token"] for _ in range(5)]
+        codes = [remote.get("/access", headers=wrong).json()["token"] for _ in range(5)]
         assert codes == ["wrong"] * 5  # typos are free
-        assert st.http.post("/commands/DEBUG", headers=wrong).status_code == 401
-        r = st.http.post("/commands/DEBUG", headers=wrong)
+        assert remote.post("/commands/DEBUG", headers=wrong).status_code == 401
+        r = remote.post("/commands/DEBUG", headers=wrong)
         assert r.status_code == 429 and "try again in" in r.json()["detail"]
         assert int(r.headers["Retry-After"]) >= 1
         # While locked out, even the right token is not checked: guessing runs at 1 per wait.
         right = {"Authorization": f"Bearer {TOKEN}"}
-        assert st.http.post("/commands/DEBUG", headers=right).status_code == 429
-        assert "try again" in st.http.get("/access", headers=right).json()["detail"]
+        assert remote.post("/commands/DEBUG", headers=right).status_code == 429
+        assert "try again" in remote.get("/access", headers=right).json()["detail"]
+        # The station's own computer needs no token: a wrong one is named wrong, never slowed down.
+        for _ in range(10):
+            assert st.http.post("/commands/STOP", headers=wrong).status_code == 401
+        assert st.http.post("/commands/STOP").status_code == 200
         time.sleep(1.1)
-        assert st.http.post("/commands/DEBUG", headers=right).status_code == 200
+        assert remote.post("/commands/DEBUG", headers=right).status_code == 200
+        remote.close()
+
+
+def test_the_wrong_token_table_is_bounded_without_forgetting_active_back_offs() -> None:
+    from float_station import access
+
+    now = [0.0]
+    guard = access.TokenGuard(clock=lambda: now[0])
+    for _ in range(access.FREE_WRONG_TOKENS + 3):
+        guard.wrong("198.51.100.7")
+    assert guard.wait_s("198.51.100.7") >= 4
+    for i in range(access.MAX_TRACKED + 50):  # a spray of addresses, each one wrong token
+        guard.wrong(f"10.{i >> 16 & 255}.{i >> 8 & 255}.{i & 255}")
+    assert guard.wait_s("198.51.100.7") >= 4  # still waiting
+    assert len(guard._wrong) <= access.MAX_TRACKED and len(guard._until) <= access.MAX_TRACKED
+    now[0] += 10
+    guard.wrong("198.51.100.7")  # its count was kept: the next wrong token waits longer still
+    assert guard.wait_s("198.51.100.7") >= 8
 
 
 def test_a_short_token_is_refused_with_a_clear_error(tmp_path: Path) -> None:
