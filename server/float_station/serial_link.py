@@ -27,6 +27,10 @@ from .protocol import STATUS_REQUEST, StatusLine, parse_line
 log = logging.getLogger(__name__)
 
 BAUD = 115200
+# A command line is ~100 bytes (9 ms at 115200 baud). A write still blocked after this (a stuck ESPB
+# not draining its USB buffer) fails as LinkDown instead of holding the write and post locks, so the
+# reader keeps journaling ESPB's lines (a STOP_RECVD) and STOP is not queued behind it forever.
+WRITE_TIMEOUT_S = 1.0
 MAX_LINE_BYTES = 4096  # longer than any ESPB line; flushed as a line so nothing is silently dropped
 
 # (direction, text, ts) batches, posted to the event loop.
@@ -180,7 +184,9 @@ class SerialLink:
     def _open(self, port: str) -> serial.SerialBase:
         # Non-blocking reads: the thread waits in select() and then takes whatever has arrived, so a
         # line is posted as soon as its newline is in (no read-size or timeout latency).
-        s = serial.serial_for_url(port, baudrate=BAUD, timeout=0, do_not_open=True)
+        s = serial.serial_for_url(
+            port, baudrate=BAUD, timeout=0, write_timeout=WRITE_TIMEOUT_S, do_not_open=True
+        )
         if isinstance(s, serial.Serial) and hasattr(s, "exclusive"):
             s.exclusive = True  # one owner of ESPB's port
         s.open()

@@ -148,3 +148,34 @@ def test_stable_by_id_name_is_preferred_after_replug(tmp_path: Path) -> None:
         assert body["serial"]["port"] == str(stable)
         for fd in spacer:
             os.close(fd)
+
+
+def test_a_write_to_an_espb_that_stopped_reading_times_out() -> None:
+    """A stuck ESPB (its side of the port never read) must not block a write, and with it the reader
+    that journals STOP_RECVD, forever: the write fails within serial_link.WRITE_TIMEOUT_S."""
+    import serial as pyserial
+
+    from float_station import serial_link
+
+    master, slave = os.openpty()
+    tty.setraw(slave)
+    port = serial_link.SerialLink._open(None, os.ttyname(slave))  # type: ignore[arg-type]
+    outcome: list[BaseException] = []
+
+    def fill() -> None:
+        try:
+            for _ in range(10_000):  # far beyond a pty's buffer
+                port.write(b"x" * 1024)
+        except pyserial.SerialTimeoutException as exc:
+            outcome.append(exc)
+
+    t = threading.Thread(target=fill, daemon=True)
+    t.start()
+    t.join(timeout=15)
+    try:
+        assert not t.is_alive(), "the write blocked with no timeout"
+        assert outcome and "timeout" in str(outcome[0]).lower()
+    finally:
+        os.close(master)  # unblocks a write stuck without a timeout
+        port.close()
+        os.close(slave)
