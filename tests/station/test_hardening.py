@@ -847,3 +847,24 @@ def test_a_validation_error_never_echoes_a_long_key_or_message_whole(station: Ru
     assert all(len(str(x)) <= 200 for e in out["errors"] for x in e["loc"])
     assert all(len(e["msg"]) <= 200 for e in out["errors"])
     assert len(r.content) < 2_000
+
+
+def test_a_line_the_parser_chokes_on_is_journaled_and_the_batch_goes_on(
+    station: RunningStation, espb: FakeEspb, ws: WsWatcher, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from float_station import station as station_module
+
+    real = station_module.parse_line
+
+    def choking(text: str, ts: float) -> Any:
+        if text == "# poison":
+            raise ValueError("a parser bug")
+        return real(text, ts)
+
+    monkeypatch.setattr(station_module, "parse_line", choking)
+    espb.send("# poison")
+    espb.send("# after the poison")
+    ws.wait_for(of_type("log", text="# after the poison"))
+    journal = station.http.get("/journal", params={"limit": 5000}).json()
+    row = next(j for j in journal if j["text"] == "# poison")
+    assert "could not parse" in row["note"]
