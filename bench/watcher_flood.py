@@ -4,6 +4,8 @@ the deck). The station runs as `float-station serve --host 0.0.0.0` with its emb
 every command flies the firmware's real code path. Writes bench/out/watcher_flood.json.
 
 - operator: PROFILE_GET from 127.0.0.1, one every 0.25 s; latency from request to HTTP answer.
+- the journal holds ``--journal-rows`` lines first (a day on the deck), so a 5000-row page costs what
+  it would there.
 - flood: ``--watchers`` threads looping GET /journal?limit=5000, /missions and /status with keep-alive
   from the LAN address (no token), as fast as the station answers; their status codes are counted.
 
@@ -29,6 +31,8 @@ import httpx
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from station_bench import OUT, _wait_idle, pct, start_station  # noqa: E402
+
+from float_station.store import Store  # noqa: E402
 
 WATCHER_PATHS = ("/api/v1/journal?limit=5000", "/api/v1/missions", "/api/v1/status")
 
@@ -96,6 +100,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--seconds", type=float, default=15.0, help="operator commands per phase, in seconds")
     ap.add_argument("--watchers", type=int, default=16)
+    ap.add_argument("--journal-rows", type=int, default=20_000)
     ap.add_argument("--json", type=Path, default=OUT / "watcher_flood.json")
     args = ap.parse_args()
     lan = lan_address()
@@ -103,7 +108,12 @@ def main() -> int:
         print("no non-loopback IPv4 address on this machine: nothing to flood from", file=sys.stderr)
         return 1
     with tempfile.TemporaryDirectory() as tmp:
-        proc, base = start_station(["--host", "0.0.0.0"], Path(tmp) / "station.sqlite3")
+        db = Path(tmp) / "station.sqlite3"
+        seed = Store(db)
+        for i in range(args.journal_rows):
+            seed.journal(time.time(), "rx", f"# earlier line {i} " + "x" * 60)
+        seed.close()
+        proc, base = start_station(["--host", "0.0.0.0"], db)
         try:
             remote = base.replace("127.0.0.1", lan)
             with httpx.Client(base_url=base + "/api/v1", timeout=30) as c:
@@ -127,6 +137,7 @@ def main() -> int:
             proc.wait(timeout=30)
     result = {
         "watchers": args.watchers,
+        "journal_rows": args.journal_rows,
         "watcher_address": "this machine's LAN address",
         "watcher_paths": list(WATCHER_PATHS),
         "watcher_codes": {str(k): v for k, v in watcher_codes.items()},
