@@ -67,7 +67,10 @@ class StationGuard:
         if access.is_operator(self.settings, client, headers):
             await self._serve(scope, headers, receive, send)
             return
-        cap = self.settings.requests_per_client
+        # The dashboard's own files get more room: a page whose module failed to load is dead, and a
+        # browser fetches them 6 at a time; the API, where a request costs the station work, gets less.
+        api = scope.get("path", "").startswith("/api/")
+        cap = self.settings.requests_per_client * (1 if api else 4)
         if self._in_flight[client] >= cap:
             await _answer(
                 send,

@@ -68,10 +68,17 @@ async function request(method, path, body, token = method === "GET" ? null : cur
     init.body = JSON.stringify(body);
   }
   let response;
-  try {
-    response = await fetch(API + path, init);
-  } catch (err) {
-    throw new ApiError(0, `station unreachable (${err.message})`);
+  for (let attempt = 0; ; attempt++) {
+    try {
+      response = await fetch(API + path, init);
+    } catch (err) {
+      throw new ApiError(0, `station unreachable (${err.message})`);
+    }
+    // A watching computer with too many requests at once is told to retry shortly (429, Retry-After:
+    // 1); a GET changes nothing, so it is asked again a few times before the error is shown.
+    const wait = Number(response.headers.get("Retry-After"));
+    if (response.status !== 429 || method !== "GET" || attempt >= 3 || !(wait > 0 && wait <= 2)) break;
+    await new Promise((resolve) => setTimeout(resolve, wait * 1000));
   }
   const text = await response.text();
   let parsed = null;
