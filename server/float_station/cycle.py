@@ -264,7 +264,7 @@ def _expected(spec: CommandSpec) -> str:
     if spec.name in DOWNLOAD_COMMANDS:
         return "a data packet or STOP_DATA"
     if spec.name == "SEND_PACKAGE":
-        return "a live packet"
+        return "live packet"
     return spec.ack
 
 

@@ -54,12 +54,15 @@ class StationGuard:
                 f"this station is not {host[:100]!r}: use http://127.0.0.1:{self.settings.http_port}/ "
                 f"or an allowed name; start the station with --allow-host NAME to add one"
             )
-            await (_refuse_ws(send) if kind == "websocket" else _answer(send, 403, why))
+            await (_refuse_ws(send, scope, why) if kind == "websocket" else _answer(send, 403, why))
             return
         if kind == "websocket":
             origin = headers.get("origin")
             if origin is not None and not access.origin_allowed(self.settings, origin, host, arrived_on):
-                await _refuse_ws(send)  # a page on another origin may not watch through the user's browser
+                # A page on another origin may not watch through the user's browser.
+                await _refuse_ws(
+                    send, scope, f"WebSocket refused: origin {origin[:100]} is not this station's"
+                )
                 return
             await self.app(scope, receive, send)
             return
@@ -170,6 +173,14 @@ async def _answer(
     await send({"type": "http.response.body", "body": body})
 
 
-async def _refuse_ws(send: Send) -> None:
+async def _refuse_ws(send: Send, scope: Scope | None = None, detail: str = "") -> None:
+    if scope is not None and "websocket.http.response" in scope.get("extensions", {}):
+        # An HTTP 403 the station writes itself, so it carries the security headers and the reason.
+        body = json.dumps({"detail": detail}).encode()
+        headers = [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())]
+        headers += [*SECURITY_HEADERS, (b"content-security-policy", CSP.encode())]
+        await send({"type": "websocket.http.response.start", "status": 403, "headers": headers})
+        await send({"type": "websocket.http.response.body", "body": body})
+        return
     # Closing before accepting: the server answers the handshake with HTTP 403.
     await send({"type": "websocket.close", "code": 1008})

@@ -868,3 +868,13 @@ def test_a_line_the_parser_chokes_on_is_journaled_and_the_batch_goes_on(
     journal = station.http.get("/journal", params={"limit": 5000}).json()
     row = next(j for j in journal if j["text"] == "# poison")
     assert "could not parse" in row["note"]
+
+
+def test_a_refused_websocket_handshake_carries_the_security_headers(station: RunningStation) -> None:
+    with pytest.raises(InvalidStatus) as refused:
+        connect(station.ws_url, additional_headers={"Origin": "http://evil.example"}, open_timeout=5)
+    response = refused.value.response
+    assert response.status_code == 403
+    assert response.headers["X-Frame-Options"] == "DENY"
+    assert response.headers["X-Content-Type-Options"] == "nosniff"
+    assert b"not this station's" in response.body
