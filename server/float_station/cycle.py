@@ -1,7 +1,9 @@
 """The command cycle as the spec's sequence diagrams describe it from the Control Station's side.
 
 One command at a time: sent -> awaiting its acceptance ACK -> executing -> done on FLOAT_IDLE /
-FLOAT_IDLE_W_DATA. No ACK in time, a wrong ACK or an ``ERR`` line -> failed, not committed. Only STOP
+FLOAT_IDLE_W_DATA. No ACK in time, a wrong ACK or an ``ERR`` line about this command -> failed, not
+committed. An ``ERR`` about another line (``ERR busy: bridge queue full, STATUS dropped``) or about no
+command at all is journaled and shown, and the command goes on waiting for its ACK. Only STOP
 may be sent while another command executes (the float polls it even mid-mission); it takes over the
 cycle once STOP_RECVD arrives.
 """
@@ -26,6 +28,7 @@ from .protocol import (
     Line,
     LogLine,
     PacketLine,
+    RejectedLine,
     StatusLine,
     StopDataLine,
 )
@@ -59,6 +62,9 @@ class InFlight:
     # timeout, wrong_ack, busy, link; from ERR lines: refused (ERR float:), not_delivered (ERR link:),
     # bridge_busy (ERR busy:), error (any other ERR)
     failure: str | None = None
+    # The reply was a packet the station rejected (a NaN, a value out of range): why. The float did
+    # answer, so the command is committed all the same.
+    rejected: str | None = None
     # Resolved when the command is accepted or fails before acceptance.
     settled: asyncio.Future[InFlight] = field(
         default_factory=lambda: asyncio.get_running_loop().create_future()
@@ -79,6 +85,7 @@ class InFlight:
             "ended_at": self.ended_at,
             "reason": self.reason,
             "failure": self.failure,
+            "rejected": self.rejected,
         }
 
 
@@ -176,7 +183,7 @@ class CommandCycle:
                 self._accept(cur, ev.text, ev.ts)
             else:
                 self._fail(cur, f"wrong ACK: expected {spec.ack}, got {ev.text}; not committed", "wrong_ack")
-        elif isinstance(ev, ErrorLine):
+        elif isinstance(ev, ErrorLine) and ev.command == spec.name:
             self._fail(cur, f"ESPB answered {ev.text!r}: not committed", _error_kind(ev.text))
         elif isinstance(ev, LogLine) and (m := _FLOAT_BUSY.match(ev.text)) and m["name"] == spec.name:
             # ESPA ignores commands while it boots or executes (and says so): fail now, not at timeout.
@@ -187,14 +194,24 @@ class CommandCycle:
             self._accept(cur, "STOP_DATA" if isinstance(ev, StopDataLine) else "first data packet", ev.ts)
         elif spec.name == "SEND_PACKAGE" and isinstance(ev, PacketLine):
             self._accept(cur, "live packet", ev.ts)
+        elif isinstance(ev, RejectedLine) and ev.packet is not None:
+            # The float answered with a packet carrying a value no float can send: that is the reply.
+            if spec.name in DOWNLOAD_COMMANDS:
+                self._accept(cur, "first data packet", ev.ts, rejected=ev.reason)
+            elif spec.name == "SEND_PACKAGE":
+                self._accept(cur, "live packet", ev.ts, rejected=ev.reason)
 
     # ---- transitions ------------------------------------------------------------------------------
 
-    def _accept(self, cur: InFlight, ack: str, ts: float) -> None:
+    def _accept(self, cur: InFlight, ack: str, ts: float, rejected: str | None = None) -> None:
         cur.phase = Phase.EXECUTING
         cur.ack = ack
         cur.accepted_at = ts
-        self._emit({"type": "ack", "command": cur.spec.name, "ack": ack})
+        cur.rejected = rejected
+        ev: dict[str, Any] = {"type": "ack", "command": cur.spec.name, "ack": ack}
+        if rejected is not None:
+            ev["rejected"] = rejected
+        self._emit(ev)
         interrupted, self._interrupted = self._interrupted, None
         if interrupted is not None:
             interrupted.phase = Phase.DONE
@@ -248,7 +265,7 @@ def _expected(spec: CommandSpec) -> str:
     if spec.name in DOWNLOAD_COMMANDS:
         return "a data packet or STOP_DATA"
     if spec.name == "SEND_PACKAGE":
-        return "a live packet"
+        return "live packet"
     return spec.ack
 
 

@@ -27,6 +27,10 @@ from .protocol import STATUS_REQUEST, StatusLine, parse_line
 log = logging.getLogger(__name__)
 
 BAUD = 115200
+# A command line is ~100 bytes (9 ms at 115200 baud). A write still blocked after this (a stuck ESPB
+# not draining its USB buffer) fails as LinkDown instead of holding the write and post locks, so the
+# reader keeps journaling ESPB's lines (a STOP_RECVD) and STOP is not queued behind it forever.
+WRITE_TIMEOUT_S = 1.0
 MAX_LINE_BYTES = 4096  # longer than any ESPB line; flushed as a line so nothing is silently dropped
 
 # (direction, text, ts) batches, posted to the event loop.
@@ -118,6 +122,7 @@ class SerialLink:
         self._serial: serial.SerialBase | None = None
         self._port: str | None = None
         self._write_lock = threading.Lock()
+        self._post_lock = threading.Lock()  # orders a written line before the lines read after it
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
         self.bytes_rx = 0
@@ -153,17 +158,19 @@ class SerialLink:
     # ---- reader thread ----------------------------------------------------------------------------
 
     def _write_blocking(self, text: str) -> float:
-        with self._write_lock:
+        # The reader posts nothing while a line is being written (_post_lock), so ESPB's reply to it,
+        # however fast, is journaled after the line itself.
+        with self._write_lock, self._post_lock:
             s = self._serial
             if s is None:
                 raise LinkDown("serial link to ESPB is down")
+            ts = time.time()
             try:
                 s.write(text.encode() + b"\n")
                 s.flush()
             except (serial.SerialException, OSError) as exc:
                 raise LinkDown(f"serial write failed: {exc}") from exc
-            ts = time.time()
-        self._post([("tx", text, ts)])
+            self._post([("tx", text, ts)])
         return ts
 
     def _post(self, batch: list[tuple[str, str, float]]) -> None:
@@ -177,7 +184,9 @@ class SerialLink:
     def _open(self, port: str) -> serial.SerialBase:
         # Non-blocking reads: the thread waits in select() and then takes whatever has arrived, so a
         # line is posted as soon as its newline is in (no read-size or timeout latency).
-        s = serial.serial_for_url(port, baudrate=BAUD, timeout=0, do_not_open=True)
+        s = serial.serial_for_url(
+            port, baudrate=BAUD, timeout=0, write_timeout=WRITE_TIMEOUT_S, do_not_open=True
+        )
         if isinstance(s, serial.Serial) and hasattr(s, "exclusive"):
             s.exclusive = True  # one owner of ESPB's port
         s.open()
@@ -306,7 +315,8 @@ class SerialLink:
                     batch.append(("rx", text, now))
             if batch:
                 self.lines_rx += len(batch)
-                self._post(batch)
+                with self._post_lock:
+                    self._post(batch)
 
 
 def _read_available(s: serial.SerialBase, wait_s: float) -> bytes:

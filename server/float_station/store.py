@@ -1,6 +1,9 @@
 """SQLite on disk (WAL): the journal of every serial line, and the missions downloaded with LISTENING.
 
-Used from the event loop thread only. Journal lines are buffered and committed in small batches (a
+Used from the event loop and from FastAPI's threadpool (the sync routes in api/missions.py) alike:
+one connection, so every method holds one lock (an SQLite transaction is per connection, and two
+threads interleaving BEGINs fail with "cannot start a transaction within a transaction"). Journal
+lines are buffered and committed in small batches (a
 few per second) so a burst of serial lines never waits on the disk; ``flush()`` runs on shutdown.
 The records of a download in progress are the exception: each is committed as it arrives (the "held"
 download), so a station killed mid-download resumes from them.
@@ -10,19 +13,37 @@ from __future__ import annotations
 
 import hashlib
 import json
+import math
 import sqlite3
+import threading
 import time
+from collections.abc import Callable
+from functools import wraps
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
+from .protocol import finite_or_none
 from .utc import record_utc_ms
+
+F = TypeVar("F")
+
+
+def _locked(method: Callable[..., F]) -> Callable[..., F]:
+    @wraps(method)
+    def run(self: Store, *args: Any, **kwargs: Any) -> F:
+        with self._lock:
+            return method(self, *args, **kwargs)
+
+    return run
+
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS journal (
   id INTEGER PRIMARY KEY,
   ts REAL NOT NULL,            -- unix seconds when the line was received or written
   direction TEXT NOT NULL CHECK (direction IN ('rx', 'tx')),
-  text TEXT NOT NULL
+  text TEXT NOT NULL,
+  note TEXT                    -- why the station rejected the line (a NaN, a value out of range), if it did
 );
 CREATE TABLE IF NOT EXISTS missions (
   id INTEGER PRIMARY KEY,
@@ -64,39 +85,61 @@ CREATE TABLE IF NOT EXISTS held_records (
 class Store:
     def __init__(self, path: Path) -> None:
         self.path = path
+        self._lock = threading.RLock()
         path.parent.mkdir(parents=True, exist_ok=True)
         self._db = sqlite3.connect(path, check_same_thread=False, isolation_level=None)
         self._db.row_factory = sqlite3.Row
         self._db.execute("PRAGMA journal_mode=WAL")
         self._db.execute("PRAGMA synchronous=NORMAL")
         self._db.executescript(SCHEMA)
-        self._pending: list[tuple[float, str, str]] = []
+        columns = {r["name"] for r in self._db.execute("PRAGMA table_info(journal)")}
+        if "note" not in columns:  # a database from before notes
+            self._db.execute("ALTER TABLE journal ADD COLUMN note TEXT")
+        self._pending: list[tuple[float, str, str, str | None]] = []
 
+    @_locked
     def close(self) -> None:
         self.flush()
         self._db.close()
 
     # ---- journal ----------------------------------------------------------------------------------
 
-    def journal(self, ts: float, direction: str, text: str) -> None:
-        self._pending.append((ts, direction, text))
+    @_locked
+    def journal(self, ts: float, direction: str, text: str, note: str | None = None) -> None:
+        self._pending.append((ts, direction, text, note))
 
+    @_locked
     def flush(self) -> None:
         if not self._pending:
             return
         rows, self._pending = self._pending, []
-        with self._tx():
-            self._db.executemany("INSERT INTO journal (ts, direction, text) VALUES (?, ?, ?)", rows)
+        try:
+            with self._tx():
+                self._db.executemany(
+                    "INSERT INTO journal (ts, direction, text, note) VALUES (?, ?, ?, ?)", rows
+                )
+        except BaseException:
+            self._pending[:0] = rows  # not written: kept, in order, for the next flush
+            raise
 
+    @_locked
     def journal_lines(self, after_id: int = 0, limit: int = 200) -> list[dict[str, Any]]:
         self.flush()
         cur = self._db.execute(
-            "SELECT id, ts, direction, text FROM journal WHERE id > ? ORDER BY id LIMIT ?", (after_id, limit)
+            "SELECT id, ts, direction, text, note FROM journal WHERE id > ? ORDER BY id LIMIT ?",
+            (after_id, limit),
         )
-        return [dict(r) for r in cur]
+        out = []
+        for r in cur:
+            row = dict(r)
+            if row["note"] is None:
+                del row["note"]
+            out.append(row)
+        return out
 
     # ---- missions ---------------------------------------------------------------------------------
 
+    @_locked
     def add_mission(
         self,
         *,
@@ -156,20 +199,31 @@ class Store:
 
     # ---- the download in progress -----------------------------------------------------------------
 
+    @_locked
     def hold_begin(self, started_at: float) -> None:
         """A new download starts: no record held yet (the caller stored any older held ones)."""
         with self._tx():
             self._release_held()
             self._db.execute("INSERT INTO held_download (id, started_at) VALUES (1, ?)", (started_at,))
 
+    @_locked
     def hold_record(self, received_at: float, raw: str) -> None:
         """One replayed record, committed at once with the journal lines before it: it survives the
         station being killed (WAL: a committed transaction outlives the process)."""
         rows, self._pending = self._pending, []
-        with self._tx():
-            self._db.executemany("INSERT INTO journal (ts, direction, text) VALUES (?, ?, ?)", rows)
-            self._db.execute("INSERT INTO held_records (received_at, raw) VALUES (?, ?)", (received_at, raw))
+        try:
+            with self._tx():
+                self._db.executemany(
+                    "INSERT INTO journal (ts, direction, text, note) VALUES (?, ?, ?, ?)", rows
+                )
+                self._db.execute(
+                    "INSERT INTO held_records (received_at, raw) VALUES (?, ?)", (received_at, raw)
+                )
+        except BaseException:
+            self._pending[:0] = rows
+            raise
 
+    @_locked
     def held(self) -> tuple[float, list[tuple[float, str]]] | None:
         """The download a killed or stopped station left unfinished: (started_at, records)."""
         row = self._db.execute("SELECT started_at FROM held_download WHERE id = 1").fetchone()
@@ -178,6 +232,7 @@ class Store:
         cur = self._db.execute("SELECT received_at, raw FROM held_records ORDER BY pos")
         return float(row["started_at"]), [(float(r["received_at"]), str(r["raw"])) for r in cur]
 
+    @_locked
     def release_held(self) -> None:
         with self._tx():
             self._release_held()
@@ -186,26 +241,31 @@ class Store:
         self._db.execute("DELETE FROM held_records")
         self._db.execute("DELETE FROM held_download")
 
+    @_locked
     def missions(self) -> list[dict[str, Any]]:
         cur = self._db.execute(f"SELECT *, {_HIL} FROM missions ORDER BY id")
         return [_mission_row(r) for r in cur]
 
+    @_locked
     def mission(self, mission_id: int) -> dict[str, Any] | None:
         row = self._db.execute(f"SELECT *, {_HIL} FROM missions WHERE id = ?", (mission_id,)).fetchone()
         return None if row is None else _mission_row(row)
 
+    @_locked
     def records(self, mission_id: int) -> list[dict[str, Any]]:
         cur = self._db.execute(
             "SELECT seq, received_at, raw FROM records WHERE mission_id = ? ORDER BY seq", (mission_id,)
         )
         out = []
         for r in cur:
-            packet = json.loads(r["raw"])
+            packet = _packet(r["raw"])
+            if packet is None:
+                continue  # not a JSON object at all: nothing of it can be shown (its raw line is journaled)
             out.append({"seq": r["seq"], "received_at": r["received_at"], "packet": packet, "raw": r["raw"]})
         row = self._db.execute(
             "SELECT predescent_live_json FROM missions WHERE id = ?", (mission_id,)
         ).fetchone()
-        live = json.loads(row[0]) if row is not None and row[0] else None
+        live = _packet(row[0]) if row is not None else None
         for rec, utc in zip(out, record_utc_ms([r["packet"] for r in out], live), strict=True):
             rec["utc_ms"] = utc  # the packet's own, or derived from the pre-descent packet's (utc.py)
         return out
@@ -228,11 +288,21 @@ class _Tx:
 
 
 def _company(raw: str) -> str | None:
-    try:
-        value = json.loads(raw).get("company_number")
-    except (ValueError, AttributeError):
-        return None
+    packet = _packet(raw)
+    value = packet.get("company_number") if packet else None
     return str(value) if value else None
+
+
+def _packet(raw: str | None) -> dict[str, Any] | None:
+    """A stored JSON line as a packet, with any value an older station let through (NaN, Infinity,
+    1e999, out of range) read as missing (None): one bad value never costs the mission."""
+    if not raw:
+        return None
+    try:
+        obj = json.loads(raw)
+    except (ValueError, RecursionError):
+        return None
+    return finite_or_none(obj) if isinstance(obj, dict) else None
 
 
 # A mission flown in HIL mode (the float's SIM_ON): its records carry "hil": 1, their depths are
@@ -248,7 +318,9 @@ def _mission_row(r: sqlite3.Row) -> dict[str, Any]:
     d["complete"] = bool(d["complete"])
     d["hil"] = bool(d["hil"])
     for key in ("predescent", "predescent_live"):
-        raw = d.pop(f"{key}_json")
-        d[key] = json.loads(raw) if raw else None
+        d[key] = _packet(d.pop(f"{key}_json"))
     d.pop("content_sha256")
+    for key, value in d.items():  # REAL columns: SQLite may hand back an infinity written earlier
+        if isinstance(value, float) and not math.isfinite(value):
+            d[key] = None
     return d
