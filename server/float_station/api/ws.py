@@ -14,6 +14,8 @@ import time
 
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 
+from ..access import is_operator
+from ..station import Station
 from .deps import StationWsDep
 
 router = APIRouter(tags=["websocket"])
@@ -24,10 +26,29 @@ WATCH_ONLY_NOTICE = (
 )
 
 
+def _over_cap(station: Station, client: str | None, operator: bool) -> str | None:
+    """Why one more WebSocket from ``client`` is refused, or None. Watchers share ``ws_total`` slots
+    and another computer gets a few of them (a watcher's tabs); the operator (this computer, a token
+    holder) has ``ws_total`` slots of its own, so watchers filling theirs never lock the dashboard out."""
+    s = station.settings
+    if station.hub.clients_of(operator=operator) >= s.ws_total:
+        return f"the station serves at most {s.ws_total} WebSockets; try again later"
+    if not operator and station.hub.clients_from(client) >= s.ws_per_client:
+        return f"at most {s.ws_per_client} WebSockets per computer; close other tabs"
+    return None
+
+
 @router.websocket("/ws")
 async def events(websocket: WebSocket, station: StationWsDep) -> None:
     await websocket.accept()
-    sub = station.hub.subscribe(station.snapshot())
+    client = websocket.client.host if websocket.client else None
+    headers = {k.lower(): v for k, v in websocket.headers.items()}
+    operator = is_operator(station.settings, client, headers)
+    full = _over_cap(station, client, operator)
+    if full is not None:
+        await websocket.close(code=1013, reason=full)  # 1013: try again later
+        return
+    sub = station.hub.subscribe(station.snapshot(), client, operator)
 
     async def pump() -> None:
         while True:
