@@ -29,6 +29,7 @@ RUN --mount=type=secret,id=ca,required=false \
 COPY CMakeLists.txt ./
 COPY firmware firmware
 COPY bench/control bench/control
+COPY bench/hil bench/hil
 RUN cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DFLOAT_FUZZ=OFF >/dev/null \
     && cmake --build build --target float-sim -j"$(nproc)" && strip build/float-sim
 
@@ -43,6 +44,7 @@ COPY --from=build /app/pyproject.toml ./
 COPY --from=build /app/server server
 COPY --from=build /app/build/float-sim build/float-sim
 COPY web/index.html web/
+COPY web/judge web/judge
 COPY web/src web/src
 COPY web/styles web/styles
 COPY --from=build /app/web/node_modules/chart.js/dist/chart.umd.js web/node_modules/chart.js/dist/
