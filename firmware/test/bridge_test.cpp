@@ -189,6 +189,33 @@ TEST_F(BridgeTest, CachedStateFollowsOnlyTheFloatsFrames) {
   EXPECT_EQ(lines.back().rfind("CONNECTED_W_DATA | ", 0), 0u) << "a rejection leaves the state";
 }
 
+// ESPA resends a frame whose delivery report it missed although the frame arrived: the station must
+// see that record once (its download would otherwise fail the in-order check), but a record sent
+// again later (a new replay) is printed again.
+TEST_F(BridgeTest, ADataFrameResentWithinTheRetryWindowIsPrintedOnce) {
+  run(2);
+  usb.takeLines();
+  const char* record = "{\"seq\":1,\"kind\":\"pre_descent\"}";
+  fromFloat(ReplyKind::Data, record, kFlagExecuting);
+  run(2);
+  fromFloat(ReplyKind::Data, record, kFlagExecuting);  // the resend
+  run(2);
+  fromFloat(ReplyKind::Data, "{\"seq\":2,\"kind\":\"judge\"}", kFlagExecuting);
+  run(2);
+  std::vector<std::string> lines = usb.takeLines();
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0], record);
+  EXPECT_EQ(lines[1], "{\"seq\":2,\"kind\":\"judge\"}");
+
+  fromFloat(ReplyKind::Data, "{\"seq\":2,\"kind\":\"judge\"}", kFlagExecuting);  // a new replay, later
+  run(1500);
+  fromFloat(ReplyKind::Data, "{\"seq\":2,\"kind\":\"judge\"}", kFlagExecuting);
+  run(2);
+  lines = usb.takeLines();
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0], "{\"seq\":2,\"kind\":\"judge\"}");
+}
+
 TEST_F(BridgeTest, DropsMalformedFramesFromTheFloat) {
   radio.inbox.push_back(std::vector<uint8_t>(250, 1));
   run(2);

@@ -82,6 +82,14 @@ struct BridgeApp::Impl {
 
   bool have_last_ack = false;
   uint16_t last_ack_seq = 0;
+  // The last data frame printed. ESPA resends a frame whose delivery report it missed although the
+  // frame arrived, so the same text again within its retry window is that resend, not new data
+  // (every record and live packet carries its own seq, so real data never repeats back to back).
+  static constexpr uint32_t kDataResendWindowMs = 1000;
+  bool have_last_data = false;
+  uint32_t last_data_ms = 0;
+  char last_data[kReplyTextLen] = {};
+  uint32_t now = 0;
   // The command whose ACK was printed and whose commit no heartbeat has confirmed yet.
   bool awaiting_commit = false;
   uint16_t awaiting_seq = 0;
@@ -258,6 +266,13 @@ struct BridgeApp::Impl {
         return;
       case ReplyKind::Data:
         status.state_number = 2;
+        if (have_last_data && now - last_data_ms < kDataResendWindowMs &&
+            std::strncmp(last_data, f.text, sizeof last_data) == 0) {
+          return;
+        }
+        have_last_data = true;
+        last_data_ms = now;
+        std::snprintf(last_data, sizeof last_data, "%s", f.text);
         printLine(f.text);
         return;
       case ReplyKind::Log:
@@ -315,6 +330,7 @@ void BridgeApp::begin(uint32_t now_ms) {
 }
 
 void BridgeApp::tick(uint32_t now_ms) {
+  impl_->now = now_ms;
   impl_->readRadio();
   impl_->readUsb();
   impl_->driveSend(now_ms);
