@@ -36,12 +36,20 @@ void CascadeController::applyParams() {
   e.neutral_walk = params_.neutral_walk;
   e.neutral_initial = params_.neutral_initial;
   e.neutral_initial_sigma = params_.neutral_initial_sigma;
+  e.drag_factor_sigma = params_.drag_factor_sigma;
+  e.drag_factor_walk = params_.drag_factor_walk;
   e.freeze_top_m = params_.freeze_top_m;
   e.float_length_m = params_.float_length_m;
   estimator_.setParams(e);
 
   SupervisorParams s;
   s.estimator = e;
+  // The supervisor keeps its own three-state model with the configured drag: on the ascent that
+  // model reads unmodelled drag as a lighter float, which is the side a stopping-distance guard
+  // should err on; the learned drag factor would make it trip early on high-drag, slow-stroke
+  // floats and start a limit cycle (bench-control).
+  s.estimator.drag_factor_sigma = 0.0f;
+  s.estimator.drag_factor_walk = 0.0f;
   s.enabled = params_.supervisor_enabled != 0.0f;
   s.ice_top_m = params_.ice_top_m;
   s.margin_m = params_.ice_margin_m;
@@ -104,6 +112,22 @@ void CascadeController::reset(const ControlInput& in) {
   }
 }
 
+float CascadeController::governed(float u_cmd, float u_fastest_heavy) const {
+  const float margin = params_.governor_margin_m;
+  if (!(margin > 0.0f) || !supervisor_.armed() || !supervisor_.params().enabled) return u_cmd;
+  if (supervisor_.headroomM(u_cmd) >= margin) return u_cmd;
+  // The guard's stop only gets shorter as u grows: bisect for the lightest position that keeps the
+  // margin, and go there as fast as the stepper allows.
+  float lo = u_cmd;
+  float hi = params_.u_max;
+  if (supervisor_.headroomM(hi) < margin) return std::fmin(hi, u_fastest_heavy);
+  for (int i = 0; i < 8; ++i) {
+    const float mid = 0.5f * (lo + hi);
+    (supervisor_.headroomM(mid) >= margin ? hi : lo) = mid;
+  }
+  return std::fmin(hi, u_fastest_heavy);
+}
+
 float CascadeController::update(const ControlInput& in) {
   const bool first = !has_time_;
   const float dt = dtSince(in.now_s);
@@ -149,18 +173,24 @@ float CascadeController::update(const ControlInput& in) {
     const float delta = v_max / lambda;
     const float e = in.target_bottom_m - z;  // positive: the float must go down
     const float th = std::tanh(e / delta);
-    v_ref_ = v_max * th;
+    // The near-target term takes its share of v_max, so the cruise speed far out stays v_max.
+    const float v_near = std::fmin(p.near_gain_per_s * f * p.near_band_m, 0.5f * v_max);
+    const float th_near = std::tanh(e / p.near_band_m);
+    v_ref_ = (v_max - v_near) * th + v_near * th_near;
     // d(v_ref)/dt along the trajectory (e' = -v): feed-forward of the braking profile.
-    const float dv_ref = -lambda * (1.0f - th * th) * v;
+    const float dv_ref =
+        -((v_max - v_near) / delta * (1.0f - th * th) + v_near / p.near_band_m * (1.0f - th_near * th_near)) *
+        v;
     const float a_ref = kw * (v_ref_ - v) + dv_ref;
-    u_target = estimator_.neutral() + (a_ref + p.drag_per_m * std::fabs(v) * v) / p.kb_mps2;
+    u_target = estimator_.neutral() + (a_ref + estimator_.drag() * std::fabs(v) * v) / p.kb_mps2;
     u_target = std::fmax(u_target, estimator_.neutral() - p.rise_offset_max);
     u_target = clampf(u_target, p.u_min, p.u_max);
   }
 
   // The stepper moves at most one stroke per stroke_s: a command beyond that only winds up.
   const float step = dt / p.stroke_s;
-  const float u_cmd = clampf(u_target, last_cmd_ - step, last_cmd_ + step);
+  float u_cmd = clampf(u_target, last_cmd_ - step, last_cmd_ + step);
+  if (!stale) u_cmd = governed(u_cmd, last_cmd_ + step);
   // The slew base is what was really sent, so a supervisor override hands back without a jump.
   last_cmd_ = supervisor_.update(in, clampf(u_cmd, p.u_min, p.u_max));
   return last_cmd_;

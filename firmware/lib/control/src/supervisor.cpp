@@ -39,6 +39,13 @@ float IceCeilingSupervisor::predictClosestTop(float top, float v, float u, float
   return closest;
 }
 
+float IceCeilingSupervisor::headroomM(float u) const {
+  if (!estimator_.initialised()) return 1e3f;
+  const float top = estimator_.depth() - params_.estimator.float_length_m;
+  const float closest = predictClosestTop(top, estimator_.velocity(), u, estimator_.neutral());
+  return closest - (params_.ice_top_m + params_.margin_m);
+}
+
 float IceCeilingSupervisor::update(const ControlInput& in, float u_cmd) {
   const float dt = has_time_ ? in.now_s - last_now_s_ : 0.0f;
   last_now_s_ = in.now_s;

@@ -48,6 +48,8 @@ class CascadeController : public DepthController {
  private:
   void applyParams();
   float dtSince(float now_s);
+  // u_cmd, or the lightest heavier position (at most u_fastest_heavy) the ice guard is content with.
+  float governed(float u_cmd, float u_fastest_heavy) const;
 
   CascadeParams params_;
   DepthEstimator estimator_;

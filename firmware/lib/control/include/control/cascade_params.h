@@ -19,6 +19,9 @@ struct CascadeParams {
   float neutral_walk = 0.006f;
   float neutral_initial = 0.5f;
   float neutral_initial_sigma = 0.3f;
+  // Learned factor on drag_per_m (C_d guess, unknown linear drag): first-guess uncertainty and drift.
+  float drag_factor_sigma = 0.5f;
+  float drag_factor_walk = 0.002f;
   float freeze_top_m = 0.30f;
   float latency_s = 0.10f;  // state forecast before the guidance uses it
   // Guidance and inner loop (physics.md §5.2–5.3). Tuned with bench/control over 200 floats: v_max
@@ -26,6 +29,10 @@ struct CascadeParams {
   float v_max_mps = 0.13f;
   float lambda_per_s = 0.25f;  // braking starts about v_max / lambda before the target
   float kw_per_s = 0.30f;
+  // Within about near_band_m of the target the guidance is steeper by near_gain_per_s (small
+  // errors need little syringe, so the stroke limit that bounds the gains far out does not apply).
+  float near_gain_per_s = 0.10f;
+  float near_band_m = 0.05f;
   // The gains above are for a float whose syringe changes its acceleration at kb_ref / stroke_ref
   // per second (the default float). A float with less authority or a slower stroke cannot brake as
   // hard or as soon: a manoeuvre of a given size takes a time ~ (that rate)^(-1/3), so cruise speed,
@@ -43,6 +50,11 @@ struct CascadeParams {
   // lags; the float then rises faster than it can brake and the ice supervisor takes over, in a
   // cycle. (Found after an ESPA reset mid-ascent; nominal flights never ask for more, bench-control.)
   float rise_offset_max = 0.30f;
+  // Governor: never command a syringe position from which the ice supervisor's worst-case stop
+  // would come closer than this to its trip level; the float rises slower instead. Without it a
+  // high-drag float on a slow stroke, lightened hard to cruise up, trips the supervisor's full sink
+  // again and again: a limit cycle under the shallow target (bench-control). 0 turns it off.
+  float governor_margin_m = 0.10f;
   // Fail-safe on invalid depth: slightly heavy, a slow sink (never u = 0 under ice).
   float failsafe_heavy = 0.05f;
   float depth_timeout_s = 0.5f;

@@ -1,7 +1,10 @@
-// Extended Kalman filter on x = [depth, vertical velocity, neutral point] of the float, fed with the
-// measured bottom depth and the believed syringe position. The neutral point b is the syringe fraction
-// at which the float neither rises nor sinks; learning it online is what lets one controller fly
-// floats of different trim, air content and temperature (physics.md §5.1). Fixed memory, float math.
+// Extended Kalman filter on x = [depth, vertical velocity, neutral point, drag factor] of the float,
+// fed with the measured bottom depth and the believed syringe position. The neutral point b is the
+// syringe fraction at which the float neither rises nor sinks; learning it online is what lets one
+// controller fly floats of different trim, air content and temperature (physics.md §5.1). The drag
+// factor chi scales the configured drag: a team's C_d guess and the linear drag it cannot know are
+// off by up to 2x, and without chi that error at cruise speed is learned as a wrong neutral point
+// that the float then overshoots the hold with. Fixed memory, float math.
 #pragma once
 
 namespace fs::control {
@@ -14,6 +17,10 @@ struct EstimatorParams {
   float neutral_walk = 0.006f;   // drift of the neutral point, stroke per sqrt(s)
   float neutral_initial = 0.5f;  // first guess of b before anything is learned
   float neutral_initial_sigma = 0.3f;
+  float drag_factor_sigma = 0.5f;   // first guess chi = 1 is this uncertain
+  float drag_factor_walk = 0.002f;  // drift of chi per sqrt(s)
+  float drag_factor_min = 0.3f;     // chi stays within [min, max] of the configured drag
+  float drag_factor_max = 3.0f;
   float freeze_top_m = 0.30f;    // no neutral learning while the top is shallower (emergence)
   float float_length_m = 0.60f;  // bottom minus top
 };
@@ -45,12 +52,16 @@ class DepthEstimator {
   float velocity() const { return x_[1]; }
   float neutral() const { return x_[2]; }
   float neutralSigma() const;
+  float dragFactor() const { return x_[3]; }
+  // The drag the estimator believes in, c * chi (per metre).
+  float drag() const { return params_.drag_per_m * x_[3]; }
   float depthSigma() const;
 
  private:
   EstimatorParams params_;
-  float x_[3] = {0.0f, 0.0f, 0.5f};
-  float p_[3][3] = {};
+  static constexpr int kN = 4;
+  float x_[kN] = {0.0f, 0.0f, 0.5f, 1.0f};
+  float p_[kN][kN] = {};
   bool initialised_ = false;
   bool seeded_ = false;
   float seed_b_ = 0.5f;

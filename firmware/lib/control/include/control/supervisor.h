@@ -55,6 +55,11 @@ class IceCeilingSupervisor {
   // worst-case model around the neutral point b. Bounded forward simulation, no allocation.
   float predictClosestTop(float top_m, float velocity_mps, float u, float neutral) const;
 
+  // How far the closest approach would stay below the trip level if the syringe were at u now (from
+  // the guard's own estimate of the float; negative: it would trip). A controller asks before it
+  // lightens the float so that it never needs the guard's full-sink answer.
+  float headroomM(float u) const;
+
   const DepthEstimator& estimator() const { return estimator_; }
 
  private:
