@@ -58,6 +58,7 @@ FloatCase drawFloat(uint32_t seed, uint32_t index) {
   t.port_top_m = uni(-0.01, 0.02);
   t.freeboard_m = config::TOP_FREEBOARD_AT_ZERO_M + uni(-0.003, 0.003);
   t.neutral_u = uni(0.40, 0.60);
+  t.firmware_rho = uni(995.0, 999.0);  // fresh water 20-30 C, whatever the true temperature
   FloatCase f = makeFloat(t);
   f.index = index;
   f.scenario.name = "bench_float_" + std::to_string(index);
@@ -134,20 +135,21 @@ FloatCase makeFloat(const FloatTruth& t) {
              {"sensor_noise_mbar", p.pressure.noise_mbar},
              {"zero_freeboard_m", t.freeboard_m},
              {"port_below_top_m", p.pressure.port_below_top_m},
-             {"firmware_density_kg_m3", config::WATER_DENSITY_FRESH}};
+             {"firmware_density_kg_m3", t.firmware_rho}};
 
   // What the team knows and enters: its measured geometry (a cylinder of D and L, neutrally trimmed,
   // nominal added mass and drag), the syringe size, its stepper's speed and acceleration.
+  const double rho_team = t.firmware_rho;
   const double v_nominal = kPi * d * d / 4.0 * l;
-  const double m_nominal = config::WATER_DENSITY_FRESH * v_nominal * (1.0 + kNominalCa);
-  const double kb = config::WATER_DENSITY_FRESH * config::GRAVITY * p.actuator.syringe_volume_m3 / m_nominal;
-  const double drag = 0.5 * config::WATER_DENSITY_FRESH * kNominalCd * kPi * d * d / 4.0 / m_nominal;
+  const double m_nominal = rho_team * v_nominal * (1.0 + kNominalCa);
+  const double kb = rho_team * config::GRAVITY * p.actuator.syringe_volume_m3 / m_nominal;
+  const double drag = 0.5 * rho_team * kNominalCd * kPi * d * d / 4.0 / m_nominal;
   f.config = {
       setLine("float_length_m", l), setLine("port_top_m", p.pressure.port_below_top_m),
       // A port above the waterline at the zero reads the atmosphere: 0.
       setLine("port_zero_m", std::max(0.0, p.pressure.port_below_top_m - config::TOP_FREEBOARD_AT_ZERO_M)),
       setLine("stroke_s", config::MOTOR_MAX_STEPS / t.speed_hz), setLine("accel_steps_s2", t.accel),
-      setLine("kb_mps2", kb), setLine("drag_per_m", drag)};
+      setLine("kb_mps2", kb), setLine("drag_per_m", drag), setLine("water_kg_m3", rho_team)};
   return f;
 }
 

@@ -38,6 +38,9 @@ struct FloatTruth {
   double speed_hz = 1496.0, accel = 6000.0, miss = 0.0;
   double rate_hz = 20.0, latency_s = 0.04, noise_mbar = 0.15, port_top_m = 0.02;
   double freeboard_m = 0.002, neutral_u = 0.5;
+  // The density the team enters for its pool (fresh water at a temperature it guesses), independent
+  // of the true water temperature.
+  double firmware_rho = 997.0;
 };
 FloatCase makeFloat(const FloatTruth& truth);
 

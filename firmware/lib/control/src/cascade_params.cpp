@@ -49,6 +49,8 @@ constexpr CascadeParamSpec kSpecs[] = {
     {"float_length_m", &CascadeParams::float_length_m, 0.30f, 1.20f},
     {"port_top_m", &CascadeParams::port_top_m, -0.10f, 0.30f},
     {"port_zero_m", &CascadeParams::port_zero_m, 0.0f, 0.50f},  // out of the water: 0
+    // Fresh water 0-40 C is 992-1000 kg/m^3; sea water up to about 1030.
+    {"water_kg_m3", &CascadeParams::water_kg_m3, 980.0f, 1050.0f},
     {"accel_steps_s2", &CascadeParams::accel_steps_s2, 500.0f, 50000.0f},
 };
 

@@ -22,7 +22,7 @@ Context::Context(const FloatHardware& h)
 
 void Context::applyFloatConfig() {
   const control::CascadeParams& p = cascade.params();
-  depth.setGeometry({p.port_top_m, p.float_length_m - p.port_top_m, p.port_zero_m});
+  depth.setGeometry({p.port_top_m, p.float_length_m - p.port_top_m, p.port_zero_m, p.water_kg_m3});
   motion.setMissionSpeed(
       static_cast<uint32_t>(static_cast<float>(config::MOTOR_MAX_STEPS) / p.stroke_s + 0.5f),
       static_cast<uint32_t>(p.accel_steps_s2 + 0.5f));

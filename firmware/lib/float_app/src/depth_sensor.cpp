@@ -40,9 +40,9 @@ const DepthReading& DepthSensor::update(uint32_t now_ms) {
   r.valid = ok;
   if (ok) {
     r.pressure_kpa = mbar / 10.0f;
-    r.sensor_m =
-        static_cast<float>((mbar - zero_mbar_) * 100.0 / (config::WATER_DENSITY_FRESH * config::GRAVITY)) +
-        geometry_.port_depth_at_zero_m;
+    r.sensor_m = static_cast<float>((mbar - zero_mbar_) * 100.0 /
+                                    (static_cast<double>(geometry_.water_kg_m3) * config::GRAVITY)) +
+                 geometry_.port_depth_at_zero_m;
     r.top_m = r.sensor_m - geometry_.port_below_top_m;
     r.bottom_m = r.sensor_m + geometry_.port_to_bottom_m;
   } else {

@@ -1,6 +1,7 @@
 // Bar02 pressure -> depths. The surface zero is the average pressure of the first second after
 // boot (the float is on deck or at the surface then; after a reset under water the boot restores
-// the stored one instead, boot_state.h); depth of the port = (P - P0) / (rho g).
+// the stored one instead, boot_state.h); depth of the port = (P - P0) / (rho g), with rho the water
+// density the team entered (CASCADE_SET water_kg_m3; fresh water 995-999 kg/m^3 at 20-30 C).
 // The zero is taken with the port already port_depth_at_zero_m below the waterline (the float floats
 // in the hole, config.h PORT_DEPTH_AT_ZERO_M), so that depth is added back. Top and bottom depths
 // follow from the float's geometry (config.h defaults, set at runtime with CASCADE_SET).
@@ -34,6 +35,7 @@ class DepthSensor {
     float port_below_top_m;
     float port_to_bottom_m;
     float port_depth_at_zero_m;
+    float water_kg_m3 = static_cast<float>(config::WATER_DENSITY_FRESH);
   };
   void setGeometry(const Geometry& g) { geometry_ = g; }
   const Geometry& geometry() const { return geometry_; }

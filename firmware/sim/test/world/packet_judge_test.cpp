@@ -109,6 +109,18 @@ TEST(PacketJudge, AFloatThatMisjudgesItsPortDepthFailsOnTruthWhileItsRecordsLook
   EXPECT_NEAR(r.packet_holds.front().bias_m, 0.45, 0.03);
 }
 
+TEST(PacketJudge, TheDensityTheTeamEnteredScalesItsDepth) {
+  // Sea-water density (the Bar02 library's default) entered for a fresh-water pool: every depth
+  // reads 3 % shallow, so the float holds its reported bottom at 2.5 m with the true bottom ~6 cm
+  // deeper (about 1.9 m of port depth x 32/997). Still in the band, and the bias is reported.
+  Scenario sc;
+  sc.run.setup = {"CASCADE_SET water_kg_m3 1029"};
+  const MissionResult r = runMission(sc, MissionOptions{});
+  ASSERT_FALSE(r.packet_holds.empty());
+  EXPECT_NEAR(r.packet_holds.front().bias_m, -0.061, 0.012);
+  EXPECT_TRUE(r.pass);
+}
+
 TEST(PacketJudge, TheDefaultFloatPassesWithNoDepthBiasAndTheIceStaysUntilItsLastHoldPacket) {
   const MissionResult r = runMission(Scenario{}, MissionOptions{});
   ASSERT_TRUE(r.pass);

@@ -74,6 +74,8 @@ struct CascadeParams {
   float float_length_m = static_cast<float>(config::FLOAT_LENGTH_M);
   float port_top_m = static_cast<float>(config::FLOAT_TOP_TO_SENSOR_M);
   float port_zero_m = static_cast<float>(config::PORT_DEPTH_AT_ZERO_M);
+  // Water density the depth is computed with (fresh water at the pool's temperature).
+  float water_kg_m3 = static_cast<float>(config::WATER_DENSITY_FRESH);
   // Mission acceleration of the stepper, steps/s^2 (the speed follows stroke_s).
   float accel_steps_s2 = static_cast<float>(config::MOTOR_ACCEL);
 };
