@@ -95,3 +95,38 @@ TEST(EstimatorConvergence, LearnsTheNeutralPointWithTheAuthorityThirtyPercentWro
 }
 
 }  // namespace
+
+namespace {
+
+// The team's drag figure assumes C_d 0.9: a float with twice the drag must not read the extra drag
+// at cruise speed as a wrong neutral point (it then overshoots the hold while it unlearns it). The
+// drag factor takes it, and the neutral point and the holds stay right.
+TEST(EstimatorConvergence, LearnsADragFactorForAFloatWithTwiceTheConfiguredDrag) {
+  fs::test::PlantParams p;
+  p.seed = 11;
+  p.cd = 1.8;
+  p.neutral_u = 0.52;
+  fs::test::ControlPlant plant(p, 0.5);
+  fs::control::CascadeController c;
+  const float length = static_cast<float>(fs::config::FLOAT_LENGTH_M);
+  plant.warmUpSensor();
+  float target = 2.5f + length;  // a 2 m dive, then up to 1.5 m: drag shows at speed
+  c.reset(fs::test::firmwareInput(plant, target));
+  double overshoot = 0.0;
+  while (plant.time() < 90.0) {
+    fs::test::controlTick(plant, c, target);
+    overshoot = std::fmax(overshoot, plant.bottomDepth() - target);
+  }
+  target = 1.5f + length;
+  while (plant.time() < 180.0) {
+    fs::test::controlTick(plant, c, target);
+    if (plant.time() > 100.0) overshoot = std::fmax(overshoot, target - plant.bottomDepth());
+  }
+  EXPECT_GT(c.estimator().dragFactor(), 1.4f);
+  EXPECT_LT(c.estimator().dragFactor(), 2.6f);
+  EXPECT_NEAR(c.estimator().neutral(), plant.neutralU(plant.topDepth()), 0.01);
+  EXPECT_NEAR(plant.bottomDepth(), target, 0.02);
+  EXPECT_LT(overshoot, 0.01);  // 1.8 cm with the drag factor held at 1
+}
+
+}  // namespace
