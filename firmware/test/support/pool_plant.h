@@ -1,6 +1,11 @@
-// A deliberately simple pool for FloatApp tests (the physics lives in firmware/sim): the float
-// moves at v = gain * (u - u_neutral) m/s with u the syringe's believed fraction, floats with its
-// top at the surface at most, and the rig's pressure sensor follows its depth.
+// A kinematic stand-in, not a heave model: the float moves at v = gain * (u - u_neutral) m/s with
+// u the syringe's fraction, floats with its top at the surface at most, and the rig's pressure
+// sensor follows its depth. Its users (float_mission, float_safety and link_end_to_end tests) check
+// FloatApp's command cycle, sequencing, logging, replay and fault handling on the fakes of
+// support/fakes.h; they need a depth that answers the syringe, nothing about how a float moves.
+// Nothing here is judged as physics: depth control, the supervisor and the mission on a real float
+// are tested on float-sim's model (fs::sim::Plant through support/control_plant.h, the corner and
+// estimator tests, firmware/sim/test and bench/control). Physics is fixed there, in one place.
 #pragma once
 
 #include "support/float_rig.h"
