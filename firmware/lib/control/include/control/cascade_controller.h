@@ -1,6 +1,7 @@
-// The cascade depth controller (physics.md §5): an EKF on [depth, velocity, neutral point], a
-// saturated velocity guidance v_ref = v_max tanh(e / delta) that starts braking about delta before the
-// target, a model-inverting inner loop slew-limited to the stepper's stroke rate, an independent
+// The cascade depth controller (physics.md §5): an EKF on [depth, velocity, neutral point, drag
+// factor], a saturated velocity guidance v_ref = v_max tanh(e / delta) that starts braking about delta
+// before the target (steeper within near_band_m of it), a model-inverting inner loop slew-limited to
+// the stepper's stroke rate and kept out of the ice guard's trip envelope (governor), an independent
 // ice-ceiling supervisor, and a slow-sink fail-safe when the depth goes invalid. Fixed memory: all
 // state lives in the object, nothing is allocated after construction.
 #pragma once
