@@ -111,5 +111,21 @@ TEST(CornerFloats, SmallestDragSlowestStroke) {
   flyCorner("low_drag_slow", t);
 }
 
+TEST(CornerFloats, HighDragLongHullSlowStroke) {
+  // A long hull with Cd 1.2 and the most linear drag on a 25 s stroke: to rise at cruise speed it
+  // must be far lighter than neutral and its stop takes longest. Without the governor (governor_m 0)
+  // the ice supervisor's full sink cut every ascent short and neither shallow hold was captured.
+  FloatTruth t;
+  t.diameter_m = 0.10;
+  t.length_m = 1.0;
+  t.volume_m3 = 0.88 * 3.14159 * 0.10 * 0.10 / 4.0 * 1.0;
+  t.cd = 1.2;
+  t.linear_drag = 0.3 * (0.10 / 0.125) * (0.10 / 0.125);
+  t.syringe_m3 = 47e-6;
+  t.speed_hz = 940.0;
+  t.neutral_u = 0.56;
+  flyCorner("high_drag_long_slow", t);
+}
+
 }  // namespace
 }  // namespace fs::bench
