@@ -274,7 +274,7 @@ struct __attribute__((packed)) ReplyFrame {
   uint16_t seq;     // Ack: the command's seq; Data: record sequence number; otherwise 0
   uint16_t battery_mv;
   uint8_t flags;
-  uint8_t reserved;
+  uint8_t send_id;           // ESPA's send number (low byte): a resend after a lost delivery report keeps it
   char text[kReplyTextLen];  // NUL-terminated
 };
 static_assert(sizeof(ReplyFrame) == 248, "ReplyFrame is 248 bytes on the air (ESP-NOW max 250)");

@@ -39,8 +39,10 @@ class BridgeTest : public ::testing::Test {
     run(ms);
     return usb.takeLines();
   }
-  void fromFloat(ReplyKind kind, const char* text, uint8_t flags = 0, uint16_t seq = 0, uint16_t mv = 12450) {
+  void fromFloat(ReplyKind kind, const char* text, uint8_t flags = 0, uint16_t seq = 0, uint16_t mv = 12450,
+                 uint8_t send_id = 0) {
     ReplyFrame f = protocol::makeReply(kind, seq, mv, flags, text);
+    f.send_id = send_id;
     const uint8_t* b = reinterpret_cast<const uint8_t*>(&f);
     radio.inbox.emplace_back(b, b + sizeof f);
   }
@@ -190,30 +192,26 @@ TEST_F(BridgeTest, CachedStateFollowsOnlyTheFloatsFrames) {
 }
 
 // ESPA resends a frame whose delivery report it missed although the frame arrived: the station must
-// see that record once (its download would otherwise fail the in-order check), but a record sent
-// again later (a new replay) is printed again.
-TEST_F(BridgeTest, ADataFrameResentWithinTheRetryWindowIsPrintedOnce) {
+// see that record once (its download would otherwise fail the in-order check). The same record sent
+// by a new replay (LISTENING_FROM after a replug) is a new send and is printed, however soon.
+TEST_F(BridgeTest, ADataFrameResentAfterALostDeliveryReportIsPrintedOnce) {
   run(2);
   usb.takeLines();
-  const char* record = "{\"seq\":1,\"kind\":\"pre_descent\"}";
-  fromFloat(ReplyKind::Data, record, kFlagExecuting);
+  const char* first = "{\"seq\":1,\"kind\":\"pre_descent\"}";
+  const char* second = "{\"seq\":2,\"kind\":\"judge\"}";
+  fromFloat(ReplyKind::Data, first, kFlagExecuting, 0, 12450, 7);
   run(2);
-  fromFloat(ReplyKind::Data, record, kFlagExecuting);  // the resend
+  fromFloat(ReplyKind::Data, first, kFlagExecuting, 0, 12450, 7);  // the resend
   run(2);
-  fromFloat(ReplyKind::Data, "{\"seq\":2,\"kind\":\"judge\"}", kFlagExecuting);
+  fromFloat(ReplyKind::Data, second, kFlagExecuting, 0, 12450, 8);
   run(2);
-  std::vector<std::string> lines = usb.takeLines();
-  ASSERT_EQ(lines.size(), 2u);
-  EXPECT_EQ(lines[0], record);
-  EXPECT_EQ(lines[1], "{\"seq\":2,\"kind\":\"judge\"}");
-
-  fromFloat(ReplyKind::Data, "{\"seq\":2,\"kind\":\"judge\"}", kFlagExecuting);  // a new replay, later
-  run(1500);
-  fromFloat(ReplyKind::Data, "{\"seq\":2,\"kind\":\"judge\"}", kFlagExecuting);
+  fromFloat(ReplyKind::Data, second, kFlagExecuting, 0, 12450, 9);  // a new replay from seq 2
   run(2);
-  lines = usb.takeLines();
-  ASSERT_EQ(lines.size(), 1u);
-  EXPECT_EQ(lines[0], "{\"seq\":2,\"kind\":\"judge\"}");
+  const std::vector<std::string> lines = usb.takeLines();
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], first);
+  EXPECT_EQ(lines[1], second);
+  EXPECT_EQ(lines[2], second);
 }
 
 TEST_F(BridgeTest, DropsMalformedFramesFromTheFloat) {

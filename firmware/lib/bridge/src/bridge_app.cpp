@@ -83,10 +83,12 @@ struct BridgeApp::Impl {
   bool have_last_ack = false;
   uint16_t last_ack_seq = 0;
   // The last data frame printed. ESPA resends a frame whose delivery report it missed although the
-  // frame arrived, so the same text again within its retry window is that resend, not new data
-  // (every record and live packet carries its own seq, so real data never repeats back to back).
-  static constexpr uint32_t kDataResendWindowMs = 1000;
+  // frame arrived, on its next tick: the same send id and text again within 50 ms is that resend,
+  // not new data. A record sent again by a new replay (LISTENING_FROM after a replug) has a new send
+  // id and comes a station round trip later (a 1 s window dropped one in test_serial_replug).
+  static constexpr uint32_t kDataResendWindowMs = 50;
   bool have_last_data = false;
+  uint8_t last_data_id = 0;
   uint32_t last_data_ms = 0;
   char last_data[kReplyTextLen] = {};
   uint32_t now = 0;
@@ -266,11 +268,12 @@ struct BridgeApp::Impl {
         return;
       case ReplyKind::Data:
         status.state_number = 2;
-        if (have_last_data && now - last_data_ms < kDataResendWindowMs &&
+        if (have_last_data && f.send_id == last_data_id && now - last_data_ms < kDataResendWindowMs &&
             std::strncmp(last_data, f.text, sizeof last_data) == 0) {
           return;
         }
         have_last_data = true;
+        last_data_id = f.send_id;
         last_data_ms = now;
         std::snprintf(last_data, sizeof last_data, "%s", f.text);
         printLine(f.text);

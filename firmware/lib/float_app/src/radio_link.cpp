@@ -6,7 +6,8 @@ uint32_t RadioLink::send(const ReplyFrame& frame, uint32_t retry_window_ms, bool
   if (count_ >= kCap) return 0;
   const uint32_t ticket = next_ticket_++;
   if (next_ticket_ == 0) next_ticket_ = 1;
-  const Entry e{frame, retry_window_ms, ticket};
+  Entry e{frame, retry_window_ms, ticket};
+  e.frame.send_id = static_cast<uint8_t>(ticket);  // the same on every resend of this entry
   if (urgent) {
     // Insert after the urgent entries already queued, ahead of the rest.
     for (int i = count_; i > urgent_; --i) queue_[(head_ + i) % kCap] = queue_[(head_ + i - 1) % kCap];
