@@ -596,6 +596,10 @@ class Station:
 
     async def _time_sync(self, unix_ms: int) -> dict[str, Any]:
         """TIME_SYNC, then wait until the float is idle again so the next command is not busy."""
+        if self.download is not None or (self._download_task is not None and not self._download_task.done()):
+            # Between two resume attempts a command of the station's own would end the download
+            # incomplete; GO syncs again anyway.
+            raise CommandBusy("a download is running: the clock is set at the next GO")
         body = await self._send_command("TIME_SYNC", {"unix_ms": unix_ms})
         cur = self.cycle.current
         if cur is not None and cur.spec.name == "TIME_SYNC":
