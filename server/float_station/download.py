@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import asyncio
 import json
+import random
 import time
 from dataclasses import dataclass, field
 from typing import Any
@@ -118,6 +119,17 @@ class Download:
             "eta_s": self.eta_s(now) if state == "running" else None,
             "elapsed_s": round(now - self.started_at, 3),
         }
+
+
+_retry_rng = random.Random()
+
+
+def retry_pause_s(rng: random.Random = _retry_rng) -> float:
+    """How long to wait before asking again after a replay request was not delivered: 0.5 to 1.5 s,
+    drawn anew each time. A fixed pause can lock onto periodic interference (a radio that drops for
+    0.5 s every 1.5 s met a 1 s pause plus a 12 ms round trip, 27 periods exactly, and every resume
+    attempt of a download landed in a drop); a varying one cannot."""
+    return rng.uniform(0.5, 1.5)
 
 
 def record_seq(raw: str) -> int | None:

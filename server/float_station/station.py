@@ -15,7 +15,7 @@ from typing import Any
 from . import mate
 from .clock_sync import ClockSync
 from .cycle import CommandCycle, InFlight, Phase
-from .download import Download, LogChanged
+from .download import Download, LogChanged, retry_pause_s
 from .errors import CommandBusy, LinkIsDown, NoData, NoReply, Rejected, StationError, UnknownCommand
 from .hub import Hub
 from .protocol import (
@@ -749,7 +749,7 @@ class Station:
                     if held is not None and held.done.done() and held.done.exception() is None:
                         return {**held.done.result(), "attempts": attempt}  # the part held, stored
                     raise
-                await asyncio.sleep(min(1.0, max(0.0, deadline - time.monotonic())))
+                await asyncio.sleep(min(retry_pause_s(), max(0.0, deadline - time.monotonic())))
                 continue
             dl, inflight = self._last_download, self.cycle.current
             assert dl is not None
