@@ -331,6 +331,23 @@ def rig(workdir: Path, speed: float = MISSION_SPEED, find_by: str = "by-id") -> 
         sim.close()
 
 
+def _journal_and_transcript(r: Rig, settle_s: float = 5.0) -> tuple[Counter[str], Counter[str], Counter[str]]:
+    """The journal read before float-sim's transcript, the transcript, and the journal once more after.
+
+    The station keeps polling STATUS while the row is read, so its replies go on arriving: a line the
+    port delivers between two reads is in one and not the other. Every journaled line must have been
+    delivered (the journal before against the transcript after it), and every delivered line must be
+    journaled (the transcript against a journal read after it, once the station has read its port)."""
+    before = Counter(r.journal_rx())
+    delivered = Counter(r.sim.transcript_lines())
+    deadline = time.monotonic() + settle_s
+    after = Counter(r.journal_rx())
+    while delivered - after and time.monotonic() < deadline:
+        time.sleep(0.1)
+        after = Counter(r.journal_rx())
+    return before, delivered, after
+
+
 def _observe(r: Rig, fault: str, cycles: int, mission: dict[str, Any] | None, notes: list[str]) -> dict:
     """The row, from the station's own reports against the float's side of the port."""
     status = r.status()["serial"]
@@ -338,8 +355,7 @@ def _observe(r: Rig, fault: str, cycles: int, mission: dict[str, Any] | None, no
     first_down = next((i for i, e in enumerate(serial) if e.get("connected") is False), len(serial))
     ws_down = sum(1 for e in serial if e.get("connected") is False)
     ws_up = sum(1 for e in serial[first_down:] if e.get("connected") is True)  # reconnections only
-    journal = Counter(r.journal_rx())
-    delivered = Counter(r.sim.transcript_lines())
+    journal, delivered, journal_after = _journal_and_transcript(r)
     flash = r.sim.flash_seqs()
     seqs = [rec["packet"].get("seq") for rec in (mission or {}).get("records", [])]
     # Commands: the station's attempts (its command events) against ESPA's commits.
@@ -380,7 +396,7 @@ def _observe(r: Rig, fault: str, cycles: int, mission: dict[str, Any] | None, no
         # replugs that came back under another /dev/pts name than the one they left
         "new_names": sum(1 for a, b in zip([r.sim.ready["pty"], *r.names], r.names, strict=False) if a != b),
         "journal_lines": sum(journal.values()),
-        "journal_missing": sum((delivered - journal).values()),
+        "journal_missing": sum((delivered - journal_after).values()),
         "journal_extra": sum((journal - delivered).values()),
         "flash_records": len(flash),
         "notes": notes,
