@@ -51,9 +51,18 @@ class PtyEspb:
     """ESPB on the slave side of a real pty: answers STATUS with its five-field line."""
 
     def __init__(
-        self, status: str | None = "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12100 | RSSI: -55"
+        self,
+        status: str | None = "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12100 | RSSI: -55",
+        avoid: tuple[str, ...] = (),
     ) -> None:
+        # A replugged ESPB appears under a new name, as a USB replug under a new ttyUSB would. The
+        # kernel hands out the lowest free pts number, and other programs free and take ptys meanwhile:
+        # a pty under an avoided name is held open (so it is not handed out again) and another taken.
+        self._spacers: list[tuple[int, int]] = []
         self.master, slave = os.openpty()
+        while os.ttyname(slave) in avoid:
+            self._spacers.append((self.master, slave))
+            self.master, slave = os.openpty()
         tty.setraw(slave)
         self.path = os.ttyname(slave)
         self._slave = slave
@@ -85,6 +94,9 @@ class PtyEspb:
         self._alive = False
         os.close(self.master)
         os.close(self._slave)
+        for fds in self._spacers:
+            for fd in fds:
+                os.close(fd)
 
 
 def test_replugged_espb_is_found_under_a_new_name_by_status_handshake(tmp_path: Path) -> None:
@@ -108,9 +120,12 @@ def test_replugged_espb_is_found_under_a_new_name_by_status_handshake(tmp_path: 
             stable.unlink()
             ws.wait_for(of_type("serial", connected=False))
             # Replugged: a silent device and ESPB appear under new names; only ESPB answers STATUS.
-            silent = PtyEspb(status=None)
+            silent = PtyEspb(status=None, avoid=(first.path,))
             (tmp_path / "ttyUSB0").symlink_to(silent.path)
-            second = PtyEspb(status="CONNECTED_W_DATA | AUTO_MODE_NO | CONN_OK | BATTERY: 12200 | RSSI: -50")
+            second = PtyEspb(
+                status="CONNECTED_W_DATA | AUTO_MODE_NO | CONN_OK | BATTERY: 12200 | RSSI: -50",
+                avoid=(first.path,),
+            )
             (tmp_path / "ttyUSB1").symlink_to(second.path)
             up = ws.wait_for(of_type("serial", connected=True), timeout=15)
             assert up["port"] == str(tmp_path / "ttyUSB1")
@@ -138,16 +153,12 @@ def test_stable_by_id_name_is_preferred_after_replug(tmp_path: Path) -> None:
         first.unplug()
         stable.unlink()
         st.wait_status(lambda b: not b["serial"]["connected"])
-        # The kernel hands out the lowest free pts number: hold the freed one so the replugged
-        # ESPB really appears under a new /dev/pts/N, as a USB replug under a new ttyUSB would.
-        spacer = os.openpty()
-        second = PtyEspb()
+        second = PtyEspb(avoid=(first.path,))
         stable.symlink_to(second.path)  # same by-id name, new /dev/pts/N
         assert second.path != first.path
         body = st.wait_status(lambda b: b["serial"]["connected"], timeout=15)
         assert body["serial"]["port"] == str(stable)
-        for fd in spacer:
-            os.close(fd)
+        second.unplug()
 
 
 def test_a_write_to_an_espb_that_stopped_reading_times_out() -> None:
