@@ -5,6 +5,8 @@
 
 #include <cstdint>
 
+#include "contract_gen.h"  // MATE rules (contract/float_contract.json)
+
 namespace fs::config {
 
 // ---- ESPA pins (seed pin table) ------------------------------------------------------------------
@@ -104,22 +106,23 @@ inline constexpr double DESCENT_TIMEOUT_S = 45.0;
 inline constexpr double ASCENT_TIMEOUT_S = 45.0;
 inline constexpr uint32_t JUDGE_PACKET_PERIOD_MS = 2000;
 #else
-inline constexpr int PROFILE_COUNT = 2;
-inline constexpr double DEEP_TARGET_BOTTOM_M = 2.50;
-inline constexpr double SHALLOW_TARGET_TOP_M = 0.40;
-inline constexpr double DEPTH_TOLERANCE_M = 0.33;
-inline constexpr double HOLD_S = 30.0;
+// The rule book's numbers come from the contract; the timeouts are ours.
+inline constexpr int PROFILE_COUNT = mate::kProfiles;
+inline constexpr double DEEP_TARGET_BOTTOM_M = mate::kDeepTargetBottomM;
+inline constexpr double SHALLOW_TARGET_TOP_M = mate::kShallowTargetTopM;
+inline constexpr double DEPTH_TOLERANCE_M = mate::kToleranceM;
+inline constexpr double HOLD_S = mate::kHoldS;
 inline constexpr double DESCENT_TIMEOUT_S = 180.0;
 inline constexpr double ASCENT_TIMEOUT_S = 120.0;
-inline constexpr uint32_t JUDGE_PACKET_PERIOD_MS = 5000;
+inline constexpr uint32_t JUDGE_PACKET_PERIOD_MS = mate::kPacketPeriodMs;
 #endif
 // The shallow band (top reference) must lie wholly above the deep band (bottom reference); PROFILE_SET
 // enforces the same rule at runtime.
 static_assert(SHALLOW_TARGET_TOP_M + FLOAT_LENGTH_M + DEPTH_TOLERANCE_M <
                   DEEP_TARGET_BOTTOM_M - DEPTH_TOLERANCE_M,
               "mission profile: the shallow band overlaps the deep band for this float length");
-inline constexpr int MIN_JUDGE_PACKETS = 20;
-inline constexpr const char* COMPANY_NUMBER = "EX01";
+inline constexpr int MIN_JUDGE_PACKETS = mate::kMinPackets;
+inline constexpr const char* COMPANY_NUMBER = mate::kCompanyNumber;
 
 // ---- PID defaults (seed v10) -------------------------------------------------------------------------
 inline constexpr float PID_KP = 0.17f;

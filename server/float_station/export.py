@@ -9,19 +9,12 @@ import math
 import re
 from typing import Any
 
-from .protocol import packet_problem
+from . import contract_gen
+from .protocol import current_phase, packet_problem
 
-# The flash CSV's columns (spec: company number, profile id, time, pressure, judge/reference depth,
-# phase, raw sensor depth). Keys a record carries beyond these follow, in first-seen order.
-SPEC_COLUMNS = (
-    "company_number",
-    "profile_id",
-    "time_s",
-    "pressure_kpa",
-    "depth_m",
-    "phase",
-    "sensor_depth_m",
-)
+# The spec's CSV columns (company number, profile id, time, pressure, judge/reference depth, phase, raw
+# sensor depth), from the contract. Keys a record carries beyond these follow, in first-seen order.
+SPEC_COLUMNS = contract_gen.SPEC_COLUMNS
 
 
 def _exact(raw: str) -> dict[str, Any]:
@@ -33,10 +26,12 @@ def _exact(raw: str) -> dict[str, Any]:
         return {}
     if not isinstance(obj, dict):
         return {}
-    return {
-        k: None if isinstance(v, _Number) and packet_problem(float(v), str(k)) is not None else v
-        for k, v in obj.items()
-    }
+    return current_phase(
+        {
+            k: None if isinstance(v, _Number) and packet_problem(float(v), str(k)) is not None else v
+            for k, v in obj.items()
+        }
+    )
 
 
 class _Number(str):

@@ -1,6 +1,6 @@
 """The MATE verdict (Task 4.1) on a downloaded mission, per profile and per requirement, with evidence.
 
-Requirements checked:
+Requirements checked (the numbers are the contract's ``mate`` rules, contract/float_contract.json):
 - min_packets: at least 20 judge packets in the download;
 - both_profiles: profile 1 and profile 2 each have packets;
 - per profile, deep_hold: 7 sequential packets (0, 5, ..., 30 s) with the bottom of the float within
@@ -20,20 +20,24 @@ import math
 from dataclasses import asdict, dataclass
 from typing import Any
 
+from .contract_gen import MATE
+
 # Phases that are not part of a vertical profile (events, live snapshots, surfacing for recovery).
 _NON_PROFILE_WORDS = ("deployed", "live", "surface", "recover", "rest", ":")
 
 
 @dataclass(frozen=True)
 class Rules:
-    min_packets: int = 20
-    profiles: tuple[int, ...] = (1, 2)
-    deep_target_bottom_m: float = 2.5
-    shallow_target_top_m: float = 0.40
-    tolerance_m: float = 0.33
-    hold_packets: int = 7  # 0, 5, ..., 30 s
-    packet_period_s: float = 5.0
-    period_slack_s: float = 0.6
+    """The MATE rules (the contract's ``mate`` section) and how the station reads packets."""
+
+    min_packets: int = MATE["min_packets"]
+    profiles: tuple[int, ...] = tuple(range(1, MATE["profiles"] + 1))
+    deep_target_bottom_m: float = MATE["deep_target_bottom_m"]
+    shallow_target_top_m: float = MATE["shallow_target_top_m"]
+    tolerance_m: float = MATE["tolerance_m"]
+    hold_packets: int = MATE["hold_packets"]  # 0, 5, ..., 30 s
+    packet_period_s: float = float(MATE["packet_period_s"])
+    period_slack_s: float = MATE["period_slack_s"]
     # Converts between top and bottom reference when a packet carries only ``depth_m``.
     float_length_m: float = 0.60
     depth_m_reference: str = "top"  # what ``depth_m`` measures when no explicit *_top_m/_bottom_m
@@ -176,7 +180,8 @@ def _judge_profile(pid: int, samples: list[Sample], rules: Rules) -> dict[str, A
         detail = f"top of the float broke the surface (top < 0 m) in {len(breaches)} packet(s)"
     elif near_ice:
         detail = (
-            f"top of the float rose above {shal_lo:g} m (toward the ice, outside 0.40 m ± {tol:g} m)"
+            f"top of the float rose above {shal_lo:g} m (toward the ice, outside "
+            f"{rules.shallow_target_top_m:.2f} m ± {tol:g} m)"
             f" in {len(near_ice)} packet(s)"
         )
     else:

@@ -1,7 +1,8 @@
 """ESPB's USB line grammar: the command table and lines <-> typed events.
 
-The table mirrors ``kCommands`` in firmware/include/float_common.h (once per language);
-tests/integration/test_protocol_table.py compares the two through ``float-sim --print-protocol``.
+The table, reply strings and STATUS states come from the contract (contract/float_contract.json, as
+contract_gen.py); tests/integration/test_protocol_table.py checks that the firmware's
+(``float-sim --print-protocol``), this one and the dashboard's (web/src/contract.js) agree.
 """
 
 from __future__ import annotations
@@ -13,26 +14,27 @@ import struct
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
+from . import contract_gen as contract
+
 ParamKind = Literal["f32", "i32", "u16", "u64", "text"]
 # Text parameters: one token ESPB can carry. Anchored for the schema (Pydantic and OpenAPI search with
 # a pattern, they do not match it whole); Python still uses fullmatch (``$`` allows a final newline).
 TEXT_RE = re.compile(r"^[A-Za-z0-9_-]+$")
 
-FLOAT_IDLE = "FLOAT_IDLE"
-FLOAT_IDLE_W_DATA = "FLOAT_IDLE_W_DATA"
-STOP_DATA = "STOP_DATA"
+_R = contract.REPLIES
+FLOAT_IDLE: str = _R["float_idle"]
+FLOAT_IDLE_W_DATA: str = _R["float_idle_w_data"]
+STOP_DATA: str = _R["stop_data"]
 # The first line of a replay (kDataTotal): DATA_TOTAL <records> <bytes>, what the replay will send.
-DATA_TOTAL = "DATA_TOTAL"
-_DATA_TOTAL_RE = re.compile(r"^DATA_TOTAL (\d{1,10}) (\d{1,10})$")
-ERR_PREFIX = "ERR "
-LOG_PREFIX = "# "
-STATUS_REQUEST = "STATUS"
-MAX_LINE = 95  # ESPB's USB line limit (characters, without the newline)
-# Pseudo-ACKs of the two commands whose reply is data (never seen on the wire).
-ACK_IS_DATA = "DATA_OR_STOP_DATA"
-# The replays: LISTENING (the whole log) and LISTENING_FROM (resume from a record seq).
-DOWNLOAD_COMMANDS = frozenset({"LISTENING", "LISTENING_FROM"})
-ACK_IS_LIVE_PACKET = "JSON_LIVE_PACKET"
+DATA_TOTAL: str = _R["data_total"]
+_DATA_TOTAL_RE = re.compile(rf"^{DATA_TOTAL} (\d{{1,10}}) (\d{{1,10}})$")
+ERR_PREFIX: str = _R["err_prefix"]
+LOG_PREFIX: str = _R["log_prefix"]
+STATUS_REQUEST: str = _R["status_request"]
+MAX_LINE: int = _R["max_line_len"]  # ESPB's USB line limit (characters, without the newline)
+# Pseudo-ACKs of the commands whose reply is data (never seen on the wire).
+ACK_IS_DATA: str = _R["ack_is_data"]
+ACK_IS_LIVE_PACKET: str = _R["ack_is_live_packet"]
 
 
 @dataclass(frozen=True)
@@ -43,6 +45,7 @@ class ParamSpec:
     max: float
     unit: str = ""
     choices: tuple[str, ...] = ()  # text only: the values the float accepts (empty: any valid token)
+    slot: int = 0  # index into the frame payload's array of its kind
 
 
 @dataclass(frozen=True)
@@ -54,223 +57,42 @@ class CommandSpec:
     effect: str = ""
     group: str = ""  # the dashboard panel's section: Mission, Tuning, Bench or Maintenance
     confirm: str = ""  # what a person must agree to before it is sent ("" = no confirmation)
+    # Behaviour (the contract's command_fields): how ESPA answers and runs it.
+    reply: str = "ack"  # ack | data | live_packet
+    runs: str = "instant"  # instant | job | stop
+    job: str = ""  # the job it runs as (runs == "job")
+    motion: bool = False  # moves the float
+    precondition: str = "none"
 
     @property
     def ack_is_data(self) -> bool:
-        return self.ack in (ACK_IS_DATA, ACK_IS_LIVE_PACKET)
+        return self.reply != "ack"
 
 
-_I32 = (-2147483648.0, 2147483647.0)
+def _command(c: dict[str, Any]) -> CommandSpec:
+    params = tuple(
+        ParamSpec(p["name"], p["type"], float(p["min"]), float(p["max"]), p["unit"], tuple(p["choices"]), p["slot"])
+        for p in c["params"]
+    )
+    return CommandSpec(
+        c["name"],
+        c["number"],
+        c["ack"],
+        params,
+        c["effect"],
+        group=c["group"],
+        confirm=c["confirm"],
+        reply=c["reply"],
+        runs=c["runs"],
+        job=c["job"],
+        motion=c["motion"],
+        precondition=c["precondition"],
+    )
 
-COMMANDS: tuple[CommandSpec, ...] = (
-    CommandSpec(
-        "GO",
-        1,
-        "GO_RECVD",
-        (),
-        "Run the two MATE vertical profiles (pre-descent packet first)",
-        group="Mission",
-        confirm="Start the mission now: the float dives and flies both profiles on its own",
-    ),
-    CommandSpec(
-        "LISTENING",
-        2,
-        ACK_IS_DATA,
-        (),
-        "Replay the flash log as JSON data packets, then STOP_DATA",
-        group="Mission",
-    ),
-    CommandSpec(
-        "BALANCE",
-        3,
-        "CMD3_RECVD",
-        (),
-        "Purge air: cycle the syringe until the float sinks (needs homing)",
-        group="Bench",
-        confirm="Cycle the syringe until the float sinks: it must be homed and in the water",
-    ),
-    CommandSpec(
-        "CLEAR_SD",
-        4,
-        "CMD4_RECVD",
-        (),
-        "Clear the flash CSV log and the legacy buffer",
-        group="Maintenance",
-        confirm="Erase the float's flash mission log: records not yet downloaded are lost",
-    ),
-    CommandSpec(
-        "SWITCH_AUTO_MODE", 5, "SWITCH_AM_RECVD", (), "Toggle Auto Mode", group="Mission", confirm=""
-    ),
-    CommandSpec(
-        "SEND_PACKAGE", 6, ACK_IS_LIVE_PACKET, (), "Send one live JSON snapshot", group="Mission", confirm=""
-    ),
-    CommandSpec(
-        "TRY_UPLOAD",
-        7,
-        "TRY_UPLOAD_RECVD",
-        (),
-        "Open the 5-minute OTA access point, then restore ESP-NOW",
-        group="Maintenance",
-        confirm="Open the OTA access point for 5 minutes: ESP-NOW is off meanwhile, so no command"
-        " (not even STOP) reaches the float",
-    ),
-    CommandSpec(
-        "PARAMS",
-        8,
-        "CHNG_PARMS_RECVD",
-        (
-            ParamSpec("kp", "f32", 0.0, 100.0, "1/m"),
-            ParamSpec("ki", "f32", 0.0, 100.0, "1/(m*s)"),
-            ParamSpec("kd", "f32", 0.0, 100.0, "s/m"),
-        ),
-        "Set the PID gains (travel fraction per metre)",
-        group="Tuning",
-    ),
-    CommandSpec(
-        "TEST_FREQ",
-        9,
-        "TEST_FREQ_RECVD",
-        (ParamSpec("freq", "u16", 0.0, 65535.0, "steps/s"),),
-        "Set the test-move speed, clamped to 10..1200 steps/s",
-        group="Bench",
-    ),
-    CommandSpec(
-        "TEST_STEPS",
-        10,
-        "TEST_STEPS_RECVD",
-        (ParamSpec("n", "i32", *_I32, "steps"),),
-        "Move the motor by n relative steps at the test speed",
-        group="Bench",
-    ),
-    CommandSpec(
-        "DEBUG", 11, "DEBUG_MODE_RECVD", (), "Toggle debug forwarding", group="Maintenance", confirm=""
-    ),
-    CommandSpec("HOME_MOTOR", 12, "HOME_RECVD", (), "Run TOF homing", group="Bench", confirm=""),
-    CommandSpec(
-        "STOP",
-        13,
-        "STOP_RECVD",
-        (),
-        "Emergency stop: motor stopped, outputs off, back to idle",
-        group="Mission",
-    ),
-    CommandSpec(
-        "PARAMS_EXT",
-        14,
-        "CHNG_PID_EXT_RECVD",
-        (ParamSpec("period_ms", "f32", 20.0, 500.0, "ms"), ParamSpec("alpha_d", "f32", 0.05, 1.0, "")),
-        "Set the PID tick period and derivative filter coefficient",
-        group="Tuning",
-    ),
-    CommandSpec(
-        "SYRINGE_SET",
-        15,
-        "SYRINGE_SET_RECVD",
-        (ParamSpec("u", "f32", 0.0, 1.0, ""), ParamSpec("dur_s", "f32", 0.5, 300.0, "s")),
-        "Bench: drive the syringe to u for dur_s seconds, logging depth (no PID)",
-        group="Bench",
-    ),
-    CommandSpec(
-        "PID_HOLD",
-        16,
-        "PID_HOLD_RECVD",
-        (ParamSpec("depth_m", "f32", 0.1, 5.0, "m"), ParamSpec("dur_s", "f32", 1.0, 600.0, "s")),
-        "Bench: hold depth_m (bottom reference) for dur_s seconds with the PID, logging at 5 Hz",
-        group="Bench",
-    ),
-    CommandSpec(
-        "PID_STEP",
-        17,
-        "PID_STEP_RECVD",
-        (ParamSpec("depth_m", "f32", 0.1, 5.0, "m"),),
-        "Bench: PID step response to depth_m for up to 60 s, logging at 10 Hz",
-        group="Bench",
-    ),
-    CommandSpec(
-        "SURFACE_OFFSET",
-        18,
-        "SURFACE_OFF_RECVD",
-        (ParamSpec("m", "f32", 0.0, 1.0, "m"),),
-        "Set how far below the waterline the top of the float rests when floating",
-        group="Tuning",
-    ),
-    # Extensions (append-only, float_common.h).
-    CommandSpec(
-        "PROFILE_SET",
-        19,
-        "PROFILE_SET_RECVD",
-        (
-            ParamSpec("count", "i32", 1.0, 10.0, ""),
-            ParamSpec("deep_bottom_m", "f32", 0.3, 5.0, "m"),
-            ParamSpec("shallow_top_m", "f32", 0.0, 3.0, "m"),
-            ParamSpec("tolerance_m", "f32", 0.005, 1.0, "m"),
-            ParamSpec("hold_s", "f32", 1.0, 600.0, "s"),
-            ParamSpec("descent_timeout_s", "f32", 5.0, 900.0, "s"),
-            ParamSpec("ascent_timeout_s", "f32", 5.0, 900.0, "s"),
-        ),
-        "Set the mission profile (persisted); the shallow band must lie above the deep band",
-        group="Mission",
-    ),
-    CommandSpec(
-        "PROFILE_GET",
-        20,
-        "PROFILE_GET_RECVD",
-        (),
-        "Send the mission profile, company number and surface offset as one JSON packet",
-        group="Mission",
-    ),
-    CommandSpec(
-        "TIME_SYNC",
-        21,
-        "TIME_SYNC_RECVD",
-        (ParamSpec("unix_ms", "u64", 1577836800000.0, 4102444800000.0, "ms"),),
-        "Set the float's UTC clock (packets then carry UTC)",
-        group="Mission",
-    ),
-    CommandSpec(
-        "COMPANY_SET",
-        22,
-        "COMPANY_SET_RECVD",
-        (ParamSpec("company", "text", 1.0, 15.0, ""),),
-        "Set the MATE company number carried in every packet (persisted)",
-        group="Mission",
-    ),
-    CommandSpec(
-        "CONTROLLER_SET",
-        23,
-        "CONTROLLER_SET_RECVD",
-        (ParamSpec("name", "text", 1.0, 15.0, "", ("cascade", "pid")),),
-        "Choose the depth controller for GO and the bench commands: cascade (default) or pid (the seed's)"
-        " (persisted)",
-        group="Tuning",
-    ),
-    CommandSpec(
-        "LISTENING_FROM",
-        24,
-        ACK_IS_DATA,
-        (ParamSpec("from_seq", "i32", 1.0, 2147483647.0, ""),),
-        "Resume a download: replay the flash log's records with seq >= from_seq, then STOP_DATA",
-        group="Mission",
-    ),
-    CommandSpec(
-        "CASCADE_SET",
-        25,
-        "CASCADE_SET_RECVD",
-        (ParamSpec("name", "text", 1.0, 15.0, ""), ParamSpec("value", "f32", -1.0e6, 1.0e6, "")),
-        "Set one cascade-controller parameter by name; the float checks it against that parameter's own "
-        "range (RAM until reboot; CASCADE_GET lists names and ranges)",
-        group="Tuning",
-    ),
-    CommandSpec(
-        "CASCADE_GET",
-        26,
-        "CASCADE_GET_RECVD",
-        (),
-        "Send every cascade-controller parameter with its value and valid range as JSON packets",
-        group="Tuning",
-    ),
-)
 
+COMMANDS: tuple[CommandSpec, ...] = tuple(_command(c) for c in contract.COMMANDS)
+# The replays: LISTENING (the whole log) and LISTENING_FROM (resume from a record seq).
+DOWNLOAD_COMMANDS = frozenset(c.name for c in COMMANDS if c.reply == "data")
 COMMANDS_BY_NAME: dict[str, CommandSpec] = {c.name: c for c in COMMANDS}
 ACKS: dict[str, CommandSpec] = {c.ack: c for c in COMMANDS if not c.ack_is_data}
 
@@ -374,17 +196,12 @@ def command_line(spec: CommandSpec, params: dict[str, Any] | None) -> str:
 
 # ---- lines -> typed events ------------------------------------------------------------------------
 
-BRIDGE_STATES = {
-    "UNKNOWN": -1,
-    "CONNECTED": 0,
-    "CONNECTED_W_DATA": 1,
-    "EXECUTING_CMD": 2,
-    "STATUS_ERROR": None,
-}
+BRIDGE_STATES: dict[str, int | None] = dict(contract.STATUS["states"])
 
+_S = contract.STATUS
 _STATUS_RE = re.compile(
-    r"^(?P<state>[A-Z_]+) \| (?P<am>AUTO_MODE_YES|AUTO_MODE_NO) \| (?P<conn>CONN_OK|CONN_LOST)"
-    r" \| BATTERY: (?P<batt>\d+) \| RSSI: (?P<rssi>-?\d+)(?P<hil> \| HIL)?$"
+    rf"^(?P<state>[A-Z_]+) \| (?P<am>{'|'.join(_S['auto_mode_states'])}) \| (?P<conn>{'|'.join(_S['conn_states'])})"
+    rf" \| BATTERY: (?P<batt>\d+) \| RSSI: (?P<rssi>-?\d+)(?P<hil>{re.escape(_S['hil_suffix'])})?$"
 )
 
 
@@ -549,7 +366,7 @@ def parse_line(text: str, ts: float) -> Line:
         status = BridgeStatus(
             state=state,
             state_number=BRIDGE_STATES.get(state),
-            auto_mode=m["am"] == "AUTO_MODE_YES",
+            auto_mode=m["am"] == _S["auto_mode_states"][0],
             link=m["conn"],
             battery_mv=battery,
             rssi_dbm=rssi,
@@ -655,6 +472,18 @@ def packet_problem(packet: Any, path: str = "") -> str | None:
     return None
 
 
+def current_phase(packet: dict[str, Any]) -> dict[str, Any]:
+    """The packet with a phase label older firmware wrote (``hold_2_5m``, ``hold_40cm``, also as the
+    head of an event such as ``hold_2_5m:held``) read as today's (``hold_deep``, ``hold_shallow``):
+    missions stored before the rename read like new ones, and nothing stored is rewritten."""
+    phase = packet.get("phase")
+    if not isinstance(phase, str):
+        return packet
+    head, sep, tail = phase.partition(":")
+    new = contract.LEGACY_PHASES.get(head)
+    return packet if new is None else {**packet, "phase": new + sep + tail}
+
+
 def finite_or_none(value: Any, path: str = "") -> Any:
     """The value with every number ``packet_problem`` would reject replaced by None (missing): what
     the store hands out for a bad value an older station wrote."""
@@ -682,12 +511,18 @@ def table_as_json() -> list[dict[str, Any]]:
                     "max": p.max,
                     "unit": p.unit,
                     "choices": list(p.choices),
+                    "slot": p.slot,
                 }
                 for p in c.params
             ],
             "effect": c.effect,
             "group": c.group,
             "confirm": c.confirm,
+            "reply": c.reply,
+            "runs": c.runs,
+            "job": c.job,
+            "motion": c.motion,
+            "precondition": c.precondition,
         }
         for c in COMMANDS
     ]

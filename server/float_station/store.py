@@ -22,7 +22,7 @@ from functools import wraps
 from pathlib import Path
 from typing import Any, TypeVar
 
-from .protocol import finite_or_none
+from .protocol import current_phase, finite_or_none
 from .utc import record_utc_ms
 
 F = TypeVar("F")
@@ -295,14 +295,15 @@ def _company(raw: str) -> str | None:
 
 def _packet(raw: str | None) -> dict[str, Any] | None:
     """A stored JSON line as a packet, with any value an older station let through (NaN, Infinity,
-    1e999, out of range) read as missing (None): one bad value never costs the mission."""
+    1e999, out of range) read as missing (None): one bad value never costs the mission. An older
+    firmware's phase label (hold_2_5m) reads as today's (hold_deep)."""
     if not raw:
         return None
     try:
         obj = json.loads(raw)
     except (ValueError, RecursionError):
         return None
-    return finite_or_none(obj) if isinstance(obj, dict) else None
+    return current_phase(finite_or_none(obj)) if isinstance(obj, dict) else None
 
 
 # A mission flown in HIL mode (the float's SIM_ON): its records carry "hil": 1, their depths are

@@ -2,6 +2,7 @@
 // of a packet, each hold's packets (the station's evidence, growing as the download arrives) and the
 // checklist. Pure; unit-tested in the browser. The verdict itself is the station's (mate.py).
 
+import { MATE } from "./contract.js";
 import { missionModel } from "./mission_model.js";
 
 const HOLD_LABELS = { deep_hold: "Deep hold", shallow_hold: "Shallow hold" };
@@ -36,7 +37,7 @@ export function mateLine(packet, utcMs = null) {
 
 /** Each profile's holds from the verdict: {profile, holds: [{id, label, pass, detail, need, lines}]}.
  * `records` are {packet, utc_ms} by download order (the verdict's evidence seq). */
-export function holdsOf(verdict, records, needed = 7) {
+export function holdsOf(verdict, records, needed = MATE.hold_packets) {
   const out = [];
   for (const p of verdict?.profiles ?? []) {
     const holds = [];

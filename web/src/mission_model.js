@@ -2,31 +2,26 @@
 // draws. This is the only module that knows the mission body's field names; the MATE verdict and its
 // evidence are computed by the station (server/float_station/mate.py), never here.
 
+import { MATE, SPEC_COLUMNS as CSV_SPEC_COLUMNS } from "./contract.js";
+
 /** MATE Task 4.1 targets, shown as bands before any mission exists (the station's verdict.rules win). */
 const MATE_RULES = {
-  deep_target_bottom_m: 2.5,
-  shallow_target_top_m: 0.4,
-  tolerance_m: 0.33,
+  deep_target_bottom_m: MATE.deep_target_bottom_m,
+  shallow_target_top_m: MATE.shallow_target_top_m,
+  tolerance_m: MATE.tolerance_m,
   float_length_m: null,
 };
 
-/** The spec's CSV columns, in order; other packet fields follow them in the packets table. */
-export const SPEC_COLUMNS = [
-  "company_number",
-  "profile_id",
-  "time_s",
-  "pressure_kpa",
-  "depth_m",
-  "phase",
-  "sensor_depth_m",
-  "syringe_u",
-];
+/** The packets table's leading columns: the spec's CSV columns in order, then the syringe; other
+ * packet fields follow them. */
+export const SPEC_COLUMNS = [...CSV_SPEC_COLUMNS, "syringe_u"];
 
+const tol = `±${MATE.tolerance_m}`;
 const REQUIREMENT_LABELS = {
-  min_packets: "at least 20 judge packets",
+  min_packets: `at least ${MATE.min_packets} judge packets`,
   both_profiles: "both profiles present",
-  deep_hold: "deep hold: 7 packets at 2.5 m ±0.33 (bottom)",
-  shallow_hold: "shallow hold: 7 packets at 0.40 m ±0.33 (top)",
+  deep_hold: `deep hold: ${MATE.hold_packets} packets at ${MATE.deep_target_bottom_m} m ${tol} (bottom)`,
+  shallow_hold: `shallow hold: ${MATE.hold_packets} packets at ${MATE.shallow_target_top_m.toFixed(2)} m ${tol} (top)`,
   no_surface_breach: "no surface breach / ice contact",
 };
 

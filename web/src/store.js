@@ -3,6 +3,7 @@
 
 import { BenchLogParser } from "./bench_log.js";
 import { mergeCascade } from "./command_model.js";
+import { REPLIES } from "./contract.js";
 
 const LOG_LIMIT = 400;
 const LIVE_LIMIT = 2000;
@@ -39,7 +40,7 @@ function initialState() {
 
 let logId = 0;
 
-const HEARTBEATS = new Set(["FLOAT_IDLE", "FLOAT_IDLE_W_DATA"]);
+const HEARTBEATS = new Set([REPLIES.float_idle, REPLIES.float_idle_w_data]);
 const STATUS_LINE = /^[A-Z_]+ \| AUTO_MODE_(YES|NO) \| CONN_/;
 
 function isChatter(event) {

@@ -13,21 +13,21 @@ bool reached(uint32_t now_ms, uint32_t at_ms) {
 const char* phaseLabel(Phase p) {
   switch (p) {
     case Phase::Idle:
-      return "idle";
+      return phase::kIdle;
     case Phase::Descent:
-      return "descending";
+      return phase::kDescent;
     case Phase::DeepHold:
-      return "hold_2_5m";
+      return phase::kDeepHold;
     case Phase::Ascent:
-      return "ascending";
+      return phase::kAscent;
     case Phase::ShallowHold:
-      return "hold_40cm";
+      return phase::kShallowHold;
     case Phase::SurfaceWait:
-      return "surface_wait";
+      return phase::kSurfaceWait;
     case Phase::Done:
-      return "done";
+      return phase::kDone;
     case Phase::Aborted:
-      return "aborted";
+      return phase::kAborted;
   }
   return "?";
 }
@@ -160,7 +160,7 @@ void Sequencer::finishPhase(uint32_t now_ms, HoldOutcome o, const Sample& s, Row
   } else if (o == HoldOutcome::NeverInBand) {
     std::snprintf(event_, sizeof event_, "%s:never_in_band", deep ? "descent_timeout" : "ascent_timeout");
   } else {
-    std::snprintf(event_, sizeof event_, "%s:held", deep ? "hold_2_5m" : "hold_40cm");
+    std::snprintf(event_, sizeof event_, "%s:held", deep ? phase::kDeepHold : phase::kShallowHold);
   }
   emit(sink, RowKind::Event, now_ms, event_, s, -1);
   if (deep) {

@@ -30,6 +30,28 @@ void writeNumber(std::ostream& out, double v) {
   out << buf;
 }
 
+template <typename T, size_t N>
+void writeStrings(std::ostream& out, const T (&items)[N]) {
+  out << '[';
+  for (size_t i = 0; i < N; ++i) {
+    if (i > 0) out << ',';
+    writeString(out, items[i]);
+  }
+  out << ']';
+}
+
+template <size_t N>
+void writeTexts(std::ostream& out, const NamedText (&items)[N]) {
+  out << '{';
+  for (size_t i = 0; i < N; ++i) {
+    if (i > 0) out << ',';
+    writeString(out, items[i].name);
+    out << ':';
+    writeString(out, items[i].value);
+  }
+  out << '}';
+}
+
 }  // namespace
 
 void writeProtocolJson(std::ostream& out) {
@@ -50,7 +72,7 @@ void writeProtocolJson(std::ostream& out) {
       writeString(out, p.name);
       out << ",\"kind\":";
       writeString(out, kindName(p.kind));
-      out << ",\"min\":";
+      out << ",\"slot\":" << static_cast<int>(p.slot) << ",\"min\":";
       writeNumber(out, p.min);
       out << ",\"max\":";
       writeNumber(out, p.max);
@@ -74,15 +96,75 @@ void writeProtocolJson(std::ostream& out) {
     writeString(out, c.group);
     out << ",\"confirm\":";
     writeString(out, c.confirm);
+    out << ",\"reply\":";
+    writeString(out, replyName(c.reply));
+    out << ",\"runs\":";
+    writeString(out, runName(c.runs));
+    out << ",\"job\":";
+    writeString(out, jobIdName(c.job));
+    out << ",\"motion\":" << (c.motion ? "true" : "false") << ",\"precondition\":";
+    writeString(out, preconditionName(c.precondition));
     out << '}';
   }
-  out << "],\"idle\":[\"" << kFloatIdle << "\",\"" << kFloatIdleWithData << "\"],\"stop_data\":\""
-      << kStopData << "\",\"data_total\":\"" << kDataTotal
-      << "\",\"status_states\":{\"UNKNOWN\":-1,\"CONNECTED\":0,\"CONNECTED_W_DATA\":1,\"EXECUTING_CMD\":2,"
-         "\"STATUS_ERROR\":null},\"auto_mode_states\":[\"AUTO_MODE_YES\",\"AUTO_MODE_NO\"],"
-         "\"conn_states\":[\"CONN_OK\",\"CONN_LOST\"],"
-         "\"status_format\":\"<STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>\","
-         "\"err_prefix\":\"ERR \",\"log_prefix\":\"# \",\"max_line_len\":95}";
+  out << "],\"idle\":[";
+  writeString(out, kFloatIdle);
+  out << ',';
+  writeString(out, kFloatIdleWithData);
+  out << "],\"stop_data\":";
+  writeString(out, kStopData);
+  out << ",\"data_total\":";
+  writeString(out, kDataTotal);
+  out << ",\"status_states\":{";
+  bool first_state = true;
+  for (const status::State& st : status::kStates) {
+    if (!first_state) out << ',';
+    first_state = false;
+    writeString(out, st.name);
+    out << ':';
+    if (st.has_number) {
+      out << st.number;
+    } else {
+      out << "null";
+    }
+  }
+  out << "},\"auto_mode_states\":[";
+  writeString(out, status::kAutoModeYes);
+  out << ',';
+  writeString(out, status::kAutoModeNo);
+  out << "],\"conn_states\":[";
+  writeString(out, status::kConnOk);
+  out << ',';
+  writeString(out, status::kConnLost);
+  out << "],\"status_format\":";
+  writeString(out, status::kFormat);
+  out << ",\"err_prefix\":";
+  writeString(out, kErrPrefix);
+  out << ",\"log_prefix\":";
+  writeString(out, kLogPrefix);
+  out << ",\"max_line_len\":" << kMaxLineLen << ",\"mate\":{";
+  bool first_rule = true;
+  for (const NamedNumber& n : mate::kNumbers) {
+    if (!first_rule) out << ',';
+    first_rule = false;
+    writeString(out, n.name);
+    out << ':';
+    writeNumber(out, n.value);
+  }
+  for (const NamedText& t : mate::kTexts) {
+    out << ',';
+    writeString(out, t.name);
+    out << ':';
+    writeString(out, t.value);
+  }
+  out << "},\"phases\":";
+  writeTexts(out, phase::kLabels);
+  out << ",\"legacy_phases\":";
+  writeTexts(out, phase::kLegacy);
+  out << ",\"spec_columns\":";
+  writeStrings(out, csv::kSpecColumns);
+  out << ",\"flash_columns\":";
+  writeStrings(out, csv::kFlashColumns);
+  out << '}';
 }
 
 std::string protocolJson() {

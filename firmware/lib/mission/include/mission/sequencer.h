@@ -21,13 +21,15 @@
 
 #include <cstdint>
 
+#include "contract_gen.h"
+
 namespace fs::mission {
 
 struct Plan {
-  int count = 2;
-  float deep_bottom_m = 2.5f;
-  float shallow_top_m = 0.40f;
-  float tolerance_m = 0.33f;
+  int count = mate::kProfiles;
+  float deep_bottom_m = static_cast<float>(mate::kDeepTargetBottomM);
+  float shallow_top_m = static_cast<float>(mate::kShallowTargetTopM);
+  float tolerance_m = static_cast<float>(mate::kToleranceM);
   // The hold counts only inside tolerance - margin: packets carry depths rounded to 1 cm and the
   // judges read them with their own rounding, so a packet on the band's edge (2.17 m) must not be
   // what a hold rests on.
@@ -36,18 +38,18 @@ struct Plan {
   // band edge still closing in: the 30 s window then shows a settled float (a few cm), and the 7
   // judge packets sit well inside the band. It continues while inside tolerance - margin.
   float capture_m = 0.06f;
-  float hold_s = 30.0f;
+  float hold_s = static_cast<float>(mate::kHoldS);
   float descent_timeout_s = 180.0f;
   float ascent_timeout_s = 120.0f;
   float surface_offset_m = 0.10f;
   float surface_wait_s = 30.0f;
-  uint32_t judge_period_ms = 5000;
+  uint32_t judge_period_ms = mate::kPacketPeriodMs;
   uint32_t sample_period_ms = 1000;
   float float_length_m = 0.60f;  // top <-> bottom
 };
 
 enum class Phase : uint8_t { Idle, Descent, DeepHold, Ascent, ShallowHold, SurfaceWait, Done, Aborted };
-const char* phaseLabel(Phase p);  // descending, hold_2_5m, ascending, hold_40cm, surface_wait, ...
+const char* phaseLabel(Phase p);  // the contract's labels: descending, hold_deep, ascending, hold_shallow, ...
 
 enum class HoldOutcome : uint8_t { Pending, Held, NeverInBand, HoldIncomplete, Aborted };
 const char* outcomeName(HoldOutcome o);

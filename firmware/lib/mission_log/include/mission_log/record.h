@@ -1,6 +1,7 @@
 // One mission-log record: a CSV row in FLASH_LOG_PATH and, on replay, one JSON data packet.
 //
-// CSV columns, in this order (the seed's seven first, extras after):
+// CSV columns (contract/float_contract.json csv.flash_columns), in this order (the seed's seven
+// first, extras after):
 //   company_number,profile_id,time_s,pressure_kpa,depth_m,phase,sensor_depth_m,
 //   seq,syringe_u,mission,kind,depth_top_m,depth_bottom_m,utc_ms,hil,crc
 // time_s      mission time since the pre-descent packet (one time base per file)
@@ -19,6 +20,8 @@
 
 #include <cstddef>
 #include <cstdint>
+
+#include "contract_gen.h"
 
 namespace fs::mission_log {
 
@@ -42,9 +45,7 @@ struct Record {
   bool hil = false;
 };
 
-inline constexpr const char* kCsvHeader =
-    "company_number,profile_id,time_s,pressure_kpa,depth_m,phase,sensor_depth_m,seq,syringe_u,mission,kind,"
-    "depth_top_m,depth_bottom_m,utc_ms,hil,crc\r\n";
+inline constexpr const char* kCsvHeader = csv::kFlashHeader;  // the contract's flash_columns
 inline constexpr size_t kMaxRowLen = 200;
 
 inline constexpr double kMaxTimeS = 1e7;  // time_s in [0, 1e7] (the ms clock wraps at 4.3e6 s)

@@ -42,9 +42,9 @@ struct PacketHold {
                        // "true_out_of_band_at_packet", "true_out_of_band_between_packets"
 };
 
-// The hold phase labels of the firmware's sequencer (lib/mission phaseLabel).
-inline constexpr const char* kDeepHoldPhase = "hold_2_5m";
-inline constexpr const char* kShallowHoldPhase = "hold_40cm";
+// The hold phase labels of the firmware's sequencer (the contract's, lib/mission phaseLabel).
+inline constexpr const char* kDeepHoldPhase = phase::kDeepHold;
+inline constexpr const char* kShallowHoldPhase = phase::kShallowHold;
 
 PacketHold judgeHoldPackets(const std::vector<ReportedRecord>& records, const std::vector<TruthSample>& trace,
                             int profile, bool deep, const JudgeRules& rules);
