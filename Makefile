@@ -16,7 +16,8 @@ CXX_SOURCES = $(shell git ls-files -co --exclude-standard 'firmware/*.h' 'firmwa
 PY_PATHS    = server tests tools bench
 
 .PHONY: run serve setup system-deps venv web-deps build test test-cpp test-py lint format \
-        bench bench-control bench-hil bench-station bench-watchers bench-sim faults fuzz chromium clean
+        bench bench-control bench-hil bench-station bench-watchers bench-sim faults fuzz chromium clean \
+        contract
 
 ## ---- setup ---------------------------------------------------------------------------------
 # Debian packages the host build needs; installed only when missing.
@@ -69,7 +70,13 @@ test-cpp: build
 test-py: venv web-deps build chromium
 	$(VENV)/bin/pytest -q
 
+# The contract's generated copies (C++, Python, JS) from contract/float_contract.json.
+contract:
+	python3 tools/contract/gen.py
+
 lint: venv
+	@# Every generated copy of the contract is what the JSON says (else: make contract).
+	python3 tools/contract/gen.py --check
 	$(VENV)/bin/ruff check $(PY_PATHS)
 	$(VENV)/bin/ruff format --check $(PY_PATHS)
 	$(VENV)/bin/clang-format --dry-run --Werror $(CXX_SOURCES)

@@ -333,7 +333,7 @@ def download_ratio_scripted(base: str, espb: ScriptedEspb, records: int) -> dict
     http = httpx.Client(base_url=base + "/api/v1", timeout=600)
     lines = [
         f'{{"company_number":"EX01","profile_id":1,"time_s":{5 * i}.00,"pressure_kpa":118.73,"depth_m":2.03,'
-        '"phase":"hold_2_5m","sensor_depth_m":2.05}'
+        '"phase":"hold_deep","sensor_depth_m":2.05}'
         for i in range(records)
     ] + ["STOP_DATA"]
     nbytes = sum(len(x) + 2 for x in lines)

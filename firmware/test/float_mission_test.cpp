@@ -85,8 +85,8 @@ TEST_F(FloatMissionTest, AFullMissionHoldsBothBandsTwiceAndReplaysOver20JudgePac
   for (const Reply& r : data) {
     if (r.text.find("\"kind\":\"judge\"") == std::string::npos) continue;
     ++judge;
-    deep_hold += r.text.find("\"phase\":\"hold_2_5m\"") != std::string::npos ? 1 : 0;
-    shallow_hold += r.text.find("\"phase\":\"hold_40cm\"") != std::string::npos ? 1 : 0;
+    deep_hold += r.text.find("\"phase\":\"hold_deep\"") != std::string::npos ? 1 : 0;
+    shallow_hold += r.text.find("\"phase\":\"hold_shallow\"") != std::string::npos ? 1 : 0;
   }
   EXPECT_GE(judge, config::MIN_JUDGE_PACKETS);
   EXPECT_EQ(deep_hold, 14);

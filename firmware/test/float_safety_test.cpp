@@ -138,7 +138,7 @@ TEST_F(FloatSafetyTest, AResetUnderWaterWithoutATofReadingBlocksMotion) {
 TEST_F(FloatSafetyTest, AStuckBar02SinksSlowlyAndControlResumesWhenItRecovers) {
   // Stuck on the way up: a controller that trusted the frozen (deep) reading would keep rising blind.
   goAndDiveTo(1.0);
-  ASSERT_TRUE(rig.runUntil([&] { return countContaining("hold_2_5m:held") > 0; }, 300000));
+  ASSERT_TRUE(rig.runUntil([&] { return countContaining("hold_deep:held") > 0; }, 300000));
   const double deep = pool.top_m;
   ASSERT_TRUE(rig.runUntil([&] { return pool.top_m < deep - 0.3; }, 60000))
       << "never rose toward the shallow hold";

@@ -376,7 +376,7 @@ constexpr const char* kLogPath = "/mission/current_profile.csv";
 mission_log::Record judge(uint32_t seq, float t) {
   mission_log::Record r;
   mission_log::setCompany(r, "EX01");
-  mission_log::setPhase(r, "hold_2_5m");
+  mission_log::setPhase(r, "hold_deep");
   r.profile_id = 1;
   r.seq = seq;
   r.time_s = t;

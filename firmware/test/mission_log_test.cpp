@@ -18,7 +18,7 @@ namespace {
 
 constexpr const char* kPath = "/mission/current_profile.csv";
 
-Record sample(float t, const char* phase = "hold_2_5m", RecordKind kind = RecordKind::Judge) {
+Record sample(float t, const char* phase = "hold_deep", RecordKind kind = RecordKind::Judge) {
   Record r;
   setCompany(r, "EX01");
   r.profile_id = 1;
@@ -57,7 +57,7 @@ TEST(Record, CsvRowHasTheSpecColumnsInOrderAndRoundTrips) {
   const size_t n = formatCsvRow(r, row, sizeof row);
   ASSERT_GT(n, 0u);
   const std::string s(row, n);
-  EXPECT_EQ(s.rfind("EX01,1,35.00,118.73,2.52,hold_2_5m,1.94,57,0.1210,3,judge,1.92,2.52,1765660000123,", 0),
+  EXPECT_EQ(s.rfind("EX01,1,35.00,118.73,2.52,hold_deep,1.94,57,0.1210,3,judge,1.92,2.52,1765660000123,", 0),
             0u)
       << s;
   EXPECT_EQ(s.substr(s.size() - 2), "\r\n");
@@ -66,7 +66,7 @@ TEST(Record, CsvRowHasTheSpecColumnsInOrderAndRoundTrips) {
   EXPECT_STREQ(back.company, "EX01");
   EXPECT_EQ(back.seq, 57u);
   EXPECT_FLOAT_EQ(back.time_s, 35.0f);
-  EXPECT_STREQ(back.phase, "hold_2_5m");
+  EXPECT_STREQ(back.phase, "hold_deep");
   EXPECT_EQ(back.kind, RecordKind::Judge);
   EXPECT_EQ(back.utc_ms, 1765660000123ull);
   EXPECT_FLOAT_EQ(back.depth_top_m, 1.92f);
@@ -105,7 +105,7 @@ TEST(Record, JsonAlwaysFitsAFrameWithExplicitReferences) {
       json,
       "{\"company_number\":\"EX01\",\"profile_id\":1,\"time_s\":35.00,\"pressure_kpa\":118.73,\"depth_m\":2."
       "52,"
-      "\"phase\":\"hold_2_5m\",\"sensor_depth_m\":1.94,\"syringe_u\":0.1210,\"seq\":57,\"kind\":\"judge\","
+      "\"phase\":\"hold_deep\",\"sensor_depth_m\":1.94,\"syringe_u\":0.1210,\"seq\":57,\"kind\":\"judge\","
       "\"ref\":\"bottom\",\"depth_top_m\":1.92,\"depth_bottom_m\":2.52}");
   // Worst case: a long company, a long event phase, UTC and big numbers still give valid JSON.
   setCompany(r, "ABCDEFGHIJKLMNO");

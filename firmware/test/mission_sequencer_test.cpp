@@ -110,14 +110,14 @@ TEST(Sequencer, TwoProfilesWithSevenInBandPacketsPerHold) {
   ASSERT_TRUE(r.seq.finished());
   EXPECT_EQ(r.seq.phase(), Phase::Done);
   for (int k = 1; k <= 2; ++k) {
-    expectHold(r.sink.judges("hold_2_5m", k), 2.5f, true, 0.33f);
-    expectHold(r.sink.judges("hold_40cm", k), 0.40f, false, 0.33f);
+    expectHold(r.sink.judges("hold_deep", k), 2.5f, true, 0.33f);
+    expectHold(r.sink.judges("hold_shallow", k), 0.40f, false, 0.33f);
     EXPECT_EQ(r.seq.deepOutcome(k), HoldOutcome::Held);
     EXPECT_EQ(r.seq.shallowOutcome(k), HoldOutcome::Held);
   }
   EXPECT_GE(r.seq.judgeRows(), 20);
-  EXPECT_TRUE(r.sink.hasEvent("hold_2_5m:held"));
-  EXPECT_TRUE(r.sink.hasEvent("hold_40cm:held"));
+  EXPECT_TRUE(r.sink.hasEvent("hold_deep:held"));
+  EXPECT_TRUE(r.sink.hasEvent("hold_shallow:held"));
   EXPECT_TRUE(r.sink.hasEvent("surface_wait:done"));
   // Samples at 1 Hz all the way, judge rows in the descent every 5 s from its start.
   int samples = 0;
@@ -135,7 +135,7 @@ TEST(Sequencer, TheHoldStartsOnCaptureNotOnCrossingTheBandEdge) {
   // Descend at 0.1 m/s from 0.6 m: the band edge (2.19 m with its margin) is crossed at t = 15.9 s,
   // the 6 cm capture (2.44 m) at t = 18.4 s, which is where the hold's t = 0 packet is.
   r.go([](float t, const Command&) { return std::min(0.6f + 0.1f * t, 2.5f); }, 60);
-  const auto hold = r.sink.judges("hold_2_5m", 1);
+  const auto hold = r.sink.judges("hold_deep", 1);
   ASSERT_EQ(hold.size(), 7u);
   EXPECT_NEAR(hold[0].t, 18.4f, 0.06f);
   EXPECT_LE(std::fabs(hold[0].bottom - 2.5f), 0.061f);
@@ -146,7 +146,7 @@ TEST(Sequencer, AFloatThatSettlesInsideTheBandButShortOfCaptureNeverStartsItsHol
   Flight r;
   // Parked 0.2 m short of the target: inside the MATE band, but not settled on the target.
   r.go([](float t, const Command&) { return std::min(0.6f + 0.1f * t, 2.3f); }, 60);
-  EXPECT_TRUE(r.sink.judges("hold_2_5m", 1).empty());
+  EXPECT_TRUE(r.sink.judges("hold_deep", 1).empty());
   EXPECT_EQ(r.seq.phase(), Phase::Descent);
 }
 
@@ -160,8 +160,8 @@ TEST(Sequencer, AnExcursionRestartsTheHoldAndItsPacketSequence) {
         return 2.5f;
       },
       120);
-  EXPECT_TRUE(r.sink.hasEvent("hold_2_5m:left_band:held=12.0s"));
-  const auto hold = r.sink.judges("hold_2_5m", 1);
+  EXPECT_TRUE(r.sink.hasEvent("hold_deep:left_band:held=12.0s"));
+  const auto hold = r.sink.judges("hold_deep", 1);
   // 3 packets of the interrupted hold (0, 5, 10 s) then a full sequence of 7 from t = 24 s.
   ASSERT_EQ(hold.size(), 10u);
   std::vector<Logged> last7(hold.end() - 7, hold.end());
@@ -182,7 +182,7 @@ TEST(Sequencer, DescentTimeoutNeverInBand) {
       EXPECT_NEAR(l.t, 180.0f, 0.06f);
     }
   }
-  EXPECT_TRUE(r.sink.judges("hold_2_5m", 1).empty());
+  EXPECT_TRUE(r.sink.judges("hold_deep", 1).empty());
 }
 
 TEST(Sequencer, DescentTimeoutWithAnIncompleteHold) {
@@ -190,7 +190,7 @@ TEST(Sequencer, DescentTimeoutWithAnIncompleteHold) {
   r.go([](float t, const Command&) { return t < 165 ? 1.2f : 2.5f; }, 200);
   EXPECT_EQ(r.seq.deepOutcome(1), HoldOutcome::HoldIncomplete);
   EXPECT_TRUE(r.sink.hasEvent("descent_timeout:hold_incomplete:best=15.0s"));
-  EXPECT_EQ(r.sink.judges("hold_2_5m", 1).size(), 4u);  // 0, 5, 10, 15 s
+  EXPECT_EQ(r.sink.judges("hold_deep", 1).size(), 4u);  // 0, 5, 10, 15 s
   EXPECT_EQ(r.seq.phase(), Phase::Ascent);
 }
 
@@ -240,9 +240,9 @@ TEST(Sequencer, InvalidSamplesBetweenPacketsNeitherCountNorReset) {
       },
       80);
   EXPECT_EQ(r.seq.deepOutcome(1), HoldOutcome::Held);
-  expectHold(r.sink.judges("hold_2_5m", 1), 2.5f, true, 0.33f);
-  EXPECT_FALSE(r.sink.hasEvent("hold_2_5m:left_band"));
-  EXPECT_FALSE(r.sink.hasEvent("hold_2_5m:restarted"));
+  expectHold(r.sink.judges("hold_deep", 1), 2.5f, true, 0.33f);
+  EXPECT_FALSE(r.sink.hasEvent("hold_deep:left_band"));
+  EXPECT_FALSE(r.sink.hasEvent("hold_deep:restarted"));
 }
 
 TEST(Sequencer, APacketDueWhileTheDepthIsInvalidRestartsTheHoldSoPacketsStayFiveSecondsApart) {
@@ -256,8 +256,8 @@ TEST(Sequencer, APacketDueWhileTheDepthIsInvalidRestartsTheHoldSoPacketsStayFive
       },
       90);
   EXPECT_EQ(r.seq.deepOutcome(1), HoldOutcome::Held);
-  EXPECT_TRUE(r.sink.hasEvent("hold_2_5m:restarted:depth_gap"));
-  std::vector<Logged> hold = r.sink.judges("hold_2_5m", 1);
+  EXPECT_TRUE(r.sink.hasEvent("hold_deep:restarted:depth_gap"));
+  std::vector<Logged> hold = r.sink.judges("hold_deep", 1);
   ASSERT_GE(hold.size(), 7u);
   hold.erase(hold.begin(), hold.end() - 7);  // the 7 of the restarted hold
   expectHold(hold, 2.5f, true, 0.33f);
@@ -277,7 +277,7 @@ TEST(Sequencer, PoolPlanHoldsEightSecondsWithFivePackets) {
   EXPECT_EQ((Sequencer{}.packetsPerHold()), 7) << "default plan";
   r.go(follower(0.1f), 500);
   EXPECT_EQ(r.seq.packetsPerHold(), 5);
-  const auto hold = r.sink.judges("hold_2_5m", 1);
+  const auto hold = r.sink.judges("hold_deep", 1);
   ASSERT_EQ(hold.size(), 5u);
   EXPECT_NEAR(hold.back().t - hold.front().t, 8.0f, 0.051f);
   EXPECT_EQ(r.seq.phase(), Phase::Done);

@@ -71,7 +71,9 @@ class CommandSpec:
 
 def _command(c: dict[str, Any]) -> CommandSpec:
     params = tuple(
-        ParamSpec(p["name"], p["type"], float(p["min"]), float(p["max"]), p["unit"], tuple(p["choices"]), p["slot"])
+        ParamSpec(
+            p["name"], p["type"], float(p["min"]), float(p["max"]), p["unit"], tuple(p["choices"]), p["slot"]
+        )
         for p in c["params"]
     )
     return CommandSpec(
@@ -200,7 +202,8 @@ BRIDGE_STATES: dict[str, int | None] = dict(contract.STATUS["states"])
 
 _S = contract.STATUS
 _STATUS_RE = re.compile(
-    rf"^(?P<state>[A-Z_]+) \| (?P<am>{'|'.join(_S['auto_mode_states'])}) \| (?P<conn>{'|'.join(_S['conn_states'])})"
+    rf"^(?P<state>[A-Z_]+) \| (?P<am>{'|'.join(_S['auto_mode_states'])})"
+    rf" \| (?P<conn>{'|'.join(_S['conn_states'])})"
     rf" \| BATTERY: (?P<batt>\d+) \| RSSI: (?P<rssi>-?\d+)(?P<hil>{re.escape(_S['hil_suffix'])})?$"
 )
 
@@ -496,33 +499,40 @@ def finite_or_none(value: Any, path: str = "") -> Any:
     return value
 
 
-def table_as_json() -> list[dict[str, Any]]:
-    """The command table as served by GET /api/v1/commands (and compared with float-sim's)."""
-    return [
-        {
+def table_as_json(*, behaviour: bool = False) -> list[dict[str, Any]]:
+    """The command table as served by GET /api/v1/commands; ``behaviour``: also each parameter's slot
+    and how the float answers and runs the command (compared with float-sim's and the dashboard's)."""
+    out = []
+    for c in COMMANDS:
+        params = []
+        for p in c.params:
+            param = {
+                "name": p.name,
+                "kind": p.kind,
+                "min": p.min,
+                "max": p.max,
+                "unit": p.unit,
+                "choices": list(p.choices),
+            }
+            if behaviour:
+                param["slot"] = p.slot
+            params.append(param)
+        entry: dict[str, Any] = {
             "name": c.name,
             "number": c.number,
             "ack": c.ack,
-            "params": [
-                {
-                    "name": p.name,
-                    "kind": p.kind,
-                    "min": p.min,
-                    "max": p.max,
-                    "unit": p.unit,
-                    "choices": list(p.choices),
-                    "slot": p.slot,
-                }
-                for p in c.params
-            ],
+            "params": params,
             "effect": c.effect,
             "group": c.group,
             "confirm": c.confirm,
-            "reply": c.reply,
-            "runs": c.runs,
-            "job": c.job,
-            "motion": c.motion,
-            "precondition": c.precondition,
         }
-        for c in COMMANDS
-    ]
+        if behaviour:
+            entry |= {
+                "reply": c.reply,
+                "runs": c.runs,
+                "job": c.job,
+                "motion": c.motion,
+                "precondition": c.precondition,
+            }
+        out.append(entry)
+    return out

@@ -36,9 +36,9 @@ def profile(
     out, t = [], t0
     for phase, depths in (
         ("descending", descent),
-        ("hold_2_5m", deep),
+        ("hold_deep", deep),
         ("ascending", ascent),
-        ("hold_40cm", shallow),
+        ("hold_shallow", shallow),
     ):
         for d in depths:
             out.append(record(pid, t, d, phase))

@@ -69,7 +69,7 @@ def test_deep_hold_needs_the_5_s_sequence_not_just_7_packets() -> None:
     p2_deep = [
         i
         for i, x in enumerate(lines)
-        if json.loads(x)["profile_id"] == 2 and json.loads(x)["phase"] == "hold_2_5m"
+        if json.loads(x)["profile_id"] == 2 and json.loads(x)["phase"] == "hold_deep"
     ]
     del lines[p2_deep[3]]
     r = _req(_v(lines), "deep_hold", 2)
@@ -108,7 +108,7 @@ def test_start_at_the_surface_before_descent_is_not_a_breach() -> None:
 def test_explicit_bottom_and_top_keys_win_over_depth_m() -> None:
     lines = [json.loads(x) for x in crafted.mission()]
     for p in lines:
-        if p["phase"] == "hold_2_5m":
+        if p["phase"] == "hold_deep":
             p["depth_bottom_m"] = 1.0  # explicitly too shallow, whatever depth_m says
     v = verdict(lines)
     assert not _req(v, "deep_hold", 1)["pass"]

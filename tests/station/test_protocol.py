@@ -108,7 +108,7 @@ def test_each_line_kind() -> None:
     assert isinstance(p.parse_line("ERR busy: GO executing", 0), p.ErrorLine)
     log = p.parse_line("# homing:complete pos=0", 0)
     assert isinstance(log, p.LogLine) and log.known
-    pkt = p.parse_line('{"profile_id":1,"phase":"hold_2_5m","time_s":35.00}', 0)
+    pkt = p.parse_line('{"profile_id":1,"phase":"hold_deep","time_s":35.00}', 0)
     assert isinstance(pkt, p.PacketLine) and pkt.kind == "record" and pkt.packet["time_s"] == 35.0
     assert p.parse_line('{"phase":"live"}', 0).kind == "live"  # type: ignore[attr-defined]
     assert p.parse_line('{"phase":"deployed"}', 0).kind == "predescent"  # type: ignore[attr-defined]

@@ -89,7 +89,9 @@ def check(doc: dict[str, Any]) -> None:
                 raise ContractError(f"{where}: parameter {p['name']} slot {p['slot']} is outside the payload")
             for byte in range(first, first + TYPES[kind]):
                 if byte in used:
-                    raise ContractError(f"{where}: parameters {used[byte]} and {p['name']} share payload bytes")
+                    raise ContractError(
+                        f"{where}: parameters {used[byte]} and {p['name']} share payload bytes"
+                    )
                 used[byte] = p["name"]
             if not p["min"] <= p["max"]:
                 raise ContractError(f"{where}: parameter {p['name']} has min > max")
@@ -102,9 +104,11 @@ def check(doc: dict[str, Any]) -> None:
 def ack_of(doc: dict[str, Any], c: dict[str, Any]) -> str:
     """The acceptance string; the pseudo-ACK naming the data reply for the commands that have none."""
     replies = doc["replies"]
-    return {"ack": c.get("ack", ""), "data": replies["ack_is_data"], "live_packet": replies["ack_is_live_packet"]}[
-        c["reply"]
-    ]
+    return {
+        "ack": c.get("ack", ""),
+        "data": replies["ack_is_data"],
+        "live_packet": replies["ack_is_live_packet"],
+    }[c["reply"]]
 
 
 def jobs(doc: dict[str, Any]) -> list[str]:
@@ -159,7 +163,12 @@ def cpp_contract(doc: dict[str, Any]) -> str:
         "enum class Precondition : uint8_t {",
     ]
     out += [f"  {camel(k)},  // {v}" for k, v in public(doc["preconditions"]).items()]
-    out += ["};", "// The job a command runs as (None: instant or STOP).", "enum class JobId : uint8_t {", "  None,"]
+    out += [
+        "};",
+        "// The job a command runs as (None: instant or STOP).",
+        "enum class JobId : uint8_t {",
+        "  None,",
+    ]
     out += [f"  {camel(j)}," for j in jobs(doc)]
     out += ["};", "", "// Contract names of the enums above (float-sim --print-protocol)."]
     enums = [
@@ -179,7 +188,7 @@ def cpp_contract(doc: dict[str, Any]) -> str:
         f"inline constexpr const char* kFloatIdle = {cstr(r['float_idle'])};",
         f"inline constexpr const char* kFloatIdleWithData = {cstr(r['float_idle_w_data'])};",
         f"inline constexpr const char* kStopData = {cstr(r['stop_data'])};",
-        "// The first data packet of a replay: \"DATA_TOTAL <records> <bytes>\".",
+        '// The first data packet of a replay: "DATA_TOTAL <records> <bytes>".',
         f"inline constexpr const char* kDataTotal = {cstr(r['data_total'])};",
         f"inline constexpr const char* kErrPrefix = {cstr(r['err_prefix'])};",
         f"inline constexpr const char* kLogPrefix = {cstr(r['log_prefix'])};",
@@ -215,7 +224,8 @@ def cpp_contract(doc: dict[str, Any]) -> str:
     ]
     for name, number in doc["status"]["states"].items():
         out.append(
-            f"    {{{cstr(name)}, {0 if number is None else number}, {'false' if number is None else 'true'}}},"
+            f"    {{{cstr(name)}, {0 if number is None else number}, "
+            f"{'false' if number is None else 'true'}}},"
         )
     out += [
         "};",
@@ -247,17 +257,28 @@ def cpp_contract(doc: dict[str, Any]) -> str:
     out += [f"inline constexpr const char* k{camel(k)} = {cstr(v)};" for k, v in labels.items()]
     out += ["inline constexpr NamedText kLabels[] = {"]
     out += [f"    {{{cstr(k)}, {cstr(v)}}}," for k, v in labels.items()]
-    out += ["};", "// Labels older firmware wrote, and what they are now.", "inline constexpr NamedText kLegacy[] = {"]
+    out += [
+        "};",
+        "// Labels older firmware wrote, and what they are now.",
+        "inline constexpr NamedText kLegacy[] = {",
+    ]
     out += [f"    {{{cstr(k)}, {cstr(v)}}}," for k, v in phases["legacy"].items()]
     out += ["};", "}  // namespace phase", "", "// CSV columns.", "namespace csv {"]
     out.append("// The spec's seven, first in every export.")
-    out.append("inline constexpr const char* kSpecColumns[] = {" + ", ".join(cstr(c) for c in csv["spec_columns"]) + "};")
+    out.append(
+        "inline constexpr const char* kSpecColumns[] = {"
+        + ", ".join(cstr(c) for c in csv["spec_columns"])
+        + "};"
+    )
     out.append("// The flash log's columns, in order (crc last).")
     out.append("inline constexpr const char* kFlashColumns[] = {")
     out += [f"    {cstr(c)}," for c in csv["flash_columns"]]
     out.append("};")
     out.append("// The flash log's header line.")
-    out.append(f"inline constexpr const char* kFlashHeader = {cstr(','.join(csv['flash_columns']) + chr(13) + chr(10))};")
+    out.append(
+        "inline constexpr const char* kFlashHeader = "
+        f"{cstr(','.join(csv['flash_columns']) + chr(13) + chr(10))};"
+    )
     out += ["}  // namespace csv", "", "}  // namespace fs", "// clang-format on", ""]
     return "\n".join(out)
 
@@ -336,7 +357,9 @@ def cpp_commands(doc: dict[str, Any]) -> str:
             if p["type"] == "text":
                 cap = int(p["max"]) + 1
                 off = p["slot"] * TYPES["text"]
-                out.append(f"    for (size_t k = 0; k + 1 < {cap} && f.payload.text[{off} + k] != '\\0'; ++k)")
+                out.append(
+                    f"    for (size_t k = 0; k + 1 < {cap} && f.payload.text[{off} + k] != '\\0'; ++k)"
+                )
                 out.append(f"      a.{p['name']}[k] = f.payload.text[{off} + k];")
             else:
                 out.append(f"    a.{p['name']} = f.payload.{CPP_MEMBER[p['type']]}[{p['slot']}];")
@@ -410,6 +433,7 @@ def js(doc: dict[str, Any]) -> str:
     for c in commands:
         c["params"] = [{**p, "unit": p.get("unit", ""), "choices": p.get("choices", [])} for p in c["params"]]
     phases = public(doc["phases"])
+    labels = {k: v for k, v in phases.items() if isinstance(v, str)}
 
     def lit(v: Any) -> str:
         return json.dumps(v, indent=2, ensure_ascii=False)
@@ -424,7 +448,7 @@ def js(doc: dict[str, Any]) -> str:
         f"export const COMMANDS = Object.freeze({lit(commands)});",
         "/** MATE Task 4.1 rules (the station's verdict.rules carry the same names). */",
         f"export const MATE = Object.freeze({lit(public(doc['mate']))});",
-        f"export const PHASES = Object.freeze({lit({k: v for k, v in phases.items() if isinstance(v, str)})});",
+        f"export const PHASES = Object.freeze({lit(labels)});",
         f"export const LEGACY_PHASES = Object.freeze({lit(phases['legacy'])});",
         "/** The spec's CSV columns, in order. */",
         f"export const SPEC_COLUMNS = Object.freeze({lit(doc['csv']['spec_columns'])});",

@@ -71,7 +71,7 @@ TEST(HilWorld, DryBenchMissionFliesInEspasOwnPlant) {
                     << buf.substr(buf.size() > 2000 ? buf.size() - 2000 : 0);
   EXPECT_LT(deepest_truth, 0.0) << "float-sim's own float stayed on the bench";
   EXPECT_TRUE(w.plant().held());
-  EXPECT_NE(buf.find("hold_2_5m:held"), std::string::npos) << "the simulated float held the deep band";
+  EXPECT_NE(buf.find("hold_deep:held"), std::string::npos) << "the simulated float held the deep band";
   EXPECT_NE(buf.find("mission complete: P1 deep=held shallow=held P2 deep=held shallow=held"),
             std::string::npos)
       << buf.substr(buf.size() > 3000 ? buf.size() - 3000 : 0);
