@@ -66,13 +66,13 @@ def _norm(c: dict[str, Any]) -> dict[str, Any]:
             {
                 "name": p["name"],
                 "kind": str(p.get("kind", p.get("type"))).lower(),
-                "slot": int(p["slot"]),
+                "slot": int(p["slot"] if "slot" in p else c["slots"][i]),  # float-sim: a list beside
                 "min": float(p["min"]),
                 "max": float(p["max"]),
                 "unit": p.get("unit", ""),
                 "choices": list(p.get("choices", [])),
             }
-            for p in c.get("params", [])
+            for i, p in enumerate(c.get("params", []))
         ],
         "effect": c["effect"],
         "group": c["group"],

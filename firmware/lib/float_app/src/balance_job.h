@@ -13,6 +13,7 @@ class BalanceJob final : public Job {
  public:
   explicit BalanceJob(Context& ctx) : ctx_(ctx) {}
   const char* name() const override { return "BALANCE"; }
+  LEDState led() const override { return LEDState::MOTOR_MOVING; }
   void start(const CommandFrame& cmd, uint32_t now_ms) override;
   bool tick(uint32_t now_ms) override;
   void abort(uint32_t now_ms) override;

@@ -15,6 +15,7 @@ class TestStepsJob final : public Job {
  public:
   explicit TestStepsJob(Context& ctx) : ctx_(ctx) {}
   const char* name() const override { return "TEST_STEPS"; }
+  LEDState led() const override { return LEDState::MOTOR_MOVING; }
   void start(const CommandFrame& cmd, uint32_t now_ms) override;
   bool tick(uint32_t now_ms) override;
   void abort(uint32_t now_ms) override;
@@ -32,6 +33,7 @@ class SyringeSetJob final : public Job {
  public:
   explicit SyringeSetJob(Context& ctx) : ctx_(ctx) {}
   const char* name() const override { return "SYRINGE_SET"; }
+  LEDState led() const override { return LEDState::MOTOR_MOVING; }
   void start(const CommandFrame& cmd, uint32_t now_ms) override;
   bool tick(uint32_t now_ms) override;
   void abort(uint32_t now_ms) override;
@@ -51,6 +53,7 @@ class PidBenchJob final : public Job {
  public:
   PidBenchJob(Context& ctx, bool step) : ctx_(ctx), step_(step) {}
   const char* name() const override { return step_ ? "PID_STEP" : "PID_HOLD"; }
+  LEDState led() const override { return LEDState::PID_CONTROL; }
   void start(const CommandFrame& cmd, uint32_t now_ms) override;
   bool tick(uint32_t now_ms) override;
   void abort(uint32_t now_ms) override;

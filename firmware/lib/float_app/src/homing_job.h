@@ -10,6 +10,7 @@ class HomingJob final : public Job {
  public:
   explicit HomingJob(Context& ctx) : ctx_(ctx) {}
   const char* name() const override { return "HOME_MOTOR"; }
+  LEDState led() const override { return LEDState::HOMING; }
   void start(const CommandFrame& cmd, uint32_t now_ms) override;
   bool tick(uint32_t now_ms) override;
   void abort(uint32_t now_ms) override;

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "float_common.h"
+#include "led_state.h"
 
 namespace fs::espa {
 
@@ -14,6 +15,7 @@ class Job {
   virtual void start(const CommandFrame& cmd, uint32_t now_ms) = 0;
   virtual bool tick(uint32_t now_ms) = 0;   // true when finished
   virtual void abort(uint32_t now_ms) = 0;  // STOP: end at once, leave the hardware safe
+  virtual LEDState led() const = 0;         // what ESPA's LED shows while it runs
 };
 
 }  // namespace fs::espa

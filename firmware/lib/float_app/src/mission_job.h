@@ -25,6 +25,10 @@ class MissionJob final : public Job, private mission::RowSink {
  public:
   explicit MissionJob(Context& ctx) : ctx_(ctx) {}
   const char* name() const override { return auto_ ? "GO(auto)" : "GO"; }
+  // Blue while waiting at the surface for recovery, cyan while the depth controller flies.
+  LEDState led() const override {
+    return seq_.phase() == mission::Phase::SurfaceWait ? LEDState::PROFILE : LEDState::PID_CONTROL;
+  }
   void start(const CommandFrame& cmd, uint32_t now_ms) override;
   bool tick(uint32_t now_ms) override;
   void abort(uint32_t now_ms) override;

@@ -12,6 +12,7 @@ class OtaJob final : public Job {
  public:
   explicit OtaJob(Context& ctx) : ctx_(ctx) {}
   const char* name() const override { return "TRY_UPLOAD"; }
+  LEDState led() const override { return LEDState::OTA_MODE; }
   void start(const CommandFrame& cmd, uint32_t now_ms) override;
   bool tick(uint32_t now_ms) override;
   void abort(uint32_t now_ms) override;

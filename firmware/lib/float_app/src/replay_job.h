@@ -21,6 +21,7 @@ class ReplayJob final : public Job {
  public:
   explicit ReplayJob(Context& ctx) : ctx_(ctx), reader_(ctx.log) {}
   const char* name() const override { return "LISTENING"; }
+  LEDState led() const override { return LEDState::COMMUNICATION; }
   void start(const CommandFrame& cmd, uint32_t now_ms) override;
   bool tick(uint32_t now_ms) override;
   void abort(uint32_t now_ms) override;

@@ -72,7 +72,7 @@ void writeProtocolJson(std::ostream& out) {
       writeString(out, p.name);
       out << ",\"kind\":";
       writeString(out, kindName(p.kind));
-      out << ",\"slot\":" << static_cast<int>(p.slot) << ",\"min\":";
+      out << ",\"min\":";
       writeNumber(out, p.min);
       out << ",\"max\":";
       writeNumber(out, p.max);
@@ -90,6 +90,9 @@ void writeProtocolJson(std::ostream& out) {
       }
       out << "]}";
     }
+    out << "],\"slots\":[";  // each parameter's payload slot, in order
+    for (uint8_t i = 0; i < c.param_count; ++i)
+      out << (i > 0 ? "," : "") << static_cast<int>(c.params[i].slot);
     out << "],\"effect\":";
     writeString(out, c.effect);
     out << ",\"group\":";

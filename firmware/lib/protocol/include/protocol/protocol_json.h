@@ -1,7 +1,9 @@
-// The command table as JSON, for `float-sim --print-protocol` and the station's cross-check:
+// The compiled contract as JSON, for `float-sim --print-protocol` and the cross-language check:
 // {"protocol_version":1,"commands":[{"name","number","ack","params":[{"name","kind","min","max",
-// "unit"}],"effect","group","confirm"}],"idle":[...],"stop_data":"STOP_DATA",
-// "data_total":"DATA_TOTAL","status_states":{...},...}
+// "unit","choices"}],"slots":[...],"effect","group","confirm","reply","runs","job","motion",
+// "precondition"}],"idle":[...],"stop_data":"STOP_DATA","data_total":"DATA_TOTAL",
+// "status_states":{...},...,"mate":{...},"phases":{...},"legacy_phases":{...},"spec_columns":[...],
+// "flash_columns":[...]}
 #pragma once
 
 #include <ostream>

@@ -1,0 +1,42 @@
+// The jobs commands run as, one instance each, found by the table's JobId (contract "job").
+#pragma once
+
+#include "balance_job.h"
+#include "bench_jobs.h"
+#include "context.h"
+#include "float_common.h"
+#include "homing_job.h"
+#include "job.h"
+#include "mission_job.h"
+#include "ota_job.h"
+#include "replay_job.h"
+
+namespace fs::espa {
+
+struct Jobs {
+  explicit Jobs(Context& ctx)
+      : mission(ctx),
+        replay(ctx),
+        homing(ctx),
+        balance(ctx),
+        test_steps(ctx),
+        syringe_set(ctx),
+        pid_hold(ctx, false),
+        pid_step(ctx, true),
+        ota(ctx) {}
+
+  MissionJob mission;
+  ReplayJob replay;
+  HomingJob homing;
+  BalanceJob balance;
+  TestStepsJob test_steps;
+  SyringeSetJob syringe_set;
+  PidBenchJob pid_hold;
+  PidBenchJob pid_step;
+  OtaJob ota;
+
+  // The instance of `id`; nullptr for JobId::None.
+  Job* find(JobId id);
+};
+
+}  // namespace fs::espa

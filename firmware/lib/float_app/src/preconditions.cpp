@@ -1,0 +1,80 @@
+#include "preconditions.h"
+
+#include <cstdio>
+#include <cstring>
+
+namespace fs::espa {
+
+MissionProfile profileFrom(const CommandFrame& f) {
+  const args::ProfileSet a = args::ProfileSet::of(f);
+  return MissionProfile{a.count,  a.deep_bottom_m,     a.shallow_top_m,   a.tolerance_m,
+                        a.hold_s, a.descent_timeout_s, a.ascent_timeout_s};
+}
+
+bool preconditionHolds(const Context& ctx, const CommandSpec& spec, const CommandFrame& f, char* err,
+                       size_t cap) {
+  switch (spec.precondition) {  // -Wswitch: a precondition added to the contract needs its check here
+    case Precondition::None:
+      return true;
+    case Precondition::MotionAllowed:
+      if (!ctx.motion.homed()) {
+        std::snprintf(err, cap, "%s refused: the syringe is not homed; send HOME_MOTOR first", spec.name);
+        return false;
+      }
+      if (ctx.motion.latched()) {
+        std::snprintf(err, cap, "%s refused: emergency stop latched (%s); send HOME_MOTOR first", spec.name,
+                      ctx.motion.latchReason());
+        return false;
+      }
+      return true;
+    case Precondition::Homed:
+      // BALANCE clears a latched stop itself, so only homing is required (the seed's wording).
+      if (!ctx.motion.homed()) {
+        std::snprintf(err, cap, "%s refused: Balance: homing required (send HOME_MOTOR first)", spec.name);
+        return false;
+      }
+      return true;
+    case Precondition::OtaPortal:
+      if (ctx.hw.ota == nullptr) {
+        std::snprintf(err, cap, "%s not available: this build has no OTA portal", spec.name);
+        return false;
+      }
+      return true;
+    case Precondition::ControllerName: {
+      const args::ControllerSet a = args::ControllerSet::of(f);
+      if (std::strcmp(a.name, "pid") != 0 && std::strcmp(a.name, "cascade") != 0) {
+        std::snprintf(err, cap, "%s name=\"%s\" unknown (valid: pid, cascade)", spec.name, a.name);
+        return false;
+      }
+      return true;
+    }
+    case Precondition::CascadeParam: {
+      const args::CascadeSet a = args::CascadeSet::of(f);
+      const control::CascadeParamSpec* p = control::findCascadeParam(a.name);
+      if (p == nullptr) {
+        std::snprintf(err, cap, "%s name=\"%s\" unknown (CASCADE_GET lists the names)", spec.name, a.name);
+        return false;
+      }
+      control::CascadeParams next = ctx.cascade.params();
+      next.*(p->field) = a.value;
+      char why[kReplyTextLen];
+      if (control::validateCascadeParams(next, why, sizeof why) != nullptr) {
+        // Bounded: an -O3 build (-Werror) proves the reply text cannot hold the longest reason.
+        std::snprintf(err, cap, "%s refused: %.160s", spec.name, why);
+        return false;
+      }
+      return true;
+    }
+    case Precondition::ValidProfile: {
+      const char* why = checkProfile(profileFrom(f));
+      if (why[0] != '\0') {
+        std::snprintf(err, cap, "%s refused: %s", spec.name, why);
+        return false;
+      }
+      return true;
+    }
+  }
+  return true;
+}
+
+}  // namespace fs::espa
