@@ -59,6 +59,8 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from float_station.contract_gen import MATE, REPLIES
+
 ROOT = Path(__file__).resolve().parents[1]
 SIM = Path(os.environ.get("FLOAT_SIM", ROOT / "build" / "float-sim"))
 FLASH_CSV = Path("flash") / "mission" / "current_profile.csv"
@@ -66,7 +68,7 @@ REPLAYED_KINDS = {"pre_descent", "judge", "event"}
 # Committed on the ACK, not awaited: the job is interrupted (STOP) or long.
 NO_WAIT = {"SYRINGE_SET 0.3 20", "BALANCE", "TRY_UPLOAD"}
 # The protocol table's "ack" for commands answered by data instead of an ACK line.
-DATA_REPLIES = {"DATA_OR_STOP_DATA", "JSON_LIVE_PACKET"}
+DATA_REPLIES = {REPLIES["ack_is_data"], REPLIES["ack_is_live_packet"]}
 COMMIT_RE = re.compile(r"^\[t=([0-9.]+)\] \[espa\] # commit (\w+) seq (\d+)")
 STAMP_RE = re.compile(r"^\[t=([0-9.]+)\] ")
 # ESPA's note for a replay cut at its first packet (1: the first record; 0: a STOP_DATA with no records)
@@ -77,7 +79,9 @@ CLOCK_RE = re.compile(r"^\[t=[0-9.]+\] \[espa\] # ESPA ")  # ESPA's console answ
 # TRY_UPLOAD (its portal suspends ESP-NOW for 300 s) come after it. Params are the defaults, so a tour
 # leaves the float as it found it; toggles come in pairs so a double execution shows as a wrong state.
 TOUR: list[str] = [
-    "PROFILE_SET 2 2.5 0.4 0.33 30 180 120",
+    # The MATE profile (the contract's numbers) with the firmware's default timeouts.
+    f"PROFILE_SET {MATE['profiles']} {MATE['deep_target_bottom_m']} {MATE['shallow_target_top_m']}"
+    f" {MATE['tolerance_m']} {MATE['hold_s']} 180 120",
     "PROFILE_GET",
     "TIME_SYNC 1800000000000",
     "COMPANY_SET EX01",

@@ -41,6 +41,7 @@ import uvicorn
 from websockets.sync.client import connect
 
 from float_station.app import create_app
+from float_station.contract_gen import MATE
 from float_station.settings import Settings
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -54,12 +55,12 @@ MISSION_SPEED = 40.0  # as fast as the simulated float still flies its mission c
 # hundred simulated seconds) and in a replay of ~60 records, whatever the machine's pace.
 REPLUG_MISSION_SPEED = 10.0
 REPLUG_DOWNLOAD_SPEED = 3.0
-# Two profiles with 60 s holds.
+# The MATE profile (the contract's numbers) with 60 s holds.
 LONG_PROFILE = {
-    "count": 2,
-    "deep_bottom_m": 2.5,
-    "shallow_top_m": 0.4,
-    "tolerance_m": 0.33,
+    "count": MATE["profiles"],
+    "deep_bottom_m": MATE["deep_target_bottom_m"],
+    "shallow_top_m": MATE["shallow_target_top_m"],
+    "tolerance_m": MATE["tolerance_m"],
     "hold_s": 60,
     "descent_timeout_s": 180,
     "ascent_timeout_s": 120,

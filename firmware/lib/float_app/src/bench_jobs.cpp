@@ -10,7 +10,7 @@ namespace fs::espa {
 // ---- TEST_STEPS ----
 
 void TestStepsJob::start(const CommandFrame& cmd, uint32_t now_ms) {
-  const int32_t n = cmd.payload.i[0];
+  const int32_t n = args::TestSteps::of(cmd).n;
   start_ms_ = now_ms;
   from_ = ctx_.motion.position();
   const uint32_t speed = ctx_.settings.test_freq_hz;
@@ -63,8 +63,9 @@ void TestStepsJob::abort(uint32_t) {}
 // ---- SYRINGE_SET ----
 
 void SyringeSetJob::start(const CommandFrame& cmd, uint32_t now_ms) {
-  const float u = cmd.payload.f[0];
-  const float dur = cmd.payload.f[1];
+  const args::SyringeSet a = args::SyringeSet::of(cmd);
+  const float u = a.u;
+  const float dur = a.dur_s;
   start_ms_ = now_ms;
   dur_ms_ = static_cast<uint32_t>(dur * 1000.0f);
   next_log_ms_ = now_ms;
@@ -101,8 +102,14 @@ void SyringeSetJob::abort(uint32_t) {
 // ---- PID_HOLD / PID_STEP ----
 
 void PidBenchJob::start(const CommandFrame& cmd, uint32_t now_ms) {
-  target_ = cmd.payload.f[0];
-  dur_ms_ = step_ ? kStepDurationMs : static_cast<uint32_t>(cmd.payload.f[1] * 1000.0f);
+  if (step_) {
+    target_ = args::PidStep::of(cmd).depth_m;
+    dur_ms_ = kStepDurationMs;
+  } else {
+    const args::PidHold a = args::PidHold::of(cmd);
+    target_ = a.depth_m;
+    dur_ms_ = static_cast<uint32_t>(a.dur_s * 1000.0f);
+  }
   log_period_ms_ = step_ ? 100 : 200;
   start_ms_ = now_ms;
   next_log_ms_ = now_ms;

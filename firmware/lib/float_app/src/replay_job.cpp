@@ -8,9 +8,9 @@ namespace fs::espa {
 
 void ReplayJob::start(const CommandFrame& cmd, uint32_t now_ms) {
   // LISTENING_FROM resumes a download: the station already holds every record before from_seq.
-  from_seq_ = cmd.command == static_cast<uint8_t>(Cmd::ListeningFrom) && cmd.payload.i[0] > 0
-                  ? static_cast<uint32_t>(cmd.payload.i[0])
-                  : 0;
+  const int32_t from =
+      cmd.command == static_cast<uint8_t>(Cmd::ListeningFrom) ? args::ListeningFrom::of(cmd).from_seq : 0;
+  from_seq_ = from > 0 ? static_cast<uint32_t>(from) : 0;
   reader_.rewind();
   ticket_ = 0;
   counting_ = true;
