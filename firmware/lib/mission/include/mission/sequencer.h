@@ -49,7 +49,8 @@ struct Plan {
 };
 
 enum class Phase : uint8_t { Idle, Descent, DeepHold, Ascent, ShallowHold, SurfaceWait, Done, Aborted };
-const char* phaseLabel(Phase p);  // the contract's labels: descending, hold_deep, ascending, hold_shallow, ...
+// The contract's labels: descending, hold_deep, ascending, hold_shallow, surface_wait, ...
+const char* phaseLabel(Phase p);
 
 enum class HoldOutcome : uint8_t { Pending, Held, NeverInBand, HoldIncomplete, Aborted };
 const char* outcomeName(HoldOutcome o);
