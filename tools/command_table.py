@@ -1,7 +1,7 @@
 """Render README's command table from the firmware's own table (`float-sim --print-protocol`).
 
-The C++ table in firmware/include/float_common.h is the source; README shows it, so it is generated
-rather than typed twice. `--write` rewrites the block between the markers in README.md; without it
+The contract (contract/float_contract.json, compiled into the firmware's table) is the source; README
+shows it as the firmware prints it, so it is generated rather than typed twice. `--write` rewrites the block between the markers in README.md; without it
 the rendered table is printed.
 """
 

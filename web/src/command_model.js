@@ -1,7 +1,7 @@
 // What the command panel shows, decided from the station's command table and the float's reported
 // values: pure functions, unit-tested in the browser (tests/browser/test_web_logic.py).
 
-/** Panel sections in order; a command's section is its `group` in the table (float_common.h). */
+/** Panel sections in order; a command's section is its `group` in the table (contract/float_contract.json). */
 export const GROUPS = ["Mission", "Tuning", "Bench", "Maintenance"];
 
 /** The commands kept at the top of the panel, always in view. */

@@ -6,7 +6,7 @@
 // station resumes a download from the last record it holds); its complete replay marks the log
 // downloaded too, since the station holds the rest.
 //
-// Both first send the replay's total, `DATA_TOTAL <records> <bytes>` (kDataTotal in float_common.h),
+// Both first send the replay's total, `DATA_TOTAL <records> <bytes>` (kDataTotal, from the contract),
 // so the station can show n / N and an ETA. Counting reads the log once before the replay, a few rows
 // per tick (the job never blocks, STOP still ends it at once); the total uses the same filter and the
 // same JSON formatting as the replay itself, so it is exact.
