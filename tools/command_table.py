@@ -1,8 +1,8 @@
 """Render README's command table from the firmware's own table (`float-sim --print-protocol`).
 
 The contract (contract/float_contract.json, compiled into the firmware's table) is the source; README
-shows it as the firmware prints it, so it is generated rather than typed twice. `--write` rewrites the block between the markers in README.md; without it
-the rendered table is printed.
+shows it as the firmware prints it, so it is generated rather than typed twice. `--write` rewrites
+the block between the markers in README.md; without it the rendered table is printed.
 """
 
 from __future__ import annotations

@@ -11,20 +11,14 @@ import re
 import pytest
 from playwright.sync_api import Page, expect
 
+from float_station import contract_gen
+
 from .conftest import SIM_SPEED, Station, screenshot
 from .test_dashboard import confirm_and_send, wait_for_idle_float
 
 pytestmark = pytest.mark.browser
 
-SPEC_COLUMNS = [
-    "company_number",
-    "profile_id",
-    "time_s",
-    "pressure_kpa",
-    "depth_m",
-    "phase",
-    "sensor_depth_m",
-]
+SPEC_COLUMNS = list(contract_gen.SPEC_COLUMNS)  # the spec's seven, in order
 # Two profiles with their holds take 4-10 minutes of float time (phase timeouts); allow a slow machine.
 MISSION_MS = int(600_000 / SIM_SPEED) + 30_000
 

@@ -40,15 +40,29 @@ void writeStrings(std::ostream& out, const T (&items)[N]) {
   out << ']';
 }
 
-template <size_t N>
-void writeTexts(std::ostream& out, const NamedText (&items)[N]) {
+void writeValue(std::ostream& out, const NamedNumber& n) {
+  writeNumber(out, n.value);
+}
+
+void writeValue(std::ostream& out, const NamedText& t) {
+  writeString(out, t.value);
+}
+
+// {"name":value,...} over one or more named tables.
+template <typename... Tables>
+void writeNamed(std::ostream& out, const Tables&... tables) {
   out << '{';
-  for (size_t i = 0; i < N; ++i) {
-    if (i > 0) out << ',';
-    writeString(out, items[i].name);
-    out << ':';
-    writeString(out, items[i].value);
-  }
+  bool first = true;
+  auto one = [&](const auto& table) {
+    for (const auto& item : table) {
+      if (!first) out << ',';
+      first = false;
+      writeString(out, item.name);
+      out << ':';
+      writeValue(out, item);
+    }
+  };
+  (one(tables), ...);
   out << '}';
 }
 
@@ -130,39 +144,24 @@ void writeProtocolJson(std::ostream& out) {
       out << "null";
     }
   }
-  out << "},\"auto_mode_states\":[";
-  writeString(out, status::kAutoModeYes);
-  out << ',';
-  writeString(out, status::kAutoModeNo);
-  out << "],\"conn_states\":[";
-  writeString(out, status::kConnOk);
-  out << ',';
-  writeString(out, status::kConnLost);
-  out << "],\"status_format\":";
+  const char* const auto_mode_states[] = {status::kAutoModeYes, status::kAutoModeNo};
+  const char* const conn_states[] = {status::kConnOk, status::kConnLost};
+  out << "},\"auto_mode_states\":";
+  writeStrings(out, auto_mode_states);
+  out << ",\"conn_states\":";
+  writeStrings(out, conn_states);
+  out << ",\"status_format\":";
   writeString(out, status::kFormat);
   out << ",\"err_prefix\":";
   writeString(out, kErrPrefix);
   out << ",\"log_prefix\":";
   writeString(out, kLogPrefix);
-  out << ",\"max_line_len\":" << kMaxLineLen << ",\"mate\":{";
-  bool first_rule = true;
-  for (const NamedNumber& n : mate::kNumbers) {
-    if (!first_rule) out << ',';
-    first_rule = false;
-    writeString(out, n.name);
-    out << ':';
-    writeNumber(out, n.value);
-  }
-  for (const NamedText& t : mate::kTexts) {
-    out << ',';
-    writeString(out, t.name);
-    out << ':';
-    writeString(out, t.value);
-  }
-  out << "},\"phases\":";
-  writeTexts(out, phase::kLabels);
+  out << ",\"max_line_len\":" << kMaxLineLen << ",\"mate\":";
+  writeNamed(out, mate::kNumbers, mate::kTexts);
+  out << ",\"phases\":";
+  writeNamed(out, phase::kLabels);
   out << ",\"legacy_phases\":";
-  writeTexts(out, phase::kLegacy);
+  writeNamed(out, phase::kLegacy);
   out << ",\"spec_columns\":";
   writeStrings(out, csv::kSpecColumns);
   out << ",\"flash_columns\":";

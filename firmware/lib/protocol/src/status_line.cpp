@@ -2,28 +2,29 @@
 
 #include <cstdio>
 
+#include "float_common.h"
+
 namespace fs::protocol {
 
+// The contract's STATUS states by number; a number it does not list is the one without (STATUS_ERROR).
 const char* stateName(int state_number) {
-  switch (state_number) {
-    case -1:
-      return "UNKNOWN";
-    case 0:
-      return "CONNECTED";
-    case 1:
-      return "CONNECTED_W_DATA";
-    case 2:
-      return "EXECUTING_CMD";
-    default:
-      return "STATUS_ERROR";
+  const char* error = "STATUS_ERROR";
+  for (const fs::status::State& s : fs::status::kStates) {
+    if (!s.has_number) {
+      error = s.name;
+    } else if (s.number == state_number) {
+      return s.name;
+    }
   }
+  return error;
 }
 
 size_t formatStatusLine(const BridgeStatus& status, char* buf, size_t cap) {
   const int n = std::snprintf(
       buf, cap, "%s | %s | %s | BATTERY: %u | RSSI: %d%s", stateName(status.state_number),
-      status.auto_mode ? "AUTO_MODE_YES" : "AUTO_MODE_NO", status.conn_ok ? "CONN_OK" : "CONN_LOST",
-      static_cast<unsigned>(status.battery_mv), status.rssi_dbm, status.hil ? " | HIL" : "");
+      status.auto_mode ? fs::status::kAutoModeYes : fs::status::kAutoModeNo,
+      status.conn_ok ? fs::status::kConnOk : fs::status::kConnLost, static_cast<unsigned>(status.battery_mv),
+      status.rssi_dbm, status.hil ? fs::status::kHilSuffix : "");
   if (n < 0) return 0;
   return static_cast<size_t>(n) < cap ? static_cast<size_t>(n) : cap - 1;
 }

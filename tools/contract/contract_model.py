@@ -1,0 +1,92 @@
+"""The contract's rules and the names the emitters share: what a valid contract/float_contract.json
+is (numbers, slots, kinds, behaviour fields), checked before anything is written."""
+
+from __future__ import annotations
+
+from typing import Any
+
+BANNER = "generated — edit contract/float_contract.json, then `make contract` (tools/contract/gen.py)"
+TYPES = {"f32": 4, "i32": 4, "u16": 2, "u64": 8, "text": 16}  # bytes per slot of payload.<type>[]
+PAYLOAD_BYTES = 32
+MAX_PARAMS = 8
+REPLIES = ("ack", "data", "live_packet")
+RUNS = ("instant", "job", "stop")
+GROUPS = ("Mission", "Tuning", "Bench", "Maintenance")
+
+
+class ContractError(ValueError):
+    pass
+
+
+def camel(name: str) -> str:
+    return "".join(w.capitalize() for w in name.lower().split("_"))
+
+
+def public(d: dict[str, Any]) -> dict[str, Any]:
+    """The entry without its ``$comment``."""
+    return {k: v for k, v in d.items() if not k.startswith("$")}
+
+
+def check(doc: dict[str, Any]) -> None:
+    preconditions = public(doc["preconditions"])
+    seen: set[int] = set()
+    names: set[str] = set()
+    for c in doc["commands"]:
+        name = c["name"]
+        where = f"command {name}"
+        if name in names or c["number"] in seen:
+            raise ContractError(f"{where}: name or number {c['number']} used twice")
+        names.add(name)
+        seen.add(c["number"])
+        if c["reply"] not in REPLIES:
+            raise ContractError(f"{where}: reply {c['reply']!r} is not one of {', '.join(REPLIES)}")
+        if (c["reply"] == "ack") != ("ack" in c):
+            raise ContractError(f"{where}: an 'ack' string exactly when reply is 'ack'")
+        if c["runs"] not in RUNS:
+            raise ContractError(f"{where}: runs {c['runs']!r} is not one of {', '.join(RUNS)}")
+        if (c["runs"] == "job") != ("job" in c):
+            raise ContractError(f"{where}: a 'job' name exactly when runs is 'job'")
+        if c["precondition"] not in preconditions:
+            raise ContractError(f"{where}: precondition {c['precondition']!r} is not in 'preconditions'")
+        if c["group"] not in GROUPS:
+            raise ContractError(f"{where}: group {c['group']!r} is not one of {', '.join(GROUPS)}")
+        if len(c["params"]) > MAX_PARAMS:
+            raise ContractError(f"{where}: at most {MAX_PARAMS} parameters")
+        used: dict[int, str] = {}
+        for p in c["params"]:
+            kind = p["type"]
+            if kind not in TYPES:
+                raise ContractError(f"{where}: parameter {p['name']} type {kind!r} unknown")
+            first = p["slot"] * TYPES[kind]
+            if first + TYPES[kind] > PAYLOAD_BYTES:
+                raise ContractError(f"{where}: parameter {p['name']} slot {p['slot']} is outside the payload")
+            for byte in range(first, first + TYPES[kind]):
+                if byte in used:
+                    raise ContractError(
+                        f"{where}: parameters {used[byte]} and {p['name']} share payload bytes"
+                    )
+                used[byte] = p["name"]
+            if not p["min"] <= p["max"]:
+                raise ContractError(f"{where}: parameter {p['name']} has min > max")
+            if kind == "text" and p["max"] > TYPES["text"] - 1:
+                raise ContractError(f"{where}: text parameter {p['name']} holds at most 15 characters")
+    if sorted(seen) != list(range(1, len(seen) + 1)):
+        raise ContractError("command numbers must run 1..N without gaps (append-only)")
+
+
+def ack_of(doc: dict[str, Any], c: dict[str, Any]) -> str:
+    """The acceptance string; the pseudo-ACK naming the data reply for the commands that have none."""
+    replies = doc["replies"]
+    return {
+        "ack": c.get("ack", ""),
+        "data": replies["ack_is_data"],
+        "live_packet": replies["ack_is_live_packet"],
+    }[c["reply"]]
+
+
+def jobs(doc: dict[str, Any]) -> list[str]:
+    out: list[str] = []
+    for c in doc["commands"]:
+        if c["runs"] == "job" and c["job"] not in out:
+            out.append(c["job"])
+    return out

@@ -1,0 +1,98 @@
+"""The station's (contract_gen.py) and the dashboard's (contract.js) copies of the contract: plain
+data, each command with its optional keys filled in."""
+
+from __future__ import annotations
+
+import json
+from typing import Any
+
+from contract_model import BANNER, ack_of, public
+
+
+def with_defaults(doc: dict[str, Any]) -> list[dict[str, Any]]:
+    """Every command with all its keys: the ACK (pseudo-ACK for data replies), confirm, job, and each
+    parameter's unit and choices."""
+    out = []
+    for c in doc["commands"]:
+        entry = {**c, "ack": ack_of(doc, c), "confirm": c.get("confirm", ""), "job": c.get("job", "")}
+        entry["params"] = [
+            {**p, "unit": p.get("unit", ""), "choices": p.get("choices", [])} for p in c["params"]
+        ]
+        out.append(entry)
+    return out
+
+
+def py_literal(v: Any, indent: str = "") -> str:
+    """A Python literal, one item per line (json's layout with Python's None/True/False)."""
+    inner = indent + "    "
+    if isinstance(v, dict):
+        if not v:
+            return "{}"
+        items = [f"{inner}{json.dumps(k)}: {py_literal(x, inner)}," for k, x in v.items()]
+        return "{\n" + "\n".join(items) + f"\n{indent}}}"
+    if isinstance(v, list | tuple):
+        if not v:
+            return "[]"
+        items = [f"{inner}{py_literal(x, inner)}," for x in v]
+        return "[\n" + "\n".join(items) + f"\n{indent}]"
+    if v is None or isinstance(v, bool):
+        return repr(v)
+    return json.dumps(v, ensure_ascii=False)
+
+
+def python(doc: dict[str, Any]) -> str:
+    commands = with_defaults(doc)
+    phases = public(doc["phases"])
+    parts = [
+        f'"""{BANNER}.',
+        "",
+        "The contract as Python data; protocol.py, mate.py and export.py build on it.",
+        '"""',
+        "",
+        "# fmt: off",
+        "from typing import Any",
+        "",
+        f"PROTOCOL_VERSION = {doc['protocol_version']}",
+        f"REPLIES: dict[str, Any] = {py_literal(doc['replies'])}",
+        f"STATUS: dict[str, Any] = {py_literal(public(doc['status']))}",
+        f"PRECONDITIONS: dict[str, str] = {py_literal(public(doc['preconditions']))}",
+        f"COMMANDS: list[dict[str, Any]] = {py_literal(commands)}",
+        f"MATE: dict[str, Any] = {py_literal(public(doc['mate']))}",
+        f"PHASES: dict[str, str] = {py_literal({k: v for k, v in phases.items() if isinstance(v, str)})}",
+        f"LEGACY_PHASES: dict[str, str] = {py_literal(phases['legacy'])}",
+        f"SPEC_COLUMNS: tuple[str, ...] = tuple({py_literal(doc['csv']['spec_columns'])})",
+        f"FLASH_COLUMNS: tuple[str, ...] = tuple({py_literal(doc['csv']['flash_columns'])})",
+        "",
+    ]
+    return "\n".join(parts)
+
+
+# ---- JS -----------------------------------------------------------------------------------------
+
+
+def js(doc: dict[str, Any]) -> str:
+    commands = with_defaults(doc)
+    phases = public(doc["phases"])
+    labels = {k: v for k, v in phases.items() if isinstance(v, str)}
+
+    def lit(v: Any) -> str:
+        return json.dumps(v, indent=2, ensure_ascii=False)
+
+    parts = [
+        f"// {BANNER}",
+        "// The contract's constants for the dashboard (ES module; the station serves the same table).",
+        "",
+        f"export const PROTOCOL_VERSION = {doc['protocol_version']};",
+        f"export const REPLIES = Object.freeze({lit(doc['replies'])});",
+        f"export const STATUS = Object.freeze({lit(public(doc['status']))});",
+        f"export const COMMANDS = Object.freeze({lit(commands)});",
+        "/** MATE Task 4.1 rules (the station's verdict.rules carry the same names). */",
+        f"export const MATE = Object.freeze({lit(public(doc['mate']))});",
+        f"export const PHASES = Object.freeze({lit(labels)});",
+        f"export const LEGACY_PHASES = Object.freeze({lit(phases['legacy'])});",
+        "/** The spec's CSV columns, in order. */",
+        f"export const SPEC_COLUMNS = Object.freeze({lit(doc['csv']['spec_columns'])});",
+        f"export const FLASH_COLUMNS = Object.freeze({lit(doc['csv']['flash_columns'])});",
+        "",
+    ]
+    return "\n".join(parts)
