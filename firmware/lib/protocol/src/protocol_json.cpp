@@ -30,6 +30,42 @@ void writeNumber(std::ostream& out, double v) {
   out << buf;
 }
 
+template <typename T, size_t N>
+void writeStrings(std::ostream& out, const T (&items)[N]) {
+  out << '[';
+  for (size_t i = 0; i < N; ++i) {
+    if (i > 0) out << ',';
+    writeString(out, items[i]);
+  }
+  out << ']';
+}
+
+void writeValue(std::ostream& out, const NamedNumber& n) {
+  writeNumber(out, n.value);
+}
+
+void writeValue(std::ostream& out, const NamedText& t) {
+  writeString(out, t.value);
+}
+
+// {"name":value,...} over one or more named tables.
+template <typename... Tables>
+void writeNamed(std::ostream& out, const Tables&... tables) {
+  out << '{';
+  bool first = true;
+  auto one = [&](const auto& table) {
+    for (const auto& item : table) {
+      if (!first) out << ',';
+      first = false;
+      writeString(out, item.name);
+      out << ':';
+      writeValue(out, item);
+    }
+  };
+  (one(tables), ...);
+  out << '}';
+}
+
 }  // namespace
 
 void writeProtocolJson(std::ostream& out) {
@@ -68,21 +104,69 @@ void writeProtocolJson(std::ostream& out) {
       }
       out << "]}";
     }
+    out << "],\"slots\":[";  // each parameter's payload slot, in order
+    for (uint8_t i = 0; i < c.param_count; ++i)
+      out << (i > 0 ? "," : "") << static_cast<int>(c.params[i].slot);
     out << "],\"effect\":";
     writeString(out, c.effect);
     out << ",\"group\":";
     writeString(out, c.group);
     out << ",\"confirm\":";
     writeString(out, c.confirm);
+    out << ",\"reply\":";
+    writeString(out, replyName(c.reply));
+    out << ",\"runs\":";
+    writeString(out, runName(c.runs));
+    out << ",\"job\":";
+    writeString(out, jobIdName(c.job));
+    out << ",\"motion\":" << (c.motion ? "true" : "false") << ",\"precondition\":";
+    writeString(out, preconditionName(c.precondition));
     out << '}';
   }
-  out << "],\"idle\":[\"" << kFloatIdle << "\",\"" << kFloatIdleWithData << "\"],\"stop_data\":\""
-      << kStopData << "\",\"data_total\":\"" << kDataTotal
-      << "\",\"status_states\":{\"UNKNOWN\":-1,\"CONNECTED\":0,\"CONNECTED_W_DATA\":1,\"EXECUTING_CMD\":2,"
-         "\"STATUS_ERROR\":null},\"auto_mode_states\":[\"AUTO_MODE_YES\",\"AUTO_MODE_NO\"],"
-         "\"conn_states\":[\"CONN_OK\",\"CONN_LOST\"],"
-         "\"status_format\":\"<STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>\","
-         "\"err_prefix\":\"ERR \",\"log_prefix\":\"# \",\"max_line_len\":95}";
+  out << "],\"idle\":[";
+  writeString(out, kFloatIdle);
+  out << ',';
+  writeString(out, kFloatIdleWithData);
+  out << "],\"stop_data\":";
+  writeString(out, kStopData);
+  out << ",\"data_total\":";
+  writeString(out, kDataTotal);
+  out << ",\"status_states\":{";
+  bool first_state = true;
+  for (const status::State& st : status::kStates) {
+    if (!first_state) out << ',';
+    first_state = false;
+    writeString(out, st.name);
+    out << ':';
+    if (st.has_number) {
+      out << st.number;
+    } else {
+      out << "null";
+    }
+  }
+  const char* const auto_mode_states[] = {status::kAutoModeYes, status::kAutoModeNo};
+  const char* const conn_states[] = {status::kConnOk, status::kConnLost};
+  out << "},\"auto_mode_states\":";
+  writeStrings(out, auto_mode_states);
+  out << ",\"conn_states\":";
+  writeStrings(out, conn_states);
+  out << ",\"status_format\":";
+  writeString(out, status::kFormat);
+  out << ",\"err_prefix\":";
+  writeString(out, kErrPrefix);
+  out << ",\"log_prefix\":";
+  writeString(out, kLogPrefix);
+  out << ",\"max_line_len\":" << kMaxLineLen << ",\"mate\":";
+  writeNamed(out, mate::kNumbers, mate::kTexts);
+  out << ",\"phases\":";
+  writeNamed(out, phase::kLabels);
+  out << ",\"legacy_phases\":";
+  writeNamed(out, phase::kLegacy);
+  out << ",\"spec_columns\":";
+  writeStrings(out, csv::kSpecColumns);
+  out << ",\"flash_columns\":";
+  writeStrings(out, csv::kFlashColumns);
+  out << '}';
 }
 
 std::string protocolJson() {
