@@ -321,6 +321,7 @@ enum class ReplyKind : uint8_t {
   Data = 3,       // text = one JSON packet (record, live, pre-descent) or STOP_DATA
   Log = 4,        // text = a human log line (debug forwarding, bench logs, events)
   Error = 5,      // text = why a command was rejected, e.g. "SYRINGE_SET u=1.5 out of range [0, 1]"
+  Signal = 6,     // text = one machine signal, "SIG <type> key=value ..." (protocol/signals.h)
 };
 
 // Bits of ReplyFrame::flags: ESPA's own view, so ESPB never guesses.

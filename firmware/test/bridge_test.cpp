@@ -191,6 +191,22 @@ TEST_F(BridgeTest, CachedStateFollowsOnlyTheFloatsFrames) {
   EXPECT_EQ(lines.back().rfind("CONNECTED_W_DATA | ", 0), 0u) << "a rejection leaves the state";
 }
 
+TEST_F(BridgeTest, SignalFramesArePrintedVerbatimOnlyWhenGrammatical) {
+  fromFloat(ReplyKind::Signal, "SIG busy cmd=CLEAR_SD state=executing job=GO", kFlagExecuting);
+  fromFloat(ReplyKind::Signal, "SIG busy cmd=CLEAR SD");              // a space inside a value
+  fromFloat(ReplyKind::Signal, "GO_RECVD");                           // not a signal at all
+  fromFloat(ReplyKind::Signal, "SIG bench_sample t_ms=1\nGO_RECVD");  // a forged second line
+  run(2);
+  const auto lines = usb.takeLines();
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[0], "SIG busy cmd=CLEAR_SD state=executing job=GO");
+  EXPECT_EQ(lines[1], "# signal frame dropped as a signal: SIG busy cmd=CLEAR SD");
+  EXPECT_EQ(lines[2], "# signal frame dropped as a signal: GO_RECVD");
+  EXPECT_EQ(lines[3], "# signal frame dropped as a signal: SIG bench_sample t_ms=1?GO_RECVD");
+  EXPECT_EQ(send("STATUS\n").back().rfind("EXECUTING_CMD | ", 0), 0u)
+      << "flagged executing, like a log frame";
+}
+
 TEST_F(BridgeTest, StatusSaysHilWhileTheFloatsDepthIsSimulated) {
   fromFloat(ReplyKind::Heartbeat, kFloatIdle, kFlagSimulated, 0, 12001);
   run(2);

@@ -117,6 +117,7 @@ TEST_F(FloatSafetyTest, AResetUnderWaterWithNoMissionParksSlightlyHeavy) {
   resetEspa();
   ASSERT_TRUE(rig.runUntil([&] { return rig.lastHeartbeat() != nullptr; }, 10000));
   EXPECT_EQ(countContaining("no mission in flight: safe park"), 1);
+  EXPECT_EQ(countContaining("SIG safe_action action=park cause=boot_under_water u=0.5"), 1) << "as data too";
   rig.run(5000);
   const double u = config::motorPosToU(rig.stepper.pos);
   EXPECT_GT(u, 0.5) << "slightly heavy of the neutral guess";
@@ -131,6 +132,7 @@ TEST_F(FloatSafetyTest, AResetUnderWaterWithoutATofReadingBlocksMotion) {
   resetEspa();
   ASSERT_TRUE(rig.runUntil([&] { return rig.lastHeartbeat() != nullptr; }, 10000));
   EXPECT_EQ(countContaining("syringe position unknown: motion blocked"), 1);
+  EXPECT_EQ(countContaining("SIG safe_action action=motion_blocked cause=boot_under_water moved=0"), 1);
   rig.run(5000);
   EXPECT_EQ(rig.stepper.physical(), piston);
 }
@@ -158,6 +160,7 @@ TEST_F(FloatSafetyTest, AStuckBar02SinksSlowlyAndControlResumesWhenItRecovers) {
   EXPECT_GT(pool.top_m, turned) << "still sinking";
   EXPECT_GT(pool.top_m, shallowest + 0.1);
   EXPECT_EQ(logRows("fault:bar02_stuck:slow_sink"), 1);
+  EXPECT_EQ(countContaining("SIG safe_action action=slow_sink cause=bar02_stuck u="), 1);
   rig.pressure.stuck = false;
   ASSERT_TRUE(rig.runUntil([&] { return countContaining("Bar02 healthy again") > 0; }, 10000));
   EXPECT_EQ(logRows("fault_cleared:bar02"), 1);
@@ -189,6 +192,7 @@ TEST_F(FloatSafetyTest, ALowBatteryMidMissionParksButAMotorSagDoesNot) {
   ASSERT_TRUE(rig.runUntil([&] { return countContaining("mission parked") > 0; }, 40000));
   EXPECT_EQ(countContaining("battery low: 11500 mV"), 1);
   EXPECT_EQ(logRows("safe_park:low_battery_11500mv"), 1);
+  EXPECT_EQ(countContaining("SIG safe_action action=park cause=low_battery_11500mv u="), 1);
 }
 
 TEST_F(FloatSafetyTest, ATofDropoutIsLoggedAndTheMissionGoesOn) {

@@ -70,6 +70,7 @@ TEST_F(LinkTest, TheStationSeesTheDocumentedLines) {
   EXPECT_EQ(lines.back(), "EXECUTING_CMD | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0");
   send("CLEAR_SD");
   EXPECT_EQ(countPrefix("# busy: ignored CLEAR_SD while executing GO"), 1);
+  EXPECT_EQ(count("SIG busy cmd=CLEAR_SD state=executing job=GO"), 1) << "the same fact as data";
 
   ASSERT_TRUE(waitFor("FLOAT_IDLE_W_DATA", 20 * 60 * 1000));
   rig.run(5000);
@@ -120,10 +121,16 @@ TEST_F(LinkTest, AnAckThatArrivedButWasNeverConfirmedIsReportedNotCommitted) {
   ASSERT_GE(got.size(), 2u);
   EXPECT_EQ(got[0], "TEST_FREQ_RECVD");
   EXPECT_EQ(got[1].rfind("# TEST_FREQ not committed", 0), 0u) << got[1];
+  ASSERT_GE(got.size(), 3u);
+  EXPECT_EQ(got[2].rfind("SIG not_committed cmd=TEST_FREQ seq=", 0), 0u) << got[2];
+  EXPECT_NE(got[2].find(" why=no_delivery_report"), std::string::npos) << got[2];
+  EXPECT_NE(rig.console.output.find("SIG not_committed cmd=TEST_FREQ seq="), std::string::npos)
+      << "ESPA's console says it too (ack_undelivered)";
   EXPECT_EQ(rig.console.output.find("# commit TEST_FREQ"), std::string::npos) << "it did not run";
   rig.radio.lose_acks = false;
   rig.run(3000);  // more heartbeats with the same verdict: the notice is printed once
   EXPECT_EQ(countPrefix("# TEST_FREQ not committed"), 1);
+  EXPECT_EQ(countPrefix("SIG not_committed cmd=TEST_FREQ"), 1);
   // A command whose ACK is confirmed says nothing of the kind.
   send("TEST_FREQ 800", 1000);
   EXPECT_EQ(countPrefix("# TEST_FREQ not committed"), 1);

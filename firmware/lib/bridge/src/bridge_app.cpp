@@ -25,9 +25,11 @@
 //                               float` after 100 ms of retries; or `ERR busy: ...` (queue full)
 //     ERR float: <reason>       ESPA rejected a command, e.g. `ERR float: SYRINGE_SET u=1.5
 //                               outside [0, 1]` or `ERR float: TRY_UPLOAD not available ...`
-//     # <text>                  a log line (ESPA's log frames, ESPB's own notes); not a reply,
-//                               except `# NAME not committed: ...`, printed when a heartbeat says the
-//                               command whose ACK was printed did not commit (kFlagNotCommitted)
+//     # <text>                  a log line (ESPA's log frames, ESPB's own notes); never a reply
+//     SIG <type> key=value ...  a machine signal (protocol/signals.h): ESPA's signal frames verbatim
+//                               when grammatical (else as a `# ` log line), and ESPB's own
+//                               `SIG not_committed ...` when a heartbeat says the command whose ACK
+//                               was printed did not commit (kFlagNotCommitted)
 //   No line ESPB prints holds a control character: any in a frame's text is printed as '?'.
 //
 // Cached state: heartbeat -> 0 (CONNECTED) or 1 (CONNECTED_W_DATA) from its has-data flag; ACK or
@@ -45,6 +47,7 @@
 #include "protocol/frames.h"
 #include "protocol/line_assembler.h"
 #include "protocol/safe_text.h"
+#include "protocol/signals.h"
 #include "protocol/status_line.h"
 
 namespace fs::espb {
@@ -124,6 +127,17 @@ struct BridgeApp::Impl {
   void printf2(const char* a, const char* b) {
     writeText(a);
     printLine(b);
+  }
+
+  // A signal frame's text verbatim when it is a whole signal line; anything else from the air is
+  // only a log line, so a broken frame can never pass for a signal.
+  void printSignal(const char* text) {
+    char why[64];
+    if (protocol::checkSignal(text, why, sizeof why)) {
+      printLine(text);
+    } else {
+      printf2("# signal frame dropped as a signal: ", text);
+    }
   }
 
   // STATUS probes go ahead of queued commands so the answer comes within one retry window.
@@ -245,13 +259,17 @@ struct BridgeApp::Impl {
       case ReplyKind::Heartbeat: {
         if (awaiting_commit && f.seq == awaiting_seq) {
           awaiting_commit = false;
-          // ESPA never learnt its ACK arrived, so it did not run the command: say so before the idle
-          // line, in the words the station already reads for a command that did not commit.
+          // ESPA never learnt its ACK arrived, so it did not run the command: say so (in words and as
+          // the signal the station acts on) before the idle line.
           if ((f.flags & kFlagNotCommitted) != 0) {
             char msg[96];
             std::snprintf(msg, sizeof msg, "# %s not committed: the float got no delivery report for its ACK",
                           awaiting_name);
             printLine(msg);
+            char sig[protocol::kSignalLen];
+            protocol::formatNotCommitted(sig, sizeof sig, awaiting_name, awaiting_seq,
+                                         protocol::NotCommittedWhy::NoDeliveryReport);
+            printLine(sig);
           }
         }
         const int idle_state = (f.flags & kFlagHasData) != 0 ? 1 : 0;
@@ -287,6 +305,10 @@ struct BridgeApp::Impl {
         return;
       case ReplyKind::Error:
         printf2("ERR float: ", f.text);
+        return;
+      case ReplyKind::Signal:
+        if ((f.flags & kFlagExecuting) != 0) status.state_number = 2;
+        printSignal(f.text);
         return;
     }
   }

@@ -72,23 +72,32 @@ void SyringeSetJob::start(const CommandFrame& cmd, uint32_t now_ms) {
   ctx_.motion.moveToU(u);
   ctx_.bench(true, "SYRINGE_SET u=%.4f target_steps=%ld dur=%.1fs", static_cast<double>(u),
              static_cast<long>(config::uToMotorPos(u)), static_cast<double>(dur));
-  ctx_.bench(true, "t_ms,depth_m,motor_pos");
+  protocol::BenchBegin b;
+  b.test = "SYRINGE_SET";
+  b.dur_s = dur;
+  b.u = u;
+  ctx_.signalBenchBegin(b);
 }
 
 bool SyringeSetJob::tick(uint32_t now_ms) {
   if (ctx_.guard_event == GuardEvent::TooFar) {
     ctx_.bench(true, "aborted: TOF above safe range (emergency stop)");
+    ctx_.signalBenchEnd(name(), protocol::BenchResult::AbortedByTofGuard);
     return true;
   }
   if (static_cast<int32_t>(now_ms - next_log_ms_) >= 0) {
     next_log_ms_ += kLogPeriodMs;
     const DepthReading& d = ctx_.depth.latest();
-    ctx_.bench(true, "%lu,%.3f,%ld", static_cast<unsigned long>(now_ms - start_ms_),
-               static_cast<double>(d.bottom_m), static_cast<long>(ctx_.motion.position()));
+    protocol::BenchSample s;
+    s.t_ms = now_ms - start_ms_;
+    s.depth_m = d.bottom_m;
+    s.motor_pos = ctx_.motion.position();
+    ctx_.signalBenchSample(s);
   }
   if (now_ms - start_ms_ >= dur_ms_) {
     ctx_.motion.stop();
     ctx_.bench(true, "done");
+    ctx_.signalBenchEnd(name(), protocol::BenchResult::Done);
     return true;
   }
   return false;
@@ -96,6 +105,7 @@ bool SyringeSetJob::tick(uint32_t now_ms) {
 
 void SyringeSetJob::abort(uint32_t) {
   ctx_.bench(true, "aborted by STOP");
+  ctx_.signalBenchEnd(name(), protocol::BenchResult::AbortedByStop);
 }
 
 // ---- PID_HOLD / PID_STEP ----
@@ -118,12 +128,18 @@ void PidBenchJob::start(const CommandFrame& cmd, uint32_t now_ms) {
       name(), static_cast<double>(target_), static_cast<double>(dur_ms_) / 1000.0, ctx_.controller().name(),
       static_cast<double>(p.kp), static_cast<double>(p.ki), static_cast<double>(p.kd),
       static_cast<unsigned>(p.period_ms), static_cast<double>(p.alpha_d));
-  ctx_.bench(true, "t_ms,depth_m,target_m,error_m,u_norm,motor_pos");
+  protocol::BenchBegin b;
+  b.test = name();
+  b.dur_s = static_cast<float>(dur_ms_) / 1000.0f;
+  b.target_m = target_;
+  b.controller = ctx_.controller().name();
+  ctx_.signalBenchBegin(b);
 }
 
 bool PidBenchJob::tick(uint32_t now_ms) {
   if (ctx_.guard_event == GuardEvent::TooFar) {
     ctx_.bench(true, "aborted: TOF above safe range (emergency stop)");
+    ctx_.signalBenchEnd(name(), protocol::BenchResult::AbortedByTofGuard);
     return true;
   }
   const DepthReading& d = ctx_.depth.latest();
@@ -137,14 +153,18 @@ bool PidBenchJob::tick(uint32_t now_ms) {
   }
   if (static_cast<int32_t>(now_ms - next_log_ms_) >= 0) {
     next_log_ms_ += log_period_ms_;
-    ctx_.bench(true, "%lu,%.3f,%.3f,%.3f,%.4f,%ld", static_cast<unsigned long>(now_ms - start_ms_),
-               static_cast<double>(d.bottom_m), static_cast<double>(target_),
-               static_cast<double>(target_ - d.bottom_m), static_cast<double>(last_u_ < 0 ? 0 : last_u_),
-               static_cast<long>(ctx_.motion.position()));
+    protocol::BenchSample s;
+    s.t_ms = now_ms - start_ms_;
+    s.depth_m = d.bottom_m;
+    s.target_m = target_;
+    s.u = last_u_ < 0 ? 0 : last_u_;
+    s.motor_pos = ctx_.motion.position();
+    ctx_.signalBenchSample(s);
   }
   if (now_ms - start_ms_ >= dur_ms_) {
     ctx_.motion.stop();
     ctx_.bench(true, "done");
+    ctx_.signalBenchEnd(name(), protocol::BenchResult::Done);
     return true;
   }
   return false;
@@ -152,6 +172,7 @@ bool PidBenchJob::tick(uint32_t now_ms) {
 
 void PidBenchJob::abort(uint32_t) {
   ctx_.bench(true, "aborted by STOP");
+  ctx_.signalBenchEnd(name(), protocol::BenchResult::AbortedByStop);
 }
 
 }  // namespace fs::espa

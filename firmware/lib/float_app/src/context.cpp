@@ -75,6 +75,11 @@ void Context::consoleLine(const char* text) {
   hw.console.write("\r\n", 2);
 }
 
+void Context::signal(const char* text) {
+  consoleLine(text);
+  link.send(frame(ReplyKind::Signal, 0, text), 0, false);  // dropped when the queue is full
+}
+
 void Context::vlog(bool radio, const char* fmt, va_list args) {
   char text[kReplyTextLen];
   std::vsnprintf(text, sizeof text, fmt, args);

@@ -13,6 +13,7 @@
 #include "hil_pool.h"
 #include "mission_log/mission_log.h"
 #include "motion/motion.h"
+#include "protocol/signals.h"
 #include "radio_link.h"
 #include "sensor_watch.h"
 #include "settings.h"
@@ -69,6 +70,16 @@ class Context {
   // Verbose output (bench logs): console always, radio only in debug mode... or when `forward`.
   void bench(bool forward, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
   void consoleLine(const char* text);
+  // A machine signal (protocol/signals.h), beside the event that says it in words: console and, best
+  // effort, a Signal frame that ESPB prints verbatim.
+  void signal(const char* text);
+  // The typed signals ESPA sends (context_signals.cpp).
+  void signalBusy(const char* cmd, protocol::BusyState state, const char* job);
+  void signalNotCommitted(const char* cmd, uint16_t seq, protocol::NotCommittedWhy why, bool radio);
+  void signalSafeAction(protocol::SafeAction action, const char* cause, float u, bool moved);
+  void signalBenchBegin(const protocol::BenchBegin& b);
+  void signalBenchSample(const protocol::BenchSample& s);
+  void signalBenchEnd(const char* test, protocol::BenchResult result);
 
   // Time text for packets: "H:MM:SS UTC" when synced, else "H:MM:SS FLOAT" (time since boot).
   void timeText(char* out, unsigned cap) const;

@@ -182,6 +182,12 @@ struct FloatApp::Impl {
     last_rx_ms = now_ms;
   }
 
+  protocol::BusyState busyState() const {
+    return cycle == Cycle::Booting ? protocol::BusyState::Booting
+                                   : (cycle == Cycle::AwaitingAck ? protocol::BusyState::AwaitingAck
+                                                                  : protocol::BusyState::Executing);
+  }
+
   const char* stateText() const {
     switch (cycle) {
       case Cycle::Booting:
@@ -248,6 +254,7 @@ struct FloatApp::Impl {
           "%s (seq %u) superseded before its ACK was delivered (a new payload with its seq): not "
           "committed",
           active_spec->name, static_cast<unsigned>(f.seq));
+      ctx.signalNotCommitted(active_spec->name, f.seq, protocol::NotCommittedWhy::Superseded, true);
       enterIdle(now_ms);
     }
     if (cycle != Cycle::Idle) {
@@ -261,6 +268,7 @@ struct FloatApp::Impl {
       }
       const char* what = job != nullptr ? job->name() : (active_spec != nullptr ? active_spec->name : "");
       ctx.event("busy: ignored %s while %s %s", spec->name, stateText(), what);
+      ctx.signalBusy(spec->name, busyState(), what);
       return;
     }
     if (isDuplicate(f, now_ms)) {
@@ -661,6 +669,7 @@ struct FloatApp::Impl {
       ctx.event(
           "boot under water: no TOF reading, syringe position unknown: motion blocked, the syringe "
           "stays where it is (HOME_MOTOR once on deck)");
+      ctx.signalSafeAction(protocol::SafeAction::MotionBlocked, "boot_under_water", -1.0f, false);
       ctx.boot_state.clearCheckpoint();
       enterIdle(now_ms);
       return;
@@ -672,11 +681,12 @@ struct FloatApp::Impl {
       return;
     }
     const float u = ctx.safeSinkU();
-    ctx.motion.moveToU(u);
+    const bool moved = ctx.motion.moveToU(u);
     ctx.event(
         "boot under water with no mission in flight: safe park, syringe to u=%.2f (slightly heavy): "
         "the float settles on the bottom",
         static_cast<double>(u));
+    ctx.signalSafeAction(protocol::SafeAction::Park, "boot_under_water", u, moved);
     enterIdle(now_ms);
   }
 
@@ -859,6 +869,8 @@ struct FloatApp::Impl {
           std::snprintf(line, sizeof line, "# %s not committed: its ACK was not delivered within %lu ms",
                         active_spec->name, static_cast<unsigned long>(config::ACK_DELIVERY_TIMEOUT_MS));
           ctx.consoleLine(line);
+          ctx.signalNotCommitted(active_spec->name, active.seq, protocol::NotCommittedWhy::AckUndelivered,
+                                 false);
           // An ACK still queued behind other frames must not go out after this decision.
           ctx.link.cancel(ack_ticket);
           ctx.link.cancel(first_ack_ticket);

@@ -107,6 +107,7 @@ void MissionJob::logEvent(uint32_t now_ms, const char* text) {
 void MissionJob::park(uint32_t now_ms, const char* why) {
   char text[64];  // the log's phase field keeps the first 39 characters
   std::snprintf(text, sizeof text, "safe_park:%s", why);
+  std::snprintf(park_cause_, sizeof park_cause_, "%s", why);
   logEvent(now_ms, text);
   seq_.abort(now_ms, *this, why);
   aborted_ = true;
@@ -121,6 +122,8 @@ bool MissionJob::answerSensorFaults(uint32_t now_ms) {
   if (ev.depth_lost) {
     std::snprintf(text, sizeof text, "fault:%s:slow_sink", w.depthFault());
     logEvent(now_ms, text);
+    // The control tick commands safeSinkU() from now on while the depth is not trusted.
+    ctx_.signalSafeAction(protocol::SafeAction::SlowSink, w.depthFault(), ctx_.safeSinkU(), true);
   }
   if (ev.depth_back) logEvent(now_ms, "fault_cleared:bar02");
   if (ev.tof_lost) logEvent(now_ms, "fault:tof_lost:guard_blind");
@@ -259,8 +262,10 @@ void MissionJob::finish(uint32_t) {
         "safe park: syringe to u=%.2f%s, slightly heavy: the float sinks slowly to the bottom and stays; "
         "the mission's rows stay in the log for the download",
         static_cast<double>(u), moved ? "" : " refused (motion blocked): the syringe stays where it is");
+    ctx_.signalSafeAction(protocol::SafeAction::Park, park_cause_, u, moved);
   } else if (!aborted_ && ctx_.motion.moveToU(0.0f)) {
     ctx_.event("recovery: syringe to u=0 so the float surfaces");
+    ctx_.signalSafeAction(protocol::SafeAction::Surface, "mission_end", 0.0f, true);
   }
   char summary[160];
   int n = std::snprintf(summary, sizeof summary,

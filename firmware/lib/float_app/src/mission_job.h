@@ -67,6 +67,7 @@ class MissionJob final : public Job, private mission::RowSink {
   float last_u_ = -1.0f;
   bool aborted_ = false;
   bool parked_ = false;
+  char park_cause_[40] = {};  // why it parked, for the safe_action signal
   bool settling_ = false;
   bool settle_target_set_ = false;
   uint32_t settle_until_ms_ = 0;

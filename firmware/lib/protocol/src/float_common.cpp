@@ -31,7 +31,7 @@ bool decodeReplyFrame(const uint8_t* data, size_t len, ReplyFrame& out) {
   ReplyFrame frame;
   std::memcpy(&frame, data, sizeof(ReplyFrame));
   if (frame.kind < static_cast<uint8_t>(ReplyKind::Heartbeat) ||
-      frame.kind > static_cast<uint8_t>(ReplyKind::Error)) {
+      frame.kind > static_cast<uint8_t>(ReplyKind::Signal)) {
     return false;
   }
   frame.text[kReplyTextLen - 1] = '\0';  // never trust the sender's terminator

@@ -1,0 +1,90 @@
+// Machine signals: facts another machine acts on (the station's command cycle, the dashboard's bench
+// chart, the fault benches), sent as data with a fixed grammar beside the human "# ..." log line.
+// ESPA prints each on its console and sends it as a ReplyKind::Signal frame; ESPB prints the text
+// verbatim (and prints its own). The station parses them by type (server/float_station/signals.py).
+//
+//   line   := "SIG" SP type *(SP key "=" value)          at most kSignalLen - 1 characters
+//   type   := [a-z][a-z0-9_]*                            one of the types below
+//   key    := [a-z][a-z0-9_]*                            each key at most once
+//   value  := 1..kSignalValueLen of A-Z a-z 0-9 _ . + -  numbers are finite decimals; a value the
+//                                                        emitter has not (a NaN depth) is left out
+//
+//   SIG busy cmd=NAME state=booting|awaiting_ack|executing job=NAME
+//       ESPA ignored command NAME (it runs one at a time); job: what it is busy with
+//   SIG not_committed cmd=NAME seq=N why=ack_undelivered|no_delivery_report|superseded
+//       command NAME (seq N) was not run although its ACK may have been printed
+//   SIG safe_action action=slow_sink|park|surface|motion_blocked cause=TOKEN [u=F] moved=0|1
+//       ESPA moved the syringe (or could not) on its own to keep the float safe
+//   SIG bench_begin test=SYRINGE_SET|PID_HOLD|PID_STEP dur_s=F [u=F] [target_m=F] [controller=NAME]
+//   SIG bench_sample t_ms=N [depth_m=F] [target_m=F] [error_m=F] [u=F] motor_pos=N
+//   SIG bench_end test=NAME result=done|aborted [cause=stop|tof_guard]
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace fs::protocol {
+
+inline constexpr const char* kSignalPrefix = "SIG ";
+inline constexpr size_t kSignalLen = 200;      // buffer size, with the NUL
+inline constexpr size_t kSignalValueLen = 32;  // characters of one value
+
+// Builds one signal line in a caller's buffer. A value character outside the grammar becomes '_';
+// a non-finite number is left out (missing, never "nan"); a field that does not fit is left out and
+// ok() turns false, so the line is always grammatical.
+class SignalWriter {
+ public:
+  SignalWriter(char* out, size_t cap, const char* type);
+  SignalWriter& token(const char* key, const char* value);
+  SignalWriter& number(const char* key, double value, int decimals);
+  SignalWriter& integer(const char* key, long long value);
+  bool ok() const { return ok_; }
+  const char* text() const { return out_; }
+
+ private:
+  void append(const char* key, const char* value);
+  char* out_;
+  size_t cap_;
+  size_t len_ = 0;
+  bool ok_ = true;
+};
+
+// The one grammar check (ESPB before printing an ESPA frame, the emitters' tests): true when `text`
+// is a whole signal line; otherwise false and `err` says what is wrong.
+bool checkSignal(const char* text, char* err, size_t cap);
+
+enum class BusyState : uint8_t { Booting, AwaitingAck, Executing };
+enum class NotCommittedWhy : uint8_t { AckUndelivered, NoDeliveryReport, Superseded };
+enum class SafeAction : uint8_t { SlowSink, Park, Surface, MotionBlocked };
+enum class BenchResult : uint8_t { Done, AbortedByStop, AbortedByTofGuard };
+
+const char* busyStateName(BusyState s);
+const char* notCommittedWhyName(NotCommittedWhy w);
+const char* safeActionName(SafeAction a);
+
+// The typed emitters: each writes one whole line into out (cap >= kSignalLen fits every one).
+void formatBusy(char* out, size_t cap, const char* cmd, BusyState state, const char* job);
+void formatNotCommitted(char* out, size_t cap, const char* cmd, uint16_t seq, NotCommittedWhy why);
+// u < 0: no syringe target (motion blocked).
+void formatSafeAction(char* out, size_t cap, SafeAction action, const char* cause, float u, bool moved);
+
+struct BenchBegin {
+  const char* test = "";
+  float dur_s = 0.0f;
+  float u = -1.0f;         // SYRINGE_SET's target (< 0: none)
+  float target_m = -1.0f;  // PID_*'s depth target (< 0: none)
+  const char* controller = nullptr;
+};
+void formatBenchBegin(char* out, size_t cap, const BenchBegin& b);
+
+struct BenchSample {
+  uint32_t t_ms = 0;
+  float depth_m = 0.0f;    // bottom reference; NaN: no reading (left out)
+  float target_m = -1.0f;  // < 0: none (SYRINGE_SET)
+  float u = -1.0f;         // the syringe command (< 0: none yet)
+  int32_t motor_pos = 0;
+};
+void formatBenchSample(char* out, size_t cap, const BenchSample& s);
+void formatBenchEnd(char* out, size_t cap, const char* test, BenchResult result);
+
+}  // namespace fs::protocol
