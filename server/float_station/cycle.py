@@ -11,7 +11,6 @@ cycle once STOP_RECVD arrives.
 from __future__ import annotations
 
 import asyncio
-import re
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -26,16 +25,14 @@ from .protocol import (
     ErrorLine,
     IdleLine,
     Line,
-    LogLine,
     PacketLine,
     RejectedLine,
     StatusLine,
     StopDataLine,
 )
+from .signals import BusySignal, NotCommittedSignal
 
 STOP = "STOP"
-_FLOAT_BUSY = re.compile(r"^# busy: ignored (?P<name>\S+)")
-_NOT_COMMITTED = re.compile(r"^# (?P<name>\S+) not committed")
 
 
 class Phase(StrEnum):
@@ -153,16 +150,11 @@ class CommandCycle:
         if cur.phase is Phase.AWAITING_ACK:
             self._while_awaiting(cur, ev)
         elif cur.phase is Phase.EXECUTING:
-            if (
-                isinstance(ev, LogLine)
-                and (m := _NOT_COMMITTED.match(ev.text))
-                and m["name"] == cur.spec.name
-            ):
+            if isinstance(ev, NotCommittedSignal) and ev.command == cur.spec.name:
                 # The ACK reached the station but ESPA never learnt it was delivered, so it did not run
                 # the command; ESPB says so from ESPA's heartbeat (kFlagNotCommitted).
-                self._fail(
-                    cur, f"acknowledged, then the float reports {ev.text[2:]!r}: not run", "not_committed"
-                )
+                reason = f"acknowledged, then the float reports it not committed ({ev.why}): not run"
+                self._fail(cur, reason, "not_committed")
             elif isinstance(ev, IdleLine):
                 self._finish(cur, f"float reported {ev.text}")
             elif (
@@ -185,11 +177,11 @@ class CommandCycle:
                 self._fail(cur, f"wrong ACK: expected {spec.ack}, got {ev.text}; not committed", "wrong_ack")
         elif isinstance(ev, ErrorLine) and ev.command == spec.name:
             self._fail(cur, f"ESPB answered {ev.text!r}: not committed", _error_kind(ev.text))
-        elif isinstance(ev, LogLine) and (m := _FLOAT_BUSY.match(ev.text)) and m["name"] == spec.name:
+        elif isinstance(ev, BusySignal) and ev.command == spec.name:
             # ESPA ignores commands while it boots or executes (and says so): fail now, not at timeout.
-            self._fail(cur, f"the float is busy ({ev.text[2:]}): not committed", "busy")
-        elif isinstance(ev, LogLine) and (m := _NOT_COMMITTED.match(ev.text)) and m["name"] == spec.name:
-            self._fail(cur, f"the float reports {ev.text[2:]!r}", "error")
+            self._fail(cur, f"the float is busy ({_busy_text(ev)}): not committed", "busy")
+        elif isinstance(ev, NotCommittedSignal) and ev.command == spec.name:
+            self._fail(cur, f"the float reports {spec.name} not committed ({ev.why})", "error")
         elif spec.name in DOWNLOAD_COMMANDS and isinstance(ev, PacketLine | StopDataLine | DataTotalLine):
             self._accept(cur, "STOP_DATA" if isinstance(ev, StopDataLine) else "first data packet", ev.ts)
         elif spec.name == "SEND_PACKAGE" and isinstance(ev, PacketLine):
@@ -248,6 +240,11 @@ class CommandCycle:
         if cur.reason is not None:
             ev["reason"] = cur.reason
         self._emit(ev)
+
+
+def _busy_text(ev: BusySignal) -> str:
+    state = "awaiting the ACK of" if ev.state == "awaiting_ack" else ev.state
+    return f"{ev.command} ignored while {state}" + (f" {ev.job}" if ev.job else "")
 
 
 def _error_kind(text: str) -> str:

@@ -518,6 +518,11 @@ def parse_line(text: str, ts: float) -> Line:
         return AckLine(text, ts, command=ACKS[text].name)
     if text.startswith(ERR_PREFIX) or text == "ERR":
         return ErrorLine(text, ts, command=error_subject(text))
+    if text.startswith("SIG"):
+        from .signals import is_signal, parse_signal  # signals.py builds on this module's Line types
+
+        if is_signal(text):
+            return parse_signal(text, ts)
     if text.startswith("{"):
         try:
             obj = json.loads(text, parse_constant=_no_constant)

@@ -38,6 +38,7 @@ from .protocol import (
 )
 from .serial_link import LinkDown, PortFinder, SerialLink
 from .settings import Settings
+from .signals import SignalLine
 from .sim_process import SimProcess
 from .store import Store
 from .utc import record_utc_ms
@@ -332,6 +333,8 @@ class Station:
                 self._on_packet(PacketLine(ev.text, ev.ts, packet=ev.packet))
         elif isinstance(ev, LogLine):
             self._emit({"type": "log", "text": ev.text, "known": ev.known, "ts": ev.ts})
+        elif isinstance(ev, SignalLine):
+            self._emit(ev.as_event())  # typed: {"type": "signal", "sig": ..., fields..., "ts"}
         elif isinstance(ev, AckLine) and (cur_before is None or cur_before.phase is not Phase.AWAITING_ACK):
             self._emit(
                 {"type": "ack", "command": ev.command, "ack": ev.text, "unsolicited": True, "ts": ev.ts}

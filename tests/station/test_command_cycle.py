@@ -203,20 +203,46 @@ def test_bad_query_is_422(station: RunningStation) -> None:
     assert r.status_code == 422 and "refresh" in r.json()["detail"]
 
 
-def test_float_busy_log_line_fails_at_once_with_409(station: RunningStation, espb: FakeEspb) -> None:
-    espb.behaviour["GO"] = Behaviour(ack="# busy: ignored GO while booting", idle=None)
+def test_float_busy_signal_fails_at_once_with_409(station: RunningStation, espb: FakeEspb) -> None:
+    espb.behaviour["GO"] = Behaviour(
+        ack="# busy: ignored GO while booting", lines=["SIG busy cmd=GO state=booting"], idle=None
+    )
     r = station.http.post("/commands/GO")
     assert r.status_code == 409
-    assert "the float is busy (busy: ignored GO while booting)" in r.json()["detail"]
+    assert "the float is busy (GO ignored while booting)" in r.json()["detail"]
     assert station.status()["last_command"]["failure"] == "busy"
 
 
-def test_not_committed_log_line_is_502(station: RunningStation, espb: FakeEspb) -> None:
+def test_busy_prose_alone_is_only_a_log_line(station: RunningStation, espb: FakeEspb) -> None:
+    # An older float says it only in words: journaled and shown, the station does not read English;
+    # the command ends at its ACK timeout (not committed), as for any missing reply.
+    espb.behaviour["BALANCE"] = Behaviour(ack="# busy: ignored BALANCE while booting", idle=None)
+    r = station.http.post("/commands/BALANCE")
+    assert r.status_code == 504 and "not committed" in r.json()["detail"]
+    assert station.status()["last_command"]["failure"] == "timeout"
+
+
+def test_not_committed_signal_before_the_ack_is_502(station: RunningStation, espb: FakeEspb) -> None:
+    espb.behaviour["GO"] = Behaviour(ack="SIG not_committed cmd=GO seq=1 why=ack_undelivered", idle=None)
+    r = station.http.post("/commands/GO")
+    assert r.status_code == 502 and "GO not committed (ack_undelivered)" in r.json()["detail"]
+
+
+def test_a_malformed_signal_is_rejected_with_its_reason_and_fails_nothing(
+    station: RunningStation, espb: FakeEspb, ws: WsWatcher
+) -> None:
     espb.behaviour["GO"] = Behaviour(
-        ack="# GO not committed: its ACK was not delivered within 1000 ms", idle=None
+        ack="GO_RECVD",
+        lines=["SIG busy cmd=GO state=sleeping", "SIG not_committed cmd=GO seq=x why=superseded"],
     )
     r = station.http.post("/commands/GO")
-    assert r.status_code == 502 and "not delivered within 1000 ms" in r.json()["detail"]
+    assert r.status_code == 200 and r.json()["ack"] == "GO_RECVD"
+    bad = ws.wait_for(of_type("rejected", text="SIG busy cmd=GO state=sleeping"))
+    assert "state=sleeping is not one of booting, awaiting_ack, executing" in bad["reason"]
+    bad = ws.wait_for(of_type("rejected", text="SIG not_committed cmd=GO seq=x why=superseded"))
+    assert "seq=x is not an integer" in bad["reason"]
+    station.wait_status(lambda b: b["command"] is None)
+    assert station.status()["last_command"]["phase"] == "done"
 
 
 def test_not_committed_after_the_ack_fails_the_command(
@@ -225,7 +251,11 @@ def test_not_committed_after_the_ack_fails_the_command(
     # ESPB printed the ACK, then learnt from ESPA's heartbeat that ESPA never confirmed its delivery and
     # did not run the command: the station must not report it done.
     espb.behaviour["TEST_FREQ"] = Behaviour(
-        lines=["# TEST_FREQ not committed: the float got no delivery report for its ACK"], exec_s=0.3
+        lines=[
+            "# TEST_FREQ not committed: the float got no delivery report for its ACK",
+            "SIG not_committed cmd=TEST_FREQ seq=1 why=no_delivery_report",
+        ],
+        exec_s=0.3,
     )
     r = station.http.post("/commands/TEST_FREQ", json={"params": {"freq": 800}})
     # 200 with the ACK, or already 502 when the notice came in the same read as the ACK.
@@ -240,5 +270,6 @@ def test_not_committed_after_the_ack_fails_the_command(
 def test_other_commands_busy_lines_do_not_fail_this_one(station: RunningStation, espb: FakeEspb) -> None:
     espb.behaviour["GO"] = Behaviour(ack="GO_RECVD", lines=[], ack_delay_s=0.2)
     espb.send("# busy: ignored BALANCE while executing GO")
+    espb.send("SIG busy cmd=BALANCE state=executing job=GO")
     r = station.http.post("/commands/GO")
     assert r.status_code == 200 and r.json()["ack"] == "GO_RECVD"

@@ -1,0 +1,323 @@
+"""Machine signals: ``SIG <type> key=value ...`` lines -> typed events.
+
+The grammar and the types are firmware/lib/protocol/include/protocol/signals.h (ESPA emits them,
+ESPB prints them verbatim); docs/architecture.md describes them for the station's readers::
+
+    line  := "SIG" SP type *(SP key "=" value)     at most 199 characters
+    type  := [a-z][a-z0-9_]*
+    key   := [a-z][a-z0-9_]*                       each key at most once
+    value := 1..32 of A-Z a-z 0-9 _ . + -          numbers are finite decimals (never nan / inf)
+
+A line of that grammar with a type this station knows becomes its typed event; a bad field (missing,
+out of range, not a finite number, not one of the choices) rejects the line with the reason (journaled,
+shown, acted on by nothing). A grammatical line of a type this station does not know yet (a newer
+float) is an :class:`UnknownSignal`: journaled and shown like a log line, never acted on. Keys a type
+does not define are ignored, so a newer float may add one. A line that starts with ``SIG`` but breaks
+the grammar is rejected.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from .protocol import COMMANDS_BY_NAME, Line, RejectedLine
+
+SIGNAL_PREFIX = "SIG "
+SIGNAL_MAX = 199
+_NAME = r"[a-z][a-z0-9_]*"
+_VALUE = r"[A-Za-z0-9_.+-]{1,32}"
+_LINE_RE = re.compile(rf"SIG (?P<type>{_NAME})(?P<fields>(?: {_NAME}={_VALUE})*)")
+_FIELD_RE = re.compile(rf" (?P<key>{_NAME})=(?P<value>{_VALUE})")
+_DECIMAL_RE = re.compile(r"[+-]?[0-9]{1,12}(?:\.[0-9]{1,9})?")
+_INTEGER_RE = re.compile(r"[+-]?[0-9]{1,12}")
+_COMMAND_RE = re.compile(r"[A-Z][A-Z0-9_]{0,31}")
+
+I32 = (-2147483648, 2147483647)
+BENCH_TESTS = ("SYRINGE_SET", "PID_HOLD", "PID_STEP")
+
+
+class SignalError(ValueError):
+    """A field of a known signal type is missing or not a valid value."""
+
+
+@dataclass(frozen=True)
+class SignalLine(Line):
+    """Base of every parsed signal; ``fields`` holds the raw key=value pairs."""
+
+    sig: str = ""
+    fields: dict[str, str] = field(default_factory=dict)
+
+    def as_event(self) -> dict[str, Any]:
+        """The WebSocket event: ``{"type": "signal", "sig": ..., <typed fields>, "ts": ...}``."""
+        return {"type": "signal", "sig": self.sig, **self._typed(), "ts": self.ts}
+
+    def _typed(self) -> dict[str, Any]:
+        return {"fields": dict(self.fields)}
+
+
+@dataclass(frozen=True)
+class UnknownSignal(SignalLine):
+    """A grammatical signal of a type this station does not know (a newer float): shown, not acted on."""
+
+
+@dataclass(frozen=True)
+class BusySignal(SignalLine):
+    """ESPA ignored ``command`` because it was ``state`` (booting, awaiting_ack, executing) ``job``."""
+
+    command: str = ""
+    state: str = ""
+    job: str | None = None
+
+    def _typed(self) -> dict[str, Any]:
+        return {"command": self.command, "state": self.state, "job": self.job}
+
+
+@dataclass(frozen=True)
+class NotCommittedSignal(SignalLine):
+    """``command`` (frame seq ``seq``) did not run although its ACK may have been printed."""
+
+    command: str = ""
+    seq: int = 0
+    why: str = ""
+
+    def _typed(self) -> dict[str, Any]:
+        return {"command": self.command, "seq": self.seq, "why": self.why}
+
+
+@dataclass(frozen=True)
+class SafeActionSignal(SignalLine):
+    """ESPA moved the syringe on its own to keep the float safe (or could not: ``moved`` False)."""
+
+    action: str = ""
+    cause: str = ""
+    u: float | None = None
+    moved: bool = False
+
+    def _typed(self) -> dict[str, Any]:
+        return {"action": self.action, "cause": self.cause, "u": self.u, "moved": self.moved}
+
+
+@dataclass(frozen=True)
+class BenchBeginSignal(SignalLine):
+    test: str = ""
+    dur_s: float = 0.0
+    u: float | None = None
+    target_m: float | None = None
+    controller: str | None = None
+
+    def _typed(self) -> dict[str, Any]:
+        return {
+            "test": self.test,
+            "dur_s": self.dur_s,
+            "u": self.u,
+            "target_m": self.target_m,
+            "controller": self.controller,
+        }
+
+
+@dataclass(frozen=True)
+class BenchSampleSignal(SignalLine):
+    """One bench sample: time since the test began, depth (bottom reference; None: no reading)."""
+
+    t_ms: int = 0
+    depth_m: float | None = None
+    target_m: float | None = None
+    error_m: float | None = None
+    u: float | None = None
+    motor_pos: int = 0
+
+    def _typed(self) -> dict[str, Any]:
+        return {
+            "t_ms": self.t_ms,
+            "depth_m": self.depth_m,
+            "target_m": self.target_m,
+            "error_m": self.error_m,
+            "u": self.u,
+            "motor_pos": self.motor_pos,
+        }
+
+
+@dataclass(frozen=True)
+class BenchEndSignal(SignalLine):
+    test: str = ""
+    result: str = ""  # done | aborted
+    cause: str | None = None  # stop | tof_guard (aborted only)
+
+    def _typed(self) -> dict[str, Any]:
+        return {"test": self.test, "result": self.result, "cause": self.cause}
+
+
+# ---- field readers: each takes (key, fields) and returns the typed value or raises SignalError -----
+
+Reader = Callable[[str, dict[str, str]], Any]
+
+
+def _required(key: str, fields: dict[str, str]) -> str:
+    if key not in fields:
+        raise SignalError(f"{key} is missing")
+    return fields[key]
+
+
+def command() -> Reader:
+    def read(key: str, fields: dict[str, str]) -> str:
+        value = _required(key, fields)
+        if not _COMMAND_RE.fullmatch(value) or value not in COMMANDS_BY_NAME:
+            raise SignalError(f"{key}={value} is not a command of the table")
+        return value
+
+    return read
+
+
+def choice(*choices: str, optional: bool = False) -> Reader:
+    def read(key: str, fields: dict[str, str]) -> str | None:
+        if optional and key not in fields:
+            return None
+        value = _required(key, fields)
+        if value not in choices:
+            raise SignalError(f"{key}={value} is not one of {', '.join(choices)}")
+        return value
+
+    return read
+
+
+def token(optional: bool = False) -> Reader:
+    def read(key: str, fields: dict[str, str]) -> str | None:
+        if optional and key not in fields:
+            return None
+        return _required(key, fields)
+
+    return read
+
+
+def number(lo: float, hi: float, optional: bool = False) -> Reader:
+    def read(key: str, fields: dict[str, str]) -> float | None:
+        if optional and key not in fields:
+            return None
+        value = _required(key, fields)
+        if not _DECIMAL_RE.fullmatch(value):
+            raise SignalError(f"{key}={value} is not a finite decimal number")
+        x = float(value)
+        if not lo <= x <= hi:
+            raise SignalError(f"{key}={value} is outside [{lo:g}, {hi:g}]")
+        return x
+
+    return read
+
+
+def integer(lo: int, hi: int) -> Reader:
+    def read(key: str, fields: dict[str, str]) -> int:
+        value = _required(key, fields)
+        if not _INTEGER_RE.fullmatch(value):
+            raise SignalError(f"{key}={value} is not an integer")
+        n = int(value)
+        if not lo <= n <= hi:
+            raise SignalError(f"{key}={value} is outside [{lo}, {hi}]")
+        return n
+
+    return read
+
+
+def flag() -> Reader:
+    def read(key: str, fields: dict[str, str]) -> bool:
+        return choice("0", "1")(key, fields) == "1"
+
+    return read
+
+
+# The depth and syringe ranges of a packet's judge columns (protocol.PACKET_LIMITS) and of u (0..1).
+_DEPTH = (-100.0, 1000.0)
+_U = (0.0, 1.0)
+
+# type -> (event class, {field of the class: (wire key, reader)})
+SIGNALS: dict[str, tuple[type[SignalLine], dict[str, tuple[str, Reader]]]] = {
+    "busy": (
+        BusySignal,
+        {
+            "command": ("cmd", command()),
+            "state": ("state", choice("booting", "awaiting_ack", "executing")),
+            "job": ("job", token(optional=True)),
+        },
+    ),
+    "not_committed": (
+        NotCommittedSignal,
+        {
+            "command": ("cmd", command()),
+            "seq": ("seq", integer(0, 65535)),
+            "why": ("why", choice("ack_undelivered", "no_delivery_report", "superseded")),
+        },
+    ),
+    "safe_action": (
+        SafeActionSignal,
+        {
+            "action": ("action", choice("slow_sink", "park", "surface", "motion_blocked")),
+            "cause": ("cause", token()),
+            "u": ("u", number(*_U, optional=True)),
+            "moved": ("moved", flag()),
+        },
+    ),
+    "bench_begin": (
+        BenchBeginSignal,
+        {
+            "test": ("test", choice(*BENCH_TESTS)),
+            "dur_s": ("dur_s", number(0.0, 86400.0)),
+            "u": ("u", number(*_U, optional=True)),
+            "target_m": ("target_m", number(*_DEPTH, optional=True)),
+            "controller": ("controller", token(optional=True)),
+        },
+    ),
+    "bench_sample": (
+        BenchSampleSignal,
+        {
+            "t_ms": ("t_ms", integer(0, 2**32 - 1)),
+            "depth_m": ("depth_m", number(*_DEPTH, optional=True)),
+            "target_m": ("target_m", number(*_DEPTH, optional=True)),
+            "error_m": ("error_m", number(-2000.0, 2000.0, optional=True)),
+            "u": ("u", number(*_U, optional=True)),
+            "motor_pos": ("motor_pos", integer(*I32)),
+        },
+    ),
+    "bench_end": (
+        BenchEndSignal,
+        {
+            "test": ("test", choice(*BENCH_TESTS)),
+            "result": ("result", choice("done", "aborted")),
+            "cause": ("cause", choice("stop", "tof_guard", optional=True)),
+        },
+    ),
+}
+
+
+def is_signal(text: str) -> bool:
+    return text.startswith(SIGNAL_PREFIX) or text == "SIG"
+
+
+def parse_signal(text: str, ts: float) -> SignalLine | RejectedLine:
+    """One ``SIG`` line -> its typed event, an :class:`UnknownSignal`, or a RejectedLine saying why."""
+    if len(text) > SIGNAL_MAX:
+        return RejectedLine(text, ts, reason=f"signal rejected: {len(text)} characters, at most {SIGNAL_MAX}")
+    m = _LINE_RE.fullmatch(text)
+    if m is None:
+        return RejectedLine(
+            text,
+            ts,
+            reason="signal rejected: not of the grammar SIG <type> key=value ... (type and keys a-z 0-9 _, "
+            "values 1..32 of A-Z a-z 0-9 _ . + -, one space between fields)",
+        )
+    fields: dict[str, str] = {}
+    for f in _FIELD_RE.finditer(m["fields"]):
+        if f["key"] in fields:
+            return RejectedLine(text, ts, reason=f"signal rejected: {f['key']} appears twice")
+        fields[f["key"]] = f["value"]
+    sig = m["type"]
+    known = SIGNALS.get(sig)
+    if known is None:
+        return UnknownSignal(text, ts, sig=sig, fields=fields)
+    cls, spec = known
+    try:
+        values = {name: reader(key, fields) for name, (key, reader) in spec.items()}
+    except SignalError as exc:
+        return RejectedLine(text, ts, reason=f"signal rejected: {sig}: {exc}")
+    return cls(text, ts, sig=sig, fields=fields, **values)
