@@ -4,7 +4,7 @@ Two kinds of rows:
 
 * command-cycle rows drive an interactive float-sim over its TCP serial port (ESPB's USB line) with a
   station-equivalent command cycle: send one line, wait for the decisive reply (the ACK, an `ERR`, a
-  `# busy: ignored X` or `# X not committed` log line), then for the float's completion (FLOAT_IDLE*);
+  `SIG busy cmd=X` or `SIG not_committed cmd=X` signal), then for the float's completion (FLOAT_IDLE*);
   an operator-style retry (a new line, hence a new seq) follows a reported failure. Every kind of
   command runs once per tour (the float held at the waterline, as before a deployment), then GO, a
   resumable LISTENING download, CLEAR_SD and TRY_UPLOAD.
@@ -58,6 +58,9 @@ import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+
+from float_station.protocol import parse_line
+from float_station.signals import BusySignal, NotCommittedSignal
 
 ROOT = Path(__file__).resolve().parents[1]
 SIM = Path(os.environ.get("FLOAT_SIM", ROOT / "build" / "float-sim"))
@@ -303,6 +306,9 @@ class CycleDriver:
         while (got := self.sim.next_line(deadline)) is not None:
             _, text = got
             self.log.append(text)
+            ev = parse_line(text, got[0])
+            busy = isinstance(ev, BusySignal) and ev.command == name
+            not_committed = isinstance(ev, NotCommittedSignal) and ev.command == name
             if text.startswith("{") and replay:
                 self._record(text)
             if not acked:
@@ -324,16 +330,16 @@ class CycleDriver:
                     if name == "SEND_PACKAGE":
                         deadline = self.sim.sim_s() + 2.0  # no completion line once idle already
                     continue
-                if text.startswith("ERR") or text == f"# busy: ignored {name} while booting":
+                if text.startswith("ERR") or (busy and ev.state == "booting"):
                     a.outcome, a.reply = "failed", text[:80]
                     # a late ACK after `ERR link` would mean the float got it after all: keep listening
                     deadline = self.sim.sim_s() + 2.0
                     continue
-                if text.startswith(f"# busy: ignored {name}"):
+                if busy:
                     a.outcome, a.reply = "failed", text[:80]
                     return a
             else:
-                if text.startswith(f"# {name} not committed"):
+                if not_committed:
                     a.outcome, a.reply = "failed", text[:80]
                     deadline = self.sim.sim_s() + 2.0
                     continue

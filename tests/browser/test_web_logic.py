@@ -3,10 +3,13 @@ validation, the bench-log reader and the mission model behind the judges' plot."
 
 from __future__ import annotations
 
+import json
 from typing import Any
 
 import pytest
 from playwright.sync_api import Page
+
+from float_station.protocol import parse_line
 
 from .conftest import Station
 
@@ -50,28 +53,37 @@ def test_parameter_checks_name_the_parameter_and_the_range(page: Page, station: 
     ]
 
 
-def test_bench_log_lines_become_depth_samples(page: Page, station: Station) -> None:
+def test_bench_signals_become_depth_samples(page: Page, station: Station) -> None:
+    # The station's typed signal events, as parsed from the float's SIG lines (signals.py).
+    events = [
+        parse_line(line, 1.0).as_event()
+        for line in (
+            "SIG bench_begin test=PID_STEP dur_s=60.0 target_m=1.500 controller=cascade",
+            "SIG bench_sample t_ms=0 depth_m=0.100 target_m=1.500 error_m=1.400 u=0.3000 motor_pos=100",
+            "SIG bench_sample t_ms=100 depth_m=0.120 target_m=1.500 error_m=1.380 u=0.3000 motor_pos=120",
+            "SIG bench_sample t_ms=150 target_m=1.500 motor_pos=120",
+            "SIG busy cmd=GO state=executing job=PID_STEP",
+            "SIG bench_end test=PID_STEP result=done",
+            "SIG bench_sample t_ms=200 depth_m=0.500 target_m=1.500 error_m=1.000 u=0.2000 motor_pos=90",
+        )
+    ]
     samples = run_module(
         page,
         "bench_log.js",
-        """
+        f"""
         const p = new m.BenchLogParser();
-        const lines = ["# PID_STEP kp=0.17 ki=0 kd=0.13 target=1.50",
-                       "t_ms,depth_m,target_m,error_m,u_norm,motor_pos",
-                       "0,0.10,1.50,1.40,0.3,100", "100,0.12,1.50,1.38,0.3,120", "FLOAT_IDLE", "# done",
-                       "200,0.50,1.50,1.00,0.2,90"];
-        return lines.map((l) => p.feed(l));
+        return {json.dumps(events)}.map((e) => p.feed(e));
         """,
     )
-    assert samples[0]["started"]["name"] == "PID_STEP"
-    assert samples[1] is None
-    assert [(s["t_s"], s["depth_m"], s["target_m"]) for s in samples[2:4]] == [
+    assert samples[0]["started"] == {"name": "PID_STEP", "title": "PID_STEP target=1.5 m 60 s cascade"}
+    assert [(s["t_s"], s["depth_m"], s["target_m"]) for s in samples[1:3]] == [
         (0, 0.1, 1.5),
         (0.1, 0.12, 1.5),
     ]
-    # A line of another kind inside a run is not a sample; after "# done" numbers are not bench data.
-    assert samples[4] is None
-    assert samples[6] is None
+    # A sample without a depth reading, or a signal of another type, is not a point of the chart;
+    # after bench_end a sample is not part of any run.
+    assert samples[3] is None and samples[4] is None
+    assert samples[5] is None and samples[6] is None
 
 
 def test_mission_model_uses_each_records_reference_and_the_verdicts_evidence(

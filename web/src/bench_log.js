@@ -1,46 +1,41 @@
-// Bench logs that ESPA streams while SYRINGE_SET, PID_HOLD or PID_STEP run (spec: "Bench logs"):
-//   # SYRINGE_SET u=0.5 target_steps=... dur=10s      <- header naming the test
-//   t_ms,depth_m,motor_pos                            <- optional column names
-//   100,0.52,1200                                     <- one sample per line
-//   # done
-// Turns those lines into depth samples for the live view. Other lines are not bench samples.
+// Bench runs (SYRINGE_SET, PID_HOLD, PID_STEP) from ESPA's machine signals, as the station's typed
+// "signal" WebSocket events (grammar: firmware/lib/protocol/include/protocol/signals.h):
+//   {sig: "bench_begin", test, dur_s, u, target_m, controller}    a run starts
+//   {sig: "bench_sample", t_ms, depth_m, target_m, error_m, u, motor_pos}
+//   {sig: "bench_end", test, result, cause}                        the run ends (done or aborted)
+// Turns them into depth samples for the live view; no log text is read.
 
-const BENCH_HEADER = /^#\s*(SYRINGE_SET|PID_HOLD|PID_STEP)\b(.*)$/;
-const NUMBERS = /^-?\d+(\.\d+)?(,-?\d+(\.\d+)?)+$/;
-const DEFAULT_COLUMNS = { SYRINGE_SET: ["t_ms", "depth_m", "motor_pos"] };
-const PID_COLUMNS = ["t_ms", "depth_m", "target_m", "error_m", "u_norm", "motor_pos"];
+const BENCH_TESTS = new Set(["SYRINGE_SET", "PID_HOLD", "PID_STEP"]);
+
+function title(begin) {
+  const parts = [begin.test];
+  if (typeof begin.u === "number") parts.push(`u=${begin.u}`);
+  if (typeof begin.target_m === "number") parts.push(`target=${begin.target_m} m`);
+  if (typeof begin.dur_s === "number") parts.push(`${begin.dur_s} s`);
+  if (begin.controller) parts.push(begin.controller);
+  return parts.join(" ");
+}
 
 export class BenchLogParser {
   constructor() {
-    this.run = null; // {name, title, columns}
+    this.run = null; // {name, title}
   }
 
-  /** Feeds one received line; returns {run, t_s, depth_m, target_m} for a sample, a new run, or null. */
-  feed(text) {
-    const header = BENCH_HEADER.exec(text);
-    if (header) {
-      const name = header[1];
-      this.run = { name, title: `${name}${header[2]}`.trim(), columns: DEFAULT_COLUMNS[name] || PID_COLUMNS };
+  /** Feeds one signal event; returns {started: run}, {run, t_s, depth_m, target_m} for a sample, or null. */
+  feed(signal) {
+    if (!signal || typeof signal !== "object") return null;
+    if (signal.sig === "bench_begin" && BENCH_TESTS.has(signal.test)) {
+      this.run = { name: signal.test, title: title(signal) };
       return { started: this.run };
     }
     if (!this.run) return null;
-    if (text.startsWith("#")) {
-      this.run = null; // "# done" or an abort message ends the run
+    if (signal.sig === "bench_end") {
+      this.run = null;
       return null;
     }
-    if (/^[a-z_]+(,[a-z_]+)+$/.test(text)) {
-      this.run.columns = text.split(",");
-      return null;
-    }
-    if (!NUMBERS.test(text)) return null;
-    const values = text.split(",").map(Number);
-    const col = (name) => {
-      const i = this.run.columns.indexOf(name);
-      return i >= 0 && i < values.length ? values[i] : null;
-    };
-    const t = col("t_ms");
-    const depth = col("depth_m");
-    if (t === null || depth === null) return null;
-    return { run: this.run, t_s: t / 1000, depth_m: depth, target_m: col("target_m") };
+    if (signal.sig !== "bench_sample") return null;
+    if (!Number.isFinite(signal.t_ms) || !Number.isFinite(signal.depth_m)) return null; // no depth reading
+    const target = Number.isFinite(signal.target_m) ? signal.target_m : null;
+    return { run: this.run, t_s: signal.t_ms / 1000, depth_m: signal.depth_m, target_m: target };
   }
 }

@@ -118,7 +118,9 @@ export class Store {
         // Heartbeats and STATUS polls arrive several times a second; the status bar shows them, and
         // in the log they would push out the lines that matter.
         if (!isChatter(event)) this.addLog(event.direction === "tx" ? "tx" : "rx", event.text, ts);
-        if (event.direction === "rx") this.applyBenchLine(event.text);
+        break;
+      case "signal":
+        this.applyBenchSignal(event);
         break;
       case "ack":
         if (event.unsolicited) {
@@ -184,8 +186,8 @@ export class Store {
     this.set({ command: { ...(previous && previous.name === name ? previous : {}), name, phase } });
   }
 
-  applyBenchLine(text) {
-    const got = this.benchParser.feed(text);
+  applyBenchSignal(signal) {
+    const got = this.benchParser.feed(signal);
     if (!got) return;
     if (got.started) {
       this.set({ bench: { title: got.started.title, samples: [] } });
