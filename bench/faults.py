@@ -473,7 +473,9 @@ def cycle_row(
             # antenna at the waterline's edge, where frames pass one way only.
             for _ in range(tours):
                 for line in TOUR:
-                    drv.run(line, done_timeout_s=90.0)
+                    # 180 s: PID_STEP runs 60 s and sends 600 bench samples, which the UART (paced in
+                    # wall-clock time, float-sim --help) takes about 3.3 s to carry: 130 s at 40x.
+                    drv.run(line, done_timeout_s=180.0)
             if mission:
                 drv.run("GO", done_timeout_s=600.0)
                 first = len(drv.logical)

@@ -10,3 +10,4 @@ target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(core_tests PRIVATE float_core float_sim_models GTest::gtest GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 30)
+add_subdirectory(layering)  # the core libraries include only what their layer links

@@ -164,15 +164,16 @@ TEST_F(FloatMissionTest, BenchCommandsLogTheirRows) {
   // One sample signal every 100 ms, as data: t_ms, depth_m (bottom reference) and motor_pos.
   EXPECT_GE(countPrefix("SIG bench_sample t_ms=", 0), 19);
   EXPECT_LE(countPrefix("SIG bench_sample t_ms=", 0), 21);
-  EXPECT_GE(countContaining(" depth_m=", 0) - countContaining("target_m=", 0), 19) << "depth in every sample";
+  EXPECT_GE(countContaining(" depth_m=", 0), 19) << "depth in every sample";
 
   const size_t from = rig.all.size();
   rig.command("PID_HOLD 1.5 3");
   ASSERT_TRUE(runUntilIdle(6000));
   EXPECT_TRUE(sawPrefix("PID_HOLD depth=1.500 m (bottom) dur=3.0s controller=pid kp=0.1700 ki=0.0000", from));
   EXPECT_TRUE(sawPrefix("SIG bench_begin test=PID_HOLD dur_s=3.0 target_m=1.500 controller=pid", from));
-  EXPECT_GE(countContaining(" target_m=1.500 error_m=", from), 14);  // 5 Hz for 3 s
-  EXPECT_LE(countContaining(" target_m=1.500 error_m=", from), 16);
+  EXPECT_GE(countPrefix("SIG bench_sample t_ms=", from), 14);  // 5 Hz for 3 s
+  EXPECT_LE(countPrefix("SIG bench_sample t_ms=", from), 16);
+  EXPECT_GE(countContaining(" u=", from), 14) << "the controller's command in each sample";
 
   const size_t step_from = rig.all.size();
   rig.command("PID_STEP 1.2");
@@ -180,7 +181,8 @@ TEST_F(FloatMissionTest, BenchCommandsLogTheirRows) {
   rig.command("STOP");
   rig.run(200);
   EXPECT_TRUE(sawPrefix("PID_STEP depth=1.200 m (bottom) dur=60.0s", step_from));
-  EXPECT_GE(countContaining(" target_m=1.200 error_m=", step_from), 295);  // 10 Hz
+  EXPECT_TRUE(sawPrefix("SIG bench_begin test=PID_STEP dur_s=60.0 target_m=1.200", step_from));
+  EXPECT_GE(countPrefix("SIG bench_sample t_ms=", step_from), 295);  // 10 Hz
   EXPECT_TRUE(sawPrefix("SIG bench_end test=PID_STEP result=aborted cause=stop", step_from));
   EXPECT_TRUE(rig.sawText("aborted by STOP"));
 }

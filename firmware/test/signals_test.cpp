@@ -39,12 +39,10 @@ TEST(SignalsTest, TypedEmittersWriteTheDocumentedLines) {
   BenchSample s;
   s.t_ms = 200;
   s.depth_m = 1.25f;
-  s.target_m = 1.5f;
   s.u = 0.5f;
   s.motor_pos = -1200;
   formatBenchSample(out, sizeof out, s);
-  EXPECT_STREQ(
-      out, "SIG bench_sample t_ms=200 depth_m=1.250 target_m=1.500 error_m=0.250 u=0.5000 motor_pos=-1200");
+  EXPECT_STREQ(out, "SIG bench_sample t_ms=200 depth_m=1.250 u=0.5000 motor_pos=-1200");
   formatBenchEnd(out, sizeof out, "SYRINGE_SET", BenchResult::AbortedByTofGuard);
   EXPECT_STREQ(out, "SIG bench_end test=SYRINGE_SET result=aborted cause=tof_guard");
   formatBenchEnd(out, sizeof out, "PID_STEP", BenchResult::Done);
@@ -67,10 +65,10 @@ TEST(SignalsTest, ANonFiniteNumberIsLeftOutNeverWrittenAsNan) {
   BenchSample s;
   s.t_ms = 100;
   s.depth_m = std::numeric_limits<float>::quiet_NaN();  // no depth reading
-  s.target_m = 1.0f;
+  s.u = 0.25f;
   s.motor_pos = 7;
   formatBenchSample(out, sizeof out, s);
-  EXPECT_STREQ(out, "SIG bench_sample t_ms=100 target_m=1.000 motor_pos=7");
+  EXPECT_STREQ(out, "SIG bench_sample t_ms=100 u=0.2500 motor_pos=7");
   SignalWriter w(out, sizeof out, "bench_sample");
   w.number("depth_m", std::numeric_limits<double>::infinity(), 3).integer("t_ms", 1);
   EXPECT_STREQ(w.text(), "SIG bench_sample t_ms=1");

@@ -120,24 +120,17 @@ class BenchBeginSignal(SignalLine):
 
 @dataclass(frozen=True)
 class BenchSampleSignal(SignalLine):
-    """One bench sample: time since the test began, depth (bottom reference; None: no reading)."""
+    """One bench sample: time since the test began, depth (bottom reference; None: no reading), the
+    controller's syringe command (None for SYRINGE_SET) and the motor position. The target is the
+    run's (bench_begin)."""
 
     t_ms: int = 0
     depth_m: float | None = None
-    target_m: float | None = None
-    error_m: float | None = None
     u: float | None = None
     motor_pos: int = 0
 
     def _typed(self) -> dict[str, Any]:
-        return {
-            "t_ms": self.t_ms,
-            "depth_m": self.depth_m,
-            "target_m": self.target_m,
-            "error_m": self.error_m,
-            "u": self.u,
-            "motor_pos": self.motor_pos,
-        }
+        return {"t_ms": self.t_ms, "depth_m": self.depth_m, "u": self.u, "motor_pos": self.motor_pos}
 
 
 @dataclass(frozen=True)
@@ -273,8 +266,6 @@ SIGNALS: dict[str, tuple[type[SignalLine], dict[str, tuple[str, Reader]]]] = {
         {
             "t_ms": ("t_ms", integer(0, 2**32 - 1)),
             "depth_m": ("depth_m", number(*_DEPTH, optional=True)),
-            "target_m": ("target_m", number(*_DEPTH, optional=True)),
-            "error_m": ("error_m", number(-2000.0, 2000.0, optional=True)),
             "u": ("u", number(*_U, optional=True)),
             "motor_pos": ("motor_pos", integer(*I32)),
         },

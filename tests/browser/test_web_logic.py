@@ -59,12 +59,12 @@ def test_bench_signals_become_depth_samples(page: Page, station: Station) -> Non
         parse_line(line, 1.0).as_event()
         for line in (
             "SIG bench_begin test=PID_STEP dur_s=60.0 target_m=1.500 controller=cascade",
-            "SIG bench_sample t_ms=0 depth_m=0.100 target_m=1.500 error_m=1.400 u=0.3000 motor_pos=100",
-            "SIG bench_sample t_ms=100 depth_m=0.120 target_m=1.500 error_m=1.380 u=0.3000 motor_pos=120",
-            "SIG bench_sample t_ms=150 target_m=1.500 motor_pos=120",
+            "SIG bench_sample t_ms=0 depth_m=0.100 u=0.3000 motor_pos=100",
+            "SIG bench_sample t_ms=100 depth_m=0.120 u=0.3000 motor_pos=120",
+            "SIG bench_sample t_ms=150 u=0.3000 motor_pos=120",
             "SIG busy cmd=GO state=executing job=PID_STEP",
             "SIG bench_end test=PID_STEP result=done",
-            "SIG bench_sample t_ms=200 depth_m=0.500 target_m=1.500 error_m=1.000 u=0.2000 motor_pos=90",
+            "SIG bench_sample t_ms=200 depth_m=0.500 u=0.2000 motor_pos=90",
         )
     ]
     samples = run_module(
@@ -75,7 +75,11 @@ def test_bench_signals_become_depth_samples(page: Page, station: Station) -> Non
         return {json.dumps(events)}.map((e) => p.feed(e));
         """,
     )
-    assert samples[0]["started"] == {"name": "PID_STEP", "title": "PID_STEP target=1.5 m 60 s cascade"}
+    assert samples[0]["started"] == {
+        "name": "PID_STEP",
+        "title": "PID_STEP target=1.5 m 60 s cascade",
+        "target_m": 1.5,
+    }
     assert [(s["t_s"], s["depth_m"], s["target_m"]) for s in samples[1:3]] == [
         (0, 0.1, 1.5),
         (0.1, 0.12, 1.5),

@@ -48,24 +48,15 @@ def test_each_signal_type_becomes_its_typed_event() -> None:
         None,
         "cascade",
     )
-    sample = parse(
-        "SIG bench_sample t_ms=200 depth_m=1.250 target_m=1.500 error_m=0.250 u=0.5000 motor_pos=-1200"
-    )
+    sample = parse("SIG bench_sample t_ms=200 depth_m=1.250 u=0.5000 motor_pos=-1200")
     assert isinstance(sample, s.BenchSampleSignal)
-    assert (sample.t_ms, sample.depth_m, sample.target_m, sample.error_m, sample.u, sample.motor_pos) == (
-        200,
-        1.25,
-        1.5,
-        0.25,
-        0.5,
-        -1200,
-    )
+    assert (sample.t_ms, sample.depth_m, sample.u, sample.motor_pos) == (200, 1.25, 0.5, -1200)
     end = parse("SIG bench_end test=PID_STEP result=aborted cause=stop")
     assert isinstance(end, s.BenchEndSignal) and (end.result, end.cause) == ("aborted", "stop")
 
 
 def test_a_sample_without_a_depth_reading_has_depth_none() -> None:
-    sample = parse("SIG bench_sample t_ms=100 target_m=1.000 motor_pos=7")
+    sample = parse("SIG bench_sample t_ms=100 u=0.2500 motor_pos=7")
     assert isinstance(sample, s.BenchSampleSignal) and sample.depth_m is None
 
 

@@ -1,7 +1,7 @@
 // Bench runs (SYRINGE_SET, PID_HOLD, PID_STEP) from ESPA's machine signals, as the station's typed
 // "signal" WebSocket events (grammar: firmware/lib/protocol/include/protocol/signals.h):
 //   {sig: "bench_begin", test, dur_s, u, target_m, controller}    a run starts
-//   {sig: "bench_sample", t_ms, depth_m, target_m, error_m, u, motor_pos}
+//   {sig: "bench_sample", t_ms, depth_m, u, motor_pos}             (the target is the run's)
 //   {sig: "bench_end", test, result, cause}                        the run ends (done or aborted)
 // Turns them into depth samples for the live view; no log text is read.
 
@@ -18,14 +18,15 @@ function title(begin) {
 
 export class BenchLogParser {
   constructor() {
-    this.run = null; // {name, title}
+    this.run = null; // {name, title, target_m}
   }
 
   /** Feeds one signal event; returns {started: run}, {run, t_s, depth_m, target_m} for a sample, or null. */
   feed(signal) {
     if (!signal || typeof signal !== "object") return null;
     if (signal.sig === "bench_begin" && BENCH_TESTS.has(signal.test)) {
-      this.run = { name: signal.test, title: title(signal) };
+      const target = Number.isFinite(signal.target_m) ? signal.target_m : null;
+      this.run = { name: signal.test, title: title(signal), target_m: target };
       return { started: this.run };
     }
     if (!this.run) return null;
@@ -35,7 +36,6 @@ export class BenchLogParser {
     }
     if (signal.sig !== "bench_sample") return null;
     if (!Number.isFinite(signal.t_ms) || !Number.isFinite(signal.depth_m)) return null; // no depth reading
-    const target = Number.isFinite(signal.target_m) ? signal.target_m : null;
-    return { run: this.run, t_s: signal.t_ms / 1000, depth_m: signal.depth_m, target_m: target };
+    return { run: this.run, t_s: signal.t_ms / 1000, depth_m: signal.depth_m, target_m: this.run.target_m };
   }
 }

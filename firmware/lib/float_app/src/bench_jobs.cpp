@@ -156,7 +156,6 @@ bool PidBenchJob::tick(uint32_t now_ms) {
     protocol::BenchSample s;
     s.t_ms = now_ms - start_ms_;
     s.depth_m = d.bottom_m;
-    s.target_m = target_;
     s.u = last_u_ < 0 ? 0 : last_u_;
     s.motor_pos = ctx_.motion.position();
     ctx_.signalBenchSample(s);

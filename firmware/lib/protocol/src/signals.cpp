@@ -177,9 +177,6 @@ void formatBenchBegin(char* out, size_t cap, const BenchBegin& b) {
 void formatBenchSample(char* out, size_t cap, const BenchSample& s) {
   SignalWriter w(out, cap, "bench_sample");
   w.integer("t_ms", s.t_ms).number("depth_m", s.depth_m, 3);
-  if (s.target_m >= 0.0f) {
-    w.number("target_m", s.target_m, 3).number("error_m", static_cast<double>(s.target_m) - s.depth_m, 3);
-  }
   if (s.u >= 0.0f) w.number("u", s.u, 4);
   w.integer("motor_pos", s.motor_pos);
 }

@@ -4,7 +4,6 @@
 
 #include <cstdint>
 
-#include "hal/clock.h"
 #include "hal/console.h"
 #include "hal/led.h"
 #include "hal/ota.h"

@@ -16,7 +16,9 @@
 //   SIG safe_action action=slow_sink|park|surface|motion_blocked cause=TOKEN [u=F] moved=0|1
 //       ESPA moved the syringe (or could not) on its own to keep the float safe
 //   SIG bench_begin test=SYRINGE_SET|PID_HOLD|PID_STEP dur_s=F [u=F] [target_m=F] [controller=NAME]
-//   SIG bench_sample t_ms=N [depth_m=F] [target_m=F] [error_m=F] [u=F] motor_pos=N
+//   SIG bench_sample t_ms=N [depth_m=F] [u=F] motor_pos=N
+//       one sample every 100 or 200 ms (the target is bench_begin's: a sample stays short, the UART
+//       carries ten a second beside everything else)
 //   SIG bench_end test=NAME result=done|aborted [cause=stop|tof_guard]
 #pragma once
 
@@ -79,9 +81,8 @@ void formatBenchBegin(char* out, size_t cap, const BenchBegin& b);
 
 struct BenchSample {
   uint32_t t_ms = 0;
-  float depth_m = 0.0f;    // bottom reference; NaN: no reading (left out)
-  float target_m = -1.0f;  // < 0: none (SYRINGE_SET)
-  float u = -1.0f;         // the syringe command (< 0: none yet)
+  float depth_m = 0.0f;  // bottom reference; NaN: no reading (left out)
+  float u = -1.0f;       // the controller's syringe command (< 0: none, SYRINGE_SET)
   int32_t motor_pos = 0;
 };
 void formatBenchSample(char* out, size_t cap, const BenchSample& s);

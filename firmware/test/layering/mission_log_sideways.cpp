@@ -1,0 +1,2 @@
+// Sideways: the flash log does not drive the motor.
+#include "motion/motion.h"

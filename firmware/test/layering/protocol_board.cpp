@@ -1,0 +1,2 @@
+// A board header in the portable core.
+#include <Arduino.h>
