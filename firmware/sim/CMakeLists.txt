@@ -1,7 +1,7 @@
 # float-sim: the firmware core (FloatApp + BridgeApp) on simulated hardware in a simulated pool.
 #   float_sim_models  actuator, sensors, virtual radio, devices, judge, scenarios (no firmware apps);
-#                     the plant and its parameters are firmware/lib/pool_model (float_core), which the
-#                     HIL mode also runs on ESPA
+#                     the plant and its parameters are firmware/lib/pool_model (fw_pool_model), which
+#                     the HIL mode also runs on ESPA
 #   float_sim_world   World (both apps wired to the models) + headless mission runner and report
 #   float-sim         the executable (build/float-sim): interactive pty/TCP or headless `run`
 #   sim_tests         GoogleTest suite under ctest
@@ -14,48 +14,31 @@ add_library(float_sim_models STATIC
   world/src/radio.cpp
   world/src/scenario.cpp
   world/src/sensors.cpp)
-target_include_directories(float_sim_models PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/world/include
-  ${CMAKE_CURRENT_SOURCE_DIR}/../include
-  ${CMAKE_CURRENT_SOURCE_DIR}/../lib/hal/include)
-target_link_libraries(float_sim_models PUBLIC float_core nlohmann_json::nlohmann_json)
+target_include_directories(float_sim_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/world/include)
+target_link_libraries(float_sim_models PUBLIC fw_pool_model fw_hal fw_common nlohmann_json::nlohmann_json)
 
-# The World needs the firmware applications; until their sources exist only the models are built.
-file(GLOB SIM_FLOAT_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/../lib/float_app/src/*.cpp)
-file(GLOB SIM_BRIDGE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/../lib/bridge/src/*.cpp)
-option(FLOAT_SIM_MODELS_ONLY "Build only the float-sim models (no firmware apps)" OFF)
-if(SIM_FLOAT_APP_SOURCES AND SIM_BRIDGE_SOURCES AND NOT FLOAT_SIM_MODELS_ONLY)
-  set(FLOAT_SIM_WORLD ON)
-  add_library(float_sim_world STATIC
-    world/src/world.cpp
-    world/src/mission_run.cpp
-    world/src/packet_judge.cpp
-    world/src/report.cpp
-    world/src/station.cpp)
-  target_link_libraries(float_sim_world PUBLIC float_sim_models float_core)
+add_library(float_sim_world STATIC
+  world/src/world.cpp
+  world/src/mission_run.cpp
+  world/src/packet_judge.cpp
+  world/src/report.cpp
+  world/src/station.cpp)
+target_link_libraries(float_sim_world PUBLIC float_sim_models float_core)
 
-  add_executable(float-sim
-    app/main.cpp
-    app/cli.cpp
-    app/interactive.cpp
-    app/serial_ports.cpp)
-  target_link_libraries(float-sim PRIVATE float_sim_world)
-  set_target_properties(float-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-else()
-  set(FLOAT_SIM_WORLD OFF)
-  message(STATUS "float-sim: FloatApp/BridgeApp sources not there yet; building float_sim_models only")
-endif()
+add_executable(float-sim
+  app/main.cpp
+  app/cli.cpp
+  app/interactive.cpp
+  app/serial_ports.cpp)
+target_link_libraries(float-sim PRIVATE float_sim_world)
+set_target_properties(float-sim PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 find_package(GTest REQUIRED)
-file(GLOB SIM_MODEL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/models/*_test.cpp)
-add_executable(sim_tests ${SIM_MODEL_TESTS})
-target_link_libraries(sim_tests PRIVATE float_sim_models GTest::gtest GTest::gtest_main)
-if(FLOAT_SIM_WORLD)
-  file(GLOB SIM_WORLD_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/world/*_test.cpp)
-  target_sources(sim_tests PRIVATE ${SIM_WORLD_TESTS})
-  target_link_libraries(sim_tests PRIVATE float_sim_world)
-  target_compile_definitions(sim_tests PRIVATE FLOAT_SIM_BINARY="$<TARGET_FILE:float-sim>"
-                                               FLOAT_SIM_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
-endif()
+file(GLOB SIM_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/models/*_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/test/world/*_test.cpp)
+add_executable(sim_tests ${SIM_TESTS})
+target_link_libraries(sim_tests PRIVATE float_sim_world GTest::gtest GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE FLOAT_SIM_BINARY="$<TARGET_FILE:float-sim>"
+                                             FLOAT_SIM_SCENARIOS="${CMAKE_CURRENT_SOURCE_DIR}/scenarios")
 include(GoogleTest)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "sim.")

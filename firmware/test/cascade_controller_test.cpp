@@ -8,6 +8,7 @@
 #include <cstring>
 #include <string>
 
+#include "control/failsafe.h"
 #include "support/control_plant.h"
 
 namespace {
@@ -55,7 +56,9 @@ TEST(CascadeController, InvalidDepthMakesTheFloatSlightlyHeavyNeverEmpty) {
   while (plant.time() < 110.0) u = fs::test::controlTick(plant, c, target);
   EXPECT_TRUE(c.failsafe());
   EXPECT_EQ(c.failsafeEntries(), 1u);
-  EXPECT_NEAR(u, neutral + c.params().failsafe_heavy, 0.01f);
+  // The heavier of the learned (0.45) and the configured (0.5) neutral point, plus failsafe_heavy.
+  EXPECT_NEAR(u, std::fmax(neutral, c.params().neutral_initial) + c.params().failsafe_heavy, 0.01f);
+  EXPECT_NEAR(u, fs::control::failsafeSinkU(c.params(), c.estimator()), 1e-4f) << "the one rule";
   EXPECT_GT(plant.bottomDepth(), depth_before);  // sinking, not rising to the ice
   EXPECT_LT(plant.velocity(), 0.25);             // slowly
 
@@ -64,30 +67,39 @@ TEST(CascadeController, InvalidDepthMakesTheFloatSlightlyHeavyNeverEmpty) {
   EXPECT_FALSE(c.failsafe());
 }
 
+TEST(Failsafe, SinksFromTheHeavierOfTheLearnedAndTheConfiguredNeutralPoint) {
+  CascadeParams p;  // neutral_initial 0.5, failsafe_heavy 0.05
+  fs::control::DepthEstimator e;
+  EXPECT_FLOAT_EQ(fs::control::failsafeSinkU(p, e), 0.55f) << "no estimate yet: the configured one";
+  e.initialise(1.0f);
+  e.seedNeutral(0.40f, 0.03f);  // learned lighter: a drifting estimate must not let the float rise
+  EXPECT_FLOAT_EQ(fs::control::failsafeSinkU(p, e), 0.55f);
+  e.seedNeutral(0.70f, 0.03f);  // learned heavier: heavier still
+  EXPECT_FLOAT_EQ(fs::control::failsafeSinkU(p, e), 0.75f);
+  p.u_max = 0.6f;
+  EXPECT_FLOAT_EQ(fs::control::failsafeSinkU(p, e), 0.6f) << "never beyond the travel";
+}
+
 TEST(CascadeController, RejectsOutOfRangeParametersWithTheValidRange) {
   CascadeController c;
   char err[128];
-  const char* why = c.setParam("v_max_mps", 3.0f, err, sizeof err);
-  ASSERT_NE(why, nullptr);
-  EXPECT_NE(std::string(why).find("v_max_mps"), std::string::npos);
-  EXPECT_NE(std::string(why).find("0.01..0.6"), std::string::npos);
+  ASSERT_FALSE(c.setParam("v_max_mps", 3.0f, err, sizeof err));
+  EXPECT_NE(std::string(err).find("v_max_mps"), std::string::npos);
+  EXPECT_NE(std::string(err).find("0.01..0.6"), std::string::npos);
   EXPECT_FLOAT_EQ(c.params().v_max_mps, CascadeParams{}.v_max_mps);  // unchanged
 
-  why = c.setParam("kp", 1.0f, err, sizeof err);
-  ASSERT_NE(why, nullptr);
-  EXPECT_NE(std::string(why).find("unknown"), std::string::npos);
+  ASSERT_FALSE(c.setParam("kp", 1.0f, err, sizeof err));
+  EXPECT_NE(std::string(err).find("unknown"), std::string::npos);
 
-  why = c.setParam("lambda_per_s", NAN, err, sizeof err);
-  ASSERT_NE(why, nullptr);
+  ASSERT_FALSE(c.setParam("lambda_per_s", NAN, err, sizeof err));
 
   CascadeParams bad;
   bad.u_min = 0.8f;
   bad.u_max = 0.2f;
-  why = c.setParams(bad, err, sizeof err);
-  ASSERT_NE(why, nullptr);
-  EXPECT_NE(std::string(why).find("u_min"), std::string::npos);
+  ASSERT_FALSE(c.setParams(bad, err, sizeof err));
+  EXPECT_NE(std::string(err).find("u_min"), std::string::npos);
 
-  EXPECT_EQ(c.setParam("v_max_mps", 0.1f, err, sizeof err), nullptr);
+  EXPECT_TRUE(c.setParam("v_max_mps", 0.1f, err, sizeof err));
   EXPECT_FLOAT_EQ(c.params().v_max_mps, 0.1f);
 }
 
@@ -102,7 +114,7 @@ TEST(CascadeController, EveryParameterIsListedByName) {
     const float v = defaults.*specs[i].field;
     EXPECT_TRUE(v >= specs[i].min && v <= specs[i].max) << specs[i].name << " default out of its own range";
   }
-  EXPECT_EQ(fs::control::validateCascadeParams(defaults, err, sizeof err), nullptr);
+  EXPECT_TRUE(fs::control::validateCascadeParams(defaults, err, sizeof err)) << err;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "config.h"
+#include "control/failsafe.h"
 
 namespace fs::control {
 
@@ -62,25 +63,23 @@ void CascadeController::applyParams() {
   supervisor_.setParams(s);
 }
 
-const char* CascadeController::setParams(const CascadeParams& params, char* error, std::size_t size) {
-  const char* why = validateCascadeParams(params, error, size);
-  if (why != nullptr) return why;
+bool CascadeController::setParams(const CascadeParams& params, char* err, std::size_t cap) {
+  if (!validateCascadeParams(params, err, cap)) return false;
   params_ = params;
   applyParams();
-  return nullptr;
+  return true;
 }
 
-const char* CascadeController::setParam(const char* name, float value, char* error, std::size_t size) {
+bool CascadeController::setParam(const char* name, float value, char* err, std::size_t cap) {
   const CascadeParamSpec* spec = findCascadeParam(name);
   if (spec == nullptr) {
-    std::snprintf(error, size,
-                  "unknown controller parameter \"%s\"; valid names: see CTRL_GET (cascadeParamSpecs)",
+    std::snprintf(err, cap, "unknown controller parameter \"%s\"; CASCADE_GET lists the valid names",
                   name == nullptr ? "" : name);
-    return error;
+    return false;
   }
   CascadeParams next = params_;
   next.*spec->field = value;
-  return setParams(next, error, size);
+  return setParams(next, err, cap);
 }
 
 float CascadeController::dtSince(float now_s) {
@@ -155,11 +154,10 @@ float CascadeController::update(const ControlInput& in) {
   const bool stale = !estimator_.initialised() || (in.now_s - last_valid_s_) > p.depth_timeout_s;
   float u_target;
   if (stale) {
-    // Under ice the safe direction is down: a little heavier than the learned neutral point.
+    // Under ice the safe direction is down (failsafe.h, the rule ESPA's blind float uses too).
     if (!failsafe_) ++failsafe_entries_;
     failsafe_ = true;
-    const float b = estimator_.initialised() ? estimator_.neutral() : p.neutral_initial;
-    u_target = clampf(b + p.failsafe_heavy, p.u_min, p.u_max);
+    u_target = failsafeSinkU(p, estimator_);
     v_ref_ = 0.0f;
   } else {
     failsafe_ = false;

@@ -69,27 +69,27 @@ const CascadeParamSpec* findCascadeParam(const char* name) {
   return nullptr;
 }
 
-const char* validateCascadeParams(const CascadeParams& params, char* buffer, std::size_t size) {
+bool validateCascadeParams(const CascadeParams& params, char* err, std::size_t cap) {
   for (const CascadeParamSpec& spec : kSpecs) {
     const float value = params.*spec.field;
     // Written so that NaN fails too.
     if (!(value >= spec.min && value <= spec.max)) {
-      std::snprintf(buffer, size, "%s=%g out of range: valid %g..%g", spec.name, static_cast<double>(value),
+      std::snprintf(err, cap, "%s=%g out of range: valid %g..%g", spec.name, static_cast<double>(value),
                     static_cast<double>(spec.min), static_cast<double>(spec.max));
-      return buffer;
+      return false;
     }
   }
   if (!(params.u_min < params.u_max)) {
-    std::snprintf(buffer, size, "u_min=%g must be below u_max=%g", static_cast<double>(params.u_min),
+    std::snprintf(err, cap, "u_min=%g must be below u_max=%g", static_cast<double>(params.u_min),
                   static_cast<double>(params.u_max));
-    return buffer;
+    return false;
   }
   if (params.supervisor_enabled != 0.0f && params.supervisor_enabled != 1.0f) {
-    std::snprintf(buffer, size, "supervisor_on=%g: valid 0 (off) or 1 (on)",
+    std::snprintf(err, cap, "supervisor_on=%g: valid 0 (off) or 1 (on)",
                   static_cast<double>(params.supervisor_enabled));
-    return buffer;
+    return false;
   }
-  return nullptr;
+  return true;
 }
 
 }  // namespace fs::control

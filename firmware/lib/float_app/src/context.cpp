@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "config.h"
+#include "control/failsafe.h"
 #include "protocol/frames.h"
 #include "protocol/safe_text.h"
 
@@ -31,14 +32,7 @@ void Context::applyFloatConfig() {
 }
 
 float Context::safeSinkU() const {
-  const control::CascadeParams& p = cascade.params();
-  const control::DepthEstimator& e = cascade.estimator();
-  // The heavier of the learned and the configured neutral point: blind, the estimate that drifted
-  // with the failing sensor must not be what lets the float rise.
-  const float learned = e.initialised() ? e.neutral() : p.neutral_initial;
-  const float b = learned > p.neutral_initial ? learned : p.neutral_initial;
-  const float u = b + p.failsafe_heavy;
-  return u < p.u_min ? p.u_min : (u > p.u_max ? p.u_max : u);
+  return control::failsafeSinkU(cascade.params(), cascade.estimator());
 }
 
 bool Context::selectController(const char* name) {

@@ -46,15 +46,15 @@ class Context {
   GuardEvent guard_event = GuardEvent::None;  // the TOF guard's verdict of this tick
   SensorEvents sensor_events;                 // sensor health transitions of this tick
 
-  // The depth controller used by the mission and the bench commands (the seed PID by default).
+  // The depth controller used by the mission and the bench commands: the cascade by default
+  // (settings.controller), the seed's PID after CONTROLLER_SET pid.
   control::DepthController& controller() { return *controller_; }
   void setController(control::DepthController* c) { controller_ = c != nullptr ? c : &pid; }
   // By name ("pid", "cascade"); false for an unknown name.
   bool selectController(const char* name);
   bool usingCascade() const { return controller_ == &cascade; }
-  // The fail-safe syringe position under ice (physics.md 5.5): a little heavier (failsafe_heavy)
-  // than the neutral point, the heavier of the cascade's estimate and its configured
-  // neutral_initial, so the float sinks slowly.
+  // The fail-safe syringe position under ice: control::failsafeSinkU (the cascade's own rule) with
+  // the cascade's parameters and estimate, whichever controller flies.
   float safeSinkU() const;
   // The float's configuration in the cascade table that is not the controller's own: the depth
   // geometry (DepthSensor) and the mission stroke time and acceleration (Motion). After each set.

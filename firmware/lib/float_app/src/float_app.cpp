@@ -350,7 +350,7 @@ struct FloatApp::Impl {
         control::CascadeParams next = ctx.cascade.params();
         next.*(p->field) = f32(f, 4);
         char why[kReplyTextLen];
-        if (control::validateCascadeParams(next, why, sizeof why) != nullptr) {
+        if (!control::validateCascadeParams(next, why, sizeof why)) {
           // Bounded: an -O3 build (-Werror) proves the reply text cannot hold the longest reason.
           std::snprintf(err, cap, "CASCADE_SET refused: %.160s", why);
           return false;
@@ -359,8 +359,8 @@ struct FloatApp::Impl {
       }
       case Cmd::ProfileSet: {
         const MissionProfile p = profileFrom(f);
-        const char* why = checkProfile(p);
-        if (why[0] != '\0') {
+        char why[160];
+        if (!checkProfile(p, why, sizeof why)) {
           std::snprintf(err, cap, "PROFILE_SET refused: %s", why);
           return false;
         }
@@ -551,7 +551,7 @@ struct FloatApp::Impl {
         char name[16];
         protocol::paramText(f, active_spec->params[0], name, sizeof name);
         char why[kReplyTextLen];
-        if (ctx.cascade.setParam(name, f32(f, 4), why, sizeof why) != nullptr) {
+        if (!ctx.cascade.setParam(name, f32(f, 4), why, sizeof why)) {
           ctx.event("CASCADE_SET %s not applied: %s", name, why);  // validated before the ACK
         } else {
           ctx.applyFloatConfig();

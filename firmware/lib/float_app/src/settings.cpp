@@ -29,18 +29,26 @@ MissionProfile defaultProfile() {
                         static_cast<float>(config::ASCENT_TIMEOUT_S)};
 }
 
-const char* checkProfile(const MissionProfile& p) {
-  if (p.count < 1 || p.count > 10) return "count must be 1..10";
-  if (!(p.tolerance_m > 0.0f)) return "tolerance must be positive";
-  if (!(p.hold_s > 0.0f)) return "hold must be positive";
+bool checkProfile(const MissionProfile& p, char* err, size_t cap) {
+  const char* why = nullptr;
   // The shallow band (top reference) must lie wholly above the deep band (bottom reference).
   const float shallow_bottom = p.shallow_top_m + static_cast<float>(config::FLOAT_LENGTH_M);
-  if (shallow_bottom + p.tolerance_m >= p.deep_bottom_m - p.tolerance_m) {
-    return "shallow band overlaps the deep band (shallow_top_m + float length + 2 tolerance must be below "
-           "deep_bottom_m)";
+  if (p.count < 1 || p.count > 10) {
+    why = "count must be 1..10";
+  } else if (!(p.tolerance_m > 0.0f)) {
+    why = "tolerance must be positive";
+  } else if (!(p.hold_s > 0.0f)) {
+    why = "hold must be positive";
+  } else if (shallow_bottom + p.tolerance_m >= p.deep_bottom_m - p.tolerance_m) {
+    why =
+        "shallow band overlaps the deep band (shallow_top_m + float length + 2 tolerance must be below "
+        "deep_bottom_m)";
+  } else if (p.descent_timeout_s <= p.hold_s || p.ascent_timeout_s <= p.hold_s) {
+    why = "timeouts must exceed hold_s";
   }
-  if (p.descent_timeout_s <= p.hold_s || p.ascent_timeout_s <= p.hold_s) return "timeouts must exceed hold_s";
-  return "";
+  if (why == nullptr) return true;
+  if (cap > 0) std::snprintf(err, cap, "%s", why);
+  return false;
 }
 
 Settings::Settings() {
@@ -52,7 +60,7 @@ Settings::Settings() {
 void Settings::load(hal::KeyValueStore& kv) {
   StoredProfile sp{};
   if (kv.get(kProfileKey, &sp, sizeof sp) == sizeof sp && sp.magic == kProfileMagic &&
-      checkProfile(sp.profile)[0] == '\0') {
+      checkProfile(sp.profile, nullptr, 0)) {
     profile = sp.profile;
   }
   char c[sizeof company] = {};

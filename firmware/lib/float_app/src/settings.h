@@ -21,8 +21,8 @@ struct MissionProfile {
 };
 
 MissionProfile defaultProfile();
-// Empty string when valid, else why not (e.g. the shallow band overlaps the deep band).
-const char* checkProfile(const MissionProfile& p);
+// True when valid; otherwise false and `err` says why (e.g. the shallow band overlaps the deep band).
+bool checkProfile(const MissionProfile& p, char* err, size_t cap);
 
 struct Settings {
   MissionProfile profile = defaultProfile();

@@ -24,10 +24,11 @@ class CascadeController : public DepthController {
   void reset(const ControlInput& in) override;
   float update(const ControlInput& in) override;
 
-  // Replaces the whole parameter set if valid; otherwise keeps the old one and returns the reason.
-  const char* setParams(const CascadeParams& params, char* error, std::size_t size);
-  // Sets one parameter by name (PARAMS-style command); nullptr on success, else the reason.
-  const char* setParam(const char* name, float value, char* error, std::size_t size);
+  // Replaces the whole parameter set if valid (true); otherwise keeps the old one, returns false and
+  // `err` says why.
+  bool setParams(const CascadeParams& params, char* err, std::size_t cap);
+  // Sets one parameter by name (CASCADE_SET), the same way.
+  bool setParam(const char* name, float value, char* err, std::size_t cap);
   const CascadeParams& params() const { return params_; }
 
   const DepthEstimator& estimator() const { return estimator_; }

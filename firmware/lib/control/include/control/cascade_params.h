@@ -1,5 +1,5 @@
 // Runtime parameters of the cascade depth controller, as one flat table so a PARAMS-style command
-// can set any of them by name with range checking (CTRL_SET <name> <value>, CTRL_GET).
+// can set any of them by name with range checking (CASCADE_SET <name> <value>, CASCADE_GET).
 #pragma once
 
 #include <cstddef>
@@ -87,12 +87,12 @@ struct CascadeParamSpec {
   float max;
 };
 
-// All parameters with their valid ranges, in a fixed order (for CTRL_GET listings).
+// All parameters with their valid ranges, in a fixed order (for CASCADE_GET listings).
 const CascadeParamSpec* cascadeParamSpecs(std::size_t& count);
 const CascadeParamSpec* findCascadeParam(const char* name);
 
-// nullptr when every field is inside its range and the set is consistent; otherwise a message
-// naming the first offending field and its valid range. `buffer` holds the message.
-const char* validateCascadeParams(const CascadeParams& params, char* buffer, std::size_t size);
+// True when every field is inside its range and the set is consistent; otherwise false and `err`
+// names the first offending field and its valid range.
+bool validateCascadeParams(const CascadeParams& params, char* err, std::size_t cap);
 
 }  // namespace fs::control
