@@ -6,108 +6,70 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 
 #include "sim/mission_run.h"
 #include "sim/scenario.h"
+#include "world_rig.h"
 
 namespace fs::sim {
 namespace {
 
-std::string freshDir(const char* name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   (std::string("sim-test-") + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
-
-// Sends a line to ESPB and returns the first reply line starting with `prefix` within `seconds`.
-std::string ask(World& w, const std::string& line, const std::string& prefix, double seconds) {
-  w.stationPort().takeOutput();
-  const std::string cmd = line + "\n";
-  w.stationPort().feed(cmd.data(), cmd.size());
-  std::string buf;
-  const double end = w.nowS() + seconds;
-  while (w.nowS() < end) {
-    w.step();
-    buf += w.stationPort().takeOutput();
-    for (size_t nl; (nl = buf.find('\n')) != std::string::npos;) {
-      std::string l = buf.substr(0, nl);
-      buf.erase(0, nl + 1);
-      if (!l.empty() && l.back() == '\r') l.pop_back();
-      if (l.rfind(prefix, 0) == 0) return l;
-    }
-  }
-  return "";
-}
+using test::WorldRig;
 
 TEST(World, LinkIsBlockedUnderwaterAndRestoredAtTheSurface) {
   SimParams p;
   p.radio.loss_rate = 0.0;
-  WorldOptions o;
-  o.data_dir = freshDir("link");
-  World w(p, o);
-  w.begin();
+  WorldRig rig("link", p);
+  World& w = rig.world();
   w.runUntil(3.0);
-  const std::string surface = ask(w, "STATUS", "", 1.0);
+  const std::string surface = rig.ask("STATUS", "", 1.0);
   EXPECT_NE(surface.find("CONN_OK"), std::string::npos) << surface;
   EXPECT_TRUE(w.link().up());
 
   w.plant().setState(1.5, 0.0);  // push the float under: the antenna is 1.38 m below the waterline
   const uint64_t blocked_before = w.link().stats().attempts_blocked_underwater;
-  const std::string under = ask(w, "STATUS", "", 1.0);
+  const std::string under = rig.ask("STATUS", "", 1.0);
   EXPECT_NE(under.find("CONN_LOST"), std::string::npos) << under;
   EXPECT_GT(w.link().stats().attempts_blocked_underwater, blocked_before);
   EXPECT_FALSE(w.link().up());
 
   w.plant().setState(-0.002, 0.0);  // back at the surface
-  const std::string back = ask(w, "STATUS", "", 1.0);
+  const std::string back = rig.ask("STATUS", "", 1.0);
   EXPECT_NE(back.find("CONN_OK"), std::string::npos) << back;
-  std::filesystem::remove_all(o.data_dir);
 }
 
 TEST(World, RssiReportedByTheBridgeFollowsTheAntenna) {
   SimParams p;
   p.radio.loss_rate = 0.0;
   p.radio.rssi_noise_db = 0.0;
-  WorldOptions o;
-  o.data_dir = freshDir("rssi");
-  World w(p, o);
-  w.begin();
-  w.runUntil(3.0);
-  const std::string high = ask(w, "STATUS", "", 1.0);
+  WorldRig rig("rssi", p);
+  rig.world().runUntil(3.0);
+  const std::string high = rig.ask("STATUS", "", 1.0);
   EXPECT_NE(high.find("RSSI: -48"), std::string::npos) << high;  // antenna fully clear
-  std::filesystem::remove_all(o.data_dir);
 }
 
 TEST(World, ClosedSerialPortLosesTrafficUntilItReopens) {
   SimParams p;
   p.faults.push_back(parseFaultSpec("serial_close@5:3"));
-  WorldOptions o;
-  o.data_dir = freshDir("serial");
-  World w(p, o);
-  w.begin();
+  WorldRig rig("serial", p);
+  World& w = rig.world();
   w.runUntil(5.5);
   EXPECT_TRUE(w.stationPort().closed());
-  EXPECT_EQ(ask(w, "STATUS", "", 1.0), "");  // nothing reaches ESPB, nothing comes back
+  EXPECT_EQ(rig.ask("STATUS", "", 1.0), "");  // nothing reaches ESPB, nothing comes back
   EXPECT_GT(w.faults().front().count, 0u);
   w.runUntil(8.5);
   EXPECT_FALSE(w.stationPort().closed());
-  EXPECT_NE(ask(w, "STATUS", "", 1.0).find(" | BATTERY: "), std::string::npos);
-  std::filesystem::remove_all(o.data_dir);
+  EXPECT_NE(rig.ask("STATUS", "", 1.0).find(" | BATTERY: "), std::string::npos);
 }
 
 TEST(World, IceSheetCoversThePoolOnlyOnceTheMissionHasBegun) {
   SimParams p;
   p.pool.held_until_mission = false;  // free in the deployment hole from boot
-  WorldOptions o;
-  o.data_dir = freshDir("ice");
-  World w(p, o);
-  w.begin();
+  WorldRig rig("ice", p);
+  World& w = rig.world();
   w.runUntil(20.0);              // boot homing done: syringes empty, the float is buoyant
   w.plant().setState(1.0, 0.0);  // dunked in the deployment hole before GO: no sheet above it
   w.runUntil(40.0);
@@ -120,34 +82,26 @@ TEST(World, IceSheetCoversThePoolOnlyOnceTheMissionHasBegun) {
   EXPECT_EQ(w.plant().contacts().front().surface, ContactSurface::Ice);
   EXPECT_GT(w.plant().contacts().front().start_s, 40.0);
   EXPECT_TRUE(w.judge().started());
-  std::filesystem::remove_all(o.data_dir);
 }
 
 TEST(World, HeldAtTheWaterlineUntilGoThenReleased) {
   SimParams p;
-  WorldOptions o;
-  o.data_dir = freshDir("held");
-  World w(p, o);
-  w.begin();
+  WorldRig rig("held", p);
+  World& w = rig.world();
   w.runUntil(20.0);  // boot homing ran the syringe to 70 % (heavy) and back: a held float does not move
   EXPECT_DOUBLE_EQ(w.plant().topDepthM(), p.pool.initial_top_depth_m);
   EXPECT_TRUE(w.plant().held());
   w.startMission();
   EXPECT_FALSE(w.plant().held());
-  std::filesystem::remove_all(o.data_dir);
 }
 
 TEST(World, GoRecvdOnTheBridgeStartsTheMission) {
-  SimParams p;
-  WorldOptions o;
-  o.data_dir = freshDir("go");
-  World w(p, o);
-  w.begin();
+  WorldRig rig("go");
+  World& w = rig.world();
   w.runUntil(22.0);
   EXPECT_LT(w.missionStartS(), 0.0);
-  EXPECT_EQ(ask(w, "GO", "GO_RECVD", 3.0), "GO_RECVD");
+  EXPECT_EQ(rig.ask("GO", "GO_RECVD", 3.0), "GO_RECVD");
   EXPECT_GE(w.missionStartS(), 22.0);
-  std::filesystem::remove_all(o.data_dir);
 }
 
 Scenario shortMission(uint64_t seed) {
