@@ -185,32 +185,33 @@ def token(optional: bool = False) -> Reader:
     return read
 
 
-def number(lo: float, hi: float, optional: bool = False) -> Reader:
+def _bounded(
+    lo: float, hi: float, pattern: re.Pattern[str], convert: Callable[[str], float], what: str, optional: bool
+) -> Reader:
     def read(key: str, fields: dict[str, str]) -> float | None:
         if optional and key not in fields:
             return None
         value = _required(key, fields)
-        if not _DECIMAL_RE.fullmatch(value):
-            raise SignalError(f"{key}={value} is not a finite decimal number")
-        x = float(value)
+        if not pattern.fullmatch(value):
+            raise SignalError(f"{key}={value} is not {what}")
+        x = convert(value)
         if not lo <= x <= hi:
-            raise SignalError(f"{key}={value} is outside [{lo:g}, {hi:g}]")
+            raise SignalError(f"{key}={value} is outside [{_text(lo)}, {_text(hi)}]")
         return x
 
     return read
 
 
-def integer(lo: int, hi: int) -> Reader:
-    def read(key: str, fields: dict[str, str]) -> int:
-        value = _required(key, fields)
-        if not _INTEGER_RE.fullmatch(value):
-            raise SignalError(f"{key}={value} is not an integer")
-        n = int(value)
-        if not lo <= n <= hi:
-            raise SignalError(f"{key}={value} is outside [{lo}, {hi}]")
-        return n
+def _text(v: float) -> str:
+    return f"{v:g}" if isinstance(v, float) else str(v)
 
-    return read
+
+def number(lo: float, hi: float, optional: bool = False) -> Reader:
+    return _bounded(lo, hi, _DECIMAL_RE, float, "a finite decimal number", optional)
+
+
+def integer(lo: int, hi: int) -> Reader:
+    return _bounded(lo, hi, _INTEGER_RE, int, "an integer", False)
 
 
 def flag() -> Reader:

@@ -107,42 +107,30 @@ bool checkSignal(const char* text, char* err, size_t cap) {
   return true;
 }
 
+namespace {
+
+// Names by enum value (the enums in signals.h count from 0 without gaps).
+template <typename E, size_t N>
+const char* nameOf(E value, const char* const (&names)[N]) {
+  const size_t i = static_cast<size_t>(value);
+  return i < N ? names[i] : names[0];
+}
+
+}  // namespace
+
 const char* busyStateName(BusyState s) {
-  switch (s) {
-    case BusyState::Booting:
-      return "booting";
-    case BusyState::AwaitingAck:
-      return "awaiting_ack";
-    case BusyState::Executing:
-      return "executing";
-  }
-  return "executing";
+  static constexpr const char* kNames[] = {"booting", "awaiting_ack", "executing"};
+  return nameOf(s, kNames);
 }
 
 const char* notCommittedWhyName(NotCommittedWhy w) {
-  switch (w) {
-    case NotCommittedWhy::AckUndelivered:
-      return "ack_undelivered";
-    case NotCommittedWhy::NoDeliveryReport:
-      return "no_delivery_report";
-    case NotCommittedWhy::Superseded:
-      return "superseded";
-  }
-  return "ack_undelivered";
+  static constexpr const char* kNames[] = {"ack_undelivered", "no_delivery_report", "superseded"};
+  return nameOf(w, kNames);
 }
 
 const char* safeActionName(SafeAction a) {
-  switch (a) {
-    case SafeAction::SlowSink:
-      return "slow_sink";
-    case SafeAction::Park:
-      return "park";
-    case SafeAction::Surface:
-      return "surface";
-    case SafeAction::MotionBlocked:
-      return "motion_blocked";
-  }
-  return "park";
+  static constexpr const char* kNames[] = {"slow_sink", "park", "surface", "motion_blocked"};
+  return nameOf(a, kNames);
 }
 
 void formatBusy(char* out, size_t cap, const char* cmd, BusyState state, const char* job) {
