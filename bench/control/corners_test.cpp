@@ -63,14 +63,22 @@ void flyCorner(const char* name, const FloatTruth& t) {
   EXPECT_LE(turningPoints(r, r.go_accepted_s, r.holds_done_s, 0.05), 4) << name;
 }
 
+// A corner's hull and stepper; everything else is float-sim's default float.
+FloatTruth corner(double diameter_m, double length_m, double volume_m3, double speed_hz) {
+  FloatTruth t;
+  t.diameter_m = diameter_m;
+  t.length_m = length_m;
+  t.volume_m3 = volume_m3;
+  t.speed_hz = speed_hz;
+  return t;
+}
+
+constexpr double kSlowestStepHz = 940.0;  // a 25 s stroke
+
 TEST(CornerFloats, SmallestAuthorityLargestInertiaSlowestStroke) {
-  FloatTruth t;  // 9 L hull, heavy added mass, 2 x 60 mL, 25 s stroke: kb ~ 0.034 m/s^2
-  t.diameter_m = 0.15;
-  t.volume_m3 = 9.0e-3;
-  t.length_m = 0.60;
+  // 9 L hull, heavy added mass, 2 x 60 mL, 25 s stroke: kb ~ 0.034 m/s^2
+  FloatTruth t = corner(0.15, 0.60, 9.0e-3, kSlowestStepHz);
   t.ca = 0.25;
-  t.syringe_m3 = 38.9e-6;
-  t.speed_hz = 940.0;
   t.accel = 2000.0;
   t.air_m3 = 15e-6;
   t.compression = -1.0e-6;
@@ -78,36 +86,28 @@ TEST(CornerFloats, SmallestAuthorityLargestInertiaSlowestStroke) {
 }
 
 TEST(CornerFloats, LargestAuthoritySmallestInertiaFastestStroke) {
-  FloatTruth t;  // 3 L hull, light added mass, 2 x 100 mL, 8 s stroke: kb ~ 0.2 m/s^2
-  t.diameter_m = 0.09;
-  t.volume_m3 = 3.0e-3;
-  t.length_m = 0.50;
+  // 3 L hull, light added mass, 2 x 100 mL, 8 s stroke: kb ~ 0.2 m/s^2
+  FloatTruth t = corner(0.09, 0.50, 3.0e-3, 2940.0);
   t.ca = 0.05;
   t.syringe_m3 = 67e-6;
-  t.speed_hz = 2940.0;
   t.accel = 20000.0;
   t.miss = 0.01;
   flyCorner("strong_light_fast", t);
 }
 
 TEST(CornerFloats, LargestDrag) {
-  FloatTruth t;  // wide, short hull, Cd 1.2 and the most linear drag
-  t.diameter_m = 0.15;
-  t.length_m = 0.45;
-  t.volume_m3 = 0.9 * 3.14159 * 0.15 * 0.15 / 4.0 * 0.45;
+  // wide, short hull, Cd 1.2 and the most linear drag
+  FloatTruth t = corner(0.15, 0.45, hullVolume(0.15, 0.45, 0.9), FloatTruth{}.speed_hz);
   t.cd = 1.2;
-  t.linear_drag = 0.3 * (0.15 / 0.125) * (0.15 / 0.125);
+  t.linear_drag = linearDrag(t.diameter_m, 1.0);
   flyCorner("high_drag", t);
 }
 
 TEST(CornerFloats, SmallestDragSlowestStroke) {
-  FloatTruth t;  // slim, long hull, Cd 0.8, no linear drag: it coasts furthest
-  t.diameter_m = 0.09;
-  t.length_m = 1.0;
-  t.volume_m3 = 0.95 * 3.14159 * 0.09 * 0.09 / 4.0 * 1.0;
+  // slim, long hull, Cd 0.8, no linear drag: it coasts furthest
+  FloatTruth t = corner(0.09, 1.0, hullVolume(0.09, 1.0, 0.95), kSlowestStepHz);
   t.cd = 0.8;
   t.linear_drag = 0.0;
-  t.speed_hz = 940.0;
   flyCorner("low_drag_slow", t);
 }
 
@@ -115,14 +115,10 @@ TEST(CornerFloats, HighDragLongHullSlowStroke) {
   // A long hull with Cd 1.2 and the most linear drag on a 25 s stroke: to rise at cruise speed it
   // must be far lighter than neutral and its stop takes longest. Without the governor (governor_m 0)
   // the ice supervisor's full sink cut every ascent short and neither shallow hold was captured.
-  FloatTruth t;
-  t.diameter_m = 0.10;
-  t.length_m = 1.0;
-  t.volume_m3 = 0.88 * 3.14159 * 0.10 * 0.10 / 4.0 * 1.0;
+  FloatTruth t = corner(0.10, 1.0, hullVolume(0.10, 1.0, 0.88), kSlowestStepHz);
   t.cd = 1.2;
-  t.linear_drag = 0.3 * (0.10 / 0.125) * (0.10 / 0.125);
+  t.linear_drag = linearDrag(t.diameter_m, 1.0);
   t.syringe_m3 = 47e-6;
-  t.speed_hz = 940.0;
   t.neutral_u = 0.56;
   flyCorner("high_drag_long_slow", t);
 }

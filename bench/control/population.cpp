@@ -25,6 +25,14 @@ std::string setLine(const char* name, double value) {
 
 }  // namespace
 
+double hullVolume(double diameter_m, double length_m, double fill) {
+  return fill * kPi * diameter_m * diameter_m / 4.0 * length_m;
+}
+
+double linearDrag(double diameter_m, double share) {
+  return share * 0.3 * (diameter_m / 0.125) * (diameter_m / 0.125);
+}
+
 FloatCase drawFloat(uint32_t seed, uint32_t index) {
   std::mt19937_64 rng((static_cast<uint64_t>(seed) << 32) ^ (index * 0x9E3779B97F4A7C15ull) ^ 0x5EEDull);
   auto uni = [&rng](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
@@ -34,11 +42,11 @@ FloatCase drawFloat(uint32_t seed, uint32_t index) {
   for (int tries = 0; tries < 1000; ++tries) {
     t.diameter_m = uni(0.09, 0.15);
     t.volume_m3 = uni(3.0e-3, 9.0e-3);
-    t.length_m = t.volume_m3 / (uni(0.80, 1.00) * kPi * t.diameter_m * t.diameter_m / 4.0);
+    t.length_m = t.volume_m3 / hullVolume(t.diameter_m, 1.0, uni(0.80, 1.00));
     if (t.length_m >= 0.45 && t.length_m <= 1.0) break;
   }
   t.cd = uni(0.8, 1.2);
-  t.linear_drag = uni(0.0, 0.3) * (t.diameter_m / 0.125) * (t.diameter_m / 0.125);
+  t.linear_drag = linearDrag(t.diameter_m, uni(0.0, 1.0));
   t.ca = uni(0.05, 0.25);
   t.current_sigma = uni(0.0, 0.01);
   t.syringe_m3 = uni(38.9e-6, 67.0e-6);  // 2 x 60 mL ... 2 x 100 mL

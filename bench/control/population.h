@@ -44,6 +44,13 @@ struct FloatTruth {
 };
 FloatCase makeFloat(const FloatTruth& truth);
 
+// The population's ranges, shared by the draw and the corner floats (corners_test.cpp):
+// the displaced volume of a hull that fills `fill` of the cylinder d x length (0.80..1.00 drawn), and
+// the linear drag of a hull of diameter d at `share` (0..1) of the population's most (0.3 N s/m at a
+// 125 mm hull, scaled with the frontal area).
+double hullVolume(double diameter_m, double length_m, double fill);
+double linearDrag(double diameter_m, double share);
+
 // Float `index` of the population with seed `seed` (index 0 of seed 1 is not special: see nominal).
 FloatCase drawFloat(uint32_t seed, uint32_t index);
 // float-sim's default scenario as `float-sim run --go` flies it (no setup commands).
