@@ -5,7 +5,7 @@
 // output stays proportional to the input.
 //
 // Input: a sequence of chunks [op][len][len bytes]. op bits: 0x01 frame from the air (else USB
-// bytes), 0x02 make it a well-formed ReplyFrame header (version 1, kind 1..5, 248 bytes), 0x0C radio
+// bytes), 0x02 make it a well-formed ReplyFrame header (version 1, kind 1..6, 248 bytes), 0x0C radio
 // mode for ESPB's next sends (deliver, fail, hold, not queued), 0xF0 = milliseconds to advance / 8.
 #include <cstddef>
 #include <cstdint>
@@ -77,7 +77,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       if ((op & 0x02) != 0) {
         frame.resize(sizeof(fs::ReplyFrame), 0);
         frame[0] = fs::kProtocolVersion;
-        frame[1] = static_cast<uint8_t>(1 + frame[1] % 5);
+        frame[1] = static_cast<uint8_t>(1 + frame[1] % 6);  // Heartbeat .. Signal
       }
       radio.inbox.push_back(frame);
       ++inputs;

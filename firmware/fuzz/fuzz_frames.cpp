@@ -65,8 +65,8 @@ void checkReply(const uint8_t* data, size_t size) {
   std::memset(&out, 0x5A, sizeof out);
   fs::ReplyFrame before = out;
   const bool ok = fs::decodeReplyFrame(data, size, out);
-  const bool expect =
-      size == sizeof(fs::ReplyFrame) && data[0] == fs::kProtocolVersion && data[1] >= 1 && data[1] <= 5;
+  const bool expect = size == sizeof(fs::ReplyFrame) && data[0] == fs::kProtocolVersion && data[1] >= 1 &&
+                      data[1] <= static_cast<uint8_t>(fs::ReplyKind::Signal);
   FUZZ_CHECK(ok == expect, "decodeReplyFrame(len %zu) = %d", size, ok);
   if (!ok) {
     FUZZ_CHECK(std::memcmp(&out, &before, sizeof out) == 0, "rejected reply frame changed the output");

@@ -8,6 +8,9 @@
 #include <limits>
 #include <string>
 
+#include "float_common.h"
+#include "protocol/frames.h"
+
 namespace fs::protocol {
 namespace {
 
@@ -105,6 +108,16 @@ TEST(SignalsTest, TheGrammarCheckRejectsMalformedLinesWithAReason) {
   EXPECT_EQ(check("SIG busy cmd=G\"O"), "a value holds only A-Z a-z 0-9 _ . + -");
   EXPECT_EQ(check(("SIG busy cmd=" + std::string(kSignalLen, 'A')).c_str()), "longer than a signal line");
   EXPECT_EQ(check(nullptr), "does not start with SIG");
+}
+
+TEST(SignalsTest, ASignalFrameIsAKnownReplyKindAndTheNextIsNot) {
+  ReplyFrame f = makeReply(ReplyKind::Signal, 0, 12000, 0, "SIG busy cmd=GO state=booting");
+  ReplyFrame out{};
+  ASSERT_TRUE(decodeReplyFrame(reinterpret_cast<const uint8_t*>(&f), sizeof f, out));
+  EXPECT_EQ(out.kind, static_cast<uint8_t>(ReplyKind::Signal));
+  EXPECT_STREQ(out.text, "SIG busy cmd=GO state=booting");
+  f.kind = static_cast<uint8_t>(ReplyKind::Signal) + 1;
+  EXPECT_FALSE(decodeReplyFrame(reinterpret_cast<const uint8_t*>(&f), sizeof f, out));
 }
 
 }  // namespace
