@@ -11,3 +11,7 @@ target_link_libraries(core_tests PRIVATE float_core float_sim_models GTest::gtes
 include(GoogleTest)
 gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 30)
 add_subdirectory(layering)  # the core libraries include only what their layer links
+# One line of every signal the firmware emits, for the station parser's contract test.
+add_executable(signal_examples signal_examples.cpp)
+target_link_libraries(signal_examples PRIVATE fw_protocol)
+set_target_properties(signal_examples PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
