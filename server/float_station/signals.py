@@ -18,6 +18,7 @@ the grammar is rejected.
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -43,6 +44,9 @@ class SignalError(ValueError):
     """A field of a known signal type is missing or not a valid value."""
 
 
+_BASE_FIELDS = frozenset({"text", "ts", "sig", "fields"})
+
+
 @dataclass(frozen=True)
 class SignalLine(Line):
     """Base of every parsed signal; ``fields`` holds the raw key=value pairs."""
@@ -55,12 +59,16 @@ class SignalLine(Line):
         return {"type": "signal", "sig": self.sig, **self._typed(), "ts": self.ts}
 
     def _typed(self) -> dict[str, Any]:
-        return {"fields": dict(self.fields)}
+        """The typed fields: every dataclass field a subclass adds."""
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self) if f.name not in _BASE_FIELDS}
 
 
 @dataclass(frozen=True)
 class UnknownSignal(SignalLine):
     """A grammatical signal of a type this station does not know (a newer float): shown, not acted on."""
+
+    def _typed(self) -> dict[str, Any]:
+        return {"fields": dict(self.fields)}
 
 
 @dataclass(frozen=True)
@@ -71,9 +79,6 @@ class BusySignal(SignalLine):
     state: str = ""
     job: str | None = None
 
-    def _typed(self) -> dict[str, Any]:
-        return {"command": self.command, "state": self.state, "job": self.job}
-
 
 @dataclass(frozen=True)
 class NotCommittedSignal(SignalLine):
@@ -82,9 +87,6 @@ class NotCommittedSignal(SignalLine):
     command: str = ""
     seq: int = 0
     why: str = ""
-
-    def _typed(self) -> dict[str, Any]:
-        return {"command": self.command, "seq": self.seq, "why": self.why}
 
 
 @dataclass(frozen=True)
@@ -96,9 +98,6 @@ class SafeActionSignal(SignalLine):
     u: float | None = None
     moved: bool = False
 
-    def _typed(self) -> dict[str, Any]:
-        return {"action": self.action, "cause": self.cause, "u": self.u, "moved": self.moved}
-
 
 @dataclass(frozen=True)
 class BenchBeginSignal(SignalLine):
@@ -107,15 +106,6 @@ class BenchBeginSignal(SignalLine):
     u: float | None = None
     target_m: float | None = None
     controller: str | None = None
-
-    def _typed(self) -> dict[str, Any]:
-        return {
-            "test": self.test,
-            "dur_s": self.dur_s,
-            "u": self.u,
-            "target_m": self.target_m,
-            "controller": self.controller,
-        }
 
 
 @dataclass(frozen=True)
@@ -129,18 +119,12 @@ class BenchSampleSignal(SignalLine):
     u: float | None = None
     motor_pos: int = 0
 
-    def _typed(self) -> dict[str, Any]:
-        return {"t_ms": self.t_ms, "depth_m": self.depth_m, "u": self.u, "motor_pos": self.motor_pos}
-
 
 @dataclass(frozen=True)
 class BenchEndSignal(SignalLine):
     test: str = ""
     result: str = ""  # done | aborted
     cause: str | None = None  # stop | tof_guard (aborted only)
-
-    def _typed(self) -> dict[str, Any]:
-        return {"test": self.test, "result": self.result, "cause": self.cause}
 
 
 # ---- field readers: each takes (key, fields) and returns the typed value or raises SignalError -----

@@ -86,28 +86,28 @@ TEST(SafeStates, ABar02StuckOnTheWayUpSinksInsteadOfRisingBlindAndTheMissionGoes
   expectWholeLogDownloaded(r);
 }
 
-TEST(SafeStates, ABar02LostForLongParksOnTheBottomAndTheRetrievedFloatDeliversItsLog) {
-  Scenario sc = mission(4);
-  sc.sim.faults.push_back(parseFaultSpec("pressure_invalid@" + std::to_string(kGoAtS + 40.0) + ":120"));
+// A fault that ends the mission in a safe park; the team's ROV retrieves the float 300 s after GO.
+MissionResult parkedAndRetrieved(uint64_t seed, const std::string& fault) {
+  Scenario sc = mission(seed);
+  sc.sim.faults.push_back(parseFaultSpec(fault));
   sc.sim.faults.push_back(parseFaultSpec("retrieve@" + std::to_string(kGoAtS + 300.0)));
   const MissionResult r = runMission(sc, MissionOptions{});
   EXPECT_EQ(contacts(r, ContactSurface::Ice), 0);
   EXPECT_GT(contacts(r, ContactSurface::Floor), 0) << "parked on the bottom";
+  expectWholeLogDownloaded(r);
+  return r;
+}
+
+TEST(SafeStates, ABar02LostForLongParksOnTheBottomAndTheRetrievedFloatDeliversItsLog) {
+  const MissionResult r = parkedAndRetrieved(4, "pressure_invalid@" + std::to_string(kGoAtS + 40.0) + ":120");
   EXPECT_LT(fastestFloorImpact(r), 0.15) << "a slow sink, not a drop";
   EXPECT_EQ(downloadedKind(r, "safe_park:bar02_invalid"), 1);
   EXPECT_FALSE(r.pass);
-  expectWholeLogDownloaded(r);
 }
 
 TEST(SafeStates, ALowBatteryParksOnTheBottomAndTheRetrievedFloatDeliversItsLog) {
-  Scenario sc = mission(5);
-  sc.sim.faults.push_back(parseFaultSpec("battery_sag@" + std::to_string(kGoAtS + 30.0) + ":500:1.0"));
-  sc.sim.faults.push_back(parseFaultSpec("retrieve@" + std::to_string(kGoAtS + 300.0)));
-  const MissionResult r = runMission(sc, MissionOptions{});
-  EXPECT_EQ(contacts(r, ContactSurface::Ice), 0);
-  EXPECT_GT(contacts(r, ContactSurface::Floor), 0);
+  const MissionResult r = parkedAndRetrieved(5, "battery_sag@" + std::to_string(kGoAtS + 30.0) + ":500:1.0");
   EXPECT_EQ(downloadedKind(r, "safe_park:low_battery"), 1);
-  expectWholeLogDownloaded(r);
 }
 
 TEST(SafeStates, ATofDropoutIsLoggedAndTheMissionStillPasses) {
