@@ -154,6 +154,10 @@ class InteractiveSim:
 
     def __init__(self, speed: float, seed: int, sets: list[str], faults: list[str], data_dir: str) -> None:
         args = [str(SIM), "--speed", str(speed), "--seed", str(seed), "--data-dir", data_dir]
+        # float-sim paces the UART in wall-clock time: scaled with the speed (up to its 4 Mbaud), the
+        # line carries in simulated time what ESPB's 115200 baud carries on the deck, so a bench run's
+        # ten samples a second do not queue up ahead of the next ACK at 40x.
+        args += ["--baud", str(min(4_000_000, int(115200 * speed)))]
         args += ["--espa-tcp-port", "0"]
         for s in sets:
             args += ["--set", s]
@@ -308,7 +312,8 @@ class CycleDriver:
             self.log.append(text)
             ev = parse_line(text, got[0])
             busy = isinstance(ev, BusySignal) and ev.command == name
-            not_committed = isinstance(ev, NotCommittedSignal) and ev.command == name
+            # by seq too: TEST_STEPS 400 and TEST_STEPS -400 share a name
+            not_committed = isinstance(ev, NotCommittedSignal) and ev.command == name and ev.seq == a.seq
             if text.startswith("{") and replay:
                 self._record(text)
             if not acked:
@@ -473,9 +478,7 @@ def cycle_row(
             # antenna at the waterline's edge, where frames pass one way only.
             for _ in range(tours):
                 for line in TOUR:
-                    # 180 s: PID_STEP runs 60 s and sends 600 bench samples, which the UART (paced in
-                    # wall-clock time, float-sim --help) takes about 3.3 s to carry: 130 s at 40x.
-                    drv.run(line, done_timeout_s=180.0)
+                    drv.run(line, done_timeout_s=90.0)
             if mission:
                 drv.run("GO", done_timeout_s=600.0)
                 first = len(drv.logical)
