@@ -64,17 +64,19 @@ void BootJob::afterUnderwaterFix() {
     ctx_.event(
         "boot under water: no TOF reading, syringe position unknown: motion blocked, the syringe "
         "stays where it is (HOME_MOTOR once on deck)");
+    ctx_.signalSafeAction(protocol::SafeAction::MotionBlocked, "boot_under_water", -1.0f, false);
     ctx_.boot_state.clearCheckpoint();
     resume_mission_ = false;
     return;
   }
   if (resume_mission_) return;
   const float u = ctx_.safeSinkU();
-  ctx_.motion.moveToU(u);
+  const bool moved = ctx_.motion.moveToU(u);
   ctx_.event(
       "boot under water with no mission in flight: safe park, syringe to u=%.2f (slightly heavy): "
       "the float settles on the bottom",
       static_cast<double>(u));
+  ctx_.signalSafeAction(protocol::SafeAction::Park, "boot_under_water", u, moved);
 }
 
 }  // namespace fs::espa

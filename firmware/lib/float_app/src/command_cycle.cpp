@@ -89,6 +89,12 @@ const char* CommandCycle::stateText() const {
   return "?";
 }
 
+protocol::BusyState CommandCycle::busyState() const {
+  return state_ == State::Booting ? protocol::BusyState::Booting
+                                  : (state_ == State::AwaitingAck ? protocol::BusyState::AwaitingAck
+                                                                  : protocol::BusyState::Executing);
+}
+
 const char* CommandCycle::busyText() const {
   if (job_ != nullptr) return job_->name();
   if (state_ != State::Idle) return active_spec_ != nullptr ? active_spec_->name : stateText();
@@ -149,6 +155,7 @@ void CommandCycle::handle(const CommandFrame& f, uint32_t now_ms, bool from_cons
         "%s (seq %u) superseded before its ACK was delivered (a new payload with its seq): not "
         "committed",
         active_spec_->name, static_cast<unsigned>(f.seq));
+    ctx_.signalNotCommitted(active_spec_->name, f.seq, protocol::NotCommittedWhy::Superseded, true);
     enterIdle(now_ms);
   }
   if (state_ != State::Idle) {
@@ -162,6 +169,7 @@ void CommandCycle::handle(const CommandFrame& f, uint32_t now_ms, bool from_cons
     }
     const char* what = job_ != nullptr ? job_->name() : (active_spec_ != nullptr ? active_spec_->name : "");
     ctx_.event("busy: ignored %s while %s %s", spec->name, stateText(), what);
+    ctx_.signalBusy(spec->name, busyState(), what);
     return;
   }
   if (isDuplicate(f, now_ms)) {
@@ -293,6 +301,8 @@ void CommandCycle::tickAwaitingAck(uint32_t now_ms) {
     std::snprintf(line, sizeof line, "# %s not committed: its ACK was not delivered within %lu ms",
                   active_spec_->name, static_cast<unsigned long>(config::ACK_DELIVERY_TIMEOUT_MS));
     ctx_.consoleLine(line);
+    ctx_.signalNotCommitted(active_spec_->name, active_.seq, protocol::NotCommittedWhy::AckUndelivered,
+                            false);
     // An ACK still queued behind other frames must not go out after this decision.
     ctx_.link.cancel(ack_ticket_);
     ctx_.link.cancel(first_ack_ticket_);

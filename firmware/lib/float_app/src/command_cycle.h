@@ -59,6 +59,7 @@ class CommandCycle {
   void linkDelivered() { auto_.link_watch.delivered(); }
 
   const char* stateText() const;
+  protocol::BusyState busyState() const;
   // What is running, for the console commands' refusals; nullptr when idle.
   const char* busyText() const;
   const CommandSpec* activeSpec() const { return active_spec_; }

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "config.h"
+#include "control/failsafe.h"
 #include "protocol/frames.h"
 #include "protocol/safe_text.h"
 
@@ -31,14 +32,7 @@ void Context::applyFloatConfig() {
 }
 
 float Context::safeSinkU() const {
-  const control::CascadeParams& p = cascade.params();
-  const control::DepthEstimator& e = cascade.estimator();
-  // The heavier of the learned and the configured neutral point: blind, the estimate that drifted
-  // with the failing sensor must not be what lets the float rise.
-  const float learned = e.initialised() ? e.neutral() : p.neutral_initial;
-  const float b = learned > p.neutral_initial ? learned : p.neutral_initial;
-  const float u = b + p.failsafe_heavy;
-  return u < p.u_min ? p.u_min : (u > p.u_max ? p.u_max : u);
+  return control::failsafeSinkU(cascade.params(), cascade.estimator());
 }
 
 bool Context::selectController(const char* name) {
@@ -73,6 +67,11 @@ uint32_t Context::sendData(const char* text, uint32_t retry_window_ms) {
 void Context::consoleLine(const char* text) {
   hw.console.write(text, std::strlen(text));
   hw.console.write("\r\n", 2);
+}
+
+void Context::signal(const char* text) {
+  consoleLine(text);
+  link.send(frame(ReplyKind::Signal, 0, text), 0, false);  // dropped when the queue is full
 }
 
 void Context::vlog(bool radio, const char* fmt, va_list args) {

@@ -13,6 +13,7 @@
 #include "hil_pool.h"
 #include "mission_log/mission_log.h"
 #include "motion/motion.h"
+#include "protocol/signals.h"
 #include "radio_link.h"
 #include "sensor_watch.h"
 #include "settings.h"
@@ -45,15 +46,15 @@ class Context {
   GuardEvent guard_event = GuardEvent::None;  // the TOF guard's verdict of this tick
   SensorEvents sensor_events;                 // sensor health transitions of this tick
 
-  // The depth controller used by the mission and the bench commands (the seed PID by default).
+  // The depth controller used by the mission and the bench commands: the cascade by default
+  // (settings.controller), the seed's PID after CONTROLLER_SET pid.
   control::DepthController& controller() { return *controller_; }
   void setController(control::DepthController* c) { controller_ = c != nullptr ? c : &pid; }
   // By name ("pid", "cascade"); false for an unknown name.
   bool selectController(const char* name);
   bool usingCascade() const { return controller_ == &cascade; }
-  // The fail-safe syringe position under ice (physics.md 5.5): a little heavier (failsafe_heavy)
-  // than the neutral point, the heavier of the cascade's estimate and its configured
-  // neutral_initial, so the float sinks slowly.
+  // The fail-safe syringe position under ice: control::failsafeSinkU (the cascade's own rule) with
+  // the cascade's parameters and estimate, whichever controller flies.
   float safeSinkU() const;
   // The float's configuration in the cascade table that is not the controller's own: the depth
   // geometry (DepthSensor) and the mission stroke time and acceleration (Motion). After each set.
@@ -69,6 +70,16 @@ class Context {
   // Verbose output (bench logs): console always, radio only in debug mode... or when `forward`.
   void bench(bool forward, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
   void consoleLine(const char* text);
+  // A machine signal (protocol/signals.h), beside the event that says it in words: console and, best
+  // effort, a Signal frame that ESPB prints verbatim.
+  void signal(const char* text);
+  // The typed signals ESPA sends (context_signals.cpp).
+  void signalBusy(const char* cmd, protocol::BusyState state, const char* job);
+  void signalNotCommitted(const char* cmd, uint16_t seq, protocol::NotCommittedWhy why, bool radio);
+  void signalSafeAction(protocol::SafeAction action, const char* cause, float u, bool moved);
+  void signalBenchBegin(const protocol::BenchBegin& b);
+  void signalBenchSample(const protocol::BenchSample& s);
+  void signalBenchEnd(const char* test, protocol::BenchResult result);
 
   // Time text for packets: "H:MM:SS UTC" when synced, else "H:MM:SS FLOAT" (time since boot).
   void timeText(char* out, unsigned cap) const;

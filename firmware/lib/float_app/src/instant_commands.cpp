@@ -134,7 +134,7 @@ void InstantCommands::onControllerSet(const CommandFrame& f) {
 void InstantCommands::onCascadeSet(const CommandFrame& f) {
   const args::CascadeSet a = args::CascadeSet::of(f);
   char why[kReplyTextLen];
-  if (ctx_.cascade.setParam(a.name, a.value, why, sizeof why) != nullptr) {
+  if (!ctx_.cascade.setParam(a.name, a.value, why, sizeof why)) {
     ctx_.event("CASCADE_SET %s not applied: %s", a.name, why);  // validated before the ACK
   } else {
     ctx_.applyFloatConfig();

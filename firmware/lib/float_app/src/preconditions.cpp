@@ -58,7 +58,7 @@ bool preconditionHolds(const Context& ctx, const CommandSpec& spec, const Comman
       control::CascadeParams next = ctx.cascade.params();
       next.*(p->field) = a.value;
       char why[kReplyTextLen];
-      if (control::validateCascadeParams(next, why, sizeof why) != nullptr) {
+      if (!control::validateCascadeParams(next, why, sizeof why)) {
         // Bounded: an -O3 build (-Werror) proves the reply text cannot hold the longest reason.
         std::snprintf(err, cap, "%s refused: %.160s", spec.name, why);
         return false;
@@ -66,8 +66,8 @@ bool preconditionHolds(const Context& ctx, const CommandSpec& spec, const Comman
       return true;
     }
     case Precondition::ValidProfile: {
-      const char* why = checkProfile(profileFrom(f));
-      if (why[0] != '\0') {
+      char why[160];
+      if (!checkProfile(profileFrom(f), why, sizeof why)) {
         std::snprintf(err, cap, "%s refused: %s", spec.name, why);
         return false;
       }
