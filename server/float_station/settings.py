@@ -37,6 +37,8 @@ class Settings:
     # GET /status?refresh=true writes STATUS at most this often, whoever asks (refreshes share it).
     status_refresh_min_s: float = 1.0
     download_timeout_s: float = 300.0
+    # A download attempt not delivered (radio drop) is retried after about this long (jittered).
+    download_retry_s: float = 1.0
     # UTC by default: TIME_SYNC (this computer's clock) when the float is first found idle after a
     # (re)connect and again right before GO, so the pre-descent packet and every record carry UTC.
     time_sync: bool = True

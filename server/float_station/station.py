@@ -9,6 +9,7 @@ import asyncio
 import contextlib
 import json
 import logging
+import random
 import time
 from typing import Any
 
@@ -749,7 +750,9 @@ class Station:
                     if held is not None and held.done.done() and held.done.exception() is None:
                         return {**held.done.result(), "attempts": attempt}  # the part held, stored
                     raise
-                await asyncio.sleep(min(1.0, max(0.0, deadline - time.monotonic())))
+                await asyncio.sleep(
+                    min(retry_pause(self.settings.download_retry_s), max(0.0, deadline - time.monotonic()))
+                )
                 continue
             dl, inflight = self._last_download, self.cycle.current
             assert dl is not None
@@ -772,6 +775,17 @@ class Station:
             if mission["complete"] or stalls >= attempts or time.monotonic() >= deadline:
                 return {**mission, "attempts": attempt}
             held = dl
+
+
+def retry_pause(base_s: float) -> float:
+    """The pause before asking again after a command was not delivered: ``base_s`` give or take half.
+
+    Never a fixed interval: radio trouble is often periodic (a drop every 1.5 s in the fault test, a
+    pump or a neighbour's transmitter on the deck), and a fixed pause that is near a multiple of its
+    period lands every retry in the same phase of it, so each attempt is lost like the first (the
+    fault test's 1.0 s pause plus a 12 ms round trip was 27 periods of its drops at --speed 40).
+    """
+    return base_s * random.uniform(0.5, 1.5)
 
 
 def _consume(task: asyncio.Task[Any]) -> None:

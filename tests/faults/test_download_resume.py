@@ -53,10 +53,6 @@ def rig(tmp_path: Path) -> Iterator[tuple[str, Path]]:
         db_path=tmp_path / "station.sqlite3",
         http_port=_free_port(),
         status_poll_s=0.5,
-        # The station's own TIME_SYNC after each radio reconnect is left out of this rig, as in the
-        # replug rig: under load it once landed between two resume attempts and the download ended
-        # incomplete (under investigation; a second download then resumes it).
-        time_sync=False,
     )
     server = uvicorn.Server(
         uvicorn.Config(create_app(settings), host="127.0.0.1", port=settings.http_port, log_level="warning")
@@ -89,11 +85,6 @@ def _flash_seqs(data: Path) -> set[int]:
         return {int(r["seq"]) for r in csv.DictReader(f) if r["kind"] in ("pre_descent", "judge", "event")}
 
 
-@pytest.mark.xfail(
-    strict=False,
-    reason="open defect: since this session's merges about half of the runs end the first download "
-    "incomplete under radio drops (not TIME_SYNC: it fails without it too); see the closing note",
-)
 def test_a_download_cut_by_radio_drops_resumes_until_the_log_is_complete(rig: tuple[str, Path]) -> None:
     api, data = rig
     _wait_state(api, "CONNECTED", 30)
