@@ -16,7 +16,7 @@ CXX_SOURCES = $(shell git ls-files -co --exclude-standard 'firmware/*.h' 'firmwa
 PY_PATHS    = server tests tools bench
 
 .PHONY: run serve setup system-deps venv web-deps build test test-cpp test-py lint format \
-        bench bench-control bench-hil bench-station bench-watchers bench-sim faults fuzz chromium clean
+        test-web bench bench-control bench-hil bench-station bench-watchers bench-sim faults fuzz chromium clean
 
 ## ---- setup ---------------------------------------------------------------------------------
 # Debian packages the host build needs; installed only when missing.
@@ -61,15 +61,20 @@ run: setup
 serve: run
 
 ## ---- test ------------------------------------------------------------------------------------
-test: setup chromium lint test-cpp test-py
+test: setup chromium lint test-cpp test-web test-py
 
 test-cpp: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
 
+# The dashboard's pure modules (store, mission model, wire client...) under Node's test runner.
+test-web: web-deps
+	npm --prefix web test --silent
+
 test-py: venv web-deps build chromium
 	$(VENV)/bin/pytest -q
 
-lint: venv
+lint: venv web-deps
+	npm --prefix web run lint --silent
 	$(VENV)/bin/ruff check $(PY_PATHS)
 	$(VENV)/bin/ruff format --check $(PY_PATHS)
 	$(VENV)/bin/clang-format --dry-run --Werror $(CXX_SOURCES)
