@@ -39,6 +39,8 @@ class Settings:
     download_timeout_s: float = 300.0
     # A download attempt not delivered (radio drop) is retried after about this long (jittered).
     download_retry_s: float = 1.0
+    # Attempts in a row that bring no new record before a download gives up.
+    download_attempts: int = 8
     # UTC by default: TIME_SYNC (this computer's clock) when the float is first found idle after a
     # (re)connect and again right before GO, so the pre-descent packet and every record carry UTC.
     time_sync: bool = True

@@ -7,21 +7,18 @@ from __future__ import annotations
 
 import asyncio
 import contextlib
-import json
 import logging
-import random
 import time
 from typing import Any
 
 from . import mate
 from .clock_sync import ClockSync
 from .cycle import CommandCycle, InFlight, Phase
-from .download import Download, LogChanged
-from .errors import CommandBusy, LinkIsDown, NoData, NoReply, Rejected, StationError, UnknownCommand
+from .downloads import Downloads
+from .errors import CommandBusy, LinkIsDown, NoReply, Rejected, UnknownCommand
 from .hub import Hub
 from .protocol import (
     COMMANDS_BY_NAME,
-    DOWNLOAD_COMMANDS,
     STATUS_REQUEST,
     AckLine,
     BridgeStatus,
@@ -41,7 +38,7 @@ from .serial_link import LinkDown, PortFinder, SerialLink
 from .settings import Settings
 from .sim_process import SimProcess
 from .store import Store
-from .utc import record_utc_ms
+from .verdicts import Verdicts
 
 log = logging.getLogger(__name__)
 
@@ -52,18 +49,23 @@ class Station:
         self.store = store
         self.hub = hub
         self.rules = rules or mate.Rules()
+        self.verdicts = Verdicts(store, self.rules)
         self.cycle = CommandCycle(self._emit)
         self.clock = ClockSync(settings.time_sync, self._time_sync, self._emit)
         self.bridge: BridgeStatus | None = None
         self.float_idle: str | None = None  # last FLOAT_IDLE / FLOAT_IDLE_W_DATA seen
         self.link: SerialLink | None = None
         self.sim: SimProcess | None = None
-        self.download: Download | None = None
-        self._last_download: Download | None = None
-        self._resume: Download | None = None  # records a LISTENING_FROM continues
-        self._held: Download | None = None  # an unfinished download (also on disk) the next one resumes
-        self._download_task: asyncio.Task[dict[str, Any]] | None = None
-        self._live_predescent: tuple[float, str] | None = None
+        self.downloads = Downloads(
+            settings,
+            store,
+            self.verdicts,
+            self.cycle,
+            self._emit,
+            self.send_command,
+            lambda: self.link.port if self.link else None,
+            self._float_ready,
+        )
         self._unsolicited: str | None = None  # float activity this station did not command
         self._status_waiters: list[asyncio.Future[BridgeStatus]] = []
         self._refresh: asyncio.Future[BridgeStatus] | None = None  # the STATUS request refreshes share
@@ -100,14 +102,14 @@ class Station:
         ]
         if self.sim is not None:
             self._tasks.append(asyncio.create_task(self._watch_sim(), name="sim-watch"))
-        self._held = self._load_held()
-        if self._held is not None:
-            self._tasks.append(asyncio.create_task(self._resume_held(), name="download-resume"))
+        resume = self.downloads.start()
+        if resume is not None:
+            self._tasks.append(resume)
 
     async def stop(self) -> None:
-        if self._download_task is not None and not self._download_task.done():
-            self._download_task.cancel()
-            self._tasks.append(self._download_task)
+        running = self.downloads.stop()
+        if running is not None:
+            self._tasks.append(running)  # type: ignore[arg-type]
         for t in self._tasks:
             t.cancel()
         for t in self._tasks:
@@ -115,8 +117,7 @@ class Station:
                 await t
         if self.link is not None:
             await asyncio.get_running_loop().run_in_executor(None, self.link.stop)
-        if self.download is not None:
-            self._end_download(complete=False)
+        self.downloads.end(complete=False)
         if self.sim is not None:
             self.sim.stop()
         self.store.flush()
@@ -188,20 +189,9 @@ class Station:
             "last_command": last.as_dict() if last else None,
             "float_idle": self.float_idle,
             "consistency": self.consistency(),
-            "download": self.download.progress("running") if self.download else None,
-            "held_download": self._held_summary(),
+            "download": self.downloads.progress(),
+            "held_download": self.downloads.held_summary(),
             "clock_sync": self.clock.as_dict(),
-        }
-
-    def _held_summary(self) -> dict[str, Any] | None:
-        """An unfinished download the next one resumes (e.g. left by a station that was killed)."""
-        held = self._held
-        if held is None or self.download is not None:
-            return None
-        return {
-            "records": len(held.records),
-            "last_seq": max(held.seqs, default=None),
-            "started_at": held.started_at,
         }
 
     def snapshot(self) -> dict[str, Any]:
@@ -260,10 +250,9 @@ class Station:
             task.add_done_callback(self._probes.discard)
         else:
             self.cycle.link_lost()
-            if self.download is not None:
-                # The float replays on while the port is gone: records after the drop would leave a
-                # gap, so this part ends here and the resume asks from the last record held.
-                self._end_download(complete=False)
+            # The float replays on while the port is gone: records after the drop would leave a gap,
+            # so this part ends here and the resume asks from the last record held.
+            self.downloads.end(complete=False)
         self._check_consistency()
 
     async def _probe(self) -> None:
@@ -283,7 +272,7 @@ class Station:
                 ev = parse_line(text, ts) if direction == "rx" else None
                 if isinstance(ev, RejectedLine):
                     note = ev.reason
-                    if ev.packet is not None and self.download is not None:
+                    if ev.packet is not None and self.downloads.current is not None:
                         note += "; the record is stored with that value as missing"
             except Exception:  # never lose the line: it is journaled below, unparsed
                 log.exception("could not parse line %r", text[:200])
@@ -318,16 +307,14 @@ class Station:
         elif isinstance(ev, StopDataLine):
             self._emit({"type": "stop_data", "ts": ev.ts})
         elif isinstance(ev, DataTotalLine):
-            if self.download is not None and not self.download.log_changed:
-                self.download.announce(ev.ts, ev.records, ev.bytes)
-                self._emit(self.download.progress("running"))
+            self.downloads.on_data_total(ev)
         elif isinstance(ev, ErrorLine):
             # "command": the command the error is about (None: it names none); only an error about the
             # command awaiting its ACK fails it (cycle.py), any other is shown and journaled only.
             self._emit({"type": "error", "text": ev.text, "command": ev.command, "ts": ev.ts})
         elif isinstance(ev, RejectedLine):
             self._emit({"type": "rejected", "text": ev.text, "reason": ev.reason, "ts": ev.ts})
-            if ev.packet is not None and self.download is not None:
+            if ev.packet is not None and self.downloads.current is not None:
                 # A replayed record with one bad value: its good values (time, depth) still belong to
                 # the mission; stored as received, the bad value reads as missing (store._packet).
                 self._on_packet(PacketLine(ev.text, ev.ts, packet=ev.packet))
@@ -338,11 +325,9 @@ class Station:
                 {"type": "ack", "command": ev.command, "ack": ev.text, "unsolicited": True, "ts": ev.ts}
             )
         self.cycle.on_line(ev)
-        if isinstance(ev, StopDataLine) and self.download is not None:
-            self._end_download(complete=True)
-        cur = self.cycle.current
-        if self.download is not None and (cur is None or cur.spec.name not in DOWNLOAD_COMMANDS):
-            self._end_download(complete=False)  # LISTENING ended or failed without STOP_DATA
+        if isinstance(ev, StopDataLine):
+            self.downloads.end(complete=True)
+        self.downloads.after_line()  # LISTENING ended or failed without STOP_DATA
         self._check_consistency()
         if isinstance(ev, StatusLine | IdleLine) and self._float_ready():
             self.clock.float_idle()
@@ -355,79 +340,21 @@ class Station:
             and b.idle
             and b.link == "CONN_OK"
             and self.cycle.current is None
-            and self.download is None
-            and (self._download_task is None or self._download_task.done())
+            and not self.downloads.running
         )
 
     def _on_packet(self, ev: PacketLine) -> None:
-        kind = ev.kind
-        dl = self.download
-        self._emit({"type": "packet", "kind": kind, "packet": ev.packet, "text": ev.text, "ts": ev.ts})
-        if dl is not None:
-            if dl.log_changed:
-                return  # the rest of a replay of another log: not part of this download
-            if dl.unconfirmed:
-                asked = dl.next_seq()
-                dl.log_changed = not dl.confirms(ev.text)
-                dl.unconfirmed = False
-                self._emit(
-                    {
-                        "type": "log",
-                        "text": "# station: the float's log changed since the download was interrupted"
-                        f" (seq {asked} is not the record held); its held records are kept"
-                        " as an incomplete mission and the new log is downloaded whole"
-                        if dl.log_changed
-                        else "# station: the float still holds the interrupted download's log; resuming",
-                        "known": True,
-                        "ts": ev.ts,
-                    }
-                )
-                return  # the record asked again only to check; it is held already
-            if not dl.add(ev.ts, ev.text):
-                self._emit(
-                    {
-                        "type": "log",
-                        "text": f"# station: record seq {ev.packet.get('seq')} is already held; "
-                        "not stored twice",
-                        "known": True,
-                        "ts": ev.ts,
-                    }
-                )
-                return
-            self.store.hold_record(ev.ts, ev.text)  # on disk before anything else sees it
-            if kind == "predescent" and dl.predescent is None:
-                dl.predescent = ev.text
-            self._emit(
-                {
-                    "type": "record",
-                    "seq": len(dl.records) - 1,
-                    "packet": ev.packet,
-                    "utc_ms": self._record_utc(dl, ev.packet),
-                    "ts": ev.ts,
-                }
-            )
-            self._emit(dl.progress("running"))
-            # The judges' view follows the holds as they arrive: the station's verdict on what is held.
-            packets = [json.loads(raw) for _, raw in dl.records]
-            self._emit({"type": "verdict", "provisional": True, "verdict": mate.verdict(packets, self.rules)})
-        elif kind == "predescent":
-            if "kind" in ev.packet:
-                # A flash-log record after its download ended, e.g. cut by a replug: it is in the
-                # journal, and no sign of a new mission (live ones carry "type", or the seed's "phase").
-                return
-            self._close_held("the float started a new mission")  # sent live at GO
-            self._live_predescent = (ev.ts, ev.text)
-            cur = self.cycle.current
-            if cur is None or cur.spec.name != "GO":
-                self._unsolicited = "the float started a mission this station did not send (Auto Mode?)"
-
-    def _record_utc(self, dl: Download, packet: dict[str, Any]) -> int | None:
-        """A record's UTC as utc.py derives it: its own, or the pre-descent packet's plus its time."""
-        pre = json.loads(dl.predescent) if dl.predescent else None
-        live = json.loads(self._live_predescent[1]) if self._live_predescent else None
-        if pre is None:
-            return record_utc_ms([packet], live)[0]
-        return record_utc_ms([pre, packet], live)[1]
+        self._emit({"type": "packet", "kind": ev.kind, "packet": ev.packet, "text": ev.text, "ts": ev.ts})
+        if self.downloads.on_packet(ev) or ev.kind != "predescent":
+            return
+        if "kind" in ev.packet:
+            # A flash-log record after its download ended, e.g. cut by a replug: it is in the journal,
+            # and no sign of a new mission (live ones carry "type", or the seed's "phase").
+            return
+        self.downloads.on_live_predescent(ev.ts, ev.text)  # sent live at GO
+        cur = self.cycle.current
+        if cur is None or cur.spec.name != "GO":
+            self._unsolicited = "the float started a mission this station did not send (Auto Mode?)"
 
     def _check_consistency(self) -> None:
         c = self.consistency()
@@ -435,151 +362,13 @@ class Station:
             self._consistency = c
             self._emit({"type": "consistency", **c})
 
-    # ---- downloads --------------------------------------------------------------------------------
-
-    def _end_download(self, *, complete: bool) -> None:
-        dl, self.download = self.download, None
-        if dl is None:
-            return
-        if dl.log_changed or (complete and dl.unconfirmed):  # unconfirmed at STOP_DATA: the record is gone
-            self._close_held("the float's log changed since the download was interrupted")
-            self._emit(dl.progress("failed"))
-            if not dl.done.done():
-                dl.done.set_exception(LogChanged("the float's log is not the one the held records came from"))
-            return
-        if not dl.records:
-            self.store.release_held()
-            self._held = None
-            self._emit(dl.progress("empty" if complete else "failed"))
-            if not dl.done.done():
-                dl.done.set_exception(
-                    NoData("the float has no stored records (STOP_DATA came first)")
-                    if complete
-                    else NoReply("LISTENING ended without any data or STOP_DATA")
-                )
-            return
-        live = self._live_predescent
-        if complete:
-            self._live_predescent = None  # belongs to this mission
-        mission_id, duplicate = self.store.add_mission(
-            started_at=dl.started_at,
-            complete=complete,
-            records=dl.records,
-            predescent=dl.predescent,
-            predescent_live=live[1] if live else None,
-            predescent_live_at=live[0] if live else None,
-            port=self.link.port if self.link else None,
-            release_held=complete,  # an incomplete one stays held: the next download resumes it
-        )
-        self._held = None if complete else dl
-        try:
-            summary = self.mission_summary(mission_id)
-        except Exception:  # the mission is stored: whoever waits for it must hear so, not time out
-            log.exception("mission %s stored, but its summary failed", mission_id)
-            summary = {
-                "id": mission_id,
-                "complete": complete,
-                "record_count": len(dl.records),
-                "mate_pass": None,
-            }
-        self._emit(dl.progress("stored" if complete else "incomplete"))
-        self._emit({"type": "mission", "mission": summary, "duplicate": duplicate})
-        if not dl.done.done():
-            dl.done.set_result({**summary, "duplicate": duplicate, "verified": complete and dl.in_order()})
-
-    def _load_held(self) -> Download | None:
-        """The download a killed (or stopped) station left unfinished, from the store."""
-        held = self.store.held()
-        if held is None:
-            return None
-        started_at, records = held
-        if not records:
-            self.store.release_held()
-            return None
-        predescent = None
-        for ts, raw in records:
-            ev = parse_line(raw, ts)
-            if isinstance(ev, PacketLine) and ev.kind == "predescent":
-                predescent = raw
-                break
-        return Download(
-            started_at=started_at,
-            records=list(records),
-            bytes=sum(len(raw) + 2 for _, raw in records),
-            predescent=predescent,
-        )
-
-    def _close_held(self, why: str) -> None:
-        """The held download can no longer be resumed (a new mission or a fresh replay of the whole log
-        begins): keep its records as an incomplete mission rather than lose them."""
-        held = self.store.held()
-        self._held = None
-        if held is None:
-            return
-        started_at, records = held
-        if not records:
-            self.store.release_held()
-            return
-        mission_id, duplicate = self.store.add_mission(
-            started_at=started_at,
-            complete=False,
-            records=records,
-            predescent=None,
-            predescent_live=None,
-            predescent_live_at=None,
-            port=self.link.port if self.link else None,
-            release_held=True,
-        )
-        self._emit(
-            {
-                "type": "log",
-                "text": f"# station: unfinished download ({len(records)} records) kept as incomplete"
-                f" mission {mission_id}: {why}",
-                "known": True,
-            }
-        )
-        if not duplicate:
-            self._emit({"type": "mission", "mission": self.mission_summary(mission_id), "duplicate": False})
-
-    async def _resume_held(self) -> None:
-        """A download the station was killed in the middle of finishes by itself: the team started it
-        and expects it done. It waits until ESPB shows the float idle with the radio up and no command
-        in flight (never commanding a float that is busy, under water or out of range)."""
-        while self._held is not None:
-            b, link = self.bridge, self.link
-            ready = link is not None and link.connected and b is not None and b.idle and b.link == "CONN_OK"
-            if ready and self.cycle.current is None and self.download is None:
-                n = len(self._held.records)
-                self._emit(
-                    {
-                        "type": "log",
-                        "text": f"# station: resuming the unfinished download ({n} records held)",
-                        "known": True,
-                    }
-                )
-                try:
-                    await self.download_mission()
-                except StationError as exc:
-                    self._emit(
-                        {
-                            "type": "log",
-                            "text": f"# station: resuming the download failed: {exc.detail}; "
-                            "the records stay held for the next download",
-                            "known": True,
-                        }
-                    )
-                return
-            await asyncio.sleep(0.2)
+    # ---- missions -------------------------------------------------------------------------------
 
     def mission_summary(self, mission_id: int) -> dict[str, Any]:
-        m = self.store.mission(mission_id)
-        if m is None:
-            raise KeyError(mission_id)
-        v = self.verdict(mission_id)
-        return {**m, "mate_pass": v["pass"]}
+        return self.downloads.summary(mission_id)
 
     def verdict(self, mission_id: int) -> dict[str, Any]:
-        return mate.verdict([r["packet"] for r in self.store.records(mission_id)], self.rules)
+        return self.verdicts.of(mission_id)
 
     # ---- commands ---------------------------------------------------------------------------------
 
@@ -597,7 +386,7 @@ class Station:
 
     async def _time_sync(self, unix_ms: int) -> dict[str, Any]:
         """TIME_SYNC, then wait until the float is idle again so the next command is not busy."""
-        if self.download is not None or (self._download_task is not None and not self._download_task.done()):
+        if self.downloads.running:
             # Between two resume attempts a command of the station's own would end the download
             # incomplete; GO syncs again anyway.
             raise CommandBusy("a download is running: the clock is set at the next GO")
@@ -618,35 +407,21 @@ class Station:
             inflight = self.cycle.begin(spec, line)
         except RuntimeError as exc:
             raise CommandBusy(str(exc)) from exc
-        if spec.name in DOWNLOAD_COMMANDS:
-            # A resumed replay (LISTENING_FROM) continues the records this station already holds (on
-            # disk too); any other replay is a new download.
-            prior, self._resume = self._resume, None
-            if prior is None:
-                self._close_held("a new replay of the float's log began")
-                self.store.hold_begin(time.time())
-            self.download = self._last_download = Download(
-                started_at=prior.started_at if prior else time.time(),
-                records=list(prior.records) if prior else [],
-                bytes=prior.bytes if prior else 0,
-                predescent=prior.predescent if prior else None,
-                unconfirmed=prior.unconfirmed if prior else False,
-            )
+        self.downloads.begin(spec.name)
         try:
             await link.write_line(line)
         except LinkDown as exc:
             self.cycle.send_failed(inflight, f"{exc}; not sent")
-            self._end_download(complete=False)
+            self.downloads.end(complete=False)
             raise LinkIsDown(str(exc), command=inflight.as_dict()) from exc
         timeout = self.settings.ack_timeout_s
         try:
             await asyncio.wait_for(asyncio.shield(inflight.settled), timeout)
         except TimeoutError:
             self.cycle.ack_timed_out(inflight, timeout)
-        if self.download is not None and inflight.phase is Phase.FAILED:
-            self._end_download(complete=False)
+        self.downloads.failed(inflight.phase)
         if spec.name == "CLEAR_SD" and inflight.phase in (Phase.EXECUTING, Phase.DONE):
-            self._close_held("the float's log was cleared")
+            self.downloads.close_held("the float's log was cleared")
         result = self._result(inflight)  # raises for a failed command
         if spec.name == "TIME_SYNC":
             self.clock.synced(int(inflight.line.split()[1]))  # the line as sent: TIME_SYNC <unix_ms>
@@ -703,92 +478,14 @@ class Station:
         except TimeoutError as exc:
             raise NoReply(f"no STATUS reply from ESPB within {self.settings.status_timeout_s:g} s") from exc
 
-    async def download_mission(self, timeout_s: float | None = None, attempts: int = 8) -> dict[str, Any]:
-        """LISTENING, then wait until the replay is stored as a mission and the float is idle again.
-
-        One download at a time: a second request (the dashboard while the station resumes one by
-        itself after a restart) waits for the one running and gets its result."""
-        task = self._download_task
-        if task is None or task.done():
-            task = self._download_task = asyncio.create_task(
-                self._download(timeout_s, attempts), name="download"
-            )
-            task.add_done_callback(_consume)
-        return await asyncio.shield(task)
-
-    async def _download(self, timeout_s: float | None, attempts: int) -> dict[str, Any]:
-        """A replay cut short (a packet not delivered: the float keeps its data and says so) is stored
-        as an incomplete mission and the download resumes with ``LISTENING_FROM <last seq held + 1>``
-        for as long as attempts bring new records, giving up after ``attempts`` attempts in a row that
-        brought none (or at the timeout); the complete mission holds the records of every attempt.
-        An unfinished download left by an earlier run of the station (killed mid-download) is resumed
-        the same way."""
-        timeout_s = timeout_s or self.settings.download_timeout_s
-        deadline = time.monotonic() + timeout_s
-        held: Download | None = self._held
-        if held is not None:
-            held.unconfirmed = True  # time has passed: check the float still holds the same log
-        attempt = stalls = 0
-        while True:
-            attempt += 1
-            before = len(held.records) if held is not None else 0
-            next_seq = held.next_seq() if held is not None else None
-            try:
-                if next_seq is None:
-                    await self.send_command("LISTENING")
-                else:
-                    self._resume = held
-                    try:
-                        await self.send_command("LISTENING_FROM", {"from_seq": next_seq})
-                    finally:
-                        self._resume = None
-            except (NoReply, LinkIsDown, CommandBusy):
-                # Not delivered (radio drop), link down or float busy: the records held so far are kept
-                # and the next attempt asks again from the same seq.
-                stalls += 1
-                if stalls >= attempts or time.monotonic() >= deadline:
-                    if held is not None and held.done.done() and held.done.exception() is None:
-                        return {**held.done.result(), "attempts": attempt}  # the part held, stored
-                    raise
-                await asyncio.sleep(
-                    min(retry_pause(self.settings.download_retry_s), max(0.0, deadline - time.monotonic()))
-                )
-                continue
-            dl, inflight = self._last_download, self.cycle.current
-            assert dl is not None
-            left = max(0.1, deadline - time.monotonic())
-            mission: dict[str, Any] | None = None
-            try:
-                mission = await asyncio.wait_for(asyncio.shield(dl.done), left)
-            except TimeoutError as exc:
-                raise NoReply(f"download not finished within {timeout_s:g} s") from exc
-            except LogChanged:
-                pass  # the held records are kept as an incomplete mission; download the new log whole
-            if inflight is not None and inflight.spec.name in DOWNLOAD_COMMANDS:
-                # So that the next command (or attempt) is not refused as busy.
-                with contextlib.suppress(TimeoutError):
-                    await asyncio.wait_for(asyncio.shield(inflight.finished), self.settings.ack_timeout_s)
-            if mission is None:
-                held, stalls = None, 0
-                continue
-            stalls = 0 if len(dl.records) > before else stalls + 1
-            if mission["complete"] or stalls >= attempts or time.monotonic() >= deadline:
-                return {**mission, "attempts": attempt}
-            held = dl
-
-
-def retry_pause(base_s: float) -> float:
-    """The pause before asking again after a command was not delivered: ``base_s`` give or take half.
-
-    Never a fixed interval: radio trouble is often periodic (a drop every 1.5 s in the fault test, a
-    pump or a neighbour's transmitter on the deck), and a fixed pause that is near a multiple of its
-    period lands every retry in the same phase of it, so each attempt is lost like the first (the
-    fault test's 1.0 s pause plus a 12 ms round trip was 27 periods of its drops at --speed 40).
-    """
-    return base_s * random.uniform(0.5, 1.5)
+    async def download_mission(
+        self, timeout_s: float | None = None, attempts: int | None = None
+    ) -> dict[str, Any]:
+        """LISTENING, then wait until the replay is stored as a mission (downloads.py)."""
+        return await self.downloads.download(timeout_s, attempts)
 
 
 def _consume(task: asyncio.Task[Any]) -> None:
-    """A download's outcome is seen even when the request that started it went away."""
+    """A request's outcome is seen even when the caller that started it went away."""
     if not task.cancelled():
         task.exception()

@@ -74,6 +74,15 @@ CREATE TABLE IF NOT EXISTS held_download (
   id INTEGER PRIMARY KEY CHECK (id = 1),
   started_at REAL NOT NULL     -- the first LISTENING of this download
 );
+-- The MATE verdict of each mission, computed once when the mission is stored (verdicts.py) and again
+-- only when the judge changes (another ``judge`` key: other rules or another mate.py). A database from
+-- before this table gets it filled lazily, mission by mission, as verdicts are asked for.
+CREATE TABLE IF NOT EXISTS verdicts (
+  mission_id INTEGER PRIMARY KEY REFERENCES missions(id),
+  judge TEXT NOT NULL,         -- which rules and which mate.py computed it
+  pass INTEGER NOT NULL,
+  verdict_json TEXT NOT NULL
+);
 CREATE TABLE IF NOT EXISTS held_records (
   pos INTEGER PRIMARY KEY,     -- order of arrival
   received_at REAL NOT NULL,
@@ -233,6 +242,20 @@ class Store:
         return float(row["started_at"]), [(float(r["received_at"]), str(r["raw"])) for r in cur]
 
     @_locked
+    def held_summary(self) -> dict[str, Any] | None:
+        """The held download in brief: records, highest record seq and when it started (None: none)."""
+        row = self._db.execute("SELECT started_at FROM held_download WHERE id = 1").fetchone()
+        if row is None:
+            return None
+        count, last_seq = self._db.execute(
+            "SELECT count(*), max(CASE WHEN json_valid(raw) AND json_type(raw, '$.seq') = 'integer'"
+            " THEN json_extract(raw, '$.seq') END) FROM held_records"
+        ).fetchone()
+        if not count:
+            return None
+        return {"records": int(count), "last_seq": last_seq, "started_at": float(row["started_at"])}
+
+    @_locked
     def release_held(self) -> None:
         with self._tx():
             self._release_held()
@@ -240,6 +263,30 @@ class Store:
     def _release_held(self) -> None:
         self._db.execute("DELETE FROM held_records")
         self._db.execute("DELETE FROM held_download")
+
+    # ---- verdicts ---------------------------------------------------------------------------------
+
+    @_locked
+    def verdict(self, mission_id: int, judge: str) -> dict[str, Any] | None:
+        """The stored verdict of a mission if ``judge`` computed it (None: not stored, or stale)."""
+        row = self._db.execute(
+            "SELECT verdict_json FROM verdicts WHERE mission_id = ? AND judge = ?", (mission_id, judge)
+        ).fetchone()
+        return None if row is None else dict(json.loads(row[0]))
+
+    @_locked
+    def verdict_passes(self, judge: str) -> dict[int, bool]:
+        """Pass/fail of every mission whose verdict ``judge`` computed and stored."""
+        cur = self._db.execute("SELECT mission_id, pass FROM verdicts WHERE judge = ?", (judge,))
+        return {int(r[0]): bool(r[1]) for r in cur}
+
+    @_locked
+    def save_verdict(self, mission_id: int, judge: str, verdict: dict[str, Any]) -> None:
+        with self._tx():
+            self._db.execute(
+                "INSERT OR REPLACE INTO verdicts (mission_id, judge, pass, verdict_json) VALUES (?, ?, ?, ?)",
+                (mission_id, judge, int(bool(verdict["pass"])), json.dumps(finite_or_none(verdict))),
+            )
 
     @_locked
     def missions(self) -> list[dict[str, Any]]:

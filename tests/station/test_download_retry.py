@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import random
 
-from float_station.station import retry_pause
+from float_station.downloads import retry_pause
 
 
 def test_retry_pauses_spread_over_half_to_one_and_a_half_times_the_base() -> None:
