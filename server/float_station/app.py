@@ -19,7 +19,7 @@ from fastapi.responses import FileResponse, HTMLResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
 
 from . import access
-from .api import commands, missions, status, ws
+from .api import commands, journal, missions, status, ws
 from .errors import StationError
 from .guard import StationGuard
 from .hub import Hub
@@ -29,6 +29,8 @@ from .station import Station
 from .store import Store
 
 API = "/api/v1"
+# Every router of the API, mounted under /api/v1; a new resource adds its router here.
+ROUTERS = (commands.router, status.router, missions.router, journal.router, ws.router)
 DOCS_ASSETS = "/docs-assets"
 MAX_ERRORS_SHOWN = 20  # a body with 700 000 bad keys gets the first few, not a 27 MB answer
 ECHO_CHARS = 200  # of any one piece of a bad request echoed back (a key, a value, a sentence)
@@ -62,7 +64,7 @@ def create_app(settings: Settings) -> FastAPI:
         redoc_url=None,
     )
     app.state.token_guard = token_guard
-    for r in (commands.router, status.router, missions.router, ws.router):
+    for r in ROUTERS:
         app.include_router(r, prefix=API)
 
     @app.middleware("http")

@@ -10,6 +10,7 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, create_model
 
 from ..errors import UnknownCommand
 from ..protocol import COMMANDS, COMMANDS_BY_NAME, TEXT_RE, CommandSpec, describe_range, table_as_json
+from ..schemas import CommandEntry
 from .deps import StationDep
 
 router = APIRouter(tags=["commands"])
@@ -44,8 +45,8 @@ ERRORS: dict[int | str, dict[str, Any]] = {
 
 
 @router.get("/commands", summary="The command table (names, numbers, ACKs, parameters with ranges)")
-def list_commands() -> list[dict[str, Any]]:
-    return table_as_json()
+def list_commands() -> list[CommandEntry]:
+    return [CommandEntry.model_validate(c) for c in table_as_json()]
 
 
 def _not_bool(value: Any) -> Any:
@@ -91,13 +92,14 @@ def _add_route(spec: CommandSpec) -> None:
     description = f"{spec.effect}. ESPA command {spec.number}; acceptance reply: {ack}."
     if spec.params:
 
-        async def send(station: StationDep, body: body_model) -> dict[str, Any]:  # type: ignore[valid-type]
-            return await station.send_command(spec.name, body.params.model_dump())  # type: ignore[attr-defined]
+        async def send(station: StationDep, body: body_model) -> CommandResult:  # type: ignore[valid-type]
+            params = body.params.model_dump()  # type: ignore[attr-defined]
+            return CommandResult.model_validate(await station.send_command(spec.name, params))
 
     else:
 
-        async def send(station: StationDep, body: body_model | None = None) -> dict[str, Any]:  # type: ignore[valid-type]
-            return await station.send_command(spec.name, {})
+        async def send(station: StationDep, body: body_model | None = None) -> CommandResult:  # type: ignore[valid-type]
+            return CommandResult.model_validate(await station.send_command(spec.name, {}))
 
     router.add_api_route(
         f"/commands/{spec.name}",

@@ -17,5 +17,7 @@ def get_station_ws(websocket: WebSocket) -> Station:
     return websocket.app.state.station
 
 
+SQLITE_MAX_INT = 2**63 - 1  # ids and paging bounds: larger is no SQLite integer
+
 StationDep = Annotated[Station, Depends(get_station)]
 StationWsDep = Annotated[Station, Depends(get_station_ws)]

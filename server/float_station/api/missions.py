@@ -4,21 +4,19 @@ from __future__ import annotations
 
 from typing import Any
 
-from fastapi import APIRouter, Query, Request
+from fastapi import APIRouter, Query
 from fastapi.responses import JSONResponse, Response
 
-from .. import access
 from ..errors import NoData
 from ..export import mission_csv
-from .deps import StationDep
+from ..schemas import DownloadResult, MissionDetail, MissionExport, MissionListItem, Verdict
+from ..station import Station
+from .deps import SQLITE_MAX_INT, StationDep
 
 router = APIRouter(tags=["missions"])
 
 
-SQLITE_MAX_INT = 2**63 - 1
-
-
-def _get(station: Any, mission_id: int) -> dict[str, Any]:
+def _get(station: Station, mission_id: int) -> dict[str, Any]:
     m = station.store.mission(mission_id) if 0 <= mission_id <= SQLITE_MAX_INT else None
     if m is None:
         ids = [x["id"] for x in station.store.missions()]
@@ -27,12 +25,14 @@ def _get(station: Any, mission_id: int) -> dict[str, Any]:
 
 
 @router.get("/missions", summary="Every stored mission, oldest first, with its MATE pass/fail")
-def list_missions(station: StationDep) -> list[dict[str, Any]]:
-    out = []
-    for m in station.store.missions():
-        passed = station.verdict(m["id"])["pass"]
-        out.append({**m, "mate_pass": passed, "verdict": {"pass": passed}})
-    return out
+def list_missions(station: StationDep) -> list[MissionListItem]:
+    missions = station.store.missions()
+    passes = station.verdicts.passes([m["id"] for m in missions])  # stored once per mission
+    items = []
+    for m in missions:
+        ok = passes[m["id"]]
+        items.append(MissionListItem.model_validate({**m, "mate_pass": ok, "verdict": {"pass": ok}}))
+    return items
 
 
 @router.post(
@@ -40,25 +40,28 @@ def list_missions(station: StationDep) -> list[dict[str, Any]]:
     summary="Send LISTENING (or resume the unfinished download held on disk) and wait until the replay"
     " is stored as a mission",
     responses={404: {"description": "the float has no stored records"}},
+    response_model_exclude_unset=True,
 )
 async def download(
     station: StationDep, timeout_s: float = Query(300.0, gt=0, le=3600, description="give up after this long")
-) -> dict[str, Any]:
-    return await station.download_mission(timeout_s)
+) -> DownloadResult:
+    return DownloadResult.model_validate(await station.download_mission(timeout_s))
 
 
 @router.get(
     "/missions/{mission_id:int}", summary="A mission with its records, pre-descent packet and MATE verdict"
 )
-def get_mission(station: StationDep, mission_id: int) -> dict[str, Any]:
+def get_mission(station: StationDep, mission_id: int) -> MissionDetail:
     m = _get(station, mission_id)
-    return {**m, "records": station.store.records(mission_id), "verdict": station.verdict(mission_id)}
+    return MissionDetail.model_validate(
+        {**m, "records": station.store.records(mission_id), "verdict": station.verdict(mission_id)}
+    )
 
 
 @router.get("/missions/{mission_id:int}/verdict", summary="The MATE check per profile and requirement")
-def get_verdict(station: StationDep, mission_id: int) -> dict[str, Any]:
+def get_verdict(station: StationDep, mission_id: int) -> Verdict:
     _get(station, mission_id)
-    return station.verdict(mission_id)
+    return Verdict.model_validate(station.verdict(mission_id))
 
 
 @router.get(
@@ -77,7 +80,11 @@ def get_csv(station: StationDep, mission_id: int) -> Response:
     )
 
 
-@router.get("/missions/{mission_id:int}.json", summary="The whole mission as one JSON document")
+@router.get(
+    "/missions/{mission_id:int}.json",
+    summary="The whole mission as one JSON document",
+    response_model=MissionExport,
+)
 def get_json(station: StationDep, mission_id: int) -> JSONResponse:
     m = _get(station, mission_id)
     body = {
@@ -88,22 +95,3 @@ def get_json(station: StationDep, mission_id: int) -> JSONResponse:
     return JSONResponse(
         body, headers={"Content-Disposition": f'attachment; filename="mission-{mission_id}.json"'}
     )
-
-
-@router.get("/journal", tags=["journal"], summary="Every serial line received and sent, with timestamps")
-def journal(
-    station: StationDep,
-    request: Request,
-    after_id: int = Query(0, ge=0, le=SQLITE_MAX_INT, description="only lines with a larger id"),
-    limit: int = Query(
-        200,
-        ge=1,
-        le=5000,
-        description="lines per page; watch-only clients get at most 500 (page on with after_id)",
-    ),
-) -> list[dict[str, Any]]:
-    client = request.client.host if request.client else None
-    headers = {k.lower(): v for k, v in request.headers.items()}
-    if not access.is_operator(station.settings, client, headers):
-        limit = min(limit, station.settings.watcher_journal_rows)  # a page costs the station's CPU
-    return station.store.journal_lines(after_id, limit)

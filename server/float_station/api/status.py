@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 from fastapi import APIRouter, Query, Request
 
 from .. import access
 from ..errors import Refused
+from ..schemas import Access, Status
 from .deps import StationDep
 
 router = APIRouter(tags=["status"])
@@ -22,7 +21,7 @@ async def get_status(
         description="send STATUS to ESPB now and wait for its reply; needs command rights (it writes to "
         "ESPB), and refreshes within 1 s of the last one share its answer",
     ),
-) -> dict[str, Any]:
+) -> Status:
     if refresh:
         # Writing to the serial port on a watcher's behalf would let watchers fill ESPB's queue and
         # fail the operator's commands; the cached status (polled every few seconds) is theirs.
@@ -43,18 +42,20 @@ async def get_status(
                 why[0],
             )
         await station.refresh_status()
-    return station.status_body()
+    return Status.model_validate(station.status_body())
 
 
 @router.get(
     "/access",
     summary="Whether this client may command: local, token or watch-only (send a token to check it)",
 )
-async def get_access(station: StationDep, request: Request) -> dict[str, Any]:
+async def get_access(station: StationDep, request: Request) -> Access:
     headers = {k.lower(): v for k, v in request.headers.items()}
-    return access.control_mode(
-        station.settings,
-        request.client.host if request.client else None,
-        headers,
-        request.app.state.token_guard,
+    return Access.model_validate(
+        access.control_mode(
+            station.settings,
+            request.client.host if request.client else None,
+            headers,
+            request.app.state.token_guard,
+        )
     )

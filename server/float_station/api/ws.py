@@ -11,9 +11,11 @@ import asyncio
 import contextlib
 import json
 import time
+from typing import Any
 
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 
+from .. import events as event_models
 from ..access import is_operator
 from ..station import Station
 from .deps import StationWsDep
@@ -36,6 +38,14 @@ def _over_cap(station: Station, client: str | None, operator: bool) -> str | Non
     if not operator and station.hub.clients_from(client) >= s.ws_per_client:
         return f"at most {s.ws_per_client} WebSockets per computer; close other tabs"
     return None
+
+
+@router.get(
+    "/events.schema.json",
+    summary="JSON Schema of every WebSocket event (one model per type, discriminated by type)",
+)
+def events_schema() -> dict[str, Any]:
+    return event_models.schema()
 
 
 @router.websocket("/ws")
