@@ -59,10 +59,10 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from float_station.testing import FLASH_CSV, flash_seqs, stop_process
+
 ROOT = Path(__file__).resolve().parents[1]
 SIM = Path(os.environ.get("FLOAT_SIM", ROOT / "build" / "float-sim"))
-FLASH_CSV = Path("flash") / "mission" / "current_profile.csv"
-REPLAYED_KINDS = {"pre_descent", "judge", "event"}
 # Committed on the ACK, not awaited: the job is interrupted (STOP) or long.
 NO_WAIT = {"SYRINGE_SET 0.3 20", "BALANCE", "TRY_UPLOAD"}
 # The protocol table's "ack" for commands answered by data instead of an ACK line.
@@ -246,25 +246,7 @@ class InteractiveSim:
         for s in (self.sock, self.espa_console):
             with contextlib.suppress(OSError):
                 s.close()
-        self.proc.terminate()
-        try:
-            self.proc.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            self.proc.kill()
-            self.proc.wait()
-
-
-def flash_seqs(data_dir: Path) -> set[int]:
-    path = data_dir / FLASH_CSV
-    seqs: set[int] = set()
-    for name in (path, path.with_name(path.name + ".prev")):
-        if not name.exists():
-            continue
-        with name.open(newline="") as f:
-            for row in csv.DictReader(f):
-                if row.get("kind") in REPLAYED_KINDS and (row.get("seq") or "").isdigit():
-                    seqs.add(int(row["seq"]))
-    return seqs
+        stop_process(self.proc, 5)
 
 
 class CycleDriver:
@@ -473,7 +455,7 @@ def cycle_row(
                 first = len(drv.logical)
                 complete = drv.download()
                 replays = [a.line for lg in drv.logical[first:] for a in lg.attempts]
-                records_lost = len(flash_seqs(sim.data_dir) - set(drv.records))
+                records_lost = len(flash_seqs(sim.data_dir, previous=True) - set(drv.records))
             drv.run("CLEAR_SD")
             drv.run("TRY_UPLOAD")
             drv.wait_idle(2.0)
@@ -551,7 +533,7 @@ def mission_row(
     specs = [place(f, base, base_log) for f in ([fault] if isinstance(fault, str) else fault)]
     with tempfile.TemporaryDirectory(prefix="faults-") as d:
         rep, log = headless(sets, specs, seed, d)
-        have = flash_seqs(Path(d))
+        have = flash_seqs(Path(d), previous=True)
         events = flash_events(Path(d))
     commits: dict[int, int] = {}
     for line in log:
@@ -616,7 +598,7 @@ def random_resets_row(runs: int) -> dict:
         at = rng.uniform(40.0, 260.0)
         with tempfile.TemporaryDirectory(prefix="faults-") as d:
             rep, log = headless(sets, [f"espa_reset@{at:.2f}"], 100 + i, d)
-            have = flash_seqs(Path(d))
+            have = flash_seqs(Path(d), previous=True)
         seqs: dict[int, int] = {}
         for m in filter(None, map(COMMIT_RE.match, log)):
             seqs[int(m.group(3))] = seqs.get(int(m.group(3)), 0) + 1

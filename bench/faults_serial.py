@@ -18,12 +18,10 @@ delivered (both 0 when nothing is lost or doubled).
 from __future__ import annotations
 
 import argparse
-import csv
 import json
 import os
 import queue
 import re
-import socket
 import subprocess
 import sys
 import tempfile
@@ -42,11 +40,10 @@ from websockets.sync.client import connect
 
 from float_station.app import create_app
 from float_station.settings import Settings
+from float_station.testing import flash_seqs, free_port, stop_process
 
 ROOT = Path(__file__).resolve().parents[1]
 SIM = Path(os.environ.get("FLOAT_SIM", ROOT / "build" / "float-sim"))
-FLASH_CSV = Path("flash") / "mission" / "current_profile.csv"
-REPLAYED_KINDS = {"pre_descent", "judge", "event"}
 # ESPA's console (float-sim's stderr): FloatApp prints this whenever it commits a command.
 COMMIT_RE = re.compile(r"^\[t=[0-9.]+\] \[espa\] # commit (\w+) seq (\d+)")
 MISSION_SPEED = 40.0  # as fast as the simulated float still flies its mission correctly
@@ -127,26 +124,12 @@ class PluggableSim:
                 out.append((m.group(1), int(m.group(2))))
         return out
 
-    def flash_seqs(self) -> list[int]:
+    def flash_seqs(self) -> set[int]:
         """Seq of every replayable row in the float's flash log (what a download must bring)."""
-        path = self.data_dir / FLASH_CSV
-        seqs: list[int] = []
-        for name in (path.with_name(path.name + ".prev"), path):
-            if name.exists():
-                with name.open(newline="") as f:
-                    for row in csv.DictReader(f):
-                        if row.get("kind") in REPLAYED_KINDS and (row.get("seq") or "").isdigit():
-                            seqs.append(int(row["seq"]))
-        return seqs
+        return flash_seqs(self.data_dir, previous=True)
 
     def close(self) -> None:
-        if self.proc.poll() is None:
-            self.proc.terminate()
-            try:
-                self.proc.wait(timeout=5)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
+        stop_process(self.proc, 5)
 
 
 class Events:
@@ -274,12 +257,6 @@ class Rig:
         return not (b.get("state") == "CONNECTED_W_DATA" and b.get("link") == "CONN_OK")
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 @contextmanager
 def rig(workdir: Path, speed: float = MISSION_SPEED, find_by: str = "by-id") -> Iterator[Rig]:
     """float-sim with a pluggable port and the real station on it. ``find_by="by-id"``: the station is
@@ -293,7 +270,7 @@ def rig(workdir: Path, speed: float = MISSION_SPEED, find_by: str = "by-id") -> 
     settings = Settings(
         port=str(sim.link) if by_handshake else sim.ready["pty"],
         db_path=workdir / "station.sqlite3",
-        http_port=_free_port(),
+        http_port=free_port(),
         serial_by_id_dir=str(workdir / "no-by-id" if by_handshake else sim.by_id),
         serial_scan_globs=(),
         serial_handshake_s=0.6,

@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import csv
 import json
 import os
 import shutil
@@ -45,21 +44,15 @@ from typing import Any, TypeVar
 
 import httpx
 
+from float_station.testing import FloatSim, flash_seqs, free_port, stop_process
+
 ROOT = Path(__file__).resolve().parents[1]
 SIM = Path(os.environ.get("FLOAT_SIM", ROOT / "build" / "float-sim"))
 PYTHON = ROOT / ".venv" / "bin" / "python"
-FLASH_CSV = Path("flash") / "mission" / "current_profile.csv"
-REPLAYED_KINDS = {"pre_descent", "judge", "event"}
 SPEED = 20.0  # the interactive float-sim: boot and homing in a few seconds of wall time
 SEED = 7
 
 T = TypeVar("T")
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
 
 
 def wait_for(what: str, probe: Callable[[], T | None], timeout_s: float, every_s: float = 0.05) -> T:
@@ -84,37 +77,6 @@ def fly_mission(data_dir: Path, seed: int = SEED) -> dict[str, Any]:
         text=True,
     )
     return json.loads(out.stdout)
-
-
-def flash_seqs(data_dir: Path) -> set[int]:
-    """The seqs of every replayable row in the float's flash log (what a download must deliver)."""
-    with (data_dir / FLASH_CSV).open(newline="") as f:
-        return {int(r["seq"]) for r in csv.DictReader(f) if r.get("kind") in REPLAYED_KINDS}
-
-
-class Sim:
-    """The interactive float-sim: ESPB's USB serial on a TCP port."""
-
-    def __init__(self, data_dir: Path, speed: float = SPEED) -> None:
-        self.proc = subprocess.Popen(
-            [str(SIM), "--speed", str(speed), "--tcp-port", "0", "--data-dir", str(data_dir)]
-            + ["--exit-with-parent", "--quiet"],
-            stdout=subprocess.PIPE,
-            stderr=subprocess.DEVNULL,
-            text=True,
-        )
-        assert self.proc.stdout is not None
-        ready = json.loads(self.proc.stdout.readline())
-        self.url = f"socket://127.0.0.1:{ready['tcp_port']}"
-        self.tcp_port = int(ready["tcp_port"])
-
-    def close(self) -> None:
-        self.proc.terminate()
-        try:
-            self.proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            self.proc.kill()
-            self.proc.wait()
 
 
 class Relay:
@@ -254,13 +216,7 @@ class StationProcess:
 
     def stop(self) -> None:
         self.http.close()
-        if self.proc.poll() is None:
-            self.proc.terminate()
-            try:
-                self.proc.wait(timeout=15)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
+        stop_process(self.proc, 15)
 
 
 def held_records(db: Path) -> int:
@@ -301,7 +257,7 @@ class KillRun:
 
 def reference_download(flash_dir: Path, db: Path) -> tuple[bytes, int]:
     """The same flash downloaded by a station nothing happens to: the CSV to compare with."""
-    sim = Sim(flash_dir)
+    sim = FloatSim("--tcp-port", "0", speed=SPEED, data_dir=flash_dir)
     st = StationProcess(sim.url, db)
     try:
         wait_for("the float idle with data", lambda: st.bridge_state() == "CONNECTED_W_DATA", 60)
@@ -343,7 +299,7 @@ def run_kills(kills: list[int], work: Path, seed: int = SEED, again: bool = Fals
     flown = fly_with_reference(run)
 
     db = work / "station.sqlite3"
-    sim = Sim(flown)
+    sim = FloatSim("--tcp-port", "0", speed=SPEED, data_dir=flown)
     relay = Relay(sim.tcp_port)
     st = StationProcess(f"socket://127.0.0.1:{relay.port}", db)
     try:

@@ -35,16 +35,12 @@ from typing import Any
 import httpx
 import websockets
 
+from float_station.testing import free_port
+
 REPO = Path(__file__).resolve().parents[1]
 OUT = REPO / "bench" / "out"
 LINE_LIMIT_BPS = 115200 / 10  # 8N1: 10 bits per byte = 11520 B/s
 SIM = Path(os.environ.get("FLOAT_SIM") or REPO / "build" / "float-sim")
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 class ScriptedEspb:

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import socket
 import statistics
 import sys
 import tempfile
@@ -33,18 +32,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from station_bench import OUT, _wait_idle, pct, start_station  # noqa: E402
 
 from float_station.store import Store  # noqa: E402
+from float_station.testing import lan_address
 
 WATCHER_PATHS = ("/api/v1/journal?limit=5000", "/api/v1/missions", "/api/v1/status")
-
-
-def lan_address() -> str | None:
-    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
-        try:
-            s.connect(("192.0.2.1", 9))  # no packet is sent: this only picks the outgoing interface
-            addr = s.getsockname()[0]
-        except OSError:
-            return None
-    return None if addr.startswith("127.") else addr
 
 
 def operator_latencies(base: str, seconds: float) -> tuple[list[float], Counter[int | str]]:

@@ -5,7 +5,6 @@ said so, and not kept; with the right one a click on GO is acknowledged by the f
 
 from __future__ import annotations
 
-import socket
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -14,6 +13,8 @@ import httpx
 import pytest
 from playwright.sync_api import Browser, Locator, Page, expect
 
+from float_station.testing import lan_address
+
 from .conftest import SIM_BIN, SIM_SPEED, STATION_BIN, Station, free_port, screenshot
 from .test_dashboard import confirm_and_send, wait_for_idle_float
 
@@ -21,23 +22,6 @@ pytestmark = pytest.mark.browser
 
 TOKEN = "deck-token-7f3a"
 TOKEN_KEY = "float-station.control-token"  # web/src/api.js
-
-
-def lan_address() -> str | None:
-    """This machine's IPv4 address on its outgoing interface, or any non-loopback one of its name."""
-    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
-        try:
-            s.connect(("192.0.2.1", 9))  # UDP connect sends nothing: it only picks the interface
-            addr = s.getsockname()[0]
-            if not addr.startswith("127."):
-                return addr
-        except OSError:
-            pass
-    try:
-        names = socket.gethostbyname_ex(socket.gethostname())[2]
-    except OSError:
-        return None
-    return next((a for a in names if not a.startswith("127.")), None)
 
 
 LAN = lan_address()

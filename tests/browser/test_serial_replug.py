@@ -14,6 +14,8 @@ import httpx
 import pytest
 from playwright.sync_api import Browser, expect
 
+from float_station.testing import stop_process
+
 from .conftest import REPO, SIM_BIN, STATION_BIN, free_port, screenshot
 
 pytestmark = [pytest.mark.browser, pytest.mark.sim, pytest.mark.timeout(120)]
@@ -54,12 +56,7 @@ def station_url(sim: object, tmp_path: Path) -> Iterator[str]:
             time.sleep(0.1)
         yield url
     finally:
-        proc.terminate()
-        try:
-            proc.wait(timeout=10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+        stop_process(proc, 10)
 
 
 def test_status_bar_shows_the_cable_pulled_and_each_reconnect(

@@ -13,9 +13,7 @@ sys.path.insert(0, str(ROOT / "tests" / "station"))
 sys.path.insert(0, str(ROOT / "tests" / "integration"))
 
 from harness import run_station  # noqa: E402
-from sim_harness import SIM, SIM_SPEED  # noqa: E402
-
-from float_station.settings import Settings  # noqa: E402
+from sim_harness import SIM, sim_settings  # noqa: E402
 
 
 def readme_script() -> str:
@@ -26,14 +24,7 @@ def readme_script() -> str:
 
 @pytest.mark.skipif(not SIM.exists(), reason="needs build/float-sim (make build)")
 def test_readme_script_flies_a_mission_and_saves_a_passing_csv(tmp_path: Path) -> None:
-    settings = Settings(
-        port=None,
-        sim_binary=SIM,
-        sim_speed=SIM_SPEED,
-        sim_data_dir=tmp_path / "sim",
-        db_path=tmp_path / "station.sqlite3",
-        status_poll_s=0.5,
-    )
+    settings = sim_settings(tmp_path)
     with run_station(settings) as st:
         st.wait_status(lambda b: b["serial"]["connected"] and b["bridge"] is not None, timeout=20)
         script = readme_script().replace("http://127.0.0.1:8000", st.base)

@@ -4,10 +4,6 @@ stored mission holds every record of the float's flash log exactly once."""
 
 from __future__ import annotations
 
-import csv
-import json
-import socket
-import subprocess
 import threading
 import time
 from collections.abc import Iterator
@@ -19,6 +15,7 @@ import uvicorn
 
 from float_station.app import create_app
 from float_station.settings import Settings
+from float_station.testing import FloatSim, flash_seqs, free_port
 
 ROOT = Path(__file__).resolve().parents[2]
 SIM = ROOT / "build" / "float-sim"
@@ -31,27 +28,17 @@ DROPS = [f"link_drop@{t:.1f}:0.5" for t in (300 + 1.5 * k for k in range(600))]
 pytestmark = [pytest.mark.sim, pytest.mark.timeout(120)]
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
 @pytest.fixture
 def rig(tmp_path: Path) -> Iterator[tuple[str, Path]]:
     if not SIM.exists():
         pytest.skip("build/float-sim not built (make build)")
     data = tmp_path / "sim"
-    args = [str(SIM), "--speed", str(SPEED), "--quiet", "--data-dir", str(data)]
-    for d in DROPS:
-        args += ["--fault", d]
-    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
-    assert proc.stdout is not None
-    ready = json.loads(proc.stdout.readline())
+    faults = [a for d in DROPS for a in ("--fault", d)]
+    sim = FloatSim(*faults, speed=SPEED, data_dir=data, exit_with_parent=False)
     settings = Settings(
-        port=f"socket://127.0.0.1:{ready['tcp_port']}",
+        port=sim.url,
         db_path=tmp_path / "station.sqlite3",
-        http_port=_free_port(),
+        http_port=free_port(),
         status_poll_s=0.5,
     )
     server = uvicorn.Server(
@@ -66,8 +53,7 @@ def rig(tmp_path: Path) -> Iterator[tuple[str, Path]]:
     finally:
         server.should_exit = True
         thread.join(timeout=15)
-        proc.terminate()
-        proc.wait(timeout=10)
+        sim.close()
 
 
 def _wait_state(api: str, prefix: str, timeout_s: float) -> None:
@@ -78,11 +64,6 @@ def _wait_state(api: str, prefix: str, timeout_s: float) -> None:
             return
         time.sleep(0.1)
     raise AssertionError(f"the float never reported {prefix}")
-
-
-def _flash_seqs(data: Path) -> set[int]:
-    with (data / "flash" / "mission" / "current_profile.csv").open(newline="") as f:
-        return {int(r["seq"]) for r in csv.DictReader(f) if r["kind"] in ("pre_descent", "judge", "event")}
 
 
 def test_a_download_cut_by_radio_drops_resumes_until_the_log_is_complete(rig: tuple[str, Path]) -> None:
@@ -101,7 +82,7 @@ def test_a_download_cut_by_radio_drops_resumes_until_the_log_is_complete(rig: tu
     records = httpx.get(api + f"/missions/{mission['id']}", timeout=10).json()["records"]
     seqs = [rec["packet"]["seq"] for rec in records]
     assert len(seqs) == len(set(seqs)), "a record stored twice"
-    assert set(seqs) == _flash_seqs(data), "every replayable flash row, none missing"
+    assert set(seqs) == flash_seqs(data), "every replayable flash row, none missing"
     sent, after = [], 0
     while page := httpx.get(api + "/journal", params={"after_id": after, "limit": 5000}, timeout=10).json():
         sent += [e["text"] for e in page if e["direction"] != "rx"]

@@ -8,8 +8,6 @@ from __future__ import annotations
 import csv
 import io
 import json
-import socket
-import subprocess
 import threading
 import time
 from collections.abc import Iterator
@@ -24,50 +22,28 @@ from float_station.app import create_app
 from float_station.cli import _parser as build_parser
 from float_station.export import mission_csv
 from float_station.settings import Settings
+from float_station.testing import FloatSim, free_port, lan_address
 
 ROOT = Path(__file__).resolve().parents[2]
 SIM = ROOT / "build" / "float-sim"
 TOKEN = "t0k3n-for-tests"
 
 
-def _lan_address() -> str | None:
-    """An address of this computer that is not loopback (clients from it are 'other computers')."""
-    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
-        try:
-            s.connect(("192.0.2.1", 9))  # no packet is sent: this only picks the outgoing interface
-            addr = s.getsockname()[0]
-        except OSError:
-            return None
-    return None if addr.startswith("127.") else addr
-
-
-LAN = _lan_address()
+LAN = lan_address()
 needs_lan = pytest.mark.skipif(LAN is None, reason="no non-loopback IPv4 address on this machine")
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 @pytest.fixture(scope="module")
 def sim() -> Iterator[int]:
     if not SIM.exists():
         pytest.skip("build/float-sim not built (make build)")
-    proc = subprocess.Popen(
-        [str(SIM), "--speed", "20", "--quiet"], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True
-    )
-    assert proc.stdout is not None
-    ready = json.loads(proc.stdout.readline())
-    yield ready["tcp_port"]
-    proc.terminate()
-    proc.wait(timeout=10)
+    with FloatSim(speed=20, exit_with_parent=False) as sim:
+        yield sim.tcp_port
 
 
 class Served:
     def __init__(self, settings: Settings) -> None:
-        settings.http_port = _free_port()
+        settings.http_port = free_port()
         self.port = settings.http_port
         self.server = uvicorn.Server(
             uvicorn.Config(create_app(settings), host="0.0.0.0", port=self.port, log_level="warning")

@@ -3,45 +3,23 @@ float-sim prints (a serial device path) and over its TCP socket (a pyserial sock
 
 from __future__ import annotations
 
-import json
-import subprocess
 from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
 from harness import run_station
-from sim_harness import SIM, SIM_SPEED, needs_sim
+from sim_harness import SIM_SPEED, needs_sim
 
 from float_station.settings import Settings
+from float_station.testing import FloatSim
 
 pytestmark = [needs_sim, pytest.mark.sim]
 
 
 @pytest.fixture
 def external_sim(tmp_path: Path) -> Iterator[dict]:
-    proc = subprocess.Popen(
-        [
-            str(SIM),
-            "--speed",
-            str(SIM_SPEED),
-            "--tcp-port",
-            "0",
-            "--data-dir",
-            str(tmp_path / "sim"),
-            "--exit-with-parent",
-            "--quiet",
-        ],
-        stdout=subprocess.PIPE,
-        text=True,
-    )
-    try:
-        assert proc.stdout is not None
-        ready = json.loads(proc.stdout.readline())
-        assert ready["event"] == "ready"
-        yield ready
-    finally:
-        proc.terminate()
-        proc.wait(timeout=10)
+    with FloatSim("--tcp-port", "0", speed=SIM_SPEED, data_dir=tmp_path / "sim") as sim:
+        yield sim.ready
 
 
 @pytest.mark.parametrize("via", ["pty", "tcp"])

@@ -7,18 +7,17 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 import socket
-import subprocess
 import time
 from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
 from harness import run_station
-from sim_harness import SIM, SIM_SPEED, needs_sim
+from sim_harness import SIM_SPEED, needs_sim
 
 from float_station.settings import Settings
+from float_station.testing import FloatSim
 
 pytestmark = [needs_sim, pytest.mark.sim]
 
@@ -60,32 +59,9 @@ class EspaConsole:
 
 @pytest.fixture
 def dry_bench_sim(tmp_path: Path) -> Iterator[dict]:
-    proc = subprocess.Popen(
-        [
-            str(SIM),
-            "--speed",
-            str(SIM_SPEED),
-            "--tcp-port",
-            "0",
-            "--espa-tcp-port",
-            "0",
-            "--dry-bench",
-            "--data-dir",
-            str(tmp_path / "sim"),
-            "--exit-with-parent",
-            "--quiet",
-        ],
-        stdout=subprocess.PIPE,
-        text=True,
-    )
-    try:
-        assert proc.stdout is not None
-        ready = json.loads(proc.stdout.readline())
-        assert ready["event"] == "ready"
-        yield ready
-    finally:
-        proc.terminate()
-        proc.wait(timeout=10)
+    args = ("--tcp-port", "0", "--espa-tcp-port", "0", "--dry-bench")
+    with FloatSim(*args, speed=SIM_SPEED, data_dir=tmp_path / "sim") as sim:
+        yield sim.ready
 
 
 def test_a_hil_mission_through_the_station_passes_and_is_marked_hil(

@@ -9,31 +9,14 @@ from pathlib import Path
 
 import pytest
 from harness import RunningStation, WsWatcher, of_type, run_station
-from sim_harness import SIM, SIM_SPEED, needs_sim
-
-from float_station.settings import Settings
+from sim_harness import needs_sim, sim_settings
 
 pytestmark = [needs_sim, pytest.mark.sim]
 
 
-def _station(tmp_path: Path, **kw: object) -> Settings:
-    s = Settings(
-        port=None,
-        sim_binary=SIM,
-        sim_speed=SIM_SPEED,
-        sim_data_dir=tmp_path / "sim",
-        db_path=tmp_path / "station.sqlite3",
-        status_poll_s=0.5,
-        journal_flush_s=0.05,
-    )
-    for k, v in kw.items():
-        setattr(s, k, v)
-    return s
-
-
 @pytest.fixture
 def watched(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[tuple[RunningStation, WsWatcher]]:
-    with run_station(_station(tmp_path, **getattr(request, "param", {}))) as st:
+    with run_station(sim_settings(tmp_path, **getattr(request, "param", {}))) as st:
         ws = WsWatcher(st.ws_url)
         try:
             yield st, ws

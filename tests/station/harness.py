@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import socket
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -18,12 +17,7 @@ from websockets.sync.client import connect
 from float_station.app import create_app
 from float_station.serving import server_config
 from float_station.settings import Settings
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+from float_station.testing import free_port
 
 
 class RunningStation:

@@ -28,6 +28,7 @@ from float_station.app import create_app
 from float_station.export import mission_csv
 from float_station.protocol import COMMANDS_BY_NAME, ParamError, command_line
 from float_station.store import Store
+from float_station.testing import lan_address
 
 TOKEN = "hardening-token-1234"
 RECORD = (
@@ -36,17 +37,7 @@ RECORD = (
 )
 
 
-def _lan_address() -> str | None:
-    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
-        try:
-            s.connect(("192.0.2.1", 9))  # no packet is sent: this only picks the outgoing interface
-            addr = s.getsockname()[0]
-        except OSError:
-            return None
-    return None if addr.startswith("127.") else addr
-
-
-LAN = _lan_address()
+LAN = lan_address()
 needs_lan = pytest.mark.skipif(LAN is None, reason="no non-loopback IPv4 address on this machine")
 
 

@@ -1,0 +1,134 @@
+"""Support shared by the tests (tests/) and the benchmarks (bench/): one of each helper, never a copy.
+
+- ``FloatSim``: float-sim started as another program would (its ready line parsed, stopped on close);
+- ``free_port``: a TCP port free on loopback now;
+- ``lan_address``: this computer's own non-loopback address, for tests that play "another computer";
+- ``stop_process``: a child process terminated and reaped (killed if it will not stop);
+- ``flash_seqs``: the seqs of every row of the float's flash log that a download must bring.
+
+It ships with the station so that `python bench/x.py` imports it like the tests do.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import socket
+import subprocess
+from pathlib import Path
+from types import TracebackType
+from typing import IO, Any
+
+from .settings import Settings
+
+SIM = Settings().sim_binary  # build/float-sim, or $FLOAT_SIM
+FLASH_CSV = Path("flash") / "mission" / "current_profile.csv"  # in float-sim's --data-dir
+REPLAYED_KINDS = frozenset({"pre_descent", "judge", "event"})  # the rows LISTENING replays
+
+
+def free_port(host: str = "127.0.0.1") -> int:
+    with socket.socket() as s:
+        s.bind((host, 0))
+        return int(s.getsockname()[1])
+
+
+def stop_process(proc: subprocess.Popen[Any], timeout_s: float = 10.0) -> None:
+    """Terminate a child (float-sim, a station) and reap it; killed if it does not exit in time."""
+    if proc.poll() is not None:
+        return
+    proc.terminate()
+    try:
+        proc.wait(timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+
+
+def lan_address() -> str | None:
+    """An address of this computer that is not loopback (clients from it are 'other computers'): the
+    outgoing interface's, else any non-loopback one of its name; None when it has none."""
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        try:
+            s.connect(("192.0.2.1", 9))  # no packet is sent: this only picks the outgoing interface
+            addr = str(s.getsockname()[0])
+            if not addr.startswith("127."):
+                return addr
+        except OSError:
+            pass
+    try:
+        names = socket.gethostbyname_ex(socket.gethostname())[2]
+    except OSError:
+        return None
+    return next((a for a in names if not a.startswith("127.")), None)
+
+
+def flash_seqs(data_dir: Path, *, previous: bool = False) -> set[int]:
+    """Seqs of the replayable rows of float-sim's flash log; ``previous``: with the rotated-out file."""
+    path = Path(data_dir) / FLASH_CSV
+    files = [path.with_name(path.name + ".prev"), path] if previous else [path]
+    seqs: set[int] = set()
+    for name in files:
+        if not name.exists():
+            continue
+        with name.open(newline="") as f:
+            for row in csv.DictReader(f):
+                if row.get("kind") in REPLAYED_KINDS and (row.get("seq") or "").isdigit():
+                    seqs.add(int(row["seq"]))
+    return seqs
+
+
+class FloatSim:
+    """float-sim as a separate program: ``args`` after the binary (``--speed``, ``--fault``, ...).
+
+    ``ready`` is its ready line ({"event": "ready", "pty", "tcp_port", ...}); ``url`` the pyserial URL
+    of ESPB's serial over TCP. ``stderr``: where its log goes (default: nowhere)."""
+
+    def __init__(
+        self,
+        *args: str,
+        speed: float | None = None,
+        data_dir: Path | None = None,
+        quiet: bool = True,
+        exit_with_parent: bool = True,
+        stderr: int | IO[Any] | None = subprocess.DEVNULL,
+        binary: Path = SIM,
+    ) -> None:
+        cmd = [str(binary), *args]
+        if speed is not None:
+            cmd += ["--speed", f"{speed:g}"]
+        if data_dir is not None:
+            cmd += ["--data-dir", str(data_dir)]
+        if exit_with_parent:
+            cmd.append("--exit-with-parent")
+        if quiet:
+            cmd.append("--quiet")
+        self.proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=stderr, text=True)
+        assert self.proc.stdout is not None
+        line = self.proc.stdout.readline()
+        try:
+            self.ready: dict[str, Any] = json.loads(line)
+        except ValueError as exc:
+            self.close()
+            raise RuntimeError(f"float-sim printed no ready line: {line!r} ({' '.join(cmd)})") from exc
+        if self.ready.get("event") != "ready":
+            self.close()
+            raise RuntimeError(f"float-sim's first line is not its ready line: {line!r}")
+
+    @property
+    def tcp_port(self) -> int:
+        return int(self.ready["tcp_port"])
+
+    @property
+    def url(self) -> str:
+        return f"socket://127.0.0.1:{self.tcp_port}"
+
+    def close(self) -> None:
+        stop_process(self.proc)
+
+    def __enter__(self) -> FloatSim:
+        return self
+
+    def __exit__(
+        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
+    ) -> None:
+        self.close()
