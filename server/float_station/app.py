@@ -46,7 +46,7 @@ def create_app(settings: Settings) -> FastAPI:
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         store = Store(settings.db_path)
-        station = Station(settings, store, Hub())
+        station = Station(settings, store, Hub(settings.ws_queue_events))
         app.state.station = station
         try:
             await station.start()

@@ -57,6 +57,9 @@ class Settings:
     max_body_bytes: int = 64 * 1024
     ws_per_client: int = 16
     ws_total: int = 256
+    # Events queued for one WebSocket client before it counts as too slow and is dropped (it reconnects
+    # and gets a fresh snapshot).
+    ws_queue_events: int = 5000
     # Requests one other computer without the token may have in flight (a browser opens 6 connections).
     requests_per_client: int = 8
     # Journal rows per page for watch-only clients (the operator may ask up to 5000).

@@ -1,6 +1,9 @@
 """The station: owns the serial link and ties line -> journal -> typed event -> store -> REST/WebSocket.
 
-Everything here runs on the event loop; the serial reader thread only posts lines to it.
+A façade over its parts: the command cycle (cycle.py), downloads (downloads.py), verdicts
+(verdicts.py), clock sync (clock_sync.py), the consistency check (consistency.py) and the store; the
+routes (api/) reach them through it. Everything here runs on the event loop; the serial reader thread only
+posts lines to it.
 """
 
 from __future__ import annotations
@@ -11,11 +14,12 @@ import logging
 import time
 from typing import Any
 
-from . import mate
+from . import consistency, mate
 from .clock_sync import ClockSync
-from .cycle import CommandCycle, InFlight, Phase
+from .command_result import command_result
+from .cycle import CommandCycle, Phase
 from .downloads import Downloads
-from .errors import CommandBusy, LinkIsDown, NoReply, Rejected, UnknownCommand
+from .errors import CommandBusy, LinkIsDown, NoReply, UnknownCommand
 from .hub import Hub
 from .protocol import (
     COMMANDS_BY_NAME,
@@ -198,35 +202,8 @@ class Station:
         return {"type": "snapshot", **self.status_body()}
 
     def consistency(self) -> dict[str, Any]:
-        """Whether ESPB's cached state can be trusted, with the reason when not (the seed's Auto Mode
-        warning: a float that auto-commits a profile on connection loss cannot deliver its ACK, so ESPB
-        keeps showing idle while it dives; only CONN_LOST reveals it)."""
-        b = self.bridge
-        reason = None
-        auto_mode_risk = False
-        if b is None:
-            reason = "no STATUS reply from ESPB yet"
-        elif b.state == "UNKNOWN":
-            reason = "ESPB has not heard from the float since it booted"
-        elif b.state == "STATUS_ERROR" or b.state_number is None:
-            reason = f"ESPB reports an invalid state ({b.state})"
-        elif b.link == "CONN_LOST" and b.idle:
-            reason = f"ESPB shows {b.state} but the float link is lost (CONN_LOST): the state may be stale"
-            if b.auto_mode:
-                auto_mode_risk = True
-                reason += (
-                    "; Auto Mode is on, so the float may be running an auto-committed profile whose ACK"
-                    " could not be delivered"
-                )
-        elif b.link == "CONN_LOST":
-            reason = f"float link lost (CONN_LOST); {b.state} is the last state ESPB heard"
-        elif b.state == "EXECUTING_CMD" and self.cycle.current is None:
-            reason = (
-                "the float is executing a command this station did not send (Auto Mode, or a station restart)"
-            )
-        if reason is None and self._unsolicited:
-            reason = self._unsolicited
-        return {"consistent": reason is None, "reason": reason, "auto_mode_risk": auto_mode_risk}
+        """Whether ESPB's cached state can be trusted, with the reason when not (consistency.py)."""
+        return consistency.judge(self.bridge, self.cycle.current is not None, self._unsolicited)
 
     # ---- events -----------------------------------------------------------------------------------
 
@@ -422,35 +399,10 @@ class Station:
         self.downloads.failed(inflight.phase)
         if spec.name == "CLEAR_SD" and inflight.phase in (Phase.EXECUTING, Phase.DONE):
             self.downloads.close_held("the float's log was cleared")
-        result = self._result(inflight)  # raises for a failed command
+        result = command_result(inflight)  # raises for a failed command
         if spec.name == "TIME_SYNC":
             self.clock.synced(int(inflight.line.split()[1]))  # the line as sent: TIME_SYNC <unix_ms>
         return result
-
-    def _result(self, inflight: InFlight) -> dict[str, Any]:
-        body = {
-            "command": inflight.spec.name,
-            "line": inflight.line,
-            "ack": inflight.ack,
-            "accepted": inflight.phase in (Phase.EXECUTING, Phase.DONE),
-            "phase": str(inflight.phase),
-            "reason": inflight.reason,
-            "rejected": inflight.rejected,  # the reply packet was rejected: why (its line is journaled)
-            "elapsed_ms": round(
-                ((inflight.accepted_at or inflight.ended_at or time.time()) - inflight.sent_at) * 1000
-            ),
-        }
-        if inflight.phase is Phase.FAILED:
-            err = {
-                "timeout": NoReply,
-                "not_delivered": NoReply,
-                "link": LinkIsDown,
-                "bridge_busy": LinkIsDown,
-                "busy": CommandBusy,
-                "refused": CommandBusy,
-            }.get(inflight.failure or "", Rejected)
-            raise err(f"{inflight.spec.name} failed: {inflight.reason}", command=body)
-        return body
 
     async def refresh_status(self) -> BridgeStatus:
         """A fresh STATUS from ESPB, written at most once per ``status_refresh_min_s`` on anyone's
