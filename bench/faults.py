@@ -59,7 +59,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from float_station.testing import FLASH_CSV, flash_seqs, stop_process
+from float_station.testing import FLASH_CSV, flash_seqs, socket_lines, stop_process
 
 ROOT = Path(__file__).resolve().parents[1]
 SIM = Path(os.environ.get("FLOAT_SIM", ROOT / "build" / "float-sim"))
@@ -213,20 +213,10 @@ class InteractiveSim:
                 pass
 
     def _read_serial(self) -> None:
-        buf = b""
-        while True:
-            try:
-                chunk = self.sock.recv(4096)
-            except OSError:
-                return
-            if not chunk:
-                return
-            buf += chunk
-            while b"\n" in buf:
-                raw, buf = buf.split(b"\n", 1)
-                text = raw.decode("utf-8", "replace").rstrip("\r")
-                if text:
-                    self.lines.put((self.sim_s(), text))
+        for raw in socket_lines(self.sock):
+            text = raw.decode("utf-8", "replace").rstrip("\r")
+            if text:
+                self.lines.put((self.sim_s(), text))
 
     def send(self, line: str) -> None:
         self.sock.sendall(line.encode() + b"\n")

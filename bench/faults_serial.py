@@ -17,7 +17,6 @@ delivered (both 0 when nothing is lost or doubled).
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import queue
@@ -40,7 +39,7 @@ from websockets.sync.client import connect
 
 from float_station.app import create_app
 from float_station.settings import Settings
-from float_station.testing import flash_seqs, free_port, stop_process
+from float_station.testing import flash_seqs, free_port, rows_main, stop_process
 
 ROOT = Path(__file__).resolve().parents[1]
 SIM = Path(os.environ.get("FLOAT_SIM", ROOT / "build" / "float-sim"))
@@ -448,14 +447,7 @@ def serial_replug_rows(quick: bool) -> list[dict]:
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--quick", action="store_true", help="5 replugs per row instead of 20")
-    a = ap.parse_args()
-    if not SIM.exists():
-        print(f"error: {SIM} not found; run `cmake --build build` first", file=sys.stderr)
-        return 2
-    print(json.dumps(serial_replug_rows(a.quick), indent=1))
-    return 0
+    return rows_main(__doc__.split("\n\n")[0], serial_replug_rows, "5 replugs per row instead of 20")
 
 
 if __name__ == "__main__":

@@ -24,7 +24,6 @@ station_start_s (last restart -> the station answers HTTP), notes.
 
 from __future__ import annotations
 
-import argparse
 import contextlib
 import json
 import os
@@ -33,7 +32,6 @@ import signal
 import socket
 import sqlite3
 import subprocess
-import sys
 import tempfile
 import threading
 import time
@@ -44,7 +42,7 @@ from typing import Any, TypeVar
 
 import httpx
 
-from float_station.testing import FloatSim, flash_seqs, free_port, stop_process
+from float_station.testing import FloatSim, flash_seqs, free_port, rows_main, socket_lines, stop_process
 
 ROOT = Path(__file__).resolve().parents[1]
 SIM = Path(os.environ.get("FLOAT_SIM", ROOT / "build" / "float-sim"))
@@ -120,18 +118,8 @@ class Relay:
 
     def _pump_up(self) -> None:
         """ESPB -> station."""
-        buf = b""
-        while True:
-            try:
-                chunk = self._up.recv(4096)
-            except OSError:
-                return
-            if not chunk:
-                return
-            buf += chunk
-            while b"\n" in buf:
-                raw, buf = buf.split(b"\n", 1)
-                self._from_float(raw + b"\n")
+        for raw in socket_lines(self._up):
+            self._from_float(raw + b"\n")
 
     def _from_float(self, raw: bytes) -> None:
         text = raw.decode("utf-8", "replace").rstrip("\r\n")
@@ -418,14 +406,7 @@ def station_kill_rows(quick: bool) -> list[dict[str, Any]]:
 
 
 def main() -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--quick", action="store_true", help="one kill only")
-    args = ap.parse_args()
-    if not SIM.exists():
-        print(f"{SIM} not built: run `make build`", file=sys.stderr)
-        return 2
-    print(json.dumps(station_kill_rows(args.quick), indent=2))
-    return 0
+    return rows_main(__doc__, station_kill_rows, "one kill only")
 
 
 if __name__ == "__main__":

@@ -35,7 +35,7 @@ from typing import Any
 import httpx
 import websockets
 
-from float_station.testing import free_port
+from float_station.testing import free_port, socket_lines
 
 REPO = Path(__file__).resolve().parents[1]
 OUT = REPO / "bench" / "out"
@@ -64,19 +64,9 @@ class ScriptedEspb:
         c.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         self.client = c
         self.connected.set()
-        buf = b""
-        while True:
-            try:
-                chunk = c.recv(4096)
-            except OSError:
-                return
-            if not chunk:
-                return
-            buf += chunk
-            *lines, buf = buf.split(b"\n")
-            for raw in lines:
-                if raw.strip() == b"STATUS":
-                    self.send(self.STATUS)
+        for raw in socket_lines(c):
+            if raw.strip() == b"STATUS":
+                self.send(self.STATUS)
 
     def send(self, line: str) -> None:
         with self._lock:

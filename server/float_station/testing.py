@@ -3,7 +3,9 @@
 - ``FloatSim``: float-sim started as another program would (its ready line parsed, stopped on close);
 - ``free_port``: a TCP port free on loopback now;
 - ``lan_address``: this computer's own non-loopback address, for tests that play "another computer";
+- ``socket_lines``: the lines a socket receives, one by one;
 - ``stop_process``: a child process terminated and reaped (killed if it will not stop);
+- ``rows_main``: the command line of a bench that prints its rows as JSON;
 - ``flash_seqs``: the seqs of every row of the float's flash log that a download must bring.
 
 It ships with the station so that `python bench/x.py` imports it like the tests do.
@@ -11,10 +13,13 @@ It ships with the station so that `python bench/x.py` imports it like the tests 
 
 from __future__ import annotations
 
+import argparse
 import csv
 import json
 import socket
 import subprocess
+import sys
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from types import TracebackType
 from typing import IO, Any
@@ -26,10 +31,39 @@ FLASH_CSV = Path("flash") / "mission" / "current_profile.csv"  # in float-sim's 
 REPLAYED_KINDS = frozenset({"pre_descent", "judge", "event"})  # the rows LISTENING replays
 
 
+def rows_main(description: str, rows: Callable[[bool], Any], quick_help: str) -> int:
+    """The command line of a bench that prints its result rows as JSON (``--quick``: a short run)."""
+    ap = argparse.ArgumentParser(
+        description=description, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    ap.add_argument("--quick", action="store_true", help=quick_help)
+    args = ap.parse_args()
+    if not SIM.exists():
+        print(f"error: {SIM} not built: run `make build`", file=sys.stderr)
+        return 2
+    print(json.dumps(rows(args.quick), indent=2))
+    return 0
+
+
 def free_port(host: str = "127.0.0.1") -> int:
     with socket.socket() as s:
         s.bind((host, 0))
         return int(s.getsockname()[1])
+
+
+def socket_lines(sock: socket.socket) -> Iterator[bytes]:
+    """Each line a socket receives (without its ``\n``), until the peer closes it or it fails."""
+    buf = b""
+    while True:
+        try:
+            chunk = sock.recv(4096)
+        except OSError:
+            return
+        if not chunk:
+            return
+        buf += chunk
+        *lines, buf = buf.split(b"\n")
+        yield from lines
 
 
 def stop_process(proc: subprocess.Popen[Any], timeout_s: float = 10.0) -> None:

@@ -8,8 +8,10 @@ import shlex
 import subprocess
 import time
 from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import httpx
 import pytest
@@ -89,6 +91,30 @@ class Station:
         return httpx.request(method, f"{self.url}/api/v1{path}", timeout=30, **kwargs)  # type: ignore[arg-type]
 
 
+@contextmanager
+def started_stations(
+    tmp_path: Path, kind: type[Any] = Station, name: str = "station"
+) -> Iterator[Callable[..., Any]]:
+    """``start(sim, speed, **attributes)`` starts a station of ``kind`` on a free port with its own
+    database and log under ``tmp_path``; every one started is stopped at the end."""
+    started: list[Station] = []
+
+    def start(sim: Path, speed: float, **attributes: object) -> Station:
+        n = len(started)
+        s = kind(free_port(), tmp_path / f"{name}{n}.sqlite3", tmp_path / f"{name}{n}.log", sim, speed)
+        for key, value in attributes.items():
+            setattr(s, key, value)
+        s.start()
+        started.append(s)
+        return s
+
+    try:
+        yield start
+    finally:
+        for s in started:
+            s.stop()
+
+
 @pytest.fixture
 def start_station(tmp_path: Path) -> Iterator[Callable[..., Station]]:
     """Starts a station on a free port; ``sim_args`` are appended to float-sim's command line (faults,
@@ -96,23 +122,17 @@ def start_station(tmp_path: Path) -> Iterator[Callable[..., Station]]:
     for needed, how in ((STATION_BIN, "pip install -e ."), (SIM_BIN, "cmake --build build")):
         if not needed.exists():
             pytest.fail(f"{needed} is missing; build it first ({how})")
-    started: list[Station] = []
+    with started_stations(tmp_path) as start_one:
 
-    def start(*sim_args: str, speed: float = SIM_SPEED) -> Station:
-        sim = SIM_BIN
-        if sim_args:
-            sim = tmp_path / "float-sim-with-args"
-            sim.write_text(f'#!/bin/sh\nexec {shlex.quote(str(SIM_BIN))} "$@" {shlex.join(sim_args)}\n')
-            sim.chmod(0o755)
-        n = len(started)
-        s = Station(free_port(), tmp_path / f"station{n}.sqlite3", tmp_path / f"station{n}.log", sim, speed)
-        s.start()
-        started.append(s)
-        return s
+        def start(*sim_args: str, speed: float = SIM_SPEED) -> Station:
+            sim = SIM_BIN
+            if sim_args:
+                sim = tmp_path / "float-sim-with-args"
+                sim.write_text(f'#!/bin/sh\nexec {shlex.quote(str(SIM_BIN))} "$@" {shlex.join(sim_args)}\n')
+                sim.chmod(0o755)
+            return start_one(sim, speed)
 
-    yield start
-    for s in started:
-        s.stop()
+        yield start
 
 
 @pytest.fixture

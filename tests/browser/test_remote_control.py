@@ -15,7 +15,7 @@ from playwright.sync_api import Browser, Locator, Page, expect
 
 from float_station.testing import lan_address
 
-from .conftest import SIM_BIN, SIM_SPEED, STATION_BIN, Station, free_port, screenshot
+from .conftest import SIM_BIN, SIM_SPEED, STATION_BIN, Station, screenshot, started_stations
 from .test_dashboard import confirm_and_send, wait_for_idle_float
 
 pytestmark = pytest.mark.browser
@@ -61,22 +61,14 @@ class LanStation(Station):
 def lan_station(tmp_path: Path) -> Iterator[Callable[..., LanStation]]:
     if not STATION_BIN.exists() or not SIM_BIN.exists():
         pytest.fail(f"{STATION_BIN} or {SIM_BIN} is missing; pip install -e . and cmake --build build")
-    started: list[LanStation] = []
+    with started_stations(tmp_path, LanStation, "lan") as start_one:
 
-    def start(token: str | None) -> LanStation:
-        assert LAN is not None
-        n = len(started)
-        s = LanStation(
-            free_port(), tmp_path / f"lan{n}.sqlite3", tmp_path / f"lan{n}.log", SIM_BIN, SIM_SPEED
-        )
-        s.token, s.address = token, LAN
-        s.start()
-        started.append(s)
-        return s
+        def start(token: str | None) -> LanStation:
+            assert LAN is not None
+            station: LanStation = start_one(SIM_BIN, SIM_SPEED, token=token, address=LAN)
+            return station
 
-    yield start
-    for s in started:
-        s.stop()
+        yield start
 
 
 @pytest.fixture

@@ -10,7 +10,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "station"))
 
-from harness import RunningStation, WsWatcher, run_station  # noqa: E402
+from harness import RunningStation, WsWatcher, run_station, watching  # noqa: E402
 from sim_harness import sim_settings  # noqa: E402
 
 
@@ -18,13 +18,11 @@ from sim_harness import sim_settings  # noqa: E402
 def sim_station(tmp_path: Path) -> Iterator[RunningStation]:
     settings = sim_settings(tmp_path)
     with run_station(settings) as st:
-        st.wait_status(lambda b: b["serial"]["connected"] and b["bridge"] is not None, timeout=20)
+        st.wait_linked(timeout=20)
         yield st
 
 
 @pytest.fixture
 def sim_ws(sim_station: RunningStation) -> Iterator[WsWatcher]:
-    w = WsWatcher(sim_station.ws_url)
-    w.wait_for(lambda e: e["type"] == "snapshot")
-    yield w
-    w.close()
+    with watching(sim_station) as w:
+        yield w

@@ -5,7 +5,7 @@ from pathlib import Path
 
 import pytest
 from fake_espb import FakeEspb
-from harness import RunningStation, WsWatcher, make_settings, run_station
+from harness import RunningStation, WsWatcher, make_settings, run_station, watching
 
 
 @pytest.fixture
@@ -18,13 +18,11 @@ def espb() -> Iterator[FakeEspb]:
 @pytest.fixture
 def station(tmp_path: Path, espb: FakeEspb) -> Iterator[RunningStation]:
     with run_station(make_settings(tmp_path, espb.url)) as st:
-        st.wait_status(lambda b: b["serial"]["connected"] and b["bridge"] is not None)
+        st.wait_linked()
         yield st
 
 
 @pytest.fixture
 def ws(station: RunningStation) -> Iterator[WsWatcher]:
-    w = WsWatcher(station.ws_url)
-    w.wait_for(lambda e: e["type"] == "snapshot")
-    yield w
-    w.close()
+    with watching(station) as w:
+        yield w

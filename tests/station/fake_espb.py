@@ -14,6 +14,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from float_station.protocol import COMMANDS_BY_NAME
+from float_station.testing import socket_lines
 
 LIVE_PACKET = (
     '{"company_number":"EX01","time_s":12.00,"pressure_kpa":101.30,"depth_m":-0.01,"phase":"live",'
@@ -77,18 +78,8 @@ class FakeEspb:
             self._serve(client)
 
     def _serve(self, client: socket.socket) -> None:
-        buf = b""
-        while True:
-            try:
-                chunk = client.recv(4096)
-            except OSError:
-                return
-            if not chunk:
-                return
-            buf += chunk
-            *lines, buf = buf.split(b"\n")
-            for raw in lines:
-                self._on_line(raw.decode().rstrip("\r"))
+        for raw in socket_lines(client):
+            self._on_line(raw.decode().rstrip("\r"))
 
     # ---- ESPB behaviour ---------------------------------------------------------------------------
 

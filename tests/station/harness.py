@@ -37,6 +37,10 @@ class RunningStation:
     def status(self) -> dict[str, Any]:
         return self.http.get("/status").json()
 
+    def wait_linked(self, timeout: float = 10.0) -> dict[str, Any]:
+        """Until the serial link is up and ESPB has answered STATUS."""
+        return self.wait_status(lambda b: b["serial"]["connected"] and b["bridge"] is not None, timeout)
+
     def wait_status(self, pred: Callable[[dict[str, Any]], bool], timeout: float = 10.0) -> dict[str, Any]:
         deadline = time.monotonic() + timeout
         body = self.status()
@@ -148,3 +152,14 @@ class WsWatcher:
 
 def of_type(t: str, **fields: Any) -> Callable[[dict[str, Any]], bool]:
     return lambda e: e.get("type") == t and all(e.get(k) == v for k, v in fields.items())
+
+
+@contextmanager
+def watching(station: RunningStation) -> Iterator[WsWatcher]:
+    """A WebSocket watcher of ``station``, past its first snapshot; closed at the end."""
+    w = WsWatcher(station.ws_url)
+    try:
+        w.wait_for(lambda e: e["type"] == "snapshot")
+        yield w
+    finally:
+        w.close()
