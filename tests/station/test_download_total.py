@@ -146,6 +146,7 @@ def test_each_record_event_carries_its_utc_and_a_provisional_verdict(
     start = len(ws.events)
     m = station.http.post("/missions/download", params={"timeout_s": 10}).json()
     assert m["complete"] and m["mate_pass"] is True
+    ws.wait_for(lambda e: e["type"] == "mission", start=start)  # published after every record event
     events = ws.events[start:]
     got = [e for e in events if e["type"] == "record"]
     assert len(got) == len(records)
