@@ -3,8 +3,8 @@
 Two kinds of rows:
 
 * command-cycle rows drive an interactive float-sim over its TCP serial port (ESPB's USB line) with a
-  station-equivalent command cycle: send one line, wait for the decisive reply (the ACK, an `ERR`, a
-  `# busy: ignored X` or `# X not committed` log line), then for the float's completion (FLOAT_IDLE*);
+  the station's own command cycle (server/float_station/cycle.py): send one line, wait for the decisive
+  reply (the ACK, an `ERR` about it, the float busy or not committed), then for its completion;
   an operator-style retry (a new line, hence a new seq) follows a reported failure. Every kind of
   command runs once per tour (the float held at the waterline, as before a deployment), then GO, a
   resumable LISTENING download, CLEAR_SD and TRY_UPLOAD.
@@ -42,6 +42,7 @@ reruns = data_reruns, lost = lost_commands, rec_lost = records_lost, mate = mate
 from __future__ import annotations
 
 import argparse
+import asyncio
 import contextlib
 import csv
 import importlib
@@ -59,12 +60,16 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from float_station.cycle import CommandCycle, InFlight, Phase
+from float_station.protocol import COMMANDS_BY_NAME, DOWNLOAD_COMMANDS, parse_line
 from float_station.testing import FLASH_CSV, flash_seqs, socket_lines, stop_process
 
 ROOT = Path(__file__).resolve().parents[1]
 SIM = Path(os.environ.get("FLOAT_SIM", ROOT / "build" / "float-sim"))
 # Committed on the ACK, not awaited: the job is interrupted (STOP) or long.
 NO_WAIT = {"SYRINGE_SET 0.3 20", "BALANCE", "TRY_UPLOAD"}
+ABORTED = "# LISTENING aborted"  # ESPA's note for a replay it cut (a packet not delivered)
+ACK_WAIT_S = 5.0  # simulated seconds an attempt waits for its acceptance reply
 # The protocol table's "ack" for commands answered by data instead of an ACK line.
 DATA_REPLIES = {"DATA_OR_STOP_DATA", "JSON_LIVE_PACKET"}
 COMMIT_RE = re.compile(r"^\[t=([0-9.]+)\] \[espa\] # commit (\w+) seq (\d+)")
@@ -240,7 +245,8 @@ class InteractiveSim:
 
 
 class CycleDriver:
-    """The station's command cycle, spoken directly on ESPB's serial line."""
+    """An operator at the station: each command through the station's real command cycle (cycle.py),
+    spoken directly on ESPB's serial line, retried as a person would after a reported failure."""
 
     def __init__(self, sim: InteractiveSim, acks: dict[str, str], retries: int) -> None:
         self.sim = sim
@@ -252,6 +258,7 @@ class CycleDriver:
         self.logical: list[Logical] = []
         self.records: dict[int, str] = {}
         self.log: list[str] = []
+        self._loop = asyncio.new_event_loop()
 
     def wait_idle(self, timeout_s: float) -> bool:
         deadline = self.sim.sim_s() + timeout_s
@@ -261,63 +268,72 @@ class CycleDriver:
                 return True
         return False
 
+    def _begin(self, line: str) -> tuple[CommandCycle, InFlight]:
+        """The station's own command cycle for one attempt, on the simulation's clock (a new cycle each
+        time: the bench's operator retries after a failure, never while the station would refuse)."""
+        spec = COMMANDS_BY_NAME[line.split()[0]]
+        cycle = CommandCycle(lambda _event: None, clock=self.sim.sim_s)
+
+        async def begin() -> InFlight:  # InFlight's futures belong to an event loop
+            return cycle.begin(spec, line)
+
+        return cycle, self._loop.run_until_complete(begin())
+
     def _attempt(self, line: str, done_timeout_s: float) -> Attempt:
+        """One line sent and its replies read through the station's command cycle (cycle.py): accepted
+        (ACK or the data that is the reply), failed (ERR about it, busy, not committed), done (idle)."""
         name = line.split()[0]
-        ack = self.acks[name]
+        cycle, cur = self._begin(line)
         a = Attempt(line, self.next_seq, self.sim.sim_s())
         self.next_seq += 1
         self.sim.send(line)
-        replay = name in ("LISTENING", "LISTENING_FROM")
-        data_reply = replay or name == "SEND_PACKAGE"
-        deadline = self.sim.sim_s() + 5.0
-        acked = False
+        replay = name in DOWNLOAD_COMMANDS
+        deadline = self.sim.sim_s() + ACK_WAIT_S
         no_wait = False
         while (got := self.sim.next_line(deadline)) is not None:
-            _, text = got
+            ts, text = got
             self.log.append(text)
             if text.startswith("{") and replay:
                 self._record(text)
-            if not acked:
-                if replay and text.startswith("# LISTENING aborted"):
-                    # the float ran it and says the replay was cut before any packet got through
-                    a.outcome, a.reply = "aborted", text[:80]
-                    return a
-                is_data = text.startswith("{") and not text.startswith('{"type":"pre')
+            before = cur.phase
+            if before is Phase.AWAITING_ACK and replay and text.startswith(ABORTED):
+                # the float ran it and says the replay was cut before anything that is its reply got through
+                a.outcome, a.reply = "aborted", text[:80]
+                return a
+            cycle.on_line(parse_line(text, ts))
+            if before is Phase.AWAITING_ACK and cur.phase is Phase.EXECUTING:
+                a.outcome, a.reply, a.acked_s = "committed", text[:60], ts
                 if replay and text == "STOP_DATA":  # nothing to replay from there: the whole answer
-                    a.outcome, a.reply, a.acked_s = "committed", text, got[0]
                     return a
-                if text == ack or (data_reply and is_data):
-                    acked = True
-                    a.outcome, a.reply, a.acked_s = "committed", text[:60], got[0]
-                    deadline = self.sim.sim_s() + done_timeout_s
-                    if line in NO_WAIT:
-                        deadline = self.sim.sim_s() + 1.5  # past ESPA's 1 s ACK-delivery gate
-                        no_wait = True
-                    if name == "SEND_PACKAGE":
-                        deadline = self.sim.sim_s() + 2.0  # no completion line once idle already
-                    continue
-                if text.startswith("ERR") or text == f"# busy: ignored {name} while booting":
-                    a.outcome, a.reply = "failed", text[:80]
-                    # a late ACK after `ERR link` would mean the float got it after all: keep listening
-                    deadline = self.sim.sim_s() + 2.0
-                    continue
-                if text.startswith(f"# busy: ignored {name}"):
-                    a.outcome, a.reply = "failed", text[:80]
+                deadline = self.sim.sim_s() + done_timeout_s
+                if line in NO_WAIT:
+                    deadline = self.sim.sim_s() + 1.5  # past ESPA's 1 s ACK-delivery gate
+                    no_wait = True
+                if name == "SEND_PACKAGE":
+                    deadline = self.sim.sim_s() + 2.0  # no completion line once idle already
+            elif before is Phase.AWAITING_ACK and cur.phase is Phase.FAILED:
+                a.outcome, a.reply = "failed", text[:80]
+                if cur.failure == "busy":
                     return a
-            else:
-                if text.startswith(f"# {name} not committed"):
-                    a.outcome, a.reply = "failed", text[:80]
-                    deadline = self.sim.sim_s() + 2.0
-                    continue
-                if replay and (text == "STOP_DATA" or text.startswith("# LISTENING aborted")):
-                    a.reply = text[:80]
-                    return a
-                if text.startswith("FLOAT_IDLE"):
-                    # done; for a replay without STOP_DATA: cut (its "aborted" note lost in the drop too),
-                    # as the station's command cycle sees it: ESPA sends heartbeats only when idle
-                    return a
-            if a.outcome == "failed" and text == ack:
+                # a late ACK after `ERR link` would mean the float got it after all: keep listening
+                deadline = self.sim.sim_s() + 2.0
+            elif before is Phase.EXECUTING and cur.phase is Phase.FAILED:  # acknowledged, not committed
+                a.outcome, a.reply = "failed", text[:80]
+                deadline = self.sim.sim_s() + 2.0
+            elif (
+                before is Phase.EXECUTING and replay and (text == "STOP_DATA" or "LISTENING aborted" in text)
+            ):
+                a.reply = text[:80]
+                return a
+            elif before is Phase.EXECUTING and cur.phase is Phase.DONE:
+                # done; for a replay without STOP_DATA: cut (its "aborted" note lost in the drop too),
+                # as the station's command cycle sees it: ESPA sends heartbeats only when idle
+                return a
+            elif a.outcome == "failed" and text == cur.spec.ack:
                 a.reply += " | late " + text  # station already reported the failure
+        if cur.phase is Phase.AWAITING_ACK:
+            cycle.ack_timed_out(cur, ACK_WAIT_S)  # "unanswered": the station's ACK timeout fails it
+        data_reply = replay or name == "SEND_PACKAGE"
         if a.outcome == "committed" and not no_wait and not data_reply:
             # ACK seen but never the completion: still "in flight" for the station
             a.outcome = "in_flight" if not self._idle_now() else a.outcome
