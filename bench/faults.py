@@ -57,10 +57,11 @@ import sys
 import tempfile
 import threading
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from float_station.cycle import CommandCycle, InFlight, Phase
+from float_station.cycle import CommandCycle, Phase
 from float_station.protocol import COMMANDS_BY_NAME, DOWNLOAD_COMMANDS, parse_line
 from float_station.testing import FLASH_CSV, flash_seqs, socket_lines, stop_process
 
@@ -258,7 +259,6 @@ class CycleDriver:
         self.logical: list[Logical] = []
         self.records: dict[int, str] = {}
         self.log: list[str] = []
-        self._loop = asyncio.new_event_loop()
 
     def wait_idle(self, timeout_s: float) -> bool:
         deadline = self.sim.sim_s() + timeout_s
@@ -268,22 +268,21 @@ class CycleDriver:
                 return True
         return False
 
-    def _begin(self, line: str) -> tuple[CommandCycle, InFlight]:
-        """The station's own command cycle for one attempt, on the simulation's clock (a new cycle each
-        time: the bench's operator retries after a failure, never while the station would refuse)."""
-        spec = COMMANDS_BY_NAME[line.split()[0]]
-        cycle = CommandCycle(lambda _event: None, clock=self.sim.sim_s)
-
-        async def begin() -> InFlight:  # InFlight's futures belong to an event loop
-            return cycle.begin(spec, line)
-
-        return cycle, self._loop.run_until_complete(begin())
-
     def _attempt(self, line: str, done_timeout_s: float) -> Attempt:
         """One line sent and its replies read through the station's command cycle (cycle.py): accepted
-        (ACK or the data that is the reply), failed (ERR about it, busy, not committed), done (idle)."""
+        (ACK or the data that is the reply), failed (ERR about it, busy, not committed), done (idle).
+
+        The cycle's futures want a running event loop; the bench is plain threads, and under pytest its
+        caller's thread may have a loop of its own: each attempt gets a private loop in a worker thread."""
+        with ThreadPoolExecutor(1) as worker:
+            return worker.submit(asyncio.run, self._attempt_on_loop(line, done_timeout_s)).result()
+
+    async def _attempt_on_loop(self, line: str, done_timeout_s: float) -> Attempt:
         name = line.split()[0]
-        cycle, cur = self._begin(line)
+        # A new cycle each time: the bench's operator retries after a failure, never while the station
+        # would refuse; its clock is the simulation's.
+        cycle = CommandCycle(lambda _event: None, clock=self.sim.sim_s)
+        cur = cycle.begin(COMMANDS_BY_NAME[name], line)
         a = Attempt(line, self.next_seq, self.sim.sim_s())
         self.next_seq += 1
         self.sim.send(line)
