@@ -4,6 +4,9 @@ A façade over its parts: the command cycle (cycle.py), downloads (downloads.py)
 (verdicts.py), clock sync (clock_sync.py), the consistency check (consistency.py) and the store; the
 routes (api/) reach them through it. Everything here runs on the event loop; the serial reader thread only
 posts lines to it.
+
+Somewhat over 400 lines: the dispatch of each received line and the sending of a command stay in one
+file, as both move the same state (the link, ESPB's status, the cycle) on every line.
 """
 
 from __future__ import annotations
