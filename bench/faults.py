@@ -2,9 +2,9 @@
 
 Two kinds of rows:
 
-* command-cycle rows drive an interactive float-sim over its TCP serial port (ESPB's USB line) with a
-  station-equivalent command cycle: send one line, wait for the decisive reply (the ACK, an `ERR`, a
-  `SIG busy cmd=X` or `SIG not_committed cmd=X` signal), then for the float's completion (FLOAT_IDLE*);
+* command-cycle rows drive an interactive float-sim over its TCP serial port (ESPB's USB line) with
+  the station's own command cycle (server/float_station/cycle.py): send one line, wait for the decisive
+  reply (the ACK, an `ERR` about it, the float busy or not committed), then for its completion;
   an operator-style retry (a new line, hence a new seq) follows a reported failure. Every kind of
   command runs once per tour (the float held at the waterline, as before a deployment), then GO, a
   resumable LISTENING download, CLEAR_SD and TRY_UPLOAD.
@@ -42,6 +42,7 @@ reruns = data_reruns, lost = lost_commands, rec_lost = records_lost, mate = mate
 from __future__ import annotations
 
 import argparse
+import asyncio
 import contextlib
 import csv
 import importlib
@@ -56,19 +57,22 @@ import sys
 import tempfile
 import threading
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from float_station.contract_gen import MATE, REPLIES
-from float_station.protocol import parse_line
-from float_station.signals import BusySignal, NotCommittedSignal
+from float_station.cycle import CommandCycle, Phase
+from float_station.protocol import COMMANDS_BY_NAME, DOWNLOAD_COMMANDS, parse_line
+from float_station.signals import NotCommittedSignal
+from float_station.testing import FLASH_CSV, flash_seqs, socket_lines, stop_process
 
 ROOT = Path(__file__).resolve().parents[1]
 SIM = Path(os.environ.get("FLOAT_SIM", ROOT / "build" / "float-sim"))
-FLASH_CSV = Path("flash") / "mission" / "current_profile.csv"
-REPLAYED_KINDS = {"pre_descent", "judge", "event"}
 # Committed on the ACK, not awaited: the job is interrupted (STOP) or long.
 NO_WAIT = {"SYRINGE_SET 0.3 20", "BALANCE", "TRY_UPLOAD"}
+ABORTED = "# LISTENING aborted"  # ESPA's note for a replay it cut (a packet not delivered)
+ACK_WAIT_S = 5.0  # simulated seconds an attempt waits for its acceptance reply
 # The protocol table's "ack" for commands answered by data instead of an ACK line.
 DATA_REPLIES = {REPLIES["ack_is_data"], REPLIES["ack_is_live_packet"]}
 COMMIT_RE = re.compile(r"^\[t=([0-9.]+)\] \[espa\] # commit (\w+) seq (\d+)")
@@ -223,20 +227,10 @@ class InteractiveSim:
                 pass
 
     def _read_serial(self) -> None:
-        buf = b""
-        while True:
-            try:
-                chunk = self.sock.recv(4096)
-            except OSError:
-                return
-            if not chunk:
-                return
-            buf += chunk
-            while b"\n" in buf:
-                raw, buf = buf.split(b"\n", 1)
-                text = raw.decode("utf-8", "replace").rstrip("\r")
-                if text:
-                    self.lines.put((self.sim_s(), text))
+        for raw in socket_lines(self.sock):
+            text = raw.decode("utf-8", "replace").rstrip("\r")
+            if text:
+                self.lines.put((self.sim_s(), text))
 
     def send(self, line: str) -> None:
         self.sock.sendall(line.encode() + b"\n")
@@ -256,29 +250,12 @@ class InteractiveSim:
         for s in (self.sock, self.espa_console):
             with contextlib.suppress(OSError):
                 s.close()
-        self.proc.terminate()
-        try:
-            self.proc.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            self.proc.kill()
-            self.proc.wait()
-
-
-def flash_seqs(data_dir: Path) -> set[int]:
-    path = data_dir / FLASH_CSV
-    seqs: set[int] = set()
-    for name in (path, path.with_name(path.name + ".prev")):
-        if not name.exists():
-            continue
-        with name.open(newline="") as f:
-            for row in csv.DictReader(f):
-                if row.get("kind") in REPLAYED_KINDS and (row.get("seq") or "").isdigit():
-                    seqs.add(int(row["seq"]))
-    return seqs
+        stop_process(self.proc, 5)
 
 
 class CycleDriver:
-    """The station's command cycle, spoken directly on ESPB's serial line."""
+    """An operator at the station: each command through the station's real command cycle (cycle.py),
+    spoken directly on ESPB's serial line, retried as a person would after a reported failure."""
 
     def __init__(self, sim: InteractiveSim, acks: dict[str, str], retries: int) -> None:
         self.sim = sim
@@ -300,66 +277,73 @@ class CycleDriver:
         return False
 
     def _attempt(self, line: str, done_timeout_s: float) -> Attempt:
+        """One line sent and its replies read through the station's command cycle (cycle.py): accepted
+        (ACK or the data that is the reply), failed (ERR about it, busy, not committed), done (idle).
+
+        The cycle's futures want a running event loop; the bench is plain threads, and under pytest its
+        caller's thread may have a loop of its own: each attempt gets a private loop in a worker thread."""
+        with ThreadPoolExecutor(1) as worker:
+            return worker.submit(asyncio.run, self._attempt_on_loop(line, done_timeout_s)).result()
+
+    async def _attempt_on_loop(self, line: str, done_timeout_s: float) -> Attempt:
         name = line.split()[0]
-        ack = self.acks[name]
+        # A new cycle each time: the bench's operator retries after a failure, never while the station
+        # would refuse; its clock is the simulation's.
+        cycle = CommandCycle(lambda _event: None, clock=self.sim.sim_s)
+        cur = cycle.begin(COMMANDS_BY_NAME[name], line)
         a = Attempt(line, self.next_seq, self.sim.sim_s())
         self.next_seq += 1
         self.sim.send(line)
-        replay = name in ("LISTENING", "LISTENING_FROM")
-        data_reply = replay or name == "SEND_PACKAGE"
-        deadline = self.sim.sim_s() + 5.0
-        acked = False
+        replay = name in DOWNLOAD_COMMANDS
+        deadline = self.sim.sim_s() + ACK_WAIT_S
         no_wait = False
         while (got := self.sim.next_line(deadline)) is not None:
-            _, text = got
+            ts, text = got
             self.log.append(text)
-            ev = parse_line(text, got[0])
-            busy = isinstance(ev, BusySignal) and ev.command == name
-            # by seq too: TEST_STEPS 400 and TEST_STEPS -400 share a name
-            not_committed = isinstance(ev, NotCommittedSignal) and ev.command == name and ev.seq == a.seq
             if text.startswith("{") and replay:
                 self._record(text)
-            if not acked:
-                if replay and text.startswith("# LISTENING aborted"):
-                    # the float ran it and says the replay was cut before any packet got through
-                    a.outcome, a.reply = "aborted", text[:80]
-                    return a
-                is_data = text.startswith("{") and not text.startswith('{"type":"pre')
+            before = cur.phase
+            if before is Phase.AWAITING_ACK and replay and text.startswith(ABORTED):
+                # the float ran it and says the replay was cut before anything that is its reply got through
+                a.outcome, a.reply = "aborted", text[:80]
+                return a
+            ev = parse_line(text, ts)
+            if isinstance(ev, NotCommittedSignal) and ev.seq != a.seq:
+                continue  # about an earlier command of the same name (TEST_STEPS 400, then -400)
+            cycle.on_line(ev)
+            if before is Phase.AWAITING_ACK and cur.phase is Phase.EXECUTING:
+                a.outcome, a.reply, a.acked_s = "committed", text[:60], ts
                 if replay and text == "STOP_DATA":  # nothing to replay from there: the whole answer
-                    a.outcome, a.reply, a.acked_s = "committed", text, got[0]
                     return a
-                if text == ack or (data_reply and is_data):
-                    acked = True
-                    a.outcome, a.reply, a.acked_s = "committed", text[:60], got[0]
-                    deadline = self.sim.sim_s() + done_timeout_s
-                    if line in NO_WAIT:
-                        deadline = self.sim.sim_s() + 1.5  # past ESPA's 1 s ACK-delivery gate
-                        no_wait = True
-                    if name == "SEND_PACKAGE":
-                        deadline = self.sim.sim_s() + 2.0  # no completion line once idle already
-                    continue
-                if text.startswith("ERR") or (busy and ev.state == "booting"):
-                    a.outcome, a.reply = "failed", text[:80]
-                    # a late ACK after `ERR link` would mean the float got it after all: keep listening
-                    deadline = self.sim.sim_s() + 2.0
-                    continue
-                if busy:
-                    a.outcome, a.reply = "failed", text[:80]
+                deadline = self.sim.sim_s() + done_timeout_s
+                if line in NO_WAIT:
+                    deadline = self.sim.sim_s() + 1.5  # past ESPA's 1 s ACK-delivery gate
+                    no_wait = True
+                if name == "SEND_PACKAGE":
+                    deadline = self.sim.sim_s() + 2.0  # no completion line once idle already
+            elif before is Phase.AWAITING_ACK and cur.phase is Phase.FAILED:
+                a.outcome, a.reply = "failed", text[:80]
+                if cur.failure == "busy":
                     return a
-            else:
-                if not_committed:
-                    a.outcome, a.reply = "failed", text[:80]
-                    deadline = self.sim.sim_s() + 2.0
-                    continue
-                if replay and (text == "STOP_DATA" or text.startswith("# LISTENING aborted")):
-                    a.reply = text[:80]
-                    return a
-                if text.startswith("FLOAT_IDLE"):
-                    # done; for a replay without STOP_DATA: cut (its "aborted" note lost in the drop too),
-                    # as the station's command cycle sees it: ESPA sends heartbeats only when idle
-                    return a
-            if a.outcome == "failed" and text == ack:
+                # a late ACK after `ERR link` would mean the float got it after all: keep listening
+                deadline = self.sim.sim_s() + 2.0
+            elif before is Phase.EXECUTING and cur.phase is Phase.FAILED:  # acknowledged, not committed
+                a.outcome, a.reply = "failed", text[:80]
+                deadline = self.sim.sim_s() + 2.0
+            elif (
+                before is Phase.EXECUTING and replay and (text == "STOP_DATA" or "LISTENING aborted" in text)
+            ):
+                a.reply = text[:80]
+                return a
+            elif before is Phase.EXECUTING and cur.phase is Phase.DONE:
+                # done; for a replay without STOP_DATA: cut (its "aborted" note lost in the drop too),
+                # as the station's command cycle sees it: ESPA sends heartbeats only when idle
+                return a
+            elif a.outcome == "failed" and text == cur.spec.ack:
                 a.reply += " | late " + text  # station already reported the failure
+        if cur.phase is Phase.AWAITING_ACK:
+            cycle.ack_timed_out(cur, ACK_WAIT_S)  # "unanswered": the station's ACK timeout fails it
+        data_reply = replay or name == "SEND_PACKAGE"
         if a.outcome == "committed" and not no_wait and not data_reply:
             # ACK seen but never the completion: still "in flight" for the station
             a.outcome = "in_flight" if not self._idle_now() else a.outcome
@@ -487,7 +471,7 @@ def cycle_row(
                 first = len(drv.logical)
                 complete = drv.download()
                 replays = [a.line for lg in drv.logical[first:] for a in lg.attempts]
-                records_lost = len(flash_seqs(sim.data_dir) - set(drv.records))
+                records_lost = len(flash_seqs(sim.data_dir, previous=True) - set(drv.records))
             drv.run("CLEAR_SD")
             drv.run("TRY_UPLOAD")
             drv.wait_idle(2.0)
@@ -565,7 +549,7 @@ def mission_row(
     specs = [place(f, base, base_log) for f in ([fault] if isinstance(fault, str) else fault)]
     with tempfile.TemporaryDirectory(prefix="faults-") as d:
         rep, log = headless(sets, specs, seed, d)
-        have = flash_seqs(Path(d))
+        have = flash_seqs(Path(d), previous=True)
         events = flash_events(Path(d))
     commits: dict[int, int] = {}
     for line in log:
@@ -630,7 +614,7 @@ def random_resets_row(runs: int) -> dict:
         at = rng.uniform(40.0, 260.0)
         with tempfile.TemporaryDirectory(prefix="faults-") as d:
             rep, log = headless(sets, [f"espa_reset@{at:.2f}"], 100 + i, d)
-            have = flash_seqs(Path(d))
+            have = flash_seqs(Path(d), previous=True)
         seqs: dict[int, int] = {}
         for m in filter(None, map(COMMIT_RE.match, log)):
             seqs[int(m.group(3))] = seqs.get(int(m.group(3)), 0) + 1

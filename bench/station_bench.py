@@ -35,16 +35,12 @@ from typing import Any
 import httpx
 import websockets
 
+from float_station.testing import free_port, socket_lines
+
 REPO = Path(__file__).resolve().parents[1]
 OUT = REPO / "bench" / "out"
 LINE_LIMIT_BPS = 115200 / 10  # 8N1: 10 bits per byte = 11520 B/s
 SIM = Path(os.environ.get("FLOAT_SIM") or REPO / "build" / "float-sim")
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 class ScriptedEspb:
@@ -68,19 +64,9 @@ class ScriptedEspb:
         c.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         self.client = c
         self.connected.set()
-        buf = b""
-        while True:
-            try:
-                chunk = c.recv(4096)
-            except OSError:
-                return
-            if not chunk:
-                return
-            buf += chunk
-            *lines, buf = buf.split(b"\n")
-            for raw in lines:
-                if raw.strip() == b"STATUS":
-                    self.send(self.STATUS)
+        for raw in socket_lines(c):
+            if raw.strip() == b"STATUS":
+                self.send(self.STATUS)
 
     def send(self, line: str) -> None:
         with self._lock:

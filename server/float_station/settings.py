@@ -37,6 +37,10 @@ class Settings:
     # GET /status?refresh=true writes STATUS at most this often, whoever asks (refreshes share it).
     status_refresh_min_s: float = 1.0
     download_timeout_s: float = 300.0
+    # A download attempt not delivered (radio drop) is retried after about this long (jittered).
+    download_retry_s: float = 1.0
+    # Attempts in a row that bring no new record before a download gives up.
+    download_attempts: int = 8
     # UTC by default: TIME_SYNC (this computer's clock) when the float is first found idle after a
     # (re)connect and again right before GO, so the pre-descent packet and every record carry UTC.
     time_sync: bool = True
@@ -53,6 +57,9 @@ class Settings:
     max_body_bytes: int = 64 * 1024
     ws_per_client: int = 16
     ws_total: int = 256
+    # Events queued for one WebSocket client before it counts as too slow and is dropped (it reconnects
+    # and gets a fresh snapshot).
+    ws_queue_events: int = 5000
     # Requests one other computer without the token may have in flight (a browser opens 6 connections).
     requests_per_client: int = 8
     # Journal rows per page for watch-only clients (the operator may ask up to 5000).

@@ -5,7 +5,6 @@ said so, and not kept; with the right one a click on GO is acknowledged by the f
 
 from __future__ import annotations
 
-import socket
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -14,30 +13,15 @@ import httpx
 import pytest
 from playwright.sync_api import Browser, Locator, Page, expect
 
-from .conftest import SIM_BIN, SIM_SPEED, STATION_BIN, Station, free_port, screenshot
+from float_station.testing import lan_address
+
+from .conftest import SIM_BIN, SIM_SPEED, STATION_BIN, Station, screenshot, started_stations
 from .test_dashboard import confirm_and_send, wait_for_idle_float
 
 pytestmark = pytest.mark.browser
 
 TOKEN = "deck-token-7f3a"
 TOKEN_KEY = "float-station.control-token"  # web/src/api.js
-
-
-def lan_address() -> str | None:
-    """This machine's IPv4 address on its outgoing interface, or any non-loopback one of its name."""
-    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
-        try:
-            s.connect(("192.0.2.1", 9))  # UDP connect sends nothing: it only picks the interface
-            addr = s.getsockname()[0]
-            if not addr.startswith("127."):
-                return addr
-        except OSError:
-            pass
-    try:
-        names = socket.gethostbyname_ex(socket.gethostname())[2]
-    except OSError:
-        return None
-    return next((a for a in names if not a.startswith("127.")), None)
 
 
 LAN = lan_address()
@@ -77,22 +61,14 @@ class LanStation(Station):
 def lan_station(tmp_path: Path) -> Iterator[Callable[..., LanStation]]:
     if not STATION_BIN.exists() or not SIM_BIN.exists():
         pytest.fail(f"{STATION_BIN} or {SIM_BIN} is missing; pip install -e . and cmake --build build")
-    started: list[LanStation] = []
+    with started_stations(tmp_path, LanStation, "lan") as start_one:
 
-    def start(token: str | None) -> LanStation:
-        assert LAN is not None
-        n = len(started)
-        s = LanStation(
-            free_port(), tmp_path / f"lan{n}.sqlite3", tmp_path / f"lan{n}.log", SIM_BIN, SIM_SPEED
-        )
-        s.token, s.address = token, LAN
-        s.start()
-        started.append(s)
-        return s
+        def start(token: str | None) -> LanStation:
+            assert LAN is not None
+            station: LanStation = start_one(SIM_BIN, SIM_SPEED, token=token, address=LAN)
+            return station
 
-    yield start
-    for s in started:
-        s.stop()
+        yield start
 
 
 @pytest.fixture

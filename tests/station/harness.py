@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import socket
 import threading
 import time
 from collections.abc import Callable, Iterator
@@ -18,12 +17,7 @@ from websockets.sync.client import connect
 from float_station.app import create_app
 from float_station.serving import server_config
 from float_station.settings import Settings
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+from float_station.testing import free_port
 
 
 class RunningStation:
@@ -42,6 +36,10 @@ class RunningStation:
 
     def status(self) -> dict[str, Any]:
         return self.http.get("/status").json()
+
+    def wait_linked(self, timeout: float = 10.0) -> dict[str, Any]:
+        """Until the serial link is up and ESPB has answered STATUS."""
+        return self.wait_status(lambda b: b["serial"]["connected"] and b["bridge"] is not None, timeout)
 
     def wait_status(self, pred: Callable[[dict[str, Any]], bool], timeout: float = 10.0) -> dict[str, Any]:
         deadline = time.monotonic() + timeout
@@ -154,3 +152,14 @@ class WsWatcher:
 
 def of_type(t: str, **fields: Any) -> Callable[[dict[str, Any]], bool]:
     return lambda e: e.get("type") == t and all(e.get(k) == v for k, v in fields.items())
+
+
+@contextmanager
+def watching(station: RunningStation) -> Iterator[WsWatcher]:
+    """A WebSocket watcher of ``station``, past its first snapshot; closed at the end."""
+    w = WsWatcher(station.ws_url)
+    try:
+        w.wait_for(lambda e: e["type"] == "snapshot")
+        yield w
+    finally:
+        w.close()
