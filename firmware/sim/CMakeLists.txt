@@ -28,6 +28,7 @@ if(SIM_FLOAT_APP_SOURCES AND SIM_BRIDGE_SOURCES AND NOT FLOAT_SIM_MODELS_ONLY)
   set(FLOAT_SIM_WORLD ON)
   add_library(float_sim_world STATIC
     world/src/world.cpp
+    world/src/drill.cpp
     world/src/mission_run.cpp
     world/src/packet_judge.cpp
     world/src/report.cpp

@@ -1,4 +1,8 @@
-"""Starts build/float-sim as the station's embedded default and waits for its ready line."""
+"""Starts build/float-sim as the station's embedded default and waits for its ready line.
+
+Its control channel (``--control-stdin``) stays open for the Simulator panel's drills (sim_control.py):
+``send`` writes one line, and every later JSON event float-sim prints on stdout (drill replies, the
+ground-truth lines) goes to ``on_event``, called from the reader thread."""
 
 from __future__ import annotations
 
@@ -9,6 +13,7 @@ import select
 import subprocess
 import threading
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -21,9 +26,18 @@ class SimError(RuntimeError):
 
 class SimProcess:
     def __init__(
-        self, binary: Path, *, speed: float = 1.0, data_dir: Path | None = None, extra: tuple[str, ...] = ()
+        self,
+        binary: Path,
+        *,
+        speed: float = 1.0,
+        data_dir: Path | None = None,
+        extra: tuple[str, ...] = (),
+        truth_every_s: float = 0.5,
     ) -> None:
         self.binary = Path(binary)
+        self.truth_every_s = truth_every_s  # simulated seconds between ground-truth lines (0: none)
+        self.on_event: Callable[[dict[str, Any]], None] | None = None
+        self._stdin_lock = threading.Lock()
         self.speed = speed
         self.data_dir = data_dir
         self.extra = extra
@@ -44,8 +58,13 @@ class SimProcess:
         if self.data_dir is not None:
             self.data_dir.mkdir(parents=True, exist_ok=True)
             args += ["--data-dir", str(self.data_dir)]
+        args += ["--control-stdin"]
+        if self.truth_every_s > 0:
+            args += ["--truth-every", f"{self.truth_every_s:g}"]
         args += list(self.extra)
-        self.proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        self.proc = subprocess.Popen(
+            args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE
+        )
         assert self.proc.stdout is not None
         deadline = time.monotonic() + timeout_s
         buf = b""
@@ -80,9 +99,28 @@ class SimProcess:
 
             def pump(s: Any = stream, n: str = name) -> None:
                 for line in iter(s.readline, b""):
+                    ev = _event(line) if n == "stdout" else None
+                    if ev is not None and self.on_event is not None:
+                        try:
+                            self.on_event(ev)
+                        except Exception:  # noqa: BLE001 - a bad event must not stop the pump
+                            log.exception("float-sim event %r not handled", line[:200])
+                        continue
                     log.debug("float-sim %s: %s", n, line.decode(errors="replace").rstrip())
 
             threading.Thread(target=pump, name=f"float-sim-{name}", daemon=True).start()
+
+    def send(self, line: str) -> None:
+        """One control line to float-sim (a drill, a pace); SimError when it is not running."""
+        p = self.proc
+        if p is None or p.poll() is not None or p.stdin is None:
+            raise SimError("float-sim is not running (it restarts by itself within a few seconds)")
+        with self._stdin_lock:
+            try:
+                p.stdin.write(line.encode() + b"\n")
+                p.stdin.flush()
+            except (BrokenPipeError, OSError) as exc:
+                raise SimError(f"float-sim's control channel is closed: {exc}") from exc
 
     def stop(self) -> None:
         p = self.proc
@@ -96,11 +134,16 @@ class SimProcess:
             p.wait(timeout=3)
 
 
-def _ready_event(line: bytes) -> dict[str, Any] | None:
+def _event(line: bytes) -> dict[str, Any] | None:
     try:
         ev = json.loads(line)
-    except ValueError:
+    except (ValueError, RecursionError):
         return None
-    if isinstance(ev, dict) and ev.get("event") == "ready" and "tcp_port" in ev:
+    return ev if isinstance(ev, dict) and isinstance(ev.get("event"), str) else None
+
+
+def _ready_event(line: bytes) -> dict[str, Any] | None:
+    ev = _event(line)
+    if ev is not None and ev["event"] == "ready" and "tcp_port" in ev:
         return ev
     return None

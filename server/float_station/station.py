@@ -38,7 +38,9 @@ from .protocol import (
 )
 from .serial_link import LinkDown, PortFinder, SerialLink
 from .settings import Settings
+from .sim_control import SimControl
 from .sim_process import SimProcess
+from .sim_store import SimStore
 from .store import Store
 from .utc import record_utc_ms
 
@@ -57,6 +59,8 @@ class Station:
         self.float_idle: str | None = None  # last FLOAT_IDLE / FLOAT_IDLE_W_DATA seen
         self.link: SerialLink | None = None
         self.sim: SimProcess | None = None
+        self.sim_store: SimStore | None = None  # drills and ground truth (embedded float-sim only)
+        self.sim_control: SimControl | None = None
         self.download: Download | None = None
         self._last_download: Download | None = None
         self._resume: Download | None = None  # records a LISTENING_FROM continues
@@ -87,6 +91,8 @@ class Station:
         if port is None:
             data_dir = s.sim_data_dir or s.db_path.parent / "sim"
             self.sim = SimProcess(s.sim_binary, speed=s.sim_speed, data_dir=data_dir, extra=s.sim_args)
+            self.sim_store = SimStore(s.db_path)
+            self.sim_control = SimControl(self.sim, self.sim_store, self._emit, loop)
             port = await loop.run_in_executor(None, self.sim.start)
         finder = PortFinder(port, by_id_dir=s.serial_by_id_dir, scan_globs=s.serial_scan_globs)
         self.link = SerialLink(
@@ -118,6 +124,10 @@ class Station:
             self._end_download(complete=False)
         if self.sim is not None:
             self.sim.stop()
+        if self.sim_control is not None:
+            self.sim_control.close()
+        if self.sim_store is not None:
+            self.sim_store.close()
         self.store.flush()
 
     async def _poll_status(self) -> None:

@@ -12,7 +12,7 @@ const char* usageText() {
 Interactive (the station's embedded default):
   float-sim [--speed N] [--tcp-port P] [--espa-tcp-port Q] [--data-dir DIR] [--exit-with-parent]
             [--baud B | --unpaced] [--pty-link PATH] [--serial-transcript FILE] [--control-stdin]
-            [scenario options]
+            [--truth-every S] [scenario options]
     ESPB's USB serial appears as a pseudo-terminal and on TCP 127.0.0.1:P (pyserial
     socket://127.0.0.1:P). Prints one JSON line on stdout when ready:
     {"event":"ready","pty":"/dev/pts/N","tcp_port":P,"speed":N,"baud":B,"data_dir":"..."}; logs go
@@ -32,6 +32,13 @@ Interactive (the station's embedded default):
     when it boots afresh; `unplug keep-power` keeps it running), `replug` (a new pty, under the same
     /dev/pts name if the kernel gives it again), `replug new` (under a new name), each printing
     {"event":"unplugged"|"replugged","pty":...} on stdout, and `speed N` (a new pace from now on).
+    Fault drills on the same channel, each answered by one JSON line on stdout: `fault KIND
+    [DURATION_S [VALUE]]` starts a fault now (kinds and VALUE as for --fault; DURATION_S 0 or left
+    out: until `fault-end KIND`), `loss RATE` sets the radio's random loss per attempt (0..1); a bad
+    line gets {"event":"control_error","command":...,"error":...}.
+    --truth-every S prints the ground truth every S simulated seconds:
+    {"event":"truth","t_s":...,"go":N,"mission_t_s":...,"top_m":...,"bottom_m":...,...}, where
+    mission_t_s counts from the last GO the float accepted (null before any).
     A serial_close fault unplugs the port the same way.
 Headless mission:
   float-sim run [--scenario FILE] [--go] [--report FILE] [--csv FILE|none] [scenario options]
@@ -127,6 +134,8 @@ CliOptions parseCli(int argc, char** argv) {
       o.pty_link = need(argc, argv, i);
     } else if (a == "--serial-transcript" && o.mode != CliOptions::Mode::Run) {
       o.serial_transcript = need(argc, argv, i);
+    } else if (a == "--truth-every" && o.mode != CliOptions::Mode::Run) {
+      o.truth_every_s = number(a, need(argc, argv, i), 0.0, 3600.0);
     } else if (a == "--control-stdin" && o.mode != CliOptions::Mode::Run) {
       o.control_stdin = true;
     } else if (a == "--go" && o.mode == CliOptions::Mode::Run) {

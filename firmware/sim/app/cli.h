@@ -24,6 +24,7 @@ struct CliOptions {
   std::string serial_transcript;  // non-empty: every line of ESPB's output the station read
   bool control_stdin = false;     // stdin lines unplug / replug / replug new
   bool dry_bench = false;         // the float stays on the bench (HIL: ESPA's SIM_ON flies its pool)
+  double truth_every_s = 0.0;     // > 0: a ground-truth JSON line on stdout every so many simulated s
   // both
   std::string data_dir;
   bool quiet = false;

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "serial_ports.h"
+#include "sim/drill.h"
 #include "sim/mission_run.h"
 #include "sim/world.h"
 
@@ -139,6 +140,7 @@ int runInteractive(const CliOptions& o) {
   ready["data_dir"] = std::filesystem::absolute(data_dir).string();
   if (espa_port) ready["espa_tcp_port"] = espa_tcp.port();
   if (!o.pty_link.empty()) ready["pty_link"] = o.pty_link;
+  if (o.control_stdin) ready["drills"] = drillCatalog();
   printEvent(ready);  // the station waits for this line
 
   StdinControl control(o.control_stdin);
@@ -148,6 +150,7 @@ int runInteractive(const CliOptions& o) {
   double sim0 = world.nowS();
   double speed = o.speed;
   bool lag_warned = false;
+  double next_truth_s = 0.0;
   while (!g_stop) {
     std::vector<pollfd> fds;
     station.addPollFds(fds);
@@ -178,9 +181,15 @@ int runInteractive(const CliOptions& o) {
           speed = v;
           printEvent({{"event", "speed"}, {"speed", v}});
         }
+      } else if (nlohmann::ordered_json reply; applyDrill(world, cmd, reply)) {
+        printEvent(reply);
       } else {
-        std::cerr << "float-sim: unknown control command '" << cmd
-                  << "'; valid: unplug, unplug keep-power, replug, replug new, speed N\n";
+        const std::string valid =
+            "unplug, unplug keep-power, replug, replug new, speed N, fault KIND [DURATION_S [VALUE]], "
+            "fault-end KIND, loss RATE";
+        std::cerr << "float-sim: unknown control command '" << cmd << "'; valid: " << valid << "\n";
+        printEvent(
+            {{"event", "control_error"}, {"command", cmd}, {"error", "unknown command; valid: " + valid}});
       }
     }
     if (unplugged) port.setClosed(true);  // ESPB's side sees no host, as with a scheduled serial_close
@@ -206,6 +215,10 @@ int runInteractive(const CliOptions& o) {
     }
 
     station.deliver(port.takeOutput());
+    if (o.truth_every_s > 0.0 && world.nowS() >= next_truth_s) {
+      printEvent(truthEvent(world));
+      next_truth_s = world.nowS() + o.truth_every_s;
+    }
   }
   if (!o.quiet)
     std::cerr << "float-sim: stopping at simulated t=" << world.nowS()

@@ -71,6 +71,10 @@ void World::onEspbOutput(const char* data, size_t len) {
   for (size_t nl; (nl = espb_line_.find('\n')) != std::string::npos;) {
     const std::string line = espb_line_.substr(0, nl);
     espb_line_.erase(0, nl + 1);
+    if (line.rfind("GO_RECVD", 0) == 0) {
+      ++go_count_;
+      last_go_s_ = nowS();
+    }
     if (line.rfind("GO_RECVD", 0) == 0 || line.find("\"type\":\"pre_descent\"") != std::string::npos)
       startMission();
     // Back at the surface with data after the mission: recovery, the sheet no longer matters.
@@ -301,6 +305,25 @@ void World::endFault(FaultRecord& rec) {
     case FaultKind::Retrieve:
       break;
   }
+}
+
+const FaultRecord& World::injectFault(Fault fault) {
+  fault.at_s = nowS();
+  FaultRecord rec;
+  rec.fault = fault;
+  fault_log_.push_back(rec);
+  startFault(fault_log_.back());
+  return fault_log_.back();
+}
+
+int World::endFaults(FaultKind kind) {
+  int ended = 0;
+  for (FaultRecord& rec : fault_log_) {
+    if (rec.fault.kind != kind || rec.started_s < 0.0 || rec.ended_s >= 0.0) continue;
+    endFault(rec);
+    ++ended;
+  }
+  return ended;
 }
 
 // Observations: link_drop count = attempts lost to the fault; serial_close count = bytes dropped;

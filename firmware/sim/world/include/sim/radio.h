@@ -43,6 +43,8 @@ class VirtualLink {
   // Height of the antenna tip above the waterline (negative: submerged).
   void setAntennaClearance(double metres) { clearance_m_ = metres; }
   void setFaultDown(bool down) { fault_down_ = down; }
+  void setLossRate(double rate) { p_.loss_rate = rate; }  // per attempt, antenna clear (a drill)
+  double lossRate() const { return p_.loss_rate; }
   void setEndpointOff(Side side, bool off) { ends_[side].off = off; }  // OTA portal, reset
   void resetEndpoint(Side side);  // drops what the endpoint had queued (ESPA reset)
   void advance(double now_s);

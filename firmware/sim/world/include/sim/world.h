@@ -105,6 +105,14 @@ class World {
   // dives. Called automatically when ESPB prints GO_RECVD or a pre-descent packet.
   void startMission();
   double missionStartS() const { return mission_start_s_; }
+  // Fault drills at runtime (the station's Simulator panel): a fault that starts now, as if scheduled;
+  // endFaults ends the active windowed faults of that kind (returns how many).
+  const FaultRecord& injectFault(Fault fault);
+  int endFaults(FaultKind kind);
+  // Every GO the float accepted (ESPB printed GO_RECVD): how many, and the last one's time. The truth
+  // stream's mission time counts from it, as the float's own time_s does.
+  int goCount() const { return go_count_; }
+  double lastGoS() const { return last_go_s_; }
   // When the ice sheet was lifted for the recovery (< 0: still there).
   double iceClearedS() const { return ice_cleared_s_; }
 
@@ -149,6 +157,8 @@ class World {
   std::string espb_line_;
   double mission_start_s_ = -1.0;
   double ice_cleared_s_ = -1.0;
+  int go_count_ = 0;
+  double last_go_s_ = -1.0;
 };
 
 }  // namespace fs::sim
