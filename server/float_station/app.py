@@ -19,7 +19,7 @@ from fastapi.responses import FileResponse, HTMLResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
 
 from . import access
-from .api import commands, missions, sim, status, ws
+from .api import commands, missions, replay, sim, status, ws
 from .errors import StationError
 from .guard import StationGuard
 from .hub import Hub
@@ -64,6 +64,7 @@ def create_app(settings: Settings) -> FastAPI:
     app.state.token_guard = token_guard
     for r in (commands.router, status.router, missions.router, ws.router):
         app.include_router(r, prefix=API)
+    app.include_router(replay.router, prefix=API)
     if settings.embedded_sim:  # the Simulator panel's drills and truth: never with a real ESPB
         for r in (sim.router, sim.missions_router):
             app.include_router(r, prefix=API)

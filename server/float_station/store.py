@@ -67,6 +67,7 @@ CREATE TABLE IF NOT EXISTS records (
   PRIMARY KEY (mission_id, seq)
 );
 CREATE INDEX IF NOT EXISTS missions_sha ON missions(content_sha256);
+CREATE INDEX IF NOT EXISTS journal_ts ON journal(ts);  -- a replay reads its session by time
 -- The download in progress, written record by record as the replay arrives, so that a station killed
 -- mid-download (kill -9, power cut) resumes from what it already held. At most one; it becomes a
 -- mission (moved in one transaction) when STOP_DATA completes it.
@@ -136,6 +137,25 @@ class Store:
                 del row["note"]
             out.append(row)
         return out
+
+    @_locked
+    def journal_span(self, start: float, end: float, limit: int) -> list[dict[str, Any]]:
+        """The lines journaled between two times (a replay's session), oldest first."""
+        self.flush()
+        cur = self._db.execute(
+            "SELECT id, ts, direction, text FROM journal WHERE ts >= ? AND ts <= ? ORDER BY id LIMIT ?",
+            (start, end, limit),
+        )
+        return [dict(r) for r in cur]
+
+    @_locked
+    def last_sent(self, text: str, before: float) -> float | None:
+        """When the station last wrote exactly this line before a time (the GO of a mission)."""
+        self.flush()
+        row = self._db.execute(
+            "SELECT MAX(ts) FROM journal WHERE direction = 'tx' AND text = ? AND ts <= ?", (text, before)
+        ).fetchone()
+        return None if row is None or row[0] is None else float(row[0])
 
     # ---- missions ---------------------------------------------------------------------------------
 
