@@ -4,7 +4,7 @@ answers, the drill journal and the ground-truth stream.
 One drill at a time: a line is written, and the next answer float-sim prints for it (its event, or
 ``control_error`` saying what was wrong) settles the request. Every drill, accepted or not, is
 journaled (sim_store.py) and announced to the dashboards (a ``sim`` event with the panel's state and
-a ``log`` line). Runs on the event loop; float-sim's events arrive on its reader thread and are
+a line for the event log). Runs on the event loop; float-sim's events arrive on its reader thread and are
 handed over with ``call_soon_threadsafe``.
 """
 
@@ -100,9 +100,10 @@ class SimControl:
         }
 
     def _announce(self, text: str | None = None) -> None:
-        self.emit({"type": "sim", "sim": self.state()})
+        ev: dict[str, Any] = {"type": "sim", "sim": self.state()}
         if text:
-            self.emit({"type": "log", "text": f"# sim: {text}", "known": True})
+            ev["text"] = f"simulator: {text}"  # the dashboards' event log shows it
+        self.emit(ev)
 
     def kinds(self) -> dict[str, dict[str, Any]]:
         return {d["kind"]: d for d in self.sim.ready.get("drills", []) if isinstance(d, dict) and "kind" in d}

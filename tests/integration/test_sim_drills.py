@@ -77,7 +77,7 @@ def test_radio_drop_cuts_the_float_link_until_it_is_ended_and_is_journaled(
     journal = sim_station.http.get("/sim/drills").json()
     assert [d["command"] for d in journal] == ["fault link_drop 0", "fault-end link_drop"]
     assert all(d["ok"] and d["client"] == "127.0.0.1" for d in journal)
-    log = [e["text"] for e in sim_ws.events if e.get("type") == "log"]
+    log = [e.get("text", "") for e in sim_ws.events if e.get("type") == "sim"]
     assert any("fault link_drop injected" in t for t in log), log
 
 

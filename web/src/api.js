@@ -60,7 +60,7 @@ function currentToken() {
   return memoryToken ?? controlToken.get();
 }
 
-async function request(method, path, body, token = method === "GET" ? null : currentToken()) {
+export async function request(method, path, body, token = method === "GET" ? null : currentToken()) {
   const init = { method, headers: {} };
   if (token) init.headers.Authorization = `Bearer ${token}`;
   if (body !== undefined) {

@@ -7,7 +7,10 @@ import { mountCommandPanel } from "./views/command_panel.js";
 import { mountEventLog } from "./views/event_log.js";
 import { mountLiveView } from "./views/live_view.js";
 import { mountMissionView } from "./views/mission_view.js";
+import { mountReplayLink } from "./views/replay_link.js";
+import { mountSimulatorPanel } from "./views/simulator_panel.js";
 import { mountStatusBar } from "./views/status_bar.js";
+import { mountTruthOverlay } from "./views/truth_overlay.js";
 
 const store = new Store();
 window.floatStation = { store }; // for debugging from the browser console
@@ -16,6 +19,8 @@ mountStatusBar(store, document.querySelector("#status-bar"));
 const access = mountAccessPanel(store, document.querySelector("#access"));
 mountCommandPanel(store, document.querySelector("#command-panel"));
 mountEventLog(store, document.querySelector("#event-log"));
+mountSimulatorPanel(store, document.querySelector("main.layout"));
+mountReplayLink(store, document.querySelector("#mission-view"));
 
 // The charts need Chart.js (deferred classic scripts); modules run after them, but guard anyway so
 // the controls and the log keep working if the vendor files are missing.
@@ -29,6 +34,7 @@ function mountCharts() {
   else store.addLog("error", "chartjs-plugin-annotation not loaded: plots without target bands");
   mountLiveView(store, document.querySelector("#live-view"));
   mountMissionView(store, document.querySelector("#mission-view"));
+  mountTruthOverlay(store, document.querySelector("#mission-view"));
 }
 mountCharts();
 

@@ -34,6 +34,7 @@ function initialState() {
     consistency: null, // {consistent, reason, auto_mode_risk}: whether ESPB's cached state can be trusted
     missions: [],
     mission: null, // the selected stored mission (full body)
+    sim: null, // GET /api/v1/sim (embedded float-sim only): pace, loss rate, active faults, drills
   };
 }
 
@@ -162,6 +163,10 @@ export class Store {
         break;
       case "consistency":
         this.set({ consistency: event });
+        break;
+      case "sim":
+        this.set({ sim: event.sim ?? null });
+        if (event.text) this.addLog("info", event.text, ts);
         break;
       default:
         break; // an event type this dashboard does not know yet: ignore, never break

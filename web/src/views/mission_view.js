@@ -21,7 +21,7 @@ const opaqueBackground = {
   },
 };
 
-function annotations(model, colors) {
+export function annotations(model, colors) {
   const { deepTargetBottom: deep, shallowTargetTop: shallow, tolerance: tol } = model.rules;
   const out = {
     surface: {
@@ -92,7 +92,7 @@ function annotations(model, colors) {
   return out;
 }
 
-function datasets(model, colors) {
+export function datasets(model, colors) {
   const sets = [];
   const palette = [
     [colors.top, colors.bottom],
