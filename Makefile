@@ -107,6 +107,12 @@ bench-sim: build
 	mkdir -p bench/out
 	$(PY) bench/sim_bench.py --json bench/out/sim.json
 
+# Replay start-up in Chromium of a stored 5-minute mission (flown at real pace first, ~6 min).
+.PHONY: bench-replay
+bench-replay: setup chromium
+	mkdir -p bench/out
+	$(PY) bench/replay_bench.py --json bench/out/replay.json
+
 # The fault matrix: link loss, bursts, serial and ESPA faults -> table + bench/out/faults.json
 # (a shortened run is part of `make test` through tests/faults).
 faults: build venv
