@@ -109,6 +109,7 @@ def main() -> None:
             replay = httpx.get(f"{base}/api/v1/missions/{mission['id']}/replay", timeout=60).json()
             session_s = replay["end"] - replay["start"]
             times: list[float] = []
+            load_before = os.getloadavg()
             with sync_playwright() as p:
                 browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=["--no-sandbox"])
                 for _ in range(args.runs):
@@ -123,6 +124,7 @@ def main() -> None:
             proc.terminate()
             proc.wait(timeout=15)
             log.close()
+    load_after = os.getloadavg()
     times_sorted = sorted(times)
     p90 = times_sorted[min(len(times) - 1, int(round(0.9 * (len(times) - 1))))]
     result = {
@@ -139,6 +141,10 @@ def main() -> None:
             "flight_wall_s": round(flight_s, 1),
         },
         "runs": len(times),
+        # The first load builds the session's events on the station; later ones get them cached.
+        "first_load_ms": round(times[0], 1),
+        "load_average_1min": {"before": round(load_before[0], 2), "after": round(load_after[0], 2)},
+        "cpus": os.cpu_count(),
         "start_ms": {
             "min": round(min(times), 1),
             "median": round(statistics.median(times), 1),
@@ -160,6 +166,10 @@ def main() -> None:
     print(
         f"| {s['min']:.0f} ms | {s['median']:.0f} ms | {s['p90']:.0f} ms | {s['max']:.0f} ms | "
         f"{s['mean']:.0f} ms | < {GOAL_MS:.0f} ms: {'met' if result['met'] else 'NOT met'} |"
+    )
+    print(
+        f"first load (events built on the station) {result['first_load_ms']:.0f} ms; load average "
+        f"{load_before[0]:.1f} -> {load_after[0]:.1f} on {os.cpu_count()} CPUs"
     )
     print(f"wrote {args.json}")
 

@@ -23,18 +23,6 @@ from .test_remote_control import LanStation, needs_lan
 pytestmark = pytest.mark.browser
 lan_station = test_remote_control.lan_station  # the fixture: float-station --host 0.0.0.0 --token
 
-KINDS = [
-    "link_drop",
-    "serial_close",
-    "espa_reset",
-    "pressure_stick",
-    "lose_steps",
-    "battery_sag",
-    "pressure_invalid",
-    "tof_dropout",
-    "retrieve",
-]
-
 
 def drills(station: Station) -> list[dict]:
     return station.api("GET", "/sim/drills").json()
@@ -49,8 +37,10 @@ def test_radio_drop_from_the_panel_cuts_the_link_until_ended(page: Page, station
     panel = page.locator("#simulator-panel")
     expect(panel).to_be_visible()
     expect(panel.locator(".sim-badge")).to_have_text("float-sim · drills, not a real float")
-    expect(panel.locator(".sim-drill")).to_have_count(len(KINDS))
-    assert panel.locator(".sim-drill").evaluate_all("(rows) => rows.map((r) => r.dataset.kind)") == KINDS
+    kinds = [d["kind"] for d in station.api("GET", "/sim").json()["drills"]]  # float-sim's own list
+    assert len(kinds) == 9
+    expect(panel.locator(".sim-drill")).to_have_count(len(kinds))
+    assert panel.locator(".sim-drill").evaluate_all("(rows) => rows.map((r) => r.dataset.kind)") == kinds
     expect(drill(page, "link_drop").locator(".sim-drill-label")).to_have_text("Radio drop")
 
     drill(page, "link_drop").locator("button", has_text="Inject").click()

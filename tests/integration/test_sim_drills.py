@@ -6,7 +6,6 @@ on the simulator gets float-sim's ground truth as its overlay."""
 from __future__ import annotations
 
 import math
-import socket
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -14,6 +13,7 @@ import httpx
 import pytest
 from harness import RunningStation, WsWatcher, make_settings, of_type, run_station
 from sim_harness import SIM, SIM_SPEED, needs_sim
+from test_hardening import LAN  # this machine's non-loopback address: "another computer"
 
 from float_station.settings import Settings
 
@@ -31,19 +31,6 @@ KINDS = {
     "tof_dropout",
     "retrieve",
 }
-
-
-def _lan_address() -> str | None:
-    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
-        try:
-            s.connect(("192.0.2.1", 9))  # no packet is sent: this only picks the outgoing interface
-            addr = s.getsockname()[0]
-        except OSError:
-            return None
-    return None if addr.startswith("127.") else addr
-
-
-LAN = _lan_address()
 
 
 def _ready(st: RunningStation) -> None:

@@ -44,6 +44,16 @@ function startOver(plot) {
   plot?.reset();
 }
 
+/** The session, from the page's early fetch (replay_prefetch.js) when it ran, else fetched now. */
+async function loadSession() {
+  const early = window.replayPrefetch;
+  if (early) {
+    const got = await early.catch(() => null);
+    if (got?.ok && got.body) return got.body;
+  }
+  return simApi.replay(missionId); // the error, if any, with the station's own message
+}
+
 async function main() {
   if (!/^\d+$/.test(missionId ?? "")) {
     banner.textContent = "REPLAY · no mission given: open this page from a stored mission (?mission=ID)";
@@ -52,18 +62,20 @@ async function main() {
   }
   let body;
   try {
-    body = await simApi.replay(missionId);
+    body = await loadSession();
   } catch (err) {
     banner.textContent = `REPLAY · mission ${missionId} could not be loaded: ${err.message}`;
     document.body.dataset.replay = "error";
     return;
   }
+  performance.mark("replay-session");
   const m = body.mission;
   const when = new Date(body.start * 1000).toLocaleString();
   banner.textContent =
     `REPLAY of mission #${m.id} · recorded ${when} · ${m.record_count} records` +
     `${m.mate_pass === true ? " · PASS" : m.mate_pass === false ? " · FAIL" : ""}` +
-    `${body.truncated ? " · session cut to its first lines" : ""} — nothing can be sent from a replay`;
+    `${body.truncated ? " · session cut to its first lines" : ""}` +
+    `${body.lines === 0 ? " · the journal holds no lines of its session" : ""} — nothing can be sent from a replay`;
   document.title = `REPLAY · mission #${m.id} · Float Station`;
 
   mountStatusBar(store, document.querySelector("#status-bar"));
@@ -75,6 +87,7 @@ async function main() {
     mountLiveView(store, document.querySelector("#live-view"));
     plot = mountReplayPlot(document.querySelector("#mission-view"), m.id);
   }
+  performance.mark("replay-views");
   const timeline = new ReplayTimeline(body.events, { start: body.start, end: body.end });
   const apply = ({ reset, events }) => {
     if (reset) startOver(plot);

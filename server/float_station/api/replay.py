@@ -1,12 +1,17 @@
 """Replay of a stored mission: the session that recorded it as the typed events the dashboard got live
-(replay.py). Read-only, for watchers too; the replay page plays them back without any command."""
+(replay.py). Read-only, for watchers too; the replay page plays them back without any command.
+
+The events of a session are built once and kept (a few missions) until its journal span changes, so
+opening a replay again, or from several laptops, costs the station only the span query."""
 
 from __future__ import annotations
 
 import asyncio
+from collections import OrderedDict
 from typing import Any
 
-from fastapi import APIRouter
+from fastapi import APIRouter, Request
+from fastapi.responses import JSONResponse
 
 from ..replay import MAX_LINES, drill_events, events_from_journal, finite, merge, session_window
 from .deps import StationDep
@@ -15,13 +20,14 @@ from .missions import _get
 router = APIRouter(tags=["missions"])
 
 GO_MAX_AGE_S = 3 * 3600.0  # a GO longer before the download than this is another flight's
+CACHED_SESSIONS = 4
 
 
 @router.get(
     "/missions/{mission_id:int}/replay",
     summary="The session that recorded a mission, as the events the dashboard got live (for replay)",
 )
-async def mission_replay(station: StationDep, mission_id: int) -> dict[str, Any]:
+async def mission_replay(station: StationDep, request: Request, mission_id: int) -> JSONResponse:
     mission = _get(station, mission_id)
     store = station.store
     loop = asyncio.get_running_loop()
@@ -30,19 +36,30 @@ async def mission_replay(station: StationDep, mission_id: int) -> dict[str, Any]
         go = None
     start, end = session_window(mission, go)
     rows = await loop.run_in_executor(None, store.journal_span, start, end, MAX_LINES)
-    events = await loop.run_in_executor(
-        None, events_from_journal, rows, station.rules, station.settings.ack_timeout_s
-    )
     sim_store = getattr(station, "sim_store", None)
     drills = sim_store.drills(limit=10_000, since=start, until=end) if sim_store is not None else []
-    return finite(
-        {
-            "mission": {**mission, "mate_pass": station.verdict(mission_id)["pass"]},
-            "start": start,
-            "end": end,
-            "go_at": go,
-            "lines": len(rows),
-            "truncated": len(rows) >= MAX_LINES,
-            "events": merge(events, drill_events(drills)),
-        }
+    cache: OrderedDict[tuple[Any, ...], list[dict[str, Any]]] | None = getattr(
+        request.app.state, "replay_cache", None
     )
+    if cache is None:
+        cache = request.app.state.replay_cache = OrderedDict()
+    key = (mission_id, start, len(rows), rows[-1]["id"] if rows else 0, len(drills))
+    events = cache.get(key)
+    if events is None:
+        lines = await loop.run_in_executor(
+            None, events_from_journal, rows, station.rules, station.settings.ack_timeout_s
+        )
+        events = finite(merge(lines, drill_events(drills)))
+        cache[key] = events
+        while len(cache) > CACHED_SESSIONS:
+            cache.popitem(last=False)
+    body = {
+        "mission": finite({**mission, "mate_pass": station.verdict(mission_id)["pass"]}),
+        "start": start,
+        "end": end,
+        "go_at": go,
+        "lines": len(rows),
+        "truncated": len(rows) >= MAX_LINES,
+        "events": events,
+    }
+    return JSONResponse(body)  # plain JSON: the events are already strict, no re-encoding pass

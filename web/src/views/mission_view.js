@@ -175,6 +175,24 @@ function renderTable(root, model) {
   root.querySelector("#packet-count").textContent = String(model.rows.length);
 }
 
+/** The judges' plot's axes, legend and MATE bands (also the replay page's). */
+export function missionChartOptions(colors) {
+  return {
+    animation: false,
+    maintainAspectRatio: false,
+    parsing: false,
+    scales: {
+      x: timeAxis(colors, "mission time (s)", { min: 0 }),
+      // Show the whole judged water column even before any data: surface to below the deep band.
+      y: depthAxis(colors, { suggestedMin: -0.1, suggestedMax: 3.2 }),
+    },
+    plugins: {
+      legend: { labels: { color: colors.text } },
+      annotation: { annotations: annotations(missionModel({ records: [] }), colors) },
+    },
+  };
+}
+
 export function mountMissionView(store, root) {
   const colors = chartColors();
   const select = root.querySelector("#mission-select");
@@ -189,22 +207,11 @@ export function mountMissionView(store, root) {
     type: "line",
     data: { datasets: [] },
     plugins: [opaqueBackground],
-    options: {
-      animation: false,
-      maintainAspectRatio: false,
-      parsing: false,
-      scales: {
-        x: timeAxis(colors, "mission time (s)", { min: 0 }),
-        // Show the whole judged water column even before any data: surface to below the deep band.
-        y: depthAxis(colors, { suggestedMin: -0.1, suggestedMax: 3.2 }),
-      },
-      plugins: {
-        legend: { labels: { color: colors.text } },
-        annotation: { annotations: annotations(missionModel({ records: [] }), colors) },
-        opaqueBackground: { color: getComputedStyle(document.documentElement).getPropertyValue("--bg").trim() || "#fff" },
-      },
-    },
+    options: missionChartOptions(colors),
   });
+  chart.options.plugins.opaqueBackground = {
+    color: getComputedStyle(document.documentElement).getPropertyValue("--bg").trim() || "#fff",
+  };
 
   function show(mission) {
     const model = missionModel(mission);

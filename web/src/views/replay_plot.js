@@ -2,27 +2,15 @@
 // brought the records, drawn by the mission view's own datasets and annotations.
 
 import { missionModel } from "../mission_model.js";
-import { chartColors, depthAxis, timeAxis } from "./chart_theme.js";
-import { annotations, datasets } from "./mission_view.js";
+import { chartColors } from "./chart_theme.js";
+import { annotations, datasets, missionChartOptions } from "./mission_view.js";
 
 export function mountReplayPlot(root, missionId) {
   const colors = chartColors();
   const chart = new window.Chart(root.querySelector("#mission-chart"), {
     type: "line",
     data: { datasets: [] },
-    options: {
-      animation: false,
-      maintainAspectRatio: false,
-      parsing: false,
-      scales: {
-        x: timeAxis(colors, "mission time (s)", { min: 0 }),
-        y: depthAxis(colors, { suggestedMin: -0.1, suggestedMax: 3.2 }),
-      },
-      plugins: {
-        legend: { labels: { color: colors.text } },
-        annotation: { annotations: annotations(missionModel({ records: [] }), colors) },
-      },
-    },
+    options: missionChartOptions(colors),
   });
   const verdictText = root.querySelector("#verdict");
   let records = [];
