@@ -13,6 +13,7 @@ import { mountReplayPlot } from "./views/replay_plot.js";
 import { mountStatusBar } from "./views/status_bar.js";
 
 const TICK_MS = 100;
+performance.mark("replay-modules");
 const banner = document.querySelector("#replay-banner");
 const missionId = new URLSearchParams(location.search).get("mission");
 
@@ -85,6 +86,7 @@ async function main() {
     const annotation = window["chartjs-plugin-annotation"];
     if (annotation) window.Chart.register(annotation);
     mountLiveView(store, document.querySelector("#live-view"));
+    performance.mark("replay-live-view");
     plot = mountReplayPlot(document.querySelector("#mission-view"), m.id);
   }
   performance.mark("replay-views");
@@ -95,6 +97,7 @@ async function main() {
   };
   const controls = mountReplayControls(document.querySelector("#replay-controls"), timeline, apply);
   apply(timeline.seek(0));
+  performance.mark("replay-first-frame");
   document.querySelector("#replay-play").disabled = false;
   setInterval(() => {
     if (!timeline.playing) return;

@@ -7,11 +7,12 @@ opening a replay again, or from several laptops, costs the station only the span
 from __future__ import annotations
 
 import asyncio
+import json
 from collections import OrderedDict
 from typing import Any
 
 from fastapi import APIRouter, Request
-from fastapi.responses import JSONResponse
+from fastapi.responses import Response
 
 from ..replay import MAX_LINES, drill_events, events_from_journal, finite, merge, session_window
 from .deps import StationDep
@@ -27,7 +28,7 @@ CACHED_SESSIONS = 4
     "/missions/{mission_id:int}/replay",
     summary="The session that recorded a mission, as the events the dashboard got live (for replay)",
 )
-async def mission_replay(station: StationDep, request: Request, mission_id: int) -> JSONResponse:
+async def mission_replay(station: StationDep, request: Request, mission_id: int) -> Response:
     mission = _get(station, mission_id)
     store = station.store
     loop = asyncio.get_running_loop()
@@ -38,28 +39,27 @@ async def mission_replay(station: StationDep, request: Request, mission_id: int)
     rows = await loop.run_in_executor(None, store.journal_span, start, end, MAX_LINES)
     sim_store = getattr(station, "sim_store", None)
     drills = sim_store.drills(limit=10_000, since=start, until=end) if sim_store is not None else []
-    cache: OrderedDict[tuple[Any, ...], list[dict[str, Any]]] | None = getattr(
-        request.app.state, "replay_cache", None
-    )
+    # Built once per session and kept (encoded) until its journal span changes.
+    cache: OrderedDict[tuple[Any, ...], bytes] | None = getattr(request.app.state, "replay_cache", None)
     if cache is None:
         cache = request.app.state.replay_cache = OrderedDict()
     key = (mission_id, start, len(rows), rows[-1]["id"] if rows else 0, len(drills))
-    events = cache.get(key)
-    if events is None:
+    body = cache.get(key)
+    if body is None:
         lines = await loop.run_in_executor(
             None, events_from_journal, rows, station.rules, station.settings.ack_timeout_s
         )
-        events = finite(merge(lines, drill_events(drills)))
-        cache[key] = events
+        session = {
+            "mission": {**mission, "mate_pass": station.verdict(mission_id)["pass"]},
+            "start": start,
+            "end": end,
+            "go_at": go,
+            "lines": len(rows),
+            "truncated": len(rows) >= MAX_LINES,
+            "events": merge(lines, drill_events(drills)),
+        }
+        body = json.dumps(finite(session), separators=(",", ":"), allow_nan=False).encode()
+        cache[key] = body
         while len(cache) > CACHED_SESSIONS:
             cache.popitem(last=False)
-    body = {
-        "mission": finite({**mission, "mate_pass": station.verdict(mission_id)["pass"]}),
-        "start": start,
-        "end": end,
-        "go_at": go,
-        "lines": len(rows),
-        "truncated": len(rows) >= MAX_LINES,
-        "events": events,
-    }
-    return JSONResponse(body)  # plain JSON: the events are already strict, no re-encoding pass
+    return Response(body, media_type="application/json")
