@@ -6,6 +6,7 @@ a watch-only laptop sees the panel but cannot drill."""
 
 from __future__ import annotations
 
+import re
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
@@ -85,10 +86,12 @@ def test_disruptive_drills_ask_first(page: Page, station: Station) -> None:
     expect(page.locator("#confirm-ok")).to_have_text("Unplug")
     page.locator("#confirm-ok").click()
     expect(page.locator("#sim-serial-state")).to_have_text("serial cable UNPLUGGED")
-    expect(page.locator("#status-bar [data-field=serial]")).not_to_contain_text("connected", timeout=15_000)
+    serial = page.locator("#status-bar [data-field=serial]")
+    expect(serial).to_have_text("disconnected · reconnecting…", timeout=15_000)
     page.locator("#sim-replug").click()
     expect(page.locator("#sim-serial-state")).to_have_text("serial cable plugged in")
-    expect(page.locator("#status-bar [data-field=serial]")).to_contain_text("connected", timeout=20_000)
+    expect(serial).to_have_text(re.compile(r"^open · \d+ reconnects?"), timeout=20_000)
+    wait_for_idle_float(page)  # ESPB answers STATUS again through the replugged port
     assert [d["command"] for d in drills(station)] == ["unplug", "replug"]
 
 
