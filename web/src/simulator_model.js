@@ -9,7 +9,7 @@ export const DRILL_TEXT = {
   espa_reset: { label: "ESPA reset", hint: "the float's board reboots (flash and settings survive)", confirm: true },
   pressure_stick: { label: "Bar02 stuck", hint: "the pressure sensor keeps returning its last value" },
   lose_steps: { label: "Stepper loses steps", hint: "the piston moves less than commanded" },
-  battery_sag: { label: "Battery sag", hint: "the battery voltage drops by VALUE volts" },
+  battery_sag: { label: "Battery sag", hint: "the battery voltage drops by the volts given" },
   pressure_invalid: { label: "Bar02 failing", hint: "pressure reads fail" },
   tof_dropout: { label: "TOF dropout", hint: "the piston's distance sensor reads fail" },
   retrieve: {

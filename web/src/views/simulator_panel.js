@@ -126,8 +126,8 @@ export function mountSimulatorPanel(store, layout) {
       { class: "sim-drill", "data-kind": row.kind },
       el("span", { class: "sim-drill-label", text: row.label }),
       el("span", { class: "hint sim-drill-hint", text: row.hint }),
-      duration,
-      value,
+      duration ?? el("span", { class: "sim-slot" }), // empty slots keep the columns aligned
+      value ?? el("span", { class: "sim-slot" }),
       start,
       end,
       state,
