@@ -19,6 +19,7 @@ target_link_libraries(float_sim_models PUBLIC fw_pool_model fw_hal fw_common nlo
 
 add_library(float_sim_world STATIC
   world/src/world.cpp
+  world/src/drill.cpp
   world/src/mission_run.cpp
   world/src/packet_judge.cpp
   world/src/report.cpp

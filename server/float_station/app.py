@@ -19,7 +19,7 @@ from fastapi.responses import FileResponse, HTMLResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
 
 from . import access
-from .api import commands, journal, missions, status, ws
+from .api import commands, journal, missions, replay, sim, status, ws
 from .errors import StationError
 from .guard import StationGuard
 from .hub import Hub
@@ -30,7 +30,7 @@ from .store import Store
 
 API = "/api/v1"
 # Every router of the API, mounted under /api/v1; a new resource adds its router here.
-ROUTERS = (commands.router, status.router, missions.router, journal.router, ws.router)
+ROUTERS = (commands.router, status.router, missions.router, journal.router, replay.router, ws.router)
 DOCS_ASSETS = "/docs-assets"
 MAX_ERRORS_SHOWN = 20  # a body with 700 000 bad keys gets the first few, not a 27 MB answer
 ECHO_CHARS = 200  # of any one piece of a bad request echoed back (a key, a value, a sentence)
@@ -66,6 +66,11 @@ def create_app(settings: Settings) -> FastAPI:
     app.state.token_guard = token_guard
     for r in ROUTERS:
         app.include_router(r, prefix=API)
+    if settings.embedded_sim:  # the Simulator panel's drills and truth: never with a real ESPB
+        for r in (sim.router, sim.missions_router):
+            app.include_router(r, prefix=API)
+    else:
+        app.include_router(sim.absent_router, prefix=API)
 
     @app.middleware("http")
     async def control_access(request: Request, call_next: Any) -> Any:

@@ -44,7 +44,9 @@ from .protocol import (
 from .serial_link import LinkDown, PortFinder, SerialLink
 from .settings import Settings
 from .signals import SignalLine
+from .sim_control import SimControl
 from .sim_process import SimProcess
+from .sim_store import SimStore
 from .store import Store
 from .verdicts import Verdicts
 
@@ -74,6 +76,8 @@ class Station:
             lambda: self.link.port if self.link else None,
             self._float_ready,
         )
+        self.sim_store: SimStore | None = None  # drills and ground truth (embedded float-sim only)
+        self.sim_control: SimControl | None = None
         self._unsolicited: str | None = None  # float activity this station did not command
         self._status_waiters: list[asyncio.Future[BridgeStatus]] = []
         self._refresh: asyncio.Future[BridgeStatus] | None = None  # the STATUS request refreshes share
@@ -98,6 +102,8 @@ class Station:
         if port is None:
             data_dir = s.sim_data_dir or s.db_path.parent / "sim"
             self.sim = SimProcess(s.sim_binary, speed=s.sim_speed, data_dir=data_dir, extra=s.sim_args)
+            self.sim_store = SimStore(s.db_path)
+            self.sim_control = SimControl(self.sim, self.sim_store, self._emit, loop)
             port = await loop.run_in_executor(None, self.sim.start)
         finder = PortFinder(port, by_id_dir=s.serial_by_id_dir, scan_globs=s.serial_scan_globs)
         self.link = SerialLink(
@@ -128,6 +134,10 @@ class Station:
         self.downloads.end(complete=False)
         if self.sim is not None:
             self.sim.stop()
+        if self.sim_control is not None:
+            self.sim_control.close()
+        if self.sim_store is not None:
+            self.sim_store.close()
         self.store.flush()
 
     async def _poll_status(self) -> None:
