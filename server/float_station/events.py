@@ -8,10 +8,12 @@ dashboard's unit tests (web/test/events.test.js) check store.js handles what it 
 
 from __future__ import annotations
 
+import dataclasses
 import json
-from typing import Annotated, Any, Literal
+import typing
+from typing import Annotated, Any, Literal, Union
 
-from pydantic import Field, TypeAdapter
+from pydantic import Discriminator, Field, Tag, TypeAdapter, create_model
 
 from .schemas import (
     Bridge,
@@ -26,6 +28,8 @@ from .schemas import (
     Shape,
     Verdict,
 )
+from .signals import _BASE_FIELDS, SIGNALS, SignalLine
+from .sim_schemas import SimState
 
 
 class Event(Shape):
@@ -171,6 +175,51 @@ class NoticeEvent(Event):
     text: str
 
 
+class SimEvent(Event):
+    """A drill or pace change on the embedded float-sim (Simulator panel)."""
+
+    type: Literal["sim"]
+    sim: SimState
+    text: str | None = None
+
+
+def _signal_event(sig: str, line: type[SignalLine]) -> Any:
+    """The event of one signal type, its fields those of its parser's dataclass (signals.py)."""
+    hints = typing.get_type_hints(line)
+    typed = {f.name: (hints[f.name], ...) for f in dataclasses.fields(line) if f.name not in _BASE_FIELDS}
+    model = create_model(  # type: ignore[call-overload]
+        f"{line.__name__}Event",
+        __base__=Event,
+        __doc__=line.__doc__,
+        type=(Literal["signal"], ...),
+        sig=(Literal[sig], ...),
+        **typed,
+    )
+    return Annotated[model, Tag(sig)]
+
+
+class UnknownSignalEvent(Event):
+    """A grammatical signal of a type this station does not know (a newer float): shown, not acted on."""
+
+    type: Literal["signal"]
+    sig: str
+    fields: dict[str, str]
+
+
+def _signal_kind(raw: Any) -> str:
+    sig = raw.get("sig") if isinstance(raw, dict) else getattr(raw, "sig", None)
+    return sig if sig in SIGNALS else "unknown"
+
+
+# A machine signal (SIG <type> key=value ...): one model per signal type, told apart by ``sig``.
+SignalEvent = Annotated[
+    Union[  # noqa: UP007 (a tuple of types, built from the parser's table)
+        tuple(_signal_event(sig, line) for sig, (line, _) in SIGNALS.items())
+        + (Annotated[UnknownSignalEvent, Tag("unknown")],)
+    ],
+    Discriminator(_signal_kind),
+]
+
 AnyEvent = Annotated[
     Snapshot
     | StatusEvent
@@ -189,7 +238,9 @@ AnyEvent = Annotated[
     | CommandEvent
     | ConsistencyEvent
     | SerialEvent
-    | NoticeEvent,
+    | NoticeEvent
+    | SimEvent
+    | SignalEvent,
     Field(discriminator="type"),
 ]
 
@@ -199,6 +250,11 @@ EVENTS: TypeAdapter[Any] = TypeAdapter(AnyEvent)
 def schema() -> dict[str, Any]:
     """The JSON Schema of every event (a oneOf discriminated by ``type``)."""
     doc = EVENTS.json_schema(by_alias=True)
+    # The signal types sit one level down (told apart by "sig"): named, so each mapping is a reference.
+    mapping = doc["discriminator"]["mapping"]
+    doc["$defs"]["SignalEvent"] = {"oneOf": mapping["signal"]["oneOf"], "description": "SIG <type> key=value"}
+    mapping["signal"] = "#/$defs/SignalEvent"
+    doc["oneOf"] = [d for d in doc["oneOf"] if "oneOf" not in d] + [{"$ref": "#/$defs/SignalEvent"}]
     doc["title"] = "Float Station WebSocket events"
     doc["$comment"] = "Made by `python -m float_station.events`; served at GET /api/v1/events.schema.json"
     return doc

@@ -15,6 +15,7 @@ const defOf = (ref) => schema.$defs[ref.replace("#/$defs/", "")];
 /** The smallest event the schema allows: every required field, with a value of its type. */
 function example(node) {
   if (node.$ref) return example(defOf(node.$ref));
+  if (node.oneOf) return example(node.oneOf[0]); // a signal: its first type
   if ("const" in node) return node.const;
   if (node.enum) return node.enum[0];
   if (node.anyOf) return example(node.anyOf.find((n) => n.type !== "null") ?? node.anyOf[0]);

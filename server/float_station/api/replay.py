@@ -15,6 +15,7 @@ from fastapi import APIRouter, Request
 from fastapi.responses import Response
 
 from ..replay import MAX_LINES, drill_events, events_from_journal, finite, merge, session_window
+from ..sim_schemas import ReplaySession
 from .deps import StationDep
 from .missions import _get
 
@@ -27,6 +28,7 @@ CACHED_SESSIONS = 4
 @router.get(
     "/missions/{mission_id:int}/replay",
     summary="The session that recorded a mission, as the events the dashboard got live (for replay)",
+    response_model=ReplaySession,  # sent already encoded (kept per session), in this shape
 )
 async def mission_replay(station: StationDep, request: Request, mission_id: int) -> Response:
     mission = _get(station, mission_id)

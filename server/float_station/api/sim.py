@@ -8,7 +8,7 @@ journaled (GET /sim/drills).
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from typing import Annotated
 
 from fastapi import APIRouter, Depends, Path, Query, Request
 from pydantic import BaseModel, ConfigDict, Field
@@ -16,6 +16,7 @@ from pydantic import BaseModel, ConfigDict, Field
 from .. import truth
 from ..errors import NoData
 from ..sim_control import SimControl
+from ..sim_schemas import DrillAnswer, DrillRow, SimState, TruthOverlay
 from .deps import StationDep
 
 router = APIRouter(prefix="/sim", tags=["simulator"])
@@ -63,8 +64,8 @@ def _client(request: Request) -> str | None:
 
 
 @router.get("", summary="The simulator's state: pace, radio loss, active faults, the drills it knows")
-def sim_state(control: ControlDep) -> dict[str, Any]:
-    return control.state()
+def sim_state(control: ControlDep) -> SimState:
+    return SimState.model_validate(control.state())
 
 
 @router.get("/drills", summary="The drill journal: every drill sent, by whom, and float-sim's answer")
@@ -72,38 +73,42 @@ def drills(
     control: ControlDep,
     after_id: int = Query(0, ge=0, le=2**63 - 1),
     limit: int = Query(200, ge=1, le=1000),
-) -> list[dict[str, Any]]:
-    return control.store.drills(after_id, limit)
+) -> list[DrillRow]:
+    return [DrillRow.model_validate(d) for d in control.store.drills(after_id, limit)]
 
 
 @router.post("/faults", summary="Start a fault now (radio drop, Bar02 stuck or failing, battery sag, ...)")
-async def fault(control: ControlDep, body: FaultBody, request: Request) -> dict[str, Any]:
-    return await control.fault(body.kind, body.duration_s, body.value, _client(request))
+async def fault(control: ControlDep, body: FaultBody, request: Request) -> DrillAnswer:
+    return DrillAnswer.model_validate(
+        await control.fault(body.kind, body.duration_s, body.value, _client(request))
+    )
 
 
 @router.post("/faults/{kind}/end", summary="End the active fault of that kind")
-async def end_fault(control: ControlDep, request: Request, kind: Annotated[str, KIND]) -> dict[str, Any]:
-    return await control.end_fault(kind, _client(request))
+async def end_fault(control: ControlDep, request: Request, kind: Annotated[str, KIND]) -> DrillAnswer:
+    return DrillAnswer.model_validate(await control.end_fault(kind, _client(request)))
 
 
 @router.post("/loss", summary="Set the radio's random loss rate")
-async def loss(control: ControlDep, body: LossBody, request: Request) -> dict[str, Any]:
-    return await control.loss(body.rate, _client(request))
+async def loss(control: ControlDep, body: LossBody, request: Request) -> DrillAnswer:
+    return DrillAnswer.model_validate(await control.loss(body.rate, _client(request)))
 
 
 @router.post("/speed", summary="Set the simulator's pace (1 = real time)")
-async def speed(control: ControlDep, body: SpeedBody, request: Request) -> dict[str, Any]:
-    return await control.set_speed(body.speed, _client(request))
+async def speed(control: ControlDep, body: SpeedBody, request: Request) -> DrillAnswer:
+    return DrillAnswer.model_validate(await control.set_speed(body.speed, _client(request)))
 
 
 @router.post("/serial/unplug", summary="Pull ESPB's USB cable (the station loses the serial port)")
-async def unplug(control: ControlDep, request: Request, body: UnplugBody | None = None) -> dict[str, Any]:
-    return await control.unplug((body or UnplugBody()).keep_power, _client(request))
+async def unplug(control: ControlDep, request: Request, body: UnplugBody | None = None) -> DrillAnswer:
+    return DrillAnswer.model_validate(
+        await control.unplug((body or UnplugBody()).keep_power, _client(request))
+    )
 
 
 @router.post("/serial/replug", summary="Plug ESPB's USB cable in again")
-async def replug(control: ControlDep, request: Request) -> dict[str, Any]:
-    return await control.replug(_client(request))
+async def replug(control: ControlDep, request: Request) -> DrillAnswer:
+    return DrillAnswer.model_validate(await control.replug(_client(request)))
 
 
 @missions_router.get(
@@ -111,11 +116,13 @@ async def replug(control: ControlDep, request: Request) -> dict[str, Any]:
     summary="float-sim's ground truth for a stored mission (the mission view's overlay)",
     responses={404: {"description": "no such mission, or no embedded float-sim"}},
 )
-def mission_truth(station: StationDep, control: ControlDep, mission_id: int) -> dict[str, Any]:
+def mission_truth(station: StationDep, control: ControlDep, mission_id: int) -> TruthOverlay:
     mission = station.store.mission(mission_id) if 0 <= mission_id <= 2**63 - 1 else None
     if mission is None:
         raise NoData(f"no mission {mission_id}")
-    return truth.overlay(control.store, mission, station.store.records(mission_id))
+    return TruthOverlay.model_validate(
+        truth.overlay(control.store, mission, station.store.records(mission_id))
+    )
 
 
 # With a real ESPB: the same paths answer 404 with the reason (not the dashboard's static files' 405).
