@@ -26,3 +26,4 @@ add_subdirectory(firmware/fuzz)       # libFuzzer targets (clang, ASan+UBSan) + 
 add_subdirectory(firmware/esp32check) # ESP32 adapters and mains compiled against stand-in headers
 add_subdirectory(bench/control)      # control_bench: Monte-Carlo of the depth controllers (make bench-control)
 add_subdirectory(bench/hil)          # hil_bench: HIL tick cost and memory (make bench-hil)
+add_subdirectory(bench/fit)          # fit_population: hidden floats for make bench-fit

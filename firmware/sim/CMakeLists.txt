@@ -59,3 +59,16 @@ if(FLOAT_SIM_WORLD)
 endif()
 include(GoogleTest)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 30 TEST_PREFIX "sim.")
+
+# libfloat_plant.so: the plant above (lib/pool_model, compiled from the same sources) behind a C API
+# for the station's fit (server/float_station/fit, loaded with ctypes): one physics model.
+add_library(float_plant SHARED
+  fit/plant_capi.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../lib/pool_model/src/plant.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../lib/pool_model/src/params.cpp)
+target_include_directories(float_plant PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/fit
+  ${CMAKE_CURRENT_SOURCE_DIR}/../include
+  ${CMAKE_CURRENT_SOURCE_DIR}/../lib/pool_model/include)
+target_compile_definitions(float_plant PRIVATE FLOAT_HOST_BUILD=1)
+set_target_properties(float_plant PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

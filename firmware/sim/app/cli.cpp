@@ -34,9 +34,12 @@ Interactive (the station's embedded default):
     {"event":"unplugged"|"replugged","pty":...} on stdout, and `speed N` (a new pace from now on).
     A serial_close fault unplugs the port the same way.
 Headless mission:
-  float-sim run [--scenario FILE] [--go] [--report FILE] [--csv FILE|none] [scenario options]
+  float-sim run [--scenario FILE] [--go] [--report FILE] [--csv FILE|none] [--serial-transcript FILE]
+          [scenario options]
     Flies as fast as the CPU allows, prints the JSON report (or writes it to FILE) and writes the
-    ground-truth CSV (default ./float-sim-truth.csv).
+    ground-truth CSV (default ./float-sim-truth.csv). --go sends run.setup's lines, then GO (none
+    with run.go=false: a bench session). --serial-transcript FILE writes every line ESPB sent, each
+    as "<simulated s>\t<line>".
 Other:
   float-sim --print-protocol     the command table as JSON
   float-sim --list-params        every scenario parameter with its value
@@ -125,7 +128,7 @@ CliOptions parseCli(int argc, char** argv) {
       o.dry_bench = true;
     } else if (a == "--pty-link" && o.mode != CliOptions::Mode::Run) {
       o.pty_link = need(argc, argv, i);
-    } else if (a == "--serial-transcript" && o.mode != CliOptions::Mode::Run) {
+    } else if (a == "--serial-transcript") {
       o.serial_transcript = need(argc, argv, i);
     } else if (a == "--control-stdin" && o.mode != CliOptions::Mode::Run) {
       o.control_stdin = true;

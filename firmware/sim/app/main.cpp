@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 
 #include "cli.h"
@@ -49,6 +50,15 @@ int main(int argc, char** argv) {
     std::ofstream out(o.report_path);
     if (!(out << report << "\n")) {
       std::cerr << "float-sim: cannot write the report to " << o.report_path << "\n";
+      return 1;
+    }
+  }
+  if (!o.serial_transcript.empty()) {
+    std::ofstream out(o.serial_transcript);
+    for (const StationLine& l : r.lines)
+      out << std::fixed << std::setprecision(3) << l.t_s << '\t' << l.text << '\n';
+    if (!out) {
+      std::cerr << "float-sim: cannot write the serial transcript to " << o.serial_transcript << "\n";
       return 1;
     }
   }

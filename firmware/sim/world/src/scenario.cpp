@@ -105,6 +105,7 @@ std::vector<ParamRef> paramTable(Scenario& sc) {
       d("run.status_poll_s", r.status_poll_s),
       d("run.max_sim_s", r.max_sim_s),
       b("run.download", r.download),
+      b("run.go", r.go),
       d("run.download_timeout_s", r.download_timeout_s),
       d("run.settle_s", r.settle_s),
   };

@@ -1,5 +1,6 @@
 #include "sim/station.h"
 
+#include <cstdio>
 #include <cstring>
 
 #include "float_common.h"
@@ -12,6 +13,17 @@ bool startsWith(const std::string& s, const char* prefix) {
 }
 constexpr double kListeningSilenceS = 20.0;  // resend LISTENING if the replay goes quiet this long
 constexpr int kListeningTries = 4;
+constexpr double kJobEndMarginS = 2.0;  // after a bench job's nominal end, when its "# done" was lost
+
+// How long the bench job a setup line starts runs: SYRINGE_SET u dur_s, PID_HOLD depth dur_s,
+// PID_STEP depth (60 s, PidBenchJob::kStepDurationMs).
+double benchJobSeconds(const std::string& line) {
+  char name[16] = {};
+  double a = 0.0, dur = 0.0;
+  const int n = std::sscanf(line.c_str(), "%15s %lf %lf", name, &a, &dur);
+  if (std::strcmp(name, "PID_STEP") == 0) return 60.0;
+  return n == 3 ? dur : 0.0;
+}
 }  // namespace
 
 void VirtualStation::send(SimConsole& port, const char* line) {
@@ -26,6 +38,10 @@ void VirtualStation::giveUp(const std::string& why) {
 
 void VirtualStation::sendSetup(double t_s, SimConsole& port) {
   if (setup_index_ >= run_.setup.size()) {
+    if (!run_.go) {
+      phase_ = Phase::Done;
+      return;
+    }
     phase_ = Phase::AwaitGoAck;
     send(port, "GO");
     ++go_sent_;
@@ -37,6 +53,7 @@ void VirtualStation::sendSetup(double t_s, SimConsole& port) {
   const std::string name = line.substr(0, end);
   const CommandSpec* spec = findCommand(name.c_str(), name.size());
   setup_ack_ = spec ? spec->ack : "";
+  setup_bench_job_ = name == "SYRINGE_SET" || name == "PID_HOLD" || name == "PID_STEP";
   send(port, line.c_str());
   last_send_s_ = t_s;
 }
@@ -46,6 +63,23 @@ void VirtualStation::onLine(double t_s, const std::string& line, SimConsole& por
   const bool json = !line.empty() && line.front() == '{';
   if (phase_ == Phase::Setup) {
     const bool err = startsWith(line, "ERR ");
+    if (awaiting_job_end_) {
+      // The bench job's log ends with "# done" or "# aborted ..." (forwarded by radio: lost while
+      // the antenna is under water, so the job's own duration ends the wait as well; see poll).
+      if (line == "# done" || startsWith(line, "# aborted")) {
+        awaiting_job_end_ = false;
+        ++setup_index_;
+        sendSetup(t_s, port);
+      }
+      return;
+    }
+    if (line == setup_ack_ && setup_bench_job_) {
+      setup_replies_.push_back(run_.setup[setup_index_] + " -> " + line);
+      awaiting_job_end_ = true;
+      last_send_s_ = t_s;
+      job_end_s_ = t_s + benchJobSeconds(run_.setup[setup_index_]) + kJobEndMarginS;
+      return;
+    }
     if (line == setup_ack_ || err) {
       setup_replies_.push_back(run_.setup[setup_index_] + " -> " + line);
       ++setup_index_;
@@ -123,7 +157,14 @@ void VirtualStation::poll(double t_s, SimConsole& port) {
       }
       break;
     case Phase::Setup:
-      if (t_s - last_send_s_ >= run_.go_retry_s) sendSetup(t_s, port);  // no reply: resend the same line
+      // No reply: resend the same line (never while a bench job it started is running).
+      if (awaiting_job_end_ && t_s >= job_end_s_) {
+        awaiting_job_end_ = false;
+        ++setup_index_;
+        sendSetup(t_s, port);
+      } else if (!awaiting_job_end_ && t_s - last_send_s_ >= run_.go_retry_s) {
+        sendSetup(t_s, port);
+      }
       break;
     case Phase::AwaitGoAck:
       if (t_s - last_send_s_ >= run_.go_retry_s) {

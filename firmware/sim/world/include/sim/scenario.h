@@ -19,8 +19,11 @@ struct RunParams {
   bool download = true;        // send LISTENING once the float is back with data
   double download_timeout_s = 300.0;
   double settle_s = 5.0;  // keep running this long after the download ended
-  // Command lines sent (each until its ACK or an ERR) before GO, e.g. "PARAMS 0.6 0.02 3.0".
+  // Command lines sent (each until its ACK or an ERR) before GO, e.g. "PARAMS 0.6 0.02 3.0". A bench
+  // job (SYRINGE_SET, PID_HOLD, PID_STEP) is waited for until its log's "# done" (or "# aborted").
   std::vector<std::string> setup;
+  // false: the run ends after the setup lines (a bench session such as the fitting test plan).
+  bool go = true;
 };
 
 struct Scenario {

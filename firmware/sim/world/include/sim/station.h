@@ -69,6 +69,9 @@ class VirtualStation {
   std::string give_up_;
   size_t setup_index_ = 0;
   std::string setup_ack_;
+  bool setup_bench_job_ = false;  // the line in flight starts a bench job: wait for its "# done"
+  bool awaiting_job_end_ = false;
+  double job_end_s_ = 0.0;
   std::vector<std::string> setup_replies_;
 };
 

@@ -1,0 +1,225 @@
+"""bench-fit: the fit on hidden floats (bench-control's population, every range of physics.md §3).
+
+Per float, all in float-sim's world flying the firmware's own code: (1) the fitting test plan after a
+15-min soak, whose flash log (what DUMP_LOG prints: 1-Hz samples, with the Bar02's noise) is fitted
+with the station's fit over libfloat_plant.so; (2) the fitted parameters against the hidden truth
+(neutral point, authority kb, quadratic drag); (3) a held-out MATE mission (another seed) predicted by
+the twin from its recorded piston; (4) the MATE mission flown with the controller tuned from the fit.
+
+  .venv/bin/python bench/fit/fit_bench.py --floats 50 --json bench/out/fit.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import math
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from float_station.fit import log as fitlog
+from float_station.fit import model, plan, report, simrun, tune, validate
+from float_station.fit.plant import REPO, Plant, PlantParams
+
+POPULATION = REPO / "build" / "bench" / "fit" / "fit_population"
+NEUTRAL_TOL = 0.02
+REL_TOL = 0.15
+TWIN_RMS_TOL = 0.05
+
+
+def truth_params(sc: dict[str, Any]) -> PlantParams:
+    h, y, a, w = sc["hull"], sc["hydro"], sc["actuator"], sc["water"]
+    rho = w["density_kg_m3"] if w["density_kg_m3"] > 0 else _fresh(w["temperature_c"], w)
+    return PlantParams(
+        length_m=h["length_m"],
+        diameter_m=h["diameter_m"],
+        volume_full_m3=h["volume_full_m3"],
+        mass_kg=h["mass_kg"],
+        compression_m3_per_m=h["compression_m3_per_m"],
+        air_volume_m3=h["air_volume_m3"],
+        drag_coefficient=y["drag_coefficient"],
+        added_mass_coefficient=y["added_mass_coefficient"],
+        linear_drag_n_s_per_m=y["linear_drag_n_s_per_m"],
+        syringe_volume_m3=a["syringe_volume_m3"],
+        water_density_kg_m3=rho,
+        water_temperature_c=w["temperature_c"],
+        atmosphere_mbar=w["atmosphere_mbar"],
+    )
+
+
+def _fresh(temp_c: float, w: dict[str, Any]) -> float:
+    at25 = 1023.3 if w.get("kind") == "salt" else 997.07  # params.cpp's constants
+    return at25 + w["density_per_k"] * (temp_c - 25.0)
+
+
+def config_value(config: list[str], name: str) -> float:
+    for line in config:
+        parts = line.split()
+        if len(parts) == 3 and parts[1] == name:
+            return float(parts[2])
+    raise KeyError(name)
+
+
+def step_offset(truth_csv: str) -> float:
+    """Mean believed - true piston position over a run (the homing's TOF offset and missed steps)."""
+    rows = list(csv.DictReader(io.StringIO(truth_csv)))
+    d = [float(r["believed_u"]) - float(r["true_u"]) for r in rows if float(r["true_top_m"]) > 0.15]
+    return float(np.mean(d)) if d else 0.0
+
+
+def one_float(f: dict[str, Any], seed: int) -> dict[str, Any]:
+    sc, config, drawn = f["scenario"], f["config"], f["drawn"]
+    sc["run"]["go_at_s"] = plan.SOAK_S
+    sc["run"]["max_sim_s"] = plan.SOAK_S + 900
+    truth = truth_params(sc)
+    tp = Plant(truth)
+    geo = model.FloatGeometry(
+        length_m=truth.length_m,
+        diameter_m=truth.diameter_m,
+        syringe_ml=truth.syringe_volume_m3 * 1e6,  # the syringes' size is on their barrels
+        water_kg_m3=config_value(config, "water_kg_m3"),
+    )
+    row: dict[str, Any] = {"index": f["index"], "drawn": drawn}
+    t0 = time.monotonic()
+    run_plan = simrun.run(sc, [*config, plan.PLAN_PROFILE], seed=seed)
+    lg = fitlog.from_csv_text(run_plan.flash_csv, f"float {f['index']} plan", geo.water_kg_m3)
+    row["plan_time_s"] = run_plan.report.get("mission_time_s")
+    try:
+        res = model.fit(lg, geo)
+    except fitlog.FitDataError as exc:
+        row["error"] = str(exc)
+        return row
+    row["fit_wall_s"] = time.monotonic() - t0
+    e = res.estimates
+    offset = step_offset(run_plan.truth_csv)
+    true_b = tp.neutral_u(1.5)
+    row["neutral_true"] = true_b
+    row["neutral_fit"] = e["neutral_u_1_5m"].value
+    row["neutral_sigma"] = e["neutral_u_1_5m"].sigma
+    row["piston_offset"] = offset
+    row["neutral_err"] = e["neutral_u_1_5m"].value - (true_b + offset)
+    row["neutral_err_true_frame"] = e["neutral_u_1_5m"].value - true_b
+    row["kb_true"], row["kb_fit"] = tp.kb_mps2(), e["kb_mps2"].value
+    row["authority_err_rel"] = e["kb_mps2"].value / tp.kb_mps2() - 1.0
+    row["drag_true"], row["drag_fit"] = tp.drag_per_m(), e["drag_per_m"].value
+    row["drag_err_rel"] = e["drag_per_m"].value / tp.drag_per_m() - 1.0
+    row["residual_rms_m"] = res.residual_rms_m
+    # Held-out: the MATE mission on another seed, with the team's untuned configuration.
+    held = simrun.run(sc, config, seed=seed + 1000)
+    hl = fitlog.from_csv_text(held.flash_csv, "held-out", geo.water_kg_m3)
+    row["twin_open_loop_30s_rms_m"], _ = validate.prediction_rms(res.params, hl)
+    # The same mission flown by the same firmware and configuration on the twin (report.scenario).
+    twin = simrun.run(report.scenario(res, "twin"), config, seed=seed + 1000)
+    row["twin_rms_m"] = validate.closed_loop_rms(
+        held.truth_csv,
+        twin.truth_csv,
+        held.report["events"]["mission_start_s"],
+        twin.report["events"]["mission_start_s"],
+        held.report["hold_mission_time_s"] or 600.0,
+    )
+    row["twin_mission_time_s"] = twin.report.get("mission_time_s")
+    row["held_mission_time_s"] = held.report.get("mission_time_s")
+    row["untuned_pass"] = bool(held.report["verdict"]["pass"])
+    # The MATE mission with the controller tuned from the fit.
+    tuned_lines = tune.command_lines(tune.proposal(res))
+    tuned = simrun.run(sc, [*config, *tuned_lines], seed=seed + 2000)
+    row["tuned_pass"] = bool(tuned.report["verdict"]["pass"])
+    row["tuned_mission_time_s"] = tuned.report.get("mission_time_s")
+    row["tuned_ice_contacts"] = tuned.report.get("judged_ice_contacts")
+    row["wall_s"] = time.monotonic() - t0
+    return row
+
+
+def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
+    ok = [r for r in rows if "error" not in r]
+
+    def worst(key: str) -> float:
+        return max((abs(r[key]) for r in ok), default=math.nan)
+
+    def dist(key: str) -> dict[str, float]:
+        v = sorted(abs(r[key]) for r in ok)
+        if not v:
+            return {}
+        return {
+            "median": statistics.median(v),
+            "p90": v[min(len(v) - 1, int(0.9 * len(v)))],
+            "max": v[-1],
+        }
+
+    return {
+        "floats": len(rows),
+        "fitted": len(ok),
+        "neutral_err_max": worst("neutral_err"),
+        "authority_err_max_rel": worst("authority_err_rel"),
+        "drag_err_max_rel": worst("drag_err_rel"),
+        "twin_rms_m_max": worst("twin_rms_m"),
+        "neutral_err_true_frame_max": worst("neutral_err_true_frame"),
+        "tuned_pass": sum(1 for r in ok if r["tuned_pass"]),
+        "untuned_pass": sum(1 for r in ok if r["untuned_pass"]),
+        "within_goals": sum(
+            1
+            for r in ok
+            if abs(r["neutral_err"]) <= NEUTRAL_TOL
+            and abs(r["authority_err_rel"]) <= REL_TOL
+            and abs(r["drag_err_rel"]) <= REL_TOL
+            and r["twin_rms_m"] <= TWIN_RMS_TOL
+        ),
+        "distribution": {
+            k: dist(k)
+            for k in ("neutral_err", "authority_err_rel", "drag_err_rel", "twin_rms_m", "residual_rms_m")
+        },
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--floats", type=int, default=50)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--json", type=Path, help="write the summary and per-float rows here")
+    ap.add_argument("--check", action="store_true", help="exit 1 unless every float meets the goals")
+    args = ap.parse_args(argv)
+    if not POPULATION.is_file():
+        raise SystemExit(f"{POPULATION} not built: run `make build`")
+    out = subprocess.run(
+        [str(POPULATION), "--seed", str(args.seed), "--count", str(args.floats)],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
+    floats = [json.loads(line) for line in out.splitlines() if line.strip()]
+    rows = []
+    print(
+        f"{'float':>5} {'b err':>7} {'kb err':>7} {'drag err':>8} {'twin RMS':>9} {'fit RMS':>8} tuned untuned"
+    )
+    for f in floats:
+        r = one_float(f, seed=args.seed * 100000 + f["index"])
+        rows.append(r)
+        if "error" in r:
+            print(f"{r['index']:>5} fit refused: {r['error']}")
+            continue
+        print(
+            f"{r['index']:>5} {r['neutral_err']:+7.4f} {r['authority_err_rel']:+7.1%} {r['drag_err_rel']:+8.1%} "
+            f"{r['twin_rms_m'] * 100:7.2f}cm {r['residual_rms_m'] * 1000:6.2f}mm "
+            f"{'PASS' if r['tuned_pass'] else 'FAIL':>5} {'PASS' if r['untuned_pass'] else 'FAIL':>5}",
+            flush=True,
+        )
+    summary = summarize(rows)
+    print(json.dumps({k: v for k, v in summary.items() if k != "distribution"}, indent=1))
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps({**summary, "rows": rows}, indent=1) + "\n")
+    if args.check and summary["within_goals"] < summary["floats"]:
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
