@@ -197,7 +197,8 @@ def main(argv: list[str] | None = None) -> int:
     floats = [json.loads(line) for line in out.splitlines() if line.strip()]
     rows = []
     print(
-        f"{'float':>5} {'b err':>7} {'kb err':>7} {'drag err':>8} {'twin RMS':>9} {'fit RMS':>8} tuned untuned"
+        f"{'float':>5} {'b err':>7} {'kb err':>7} {'drag err':>8} {'twin RMS':>9} {'fit RMS':>8} "
+        "tuned untuned"
     )
     for f in floats:
         r = one_float(f, seed=args.seed * 100000 + f["index"])
@@ -206,7 +207,8 @@ def main(argv: list[str] | None = None) -> int:
             print(f"{r['index']:>5} fit refused: {r['error']}")
             continue
         print(
-            f"{r['index']:>5} {r['neutral_err']:+7.4f} {r['authority_err_rel']:+7.1%} {r['drag_err_rel']:+8.1%} "
+            f"{r['index']:>5} {r['neutral_err']:+7.4f} {r['authority_err_rel']:+7.1%} "
+            f"{r['drag_err_rel']:+8.1%} "
             f"{r['twin_rms_m'] * 100:7.2f}cm {r['residual_rms_m'] * 1000:6.2f}mm "
             f"{'PASS' if r['tuned_pass'] else 'FAIL':>5} {'PASS' if r['untuned_pass'] else 'FAIL':>5}",
             flush=True,

@@ -20,6 +20,7 @@ from fastapi.staticfiles import StaticFiles
 
 from . import access
 from .api import commands, missions, status, ws
+from .api import fit as fit_api
 from .errors import StationError
 from .guard import StationGuard
 from .hub import Hub
@@ -64,6 +65,7 @@ def create_app(settings: Settings) -> FastAPI:
     app.state.token_guard = token_guard
     for r in (commands.router, status.router, missions.router, ws.router):
         app.include_router(r, prefix=API)
+    app.include_router(fit_api.router, prefix=API)
 
     @app.middleware("http")
     async def control_access(request: Request, call_next: Any) -> Any:

@@ -12,6 +12,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
+from .fit import cli as fit_cli
 from .settings import Settings
 
 DEFAULT_URL = os.environ.get("FLOAT_STATION_URL", "http://127.0.0.1:8000")
@@ -76,6 +77,7 @@ def _parser() -> argparse.ArgumentParser:
     ex.add_argument("id", type=int)
     ex.add_argument("--format", choices=("csv", "json"), default="csv")
     ex.add_argument("-o", "--output", type=Path, help="file to write (default: stdout)")
+    fit_cli.add_parsers(sub, client)
     return ap
 
 
@@ -97,6 +99,9 @@ def _serve_args(p: argparse.ArgumentParser) -> None:
         "--sim-binary", type=Path, help="float-sim to start when no --serial (default build/float-sim)"
     )
     p.add_argument("--sim-speed", type=float, default=1.0, help="run the embedded float-sim N x faster")
+    p.add_argument(
+        "--scenario", type=Path, help="the embedded float-sim flies this float-sim scenario (e.g. a fit's)"
+    )
     p.add_argument(
         "--sim-data-dir", type=Path, help="float-sim's flash and NVS (default: var/sim next to the db)"
     )
@@ -207,7 +212,23 @@ def settings_from_args(args: argparse.Namespace) -> Settings:
         settings.db_path = args.db
     if args.sim_data_dir:
         settings.sim_data_dir = args.sim_data_dir
+    if args.scenario is not None:
+        settings.sim_args = (*settings.sim_args, "--scenario", str(args.scenario))
+        settings.sim_scenario = _scenario_name(args.scenario, serial)
     return settings
+
+
+def _scenario_name(path: Path, serial: str | None) -> str:
+    """The scenario's name (shown on the dashboard); a file float-sim could not load is refused now."""
+    if serial is not None:
+        raise UsageError("--scenario runs the embedded float-sim: it cannot go with --serial (a real ESPB)")
+    try:
+        doc = json.loads(path.read_text())
+    except (OSError, ValueError) as exc:
+        raise UsageError(f"--scenario {path}: not a readable JSON scenario ({exc})") from exc
+    if not isinstance(doc, dict):
+        raise UsageError(f"--scenario {path}: a scenario is a JSON object (see firmware/sim/scenarios/)")
+    return str(doc.get("name") or path.stem)
 
 
 def serve(args: argparse.Namespace) -> int:
@@ -324,6 +345,8 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     if args.cmd in (None, "serve"):
         return serve(args)
+    if args.cmd in fit_cli.COMMANDS:
+        return fit_cli.run(args)
     return client(args)
 
 

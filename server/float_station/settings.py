@@ -25,6 +25,7 @@ class Settings:
     sim_speed: float = 1.0
     sim_data_dir: Path | None = None  # default: next to the database
     sim_args: tuple[str, ...] = ()
+    sim_scenario: str | None = None  # serve --scenario: the float the embedded float-sim runs (its name)
     host: str = "127.0.0.1"
     http_port: int = 8000
     db_path: Path = field(default_factory=_default_db)

@@ -181,6 +181,7 @@ class Station:
         cur = self.cycle.current
         last = self.cycle.last
         return {
+            "simulator": {"scenario": self.settings.sim_scenario} if self.settings.embedded_sim else None,
             "bridge": self.bridge.as_dict() if self.bridge else None,
             "serial": self.serial_state(),
             "command": cur.as_dict() if cur else None,

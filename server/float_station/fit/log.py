@@ -16,7 +16,7 @@ import numpy as np
 GRAVITY = 9.80665
 MIN_SAMPLES = 60  # a minute of 1-Hz samples below the surface
 MAX_GAP_S = 2.5  # longer gaps split the trace (a download leaves 5-s judge packets only)
-MIN_SUBMERGED_TOP_M = 0.15  # above this the hull may pierce the waterline (emergence, waves)
+MIN_SUBMERGED_TOP_M = 0.03  # shallower, the hull may pierce the waterline (waves, a drop in the data)
 MIN_U_SPAN = 0.10  # the syringe must move over at least this much of its travel
 NEEDS = (
     "the fit needs a continuous trace of depth and syringe position at 1 Hz or faster: at least "

@@ -3,26 +3,40 @@ the firmware's own commands (under five minutes of pool time).
 
   1. soak: the float in the water ≥ 10 min before (the hull takes the water's temperature; meanwhile
      its neutral point drifts by up to a few mL, which the fit does not model)
-  2. PROFILE_SET 1 2.2 0.5 0.15 20 150 120: one profile, a 20-s hold at 2.2 m (bottom) and one at 0.5 m
+  2. PROFILE_SET 1 2.4 0.9 0.15 20 150 120: one profile, a 20-s hold at 2.4 m (bottom) and one at 0.9 m
      (top): the neutral point at two depths gives its slope (hull compression and trapped air); the
-     descent, the 1.1 m ascent and the final surfacing swing the syringe far from neutral at
+     descent, the ascent and the final surfacing from 0.9 m swing the syringe far from neutral at
      0.1-0.2 m/s: authority and drag
   3. GO, wait until the float is back, LISTENING (the station stores the mission), then PROFILE_SET
-     back to the mission profile
+     back to the MATE mission's profile
   4. DUMP_LOG on ESPA's USB console (the radio download leaves out the 1-Hz sample rows the fit needs)
      and `float-station fit dump.csv`"""
 
 from __future__ import annotations
 
-PLAN_PROFILE = "PROFILE_SET 1 2.2 0.5 0.15 20 150 120"
+PLAN_PROFILE = "PROFILE_SET 1 2.4 0.9 0.15 20 150 120"
 PLAN_PROFILE_PARAMS = {
     "count": 1,
-    "deep_bottom_m": 2.2,
-    "shallow_top_m": 0.5,
+    "deep_bottom_m": 2.4,
+    "shallow_top_m": 0.9,
     "tolerance_m": 0.15,
     "hold_s": 20,
     "descent_timeout_s": 150,
     "ascent_timeout_s": 120,
 }
+# Afterwards the mission profile goes back to the MATE mission (config.h's defaults).
+MATE_PROFILE_PARAMS = {
+    "count": 2,
+    "deep_bottom_m": 2.5,
+    "shallow_top_m": 0.4,
+    "tolerance_m": 0.33,
+    "hold_s": 30,
+    "descent_timeout_s": 180,
+    "ascent_timeout_s": 120,
+}
+NEXT_STEP = (
+    "dump the float's log with DUMP_LOG on ESPA's USB console (the radio download leaves out the 1-Hz "
+    "samples the fit needs) and run `float-station fit dump.csv`"
+)
 SOAK_S = 900.0  # the bench's soak: hull thermal time constants are 60-300 s
 POOL_TIME_S = 300.0  # the plan's budget: GO to back at the surface

@@ -8,8 +8,6 @@ import math
 import re
 from typing import Any
 
-import numpy as np
-
 from .log import GRAVITY
 from .model import FitResult
 from .tune import command_lines, proposal

@@ -1,0 +1,114 @@
+"""Fit routes: fit a stored mission's log, follow the job, fetch the plot, apply the proposed
+controller settings (CASCADE_SET through the command path), and run the fitting test plan."""
+
+from __future__ import annotations
+
+import asyncio
+import math
+from typing import Any
+
+from fastapi import APIRouter, Request
+from fastapi.responses import Response
+from pydantic import BaseModel, Field, field_validator
+
+from ..errors import StationError
+from ..fit import log as fitlog
+from ..fit import model, plan
+from ..fit.jobs import FitJobs
+from ..fit.tune import proposal
+from .deps import StationDep
+
+router = APIRouter(tags=["fit"])
+
+
+class FitRouteError(StationError):
+    def __init__(self, detail: str, status_code: int) -> None:
+        super().__init__(detail)
+        self.status_code = status_code
+
+
+class Geometry(BaseModel, extra="forbid"):
+    """What the team measured on deck (defaults: the default float)."""
+
+    length_m: float = Field(0.60, ge=0.3, le=1.2)
+    diameter_m: float = Field(0.10, ge=0.05, le=0.3)
+    syringe_ml: float = Field(38.9, ge=2, le=300)
+    water_kg_m3: float = Field(997.0, ge=980, le=1050)
+
+    @field_validator("*")
+    @classmethod
+    def finite(cls, v: float) -> float:
+        if not math.isfinite(v):
+            raise ValueError("must be a finite number")
+        return v
+
+
+def _jobs(request: Request) -> FitJobs:
+    jobs = getattr(request.app.state, "fit_jobs", None)
+    if jobs is None:
+        jobs = request.app.state.fit_jobs = FitJobs()
+    return jobs
+
+
+def _job(request: Request, job_id: int) -> Any:
+    job = _jobs(request).get(job_id)
+    if job is None:
+        raise FitRouteError(f"no fit job {job_id} (jobs last for this station session)", 404)
+    return job
+
+
+@router.post("/fit/missions/{mission_id}", summary="Fit float-sim's plant to a stored mission's log")
+async def fit_mission(
+    mission_id: int, station: StationDep, request: Request, geometry: Geometry | None = None
+) -> dict[str, Any]:
+    if station.store.mission(mission_id) is None:
+        raise FitRouteError(f"no mission {mission_id}", 404)
+    geo = model.FloatGeometry(**(geometry or Geometry()).model_dump())
+    records = station.store.records(mission_id)
+    lg = fitlog.from_records(records, f"mission_{mission_id}", geo.water_kg_m3)
+    try:
+        job = _jobs(request).start(lg, geo)
+    except fitlog.FitDataError as exc:
+        raise FitRouteError(str(exc), 422) from exc
+    return job.as_dict()
+
+
+@router.get("/fit/jobs/{job_id}", summary="A fit's progress, and when done its report and scenario")
+def fit_job(job_id: int, request: Request) -> dict[str, Any]:
+    return _job(request, job_id).as_dict()
+
+
+@router.get("/fit/jobs/{job_id}/plot.png", summary="Measured vs refitted trace")
+def fit_plot(job_id: int, request: Request) -> Response:
+    job = _job(request, job_id)
+    if job.png is None:
+        raise FitRouteError(f"fit job {job_id} is {job.state}: no plot", 409)
+    return Response(job.png, media_type="image/png")
+
+
+@router.post("/fit/jobs/{job_id}/apply", summary="Send the fit's controller settings (CASCADE_SET)")
+async def fit_apply(job_id: int, station: StationDep, request: Request) -> dict[str, Any]:
+    job = _job(request, job_id)
+    if job.result is None:
+        raise FitRouteError(f"fit job {job_id} is {job.state}: nothing to apply", 409)
+    replies = []
+    for s in proposal(job.result):
+        r = await station.send_command("CASCADE_SET", {"name": s["name"], "value": s["value"]})
+        replies.append({"name": s["name"], "value": s["value"], "ack": r.get("ack")})
+    return {"applied": replies, "persisted": False, "note": "CASCADE_SET is RAM only until ESPA reboots"}
+
+
+@router.post("/fit/plan", summary="Run the fitting test plan: PROFILE_SET, GO, download, profile back")
+async def fit_plan(station: StationDep, timeout_s: float = 600.0) -> dict[str, Any]:
+    await station.send_command("PROFILE_SET", dict(plan.PLAN_PROFILE_PARAMS))
+    try:
+        await station.send_command("GO", {})
+        deadline = asyncio.get_running_loop().time() + timeout_s
+        while station.status_body().get("command"):
+            if asyncio.get_running_loop().time() > deadline:
+                raise FitRouteError(f"the test plan's mission did not end within {timeout_s:g} s", 504)
+            await asyncio.sleep(1.0)
+        mission = await station.download_mission()
+    finally:
+        await station.send_command("PROFILE_SET", dict(plan.MATE_PROFILE_PARAMS))
+    return {"mission": mission, "profile_restored": plan.MATE_PROFILE_PARAMS, "next": plan.NEXT_STEP}

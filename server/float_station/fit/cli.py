@@ -1,0 +1,129 @@
+"""`float-station fit`, `rehearse` and `fit-plan`: the pool-to-laptop loop from a shell."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+COMMANDS = ("fit", "rehearse", "fit-plan")
+
+
+def add_parsers(sub: Any, client: Callable[[str, str], argparse.ArgumentParser]) -> None:
+    f = client("fit", "fit float-sim's plant to a mission log: a stored MISSION_ID or a CSV file")
+    f.add_argument(
+        "source", help="MISSION_ID (fetched from the station) or FILE.csv (DUMP_LOG, export, flash)"
+    )
+    f.add_argument(
+        "-o", "--out", type=Path, default=Path("."), help="directory for the scenario, report, plot"
+    )
+    f.add_argument("--length", type=float, default=0.60, help="float length top to bottom, m (default 0.60)")
+    f.add_argument("--diameter", type=float, default=0.10, help="hull outer diameter, m (default 0.10)")
+    f.add_argument("--syringe-ml", type=float, default=38.9, help="full-stroke volume, mL (default 38.9)")
+    f.add_argument("--water", type=float, default=997.0, help="water density, kg/m^3 (default 997)")
+    f.add_argument("--apply", action="store_true", help="send the proposed CASCADE_SET lines to the float")
+    f.add_argument("--yes", action="store_true", help="with --apply: do not ask for confirmation")
+    r = client("rehearse", "fly the full MATE mission on a scenario (e.g. a fit's) in float-sim, headless")
+    r.add_argument("scenario", type=Path)
+    r.add_argument("--seed", type=int, default=1)
+    p = client(
+        "fit-plan", "run the fitting test plan on the float (PROFILE_SET, GO, download) via the station"
+    )
+    p.add_argument("--timeout", type=float, default=600.0)
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..fit.log import FitDataError
+    from ..fit.plant import FitSetupError
+    from ..fit.simrun import SimRunError
+
+    try:
+        if args.cmd == "fit":
+            return _fit(args)
+        if args.cmd == "rehearse":
+            return _rehearse(args)
+        return _plan(args)
+    except (FitDataError, FitSetupError, SimRunError, OSError, ValueError) as exc:
+        print(f"float-station {args.cmd}: {exc}", file=sys.stderr)
+        return 2
+
+
+def _fit(args: argparse.Namespace) -> int:
+    from ..cli import _request
+    from ..fit import log as fitlog
+    from ..fit import model, report
+    from ..fit.tune import command_lines, proposal
+
+    geo = model.FloatGeometry(
+        length_m=args.length, diameter_m=args.diameter, syringe_ml=args.syringe_ml, water_kg_m3=args.water
+    )
+    base = args.url.rstrip("/") + "/api/v1"
+    if args.source.isdigit():
+        text = _request("GET", f"{base}/missions/{args.source}.csv").text
+        name = f"mission_{args.source}"
+    else:
+        path = Path(args.source)
+        if not path.is_file():
+            raise ValueError(f"{path}: no such file (give a MISSION_ID or a CSV file)")
+        text = path.read_text(errors="replace")
+        name = path.stem
+    lg = fitlog.from_csv_text(text, name, geo.water_kg_m3)
+    started = time.monotonic()
+
+    def progress(evaluations: int, cost: float) -> None:
+        print(f"\rfitting: {evaluations} evaluations, cost {cost:.3g}", end="", file=sys.stderr, flush=True)
+
+    result = model.fit(lg, geo, progress=progress)
+    print(f"\rfitted in {time.monotonic() - started:.1f} s{' ' * 30}", file=sys.stderr)
+    args.out.mkdir(parents=True, exist_ok=True)
+    stem = args.out / f"{name}.fit"
+    (stem.with_suffix(".scenario.json")).write_text(
+        json.dumps(report.scenario(result, name), indent=1) + "\n"
+    )
+    (stem.with_suffix(".report.json")).write_text(json.dumps(report.report(result), indent=1) + "\n")
+    (stem.with_suffix(".png")).write_bytes(report.plot_png(result))
+    print(report.text(result))
+    print(f"wrote {stem}.scenario.json (float-sim --scenario), {stem}.report.json, {stem}.png")
+    if args.apply:
+        lines = command_lines(proposal(result))
+        if not args.yes:
+            answer = input(f"send {len(lines)} CASCADE_SET lines to the float? [y/N] ")
+            if answer.strip().lower() not in ("y", "yes"):
+                print("not applied")
+                return 0
+        for s in proposal(result):
+            r = _request(
+                "POST",
+                f"{base}/commands/CASCADE_SET",
+                json={"params": {"name": s["name"], "value": s["value"]}},
+            )
+            print(f"CASCADE_SET {s['name']} {s['value']}: {r.json()['ack']}")
+        print("applied (RAM only: an ESPA reboot restores the defaults)")
+    return 0
+
+
+def _rehearse(args: argparse.Namespace) -> int:
+    from ..fit import rehearse
+
+    summary = rehearse.rehearse(json.loads(args.scenario.read_text()), seed=args.seed)
+    print(rehearse.text(summary))
+    return 0 if summary["pass"] else 1
+
+
+def _plan(args: argparse.Namespace) -> int:
+    from ..cli import _request
+    from ..fit import plan
+
+    base = args.url.rstrip("/") + "/api/v1"
+    print(f"fitting test plan: {plan.PLAN_PROFILE}, GO, download (up to {args.timeout:g} s)", flush=True)
+    body = _request(
+        "POST", f"{base}/fit/plan", params={"timeout_s": args.timeout}, timeout=args.timeout + 60
+    ).json()
+    m = body["mission"]
+    print(f"mission {m['id']}: {m['record_count']} records stored; profile back to the MATE mission")
+    print(f"next: {body['next']}")
+    return 0
