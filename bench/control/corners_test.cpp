@@ -1,4 +1,4 @@
-// Corner floats of physics.md §3 flown in float-sim's world with the team's configuration only:
+// Corner floats of docs/physics.md §3 flown in float-sim's world with the team's configuration only:
 // every hold is captured (float-sim's verdict on the hold packets, truth and reported), nothing
 // touches the ice or breaks the surface, and the float does not oscillate: between GO and the end of
 // its last hold the true top depth turns round (by more than 5 cm) no more than once per leg.

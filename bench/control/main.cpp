@@ -1,5 +1,5 @@
 // bench/control: Monte-Carlo of the depth controllers over floats drawn from every range of
-// physics.md §3. Each float flies the whole MATE mission in float-sim's world (fs::sim::runMission:
+// docs/physics.md §3. Each float flies the whole MATE mission in float-sim's world (fs::sim::runMission:
 // the firmware's FloatApp, sequencer and motion code with ESPB, the radio and a virtual station,
 // exactly as `float-sim run --go`), once per controller, with the same truth and seed; the team's
 // configuration reaches the firmware as CASCADE_SET commands before GO. Judged by float-sim's
@@ -311,7 +311,7 @@ int main(int argc, char** argv) {
     }
   }
 
-  std::printf("== %d floats drawn from physics.md section 3 (seed %u), flown in float-sim's world ==\n",
+  std::printf("== %d floats drawn from docs/physics.md section 3 (seed %u), flown in float-sim's world ==\n",
               floats, seed);
   printTable(rows);
   std::printf("\nnominal float (float-sim's default scenario, as `float-sim run --go`):\n");

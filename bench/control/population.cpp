@@ -14,7 +14,7 @@ namespace fs::bench {
 namespace {
 
 constexpr double kPi = 3.141592653589793;
-constexpr double kNominalCa = 0.15;  // what a team would assume (physics.md §2.5)
+constexpr double kNominalCa = 0.15;  // what a team would assume (docs/physics.md §2.5)
 constexpr double kNominalCd = 0.9;
 
 std::string setLine(const char* name, double value) {

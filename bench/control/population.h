@@ -1,4 +1,4 @@
-// The Monte-Carlo population: floats drawn from every plausible range of physics.md §3, each as
+// The Monte-Carlo population: floats drawn from every plausible range of docs/physics.md §3, each as
 // float-sim parameters (the truth) plus what its team would type into the firmware before GO (the
 // configuration a team knows: measured geometry, syringe size, stroke and acceleration of its
 // stepper). The drawn truth never reaches the controller.

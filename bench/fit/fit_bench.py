@@ -1,4 +1,4 @@
-"""bench-fit: the fit on hidden floats (bench-control's population, every range of physics.md §3).
+"""bench-fit: the fit on hidden floats (bench-control's population, every range of docs/physics.md §3).
 
 Per float, all in float-sim's world flying the firmware's own code: (1) the fitting test plan after a
 15-min soak, whose flash log (what DUMP_LOG prints: 1-Hz samples, with the Bar02's noise) is fitted
@@ -89,7 +89,7 @@ def one_float(f: dict[str, Any], seed: int) -> dict[str, Any]:
     )
     row: dict[str, Any] = {"index": f["index"], "drawn": drawn}
     t0 = time.monotonic()
-    run_plan = simrun.run(sc, [*config, plan.PLAN_PROFILE], seed=seed)
+    run_plan = simrun.run(sc, [*config, *plan.PLAN_CASCADE, plan.PLAN_PROFILE], seed=seed)
     lg = fitlog.from_csv_text(run_plan.flash_csv, f"float {f['index']} plan", geo.water_kg_m3)
     row["plan_time_s"] = run_plan.report.get("mission_time_s")
     try:

@@ -1,5 +1,5 @@
 // fit_population: the bench-fit's hidden floats, drawn by bench/control's population (every range of
-// physics.md §3, the same floats bench-control flies), printed as JSON lines, one float each:
+// docs/physics.md §3, the same floats bench-control flies), printed as JSON lines, one float each:
 //   {"index":I,"scenario":{...float-sim scenario...},"config":["CASCADE_SET ...",...],"drawn":{...}}
 // The station-side bench (bench/fit/fit_bench.py) flies them in float-sim and fits what it logs.
 #include <cstdio>

@@ -42,7 +42,7 @@ inline constexpr int32_t MOTOR_ENDSTOP_MARGIN = 10;
 inline constexpr int32_t MOTOR_USABLE_STEPS = MOTOR_MAX_STEPS - 2 * MOTOR_ENDSTOP_MARGIN;
 inline constexpr uint32_t MOTOR_MAX_SPEED_HZ = 1500;  // homing and the default mission speed
 // The mission speed follows the cascade's configured stroke time (CASCADE_SET stroke_s: one fact for
-// the motor and the controller's slew limit), within these limits (physics.md §2.7: 940-2940).
+// the motor and the controller's slew limit), within these limits (docs/physics.md §2.7: 940-2940).
 inline constexpr uint32_t MOTOR_MISSION_SPEED_MIN_HZ = 200;
 inline constexpr uint32_t MOTOR_MISSION_SPEED_MAX_HZ = 3000;
 inline constexpr uint32_t MOTOR_ACCEL = 6000;

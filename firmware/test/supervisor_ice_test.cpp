@@ -62,7 +62,7 @@ TEST(SupervisorIce, PreventsIceContactOfAMisTunedController) {
 }
 
 // The seed PID, even with its neutral point set right, is so badly damped that it rises through the
-// shallow target into the ice (physics.md §4); the supervisor alone in front of it stops that.
+// shallow target into the ice (docs/physics.md §4); the supervisor alone in front of it stops that.
 uint32_t seedPidAscentContacts(bool guarded) {
   PlantParams p;
   p.seed = 21;

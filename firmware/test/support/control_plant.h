@@ -1,5 +1,5 @@
 // The float in the pool for depth-control tests: a thin use of float-sim's models (fs::sim::Plant,
-// SimStepper, SimBar02; physics.md §2), so tests, float-sim and the control benchmark share one
+// SimStepper, SimBar02; docs/physics.md §2), so tests, float-sim and the control benchmark share one
 // physics model. PlantParams names the handful of terms the tests vary; everything else is
 // float-sim's default. The stepper and the sensor are the firmware's HAL interfaces.
 #pragma once

@@ -74,18 +74,18 @@ def _fit(args: argparse.Namespace) -> int:
     lg = fitlog.from_csv_text(text, name, geo.water_kg_m3)
     started = time.monotonic()
 
-    def progress(evaluations: int, cost: float) -> None:
-        print(f"\rfitting: {evaluations} evaluations, cost {cost:.3g}", end="", file=sys.stderr, flush=True)
+    total = model.plant_runs_budget()
+
+    def progress(runs: int, cost: float) -> None:
+        print(f"\rfitting: {runs}/{total} plant runs, cost {cost:.3g}  ", end="", file=sys.stderr, flush=True)
 
     result = model.fit(lg, geo, progress=progress)
     print(f"\rfitted in {time.monotonic() - started:.1f} s{' ' * 30}", file=sys.stderr)
     args.out.mkdir(parents=True, exist_ok=True)
-    stem = args.out / f"{name}.fit"
-    (stem.with_suffix(".scenario.json")).write_text(
-        json.dumps(report.scenario(result, name), indent=1) + "\n"
-    )
-    (stem.with_suffix(".report.json")).write_text(json.dumps(report.report(result), indent=1) + "\n")
-    (stem.with_suffix(".png")).write_bytes(report.plot_png(result))
+    stem = str(args.out / f"{name}.fit")
+    Path(stem + ".scenario.json").write_text(json.dumps(report.scenario(result, name), indent=1) + "\n")
+    Path(stem + ".report.json").write_text(json.dumps(report.report(result), indent=1) + "\n")
+    Path(stem + ".png").write_bytes(report.plot_png(result))
     print(report.text(result))
     print(f"wrote {stem}.scenario.json (float-sim --scenario), {stem}.report.json, {stem}.png")
     if args.apply:

@@ -22,7 +22,7 @@ class FitJob:
     source: str
     state: str = "running"  # running | done | failed
     evaluations: int = 0
-    max_evaluations: int = 60
+    max_evaluations: int = field(default_factory=model.plant_runs_budget)
     error: str | None = None
     result: model.FitResult | None = None
     started_at: float = field(default_factory=time.time)
@@ -33,7 +33,7 @@ class FitJob:
             "id": self.id,
             "source": self.source,
             "state": self.state,
-            "progress": {"evaluations": self.evaluations, "max": self.max_evaluations},
+            "progress": {"plant_runs": self.evaluations, "max": self.max_evaluations},
             "error": self.error,
         }
         if self.result is not None:
@@ -68,7 +68,7 @@ class FitJobs:
 
         def work() -> None:
             try:
-                job.result = model.fit(log, geo, progress=progress, max_nfev=job.max_evaluations)
+                job.result = model.fit(log, geo, progress=progress)
                 job.png = report.plot_png(job.result)
                 job.state = "done"
             except (fitlog.FitDataError, ValueError, RuntimeError) as exc:

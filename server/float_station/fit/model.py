@@ -27,7 +27,7 @@ from scipy.sparse import lil_matrix
 from .log import MAX_GAP_S, FitLog, check, usable
 from .plant import Plant, PlantParams
 
-WINDOW_S = 20.0
+WINDOW_S = 10.0
 NOISE_M = 0.002  # the depth residual's expected size (Bar02 noise and 1-mm logging): the prior's unit
 MIN_WINDOW_SAMPLES = 5
 GLOBALS = ("neutral_u_1_5m", "ln_syringe_scale", "ln_drag_coefficient", "compression_ml_per_m", "linear_drag")
@@ -45,7 +45,7 @@ class FloatGeometry:
     syringe_ml: float = 38.9  # nominal full stroke (2 x 60 mL syringes)
     water_kg_m3: float = 997.0
     water_c: float = 25.0
-    added_mass_coefficient: float = 0.15  # physics.md's nominal; the fit's authority absorbs the rest
+    added_mass_coefficient: float = 0.15  # docs/physics.md's nominal; the fit's authority absorbs the rest
 
     def volume_m3(self) -> float:
         if self.volume_l is not None:
@@ -120,13 +120,19 @@ def windows(log: FitLog, window_s: float = WINDOW_S) -> tuple[np.ndarray, np.nda
     return idx_a, seg_a.astype(int)
 
 
+def plant_runs_budget(max_nfev: int = 60) -> int:
+    """Plant runs a fit makes at most: each evaluation plus its finite-difference Jacobian (one run per
+    global parameter and one for each group of window states)."""
+    return max_nfev * (len(GLOBALS) + 3)
+
+
 def fit(
     log: FitLog,
     geo: FloatGeometry,
     progress: Callable[[int, float], None] | None = None,
     max_nfev: int = 60,
 ) -> FitResult:
-    """Fits the plant to `log`. `progress(evaluations, cost)` is called as it goes (max_nfev total)."""
+    """Fits the plant to `log`. `progress(plant_runs, cost)` is called as it goes (of plant_runs_budget)."""
     check(log)
     idx, seg = windows(log)
     t, z, u = log.t_s[idx], log.top_m[idx], log.u[idx]
@@ -154,7 +160,7 @@ def fit(
         calls[0] += 1
         params = plant_params(x[:ng], geo)
         sim = Plant(params).simulate(t, u, seg, x[ng : ng + n_win], x[ng + n_win :])
-        # A weak prior on the linear drag (physics.md §2.4's range for this hull): over the plan's
+        # A weak prior on the linear drag (docs/physics.md §2.4's range for this hull): over the plan's
         # 0-0.2 m/s it trades off against C_d, and the controller models quadratic drag only.
         r = np.append(sim - z, NOISE_M * (x[4] - prior_lin) / sigma_lin)
         if progress is not None and calls[0] % 5 == 0:
@@ -197,7 +203,7 @@ def fit(
 
 
 def linear_drag_prior(geo: FloatGeometry) -> tuple[float, float]:
-    """Mean and spread of physics.md §2.4's linear drag, 0-0.3 N s/m scaled by (D / 0.125 m)^2."""
+    """Mean and spread of docs/physics.md §2.4's linear drag, 0-0.3 N s/m scaled by (D / 0.125 m)^2."""
     scale = (geo.diameter_m / 0.125) ** 2
     return 0.15 * scale, 0.05 * scale
 

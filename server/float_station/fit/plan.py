@@ -15,6 +15,10 @@ the firmware's own commands (under five minutes of pool time).
 from __future__ import annotations
 
 PLAN_PROFILE = "PROFILE_SET 1 2.4 0.9 0.15 20 150 120"
+# Faster legs for the plan only: drag grows with the square of the speed, so 0.25 m/s instead of the
+# mission's 0.13 makes it stand out from the authority (put back to PLAN_RESTORE afterwards).
+PLAN_CASCADE = ("CASCADE_SET v_max_mps 0.25",)
+PLAN_RESTORE = ("CASCADE_SET v_max_mps 0.13",)
 PLAN_PROFILE_PARAMS = {
     "count": 1,
     "deep_bottom_m": 2.4,

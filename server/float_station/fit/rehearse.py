@@ -25,7 +25,11 @@ def rehearse(scenario: dict[str, Any], seed: int = 1) -> dict[str, Any]:
     return {
         "scenario": scenario.get("name", "?"),
         "pass": bool(rep["verdict"]["pass"]),
-        "failed": [r for r in rep["verdict"].get("requirements", []) if not r.get("pass")],
+        "failed": [
+            {"name": name, "detail": r.get("detail")}
+            for name, r in (rep["verdict"].get("requirements") or {}).items()
+            if not r.get("pass")
+        ],
         "mission_time_s": rep.get("mission_time_s"),
         "hold_mission_time_s": rep.get("hold_mission_time_s"),
         "holds": holds,

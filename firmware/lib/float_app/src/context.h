@@ -51,7 +51,7 @@ class Context {
   // By name ("pid", "cascade"); false for an unknown name.
   bool selectController(const char* name);
   bool usingCascade() const { return controller_ == &cascade; }
-  // The fail-safe syringe position under ice (physics.md 5.5): a little heavier (failsafe_heavy)
+  // The fail-safe syringe position under ice (docs/physics.md 5.5): a little heavier (failsafe_heavy)
   // than the neutral point, the heavier of the cascade's estimate and its configured
   // neutral_initial, so the float sinks slowly.
   float safeSinkU() const;

@@ -41,7 +41,7 @@ const HilKey* hilKeys(size_t& count);
 
 class HilPool {
  public:
-  static constexpr double kNeutralRefDepthM = 1.5;  // where neutral_u holds (physics.md §3's trim)
+  static constexpr double kNeutralRefDepthM = 1.5;  // where neutral_u holds (docs/physics.md §3's trim)
   static constexpr uint32_t kStepMs = 1;            // the plant's semi-implicit Euler step
   // A loop stalled longer than this lags the pool (SIM_GET shows the lag) instead of bursting:
   // bench-hil prices a tick of this many steps.

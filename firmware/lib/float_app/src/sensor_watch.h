@@ -1,4 +1,4 @@
-// Sensor health, judged from what ESPA reads every tick (physics.md 5.5: on stale or invalid depth
+// Sensor health, judged from what ESPA reads every tick (docs/physics.md 5.5: on stale or invalid depth
 // the safe direction under ice is down). Pure logic; the app reports each transition once and the
 // mission answers it (mission_job.h):
 //   Bar02 invalid  reads failing or outside the plausible range for kInvalidMs

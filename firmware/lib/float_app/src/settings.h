@@ -27,7 +27,7 @@ const char* checkProfile(const MissionProfile& p);
 struct Settings {
   MissionProfile profile = defaultProfile();
   char company[16] = {};
-  // The seed PID cannot leave the surface unless its neutral guess is trimmed per float (physics.md
+  // The seed PID cannot leave the surface unless its neutral guess is trimmed per float (docs/physics.md
   // section 4); the cascade estimates the neutral point itself, so it flies by default.
   char controller[16] = "cascade";
   float surface_offset_m = 0;

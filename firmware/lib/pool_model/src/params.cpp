@@ -4,7 +4,7 @@ namespace fs::sim {
 
 namespace {
 constexpr double kPi = 3.141592653589793;
-constexpr double kFreshAt25 = 997.07;  // kg/m^3 (physics.md §3)
+constexpr double kFreshAt25 = 997.07;  // kg/m^3 (docs/physics.md §3)
 constexpr double kSaltAt25 = 1023.3;   // 35 PSU seawater
 }  // namespace
 

@@ -29,7 +29,7 @@ TEST(Stepper, FullStrokeTakesTheTrapezoidTime) {
   s.setAcceleration(6000);
   s.moveTo(config::MOTOR_MAX_STEPS);
   const double t = runUntilStopped(s);
-  // distance / v_max + v_max / a (ramp up and down): 15.66 + 0.25 s (physics.md §2.7)
+  // distance / v_max + v_max / a (ramp up and down): 15.66 + 0.25 s (docs/physics.md §2.7)
   EXPECT_NEAR(t, config::MOTOR_MAX_STEPS / 1500.0 + 0.25, 0.02);
   EXPECT_EQ(s.position(), config::MOTOR_MAX_STEPS);
   EXPECT_NEAR(s.truePositionMm(), config::MOTOR_MAX_STEPS / config::STEPS_PER_MM, 1e-9);

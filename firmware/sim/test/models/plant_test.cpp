@@ -1,4 +1,4 @@
-// The plant against physics.md's analytic values: terminal velocity, neutral point, Boyle, emergence,
+// The plant against docs/physics.md's analytic values: terminal velocity, neutral point, Boyle, emergence,
 // ice and floor contact.
 #include "sim/plant.h"
 
@@ -32,11 +32,11 @@ TEST(Plant, TerminalVelocityMatchesDragBalance) {
   const double b = plant.neutralU(1.0);
   const double u = std::min(1.0, b + 0.5);  // half a stroke heavy
   const double v = runToTerminal(plant, u, 60.0);
-  // v = sqrt(2 g dV / (Cd A)) with dV the volume deficit (physics.md §1 item 2).
+  // v = sqrt(2 g dV / (Cd A)) with dV the volume deficit (docs/physics.md §1 item 2).
   const double dv = p.actuator.syringe_volume_m3 * (u - b);
   const double expected = std::sqrt(2.0 * kG * dv / (p.hydro.drag_coefficient * p.frontalArea()));
   EXPECT_NEAR(v, expected, 0.005 * expected);
-  EXPECT_NEAR(v, 0.23, 0.01);  // physics.md §7.1: terminal speed at half stroke
+  EXPECT_NEAR(v, 0.23, 0.01);  // docs/physics.md §7.1: terminal speed at half stroke
 }
 
 TEST(Plant, OneMillilitreOfErrorDriftsFiveCentimetresPerSecond) {
@@ -49,7 +49,7 @@ TEST(Plant, OneMillilitreOfErrorDriftsFiveCentimetresPerSecond) {
 }
 
 TEST(Plant, DefaultTrimIsNeutralAtHalfStrokeAtOnePointFiveMetres) {
-  const SimParams p;  // physics.md §3: m = 4.707 kg is neutral at u = 0.5 with the top at 1.5 m
+  const SimParams p;  // docs/physics.md §3: m = 4.707 kg is neutral at u = 0.5 with the top at 1.5 m
   Plant plant(p, Rng(1, 1));
   EXPECT_NEAR(plant.neutralU(1.5), 0.5, 0.01);
   EXPECT_NEAR(plant.netDownForceN(1.5, plant.neutralU(1.5)), 0.0, 1e-9);
@@ -59,7 +59,7 @@ TEST(Plant, NeutralPointMovesWithHullCompressionAndTrappedAir) {
   const SimParams p;
   Plant plant(p, Rng(1, 1));
   // Between the top at 0.4 m and at 2.5 m: hull -0.3 mL/m x 2.1 m = 0.63 mL, 2 mL of air loses
-  // 2 x (0.19 - 0.04) = 0.30 mL (physics.md §2.2) -> about 0.93 mL = 0.024 of stroke, heavier deeper.
+  // 2 x (0.19 - 0.04) = 0.30 mL (docs/physics.md §2.2) -> about 0.93 mL = 0.024 of stroke, heavier deeper.
   const double db = plant.neutralU(0.4) - plant.neutralU(2.5);
   EXPECT_NEAR(db * p.actuator.syringe_volume_m3 * 1e6, 0.93, 0.05);
   EXPECT_GT(db, 0.0);
@@ -72,7 +72,7 @@ TEST(Plant, BoyleCompressesTrappedAir) {
   const double rho = plant.density();
   const double patm = p.water.atmosphere_mbar * 100.0;
   EXPECT_NEAR(plant.airVolumeM3(2.5) / plant.airVolumeM3(0.0), patm / (patm + rho * kG * 2.5), 1e-12);
-  EXPECT_NEAR((plant.airVolumeM3(0.0) - plant.airVolumeM3(2.5)) * 1e6, 1.94, 0.03);  // physics.md §2.2
+  EXPECT_NEAR((plant.airVolumeM3(0.0) - plant.airVolumeM3(2.5)) * 1e6, 1.94, 0.03);  // docs/physics.md §2.2
   EXPECT_NEAR((plant.airVolumeM3(0.0) - plant.airVolumeM3(0.4)) * 1e6, 0.37, 0.02);
   EXPECT_DOUBLE_EQ(plant.airVolumeM3(-0.1), plant.airVolumeM3(0.0));  // no suction above the surface
 }
@@ -81,7 +81,7 @@ TEST(Plant, EmergenceRemovesWaterplaneAreaPerMillimetre) {
   const SimParams p = cleanParams();
   Plant plant(p, Rng(1, 1));
   const double per_mm = (plant.displacedVolumeM3(0.0, 0.5) - plant.displacedVolumeM3(-0.001, 0.5)) * 1e6;
-  EXPECT_NEAR(per_mm, 7.85, 0.01);  // physics.md §2.6
+  EXPECT_NEAR(per_mm, 7.85, 0.01);  // docs/physics.md §2.6
   EXPECT_DOUBLE_EQ(plant.emergedVolumeM3(0.2), 0.0);
   EXPECT_NEAR(plant.emergedVolumeM3(-1.0), p.frontalArea() * p.hull.length_m, 1e-15);  // fully out
 }
@@ -92,7 +92,7 @@ TEST(Plant, FloatsWithTheTopJustAboveTheWaterAtEmptySyringes) {
   Plant plant(p, Rng(1, 1));
   plant.setState(0.3, 0.0);
   for (int i = 0; i < 200000; ++i) plant.step(1e-3, 0.0);
-  // Static balance: emerged volume = buoyancy excess at the surface (about 2.5 mm, physics.md §2.6).
+  // Static balance: emerged volume = buoyancy excess at the surface (about 2.5 mm, docs/physics.md §2.6).
   const double excess = plant.displacedVolumeM3(0.0, 0.0) - p.hull.mass_kg / plant.density();
   EXPECT_NEAR(-plant.topDepthM(), excess / p.frontalArea(), 2e-4);
   EXPECT_NEAR(-plant.topDepthM(), 0.0025, 0.0008);

@@ -19,7 +19,7 @@ TEST(Bar02, ReadsAtmosphereAtTheSurfaceAndDepthBelow) {
   EXPECT_NEAR(mbar, 1013.25, 0.006);  // port out of the water
   for (double t = 0.2; t < 0.4; t += 1e-3) bar.advance(t, 1.0, 25.0);
   ASSERT_TRUE(bar.read(mbar, temp));
-  // fresh water 25 C: 1 mbar = 1.022 cm (physics.md §2.8); port 2 cm below the top
+  // fresh water 25 C: 1 mbar = 1.022 cm (docs/physics.md §2.8); port 2 cm below the top
   EXPECT_NEAR(mbar - 1013.25, 102.0 / 1.022, 0.1);
   EXPECT_FLOAT_EQ(temp, 25.0f);
 }

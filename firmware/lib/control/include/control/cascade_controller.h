@@ -1,4 +1,4 @@
-// The cascade depth controller (physics.md §5): an EKF on [depth, velocity, neutral point, drag
+// The cascade depth controller (docs/physics.md §5): an EKF on [depth, velocity, neutral point, drag
 // factor], a saturated velocity guidance v_ref = v_max tanh(e / delta) that starts braking about delta
 // before the target (steeper within near_band_m of it), a model-inverting inner loop slew-limited to
 // the stepper's stroke rate and kept out of the ice guard's trip envelope (governor), an independent

@@ -9,7 +9,7 @@
 namespace fs::control {
 
 struct CascadeParams {
-  // Plant model (physics.md §2.1; defaults: 2 x 60 mL syringes, 4.7 kg float).
+  // Plant model (docs/physics.md §2.1; defaults: 2 x 60 mL syringes, 4.7 kg float).
   float kb_mps2 = 0.070f;
   float drag_per_m = 0.65f;
   float stroke_s = 15.7f;  // full syringe stroke at the stepper's speed: slew limit of u
@@ -24,7 +24,7 @@ struct CascadeParams {
   float drag_factor_walk = 0.002f;
   float freeze_top_m = 0.30f;
   float latency_s = 0.10f;  // state forecast before the guidance uses it
-  // Guidance and inner loop (physics.md §5.2–5.3). Tuned with bench/control over 200 floats: v_max
+  // Guidance and inner loop (docs/physics.md §5.2–5.3). Tuned with bench/control over 200 floats: v_max
   // 0.15 at lambda 0.25 already trips the supervisor on slow-stroke floats.
   float v_max_mps = 0.13f;
   float lambda_per_s = 0.25f;  // braking starts about v_max / lambda before the target

@@ -1,7 +1,7 @@
 // Extended Kalman filter on x = [depth, vertical velocity, neutral point, drag factor] of the float,
 // fed with the measured bottom depth and the believed syringe position. The neutral point b is the
 // syringe fraction at which the float neither rises nor sinks; learning it online is what lets one
-// controller fly floats of different trim, air content and temperature (physics.md §5.1). The drag
+// controller fly floats of different trim, air content and temperature (docs/physics.md §5.1). The drag
 // factor chi scales the configured drag: a team's C_d guess and the linear drag it cannot know are
 // off by up to 2x, and without chi that error at cruise speed is learned as a wrong neutral point
 // that the float then overshoots the hold with. Fixed memory, float math.

@@ -1,4 +1,4 @@
-// Ice-ceiling supervisor (runtime assurance, physics.md §5.4). Independent of whichever controller it
+// Ice-ceiling supervisor (runtime assurance, docs/physics.md §5.4). Independent of whichever controller it
 // guards: it keeps its own depth estimator, predicts the shallowest point the top of the float would
 // reach if full sink were commanded now (from the current syringe position and velocity, with
 // worst-case authority, drag and stroke rate), and overrides the command with full sink while that

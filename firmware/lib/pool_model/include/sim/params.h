@@ -1,4 +1,4 @@
-// Every parameter of the simulated pool, float, sensors and radio, with physics.md §3's defaults.
+// Every parameter of the simulated pool, float, sensors and radio, with docs/physics.md §3's defaults.
 // Units are in the names. Scenario files and CLI flags reach these fields by their dotted path
 // (see scenario.h), so nothing here is hard-wired into the models.
 #pragma once

@@ -1,4 +1,4 @@
-// The float's heave dynamics in the pool (physics.md §2.1): buoyancy from the displaced volume
+// The float's heave dynamics in the pool (docs/physics.md §2.1): buoyancy from the displaced volume
 // (hull, syringes from the TRUE piston position, hull compression, Boyle-compressed trapped air,
 // thermal expansion, emergence), quadratic and linear drag, added mass, the ice sheet and the floor as
 // unilateral spring-dampers. Depth z is of the float's top, positive down.
@@ -87,7 +87,7 @@ class Plant {
   double hullTemperatureC() const;
   const ContactLog& contacts() const { return contacts_; }
 
-  // The model's terms, exposed so tests can check them against physics.md's analytic values.
+  // The model's terms, exposed so tests can check them against docs/physics.md's analytic values.
   double density() const { return rho_; }
   double totalMassKg() const;  // dry + added
   double displacedVolumeM3(double top_depth_m, double u) const;

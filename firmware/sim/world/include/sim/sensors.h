@@ -1,4 +1,4 @@
-// Bar02 pressure sensor and INA219 battery monitor models (physics.md §2.8).
+// Bar02 pressure sensor and INA219 battery monitor models (docs/physics.md §2.8).
 #pragma once
 
 #include <cstdint>
