@@ -5,6 +5,7 @@ import { Store } from "./store.js";
 import { mountAccessPanel } from "./views/access_panel.js";
 import { mountCommandPanel } from "./views/command_panel.js";
 import { mountEventLog } from "./views/event_log.js";
+import { mountFitPanel } from "./views/fit_panel.js";
 import { mountLiveView } from "./views/live_view.js";
 import { mountMissionView } from "./views/mission_view.js";
 import { mountStatusBar } from "./views/status_bar.js";
@@ -16,6 +17,7 @@ mountStatusBar(store, document.querySelector("#status-bar"));
 const access = mountAccessPanel(store, document.querySelector("#access"));
 mountCommandPanel(store, document.querySelector("#command-panel"));
 mountEventLog(store, document.querySelector("#event-log"));
+mountFitPanel(document.querySelector("#fit-panel"), document.querySelector("#mission-select"));
 
 // The charts need Chart.js (deferred classic scripts); modules run after them, but guard anyway so
 // the controls and the log keep working if the vendor files are missing.

@@ -7,7 +7,7 @@ import asyncio
 import math
 from typing import Any
 
-from fastapi import APIRouter, Request
+from fastapi import APIRouter, Query, Request
 from fastapi.responses import Response
 from pydantic import BaseModel, Field, field_validator
 
@@ -73,6 +73,29 @@ async def fit_mission(
     return job.as_dict()
 
 
+@router.post(
+    "/fit/csv",
+    summary="Fit float-sim's plant to a mission CSV in the body (DUMP_LOG output, an export)",
+    openapi_extra={"requestBody": {"content": {"text/csv": {"schema": {"type": "string"}}}}},
+)
+async def fit_csv(
+    request: Request,
+    length_m: float = Query(0.60, ge=0.3, le=1.2),
+    diameter_m: float = Query(0.10, ge=0.05, le=0.3),
+    syringe_ml: float = Query(38.9, ge=2, le=300),
+    water_kg_m3: float = Query(997.0, ge=980, le=1050),
+    name: str = Query("upload", max_length=60, pattern=r"^[A-Za-z0-9_.-]+$"),
+) -> dict[str, Any]:
+    geo = Geometry(length_m=length_m, diameter_m=diameter_m, syringe_ml=syringe_ml, water_kg_m3=water_kg_m3)
+    text = (await request.body()).decode("utf-8", errors="replace")
+    try:
+        lg = fitlog.from_csv_text(text, name, geo.water_kg_m3)
+        job = _jobs(request).start(lg, model.FloatGeometry(**geo.model_dump()))
+    except fitlog.FitDataError as exc:
+        raise FitRouteError(str(exc), 422) from exc
+    return job.as_dict()
+
+
 @router.get("/fit/jobs/{job_id}", summary="A fit's progress, and when done its report and scenario")
 def fit_job(job_id: int, request: Request) -> dict[str, Any]:
     return _job(request, job_id).as_dict()
@@ -101,6 +124,9 @@ async def fit_apply(job_id: int, station: StationDep, request: Request) -> dict[
 @router.post("/fit/plan", summary="Run the fitting test plan: PROFILE_SET, GO, download, profile back")
 async def fit_plan(station: StationDep, timeout_s: float = 600.0) -> dict[str, Any]:
     await station.send_command("PROFILE_SET", dict(plan.PLAN_PROFILE_PARAMS))
+    for line in plan.PLAN_CASCADE:
+        _, name, value = line.split()
+        await station.send_command("CASCADE_SET", {"name": name, "value": float(value)})
     try:
         await station.send_command("GO", {})
         deadline = asyncio.get_running_loop().time() + timeout_s
@@ -111,4 +137,7 @@ async def fit_plan(station: StationDep, timeout_s: float = 600.0) -> dict[str, A
         mission = await station.download_mission()
     finally:
         await station.send_command("PROFILE_SET", dict(plan.MATE_PROFILE_PARAMS))
+        for line in plan.PLAN_RESTORE:
+            _, name, value = line.split()
+            await station.send_command("CASCADE_SET", {"name": name, "value": float(value)})
     return {"mission": mission, "profile_restored": plan.MATE_PROFILE_PARAMS, "next": plan.NEXT_STEP}

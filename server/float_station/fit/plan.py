@@ -3,12 +3,12 @@ the firmware's own commands (under five minutes of pool time).
 
   1. soak: the float in the water ≥ 10 min before (the hull takes the water's temperature; meanwhile
      its neutral point drifts by up to a few mL, which the fit does not model)
-  2. PROFILE_SET 1 2.4 0.9 0.15 20 150 120: one profile, a 20-s hold at 2.4 m (bottom) and one at 0.9 m
-     (top): the neutral point at two depths gives its slope (hull compression and trapped air); the
-     descent, the ascent and the final surfacing from 0.9 m swing the syringe far from neutral at
-     0.1-0.2 m/s: authority and drag
+  2. CASCADE_SET v_max_mps 0.25 and PROFILE_SET 1 2.4 0.9 0.15 20 150 120: one profile, a 20-s hold
+     at 2.4 m (bottom) and one at 0.9 m (top): the neutral point at two depths gives its slope (hull
+     compression and trapped air); the descent and the ascent at up to 0.25 m/s swing the syringe far
+     from neutral: authority and drag
   3. GO, wait until the float is back, LISTENING (the station stores the mission), then PROFILE_SET
-     back to the MATE mission's profile
+     back to the MATE mission's profile and v_max_mps back to 0.13
   4. DUMP_LOG on ESPA's USB console (the radio download leaves out the 1-Hz sample rows the fit needs)
      and `float-station fit dump.csv`"""
 

@@ -105,8 +105,10 @@ class Plant:
         z0_top: np.ndarray,
         v0: np.ndarray,
         dt_s: float = 0.002,
+        velocity: np.ndarray | None = None,
     ) -> np.ndarray:
-        """Top depth at every sample, each segment started from its (z0, v0) (plant_capi.h)."""
+        """Top depth at every sample, each segment started from its (z0, v0) (plant_capi.h); the
+        velocity too, into `velocity` (same size as t_s), when it is given."""
         t = np.ascontiguousarray(t_s, dtype=np.float64)
         uu = np.ascontiguousarray(u, dtype=np.float64)
         seg = np.ascontiguousarray(segment, dtype=np.intc)
@@ -114,6 +116,8 @@ class Plant:
         vv = np.ascontiguousarray(v0, dtype=np.float64)
         out = np.empty_like(t)
         dbl = ctypes.POINTER(ctypes.c_double)
+        if velocity is not None and (velocity.size != t.size or velocity.dtype != np.float64):
+            raise ValueError("velocity must be a float64 array of the samples' size")
         rc = self._lib.fs_plant_simulate(
             ctypes.byref(self._c),
             dt_s,
@@ -125,7 +129,7 @@ class Plant:
             z0.ctypes.data_as(dbl),
             vv.ctypes.data_as(dbl),
             out.ctypes.data_as(dbl),
-            None,
+            velocity.ctypes.data_as(dbl) if velocity is not None else None,
         )
         if rc != 0:
             raise ValueError("plant simulation refused its input (time not increasing or bad parameters)")
