@@ -16,7 +16,7 @@ CXX_SOURCES = $(shell git ls-files -co --exclude-standard 'firmware/*.h' 'firmwa
 PY_PATHS    = server tests tools bench
 
 .PHONY: run serve setup system-deps venv web-deps build test test-cpp test-py lint format \
-        bench bench-control bench-hil bench-station bench-watchers bench-sim faults fuzz chromium clean
+        bench bench-control bench-hil bench-station bench-watchers bench-sim bench-fit faults fuzz chromium clean
 
 ## ---- setup ---------------------------------------------------------------------------------
 # Debian packages the host build needs; installed only when missing.
@@ -83,7 +83,7 @@ format: venv
 	$(VENV)/bin/clang-format -i $(CXX_SOURCES)
 
 ## ---- benchmarks (tables on stdout, JSON in bench/out/) ---------------------------------------
-bench: bench-sim bench-station bench-control bench-hil
+bench: bench-sim bench-station bench-control bench-hil bench-fit
 
 bench-control: build
 	mkdir -p bench/out
@@ -106,6 +106,12 @@ bench-watchers: setup
 bench-sim: build
 	mkdir -p bench/out
 	$(PY) bench/sim_bench.py --json bench/out/sim.json
+
+# The fit on 50 hidden floats (bench-control's population): fitted vs true neutral point, authority
+# and drag, the twin against a held-out mission, the MATE mission with the tuned controller.
+bench-fit: build venv
+	mkdir -p bench/out
+	$(PY) bench/fit/fit_bench.py --floats 50 --json bench/out/fit.json
 
 # The fault matrix: link loss, bursts, serial and ESPA faults -> table + bench/out/faults.json
 # (a shortened run is part of `make test` through tests/faults).

@@ -27,37 +27,12 @@ import numpy as np
 
 from float_station.fit import log as fitlog
 from float_station.fit import model, plan, report, simrun, tune, validate
-from float_station.fit.plant import REPO, Plant, PlantParams
+from float_station.fit.plant import REPO, Plant, params_of_scenario
 
 POPULATION = REPO / "build" / "bench" / "fit" / "fit_population"
 NEUTRAL_TOL = 0.02
 REL_TOL = 0.15
 TWIN_RMS_TOL = 0.05
-
-
-def truth_params(sc: dict[str, Any]) -> PlantParams:
-    h, y, a, w = sc["hull"], sc["hydro"], sc["actuator"], sc["water"]
-    rho = w["density_kg_m3"] if w["density_kg_m3"] > 0 else _fresh(w["temperature_c"], w)
-    return PlantParams(
-        length_m=h["length_m"],
-        diameter_m=h["diameter_m"],
-        volume_full_m3=h["volume_full_m3"],
-        mass_kg=h["mass_kg"],
-        compression_m3_per_m=h["compression_m3_per_m"],
-        air_volume_m3=h["air_volume_m3"],
-        drag_coefficient=y["drag_coefficient"],
-        added_mass_coefficient=y["added_mass_coefficient"],
-        linear_drag_n_s_per_m=y["linear_drag_n_s_per_m"],
-        syringe_volume_m3=a["syringe_volume_m3"],
-        water_density_kg_m3=rho,
-        water_temperature_c=w["temperature_c"],
-        atmosphere_mbar=w["atmosphere_mbar"],
-    )
-
-
-def _fresh(temp_c: float, w: dict[str, Any]) -> float:
-    at25 = 1023.3 if w.get("kind") == "salt" else 997.07  # params.cpp's constants
-    return at25 + w["density_per_k"] * (temp_c - 25.0)
 
 
 def config_value(config: list[str], name: str) -> float:
@@ -79,7 +54,7 @@ def one_float(f: dict[str, Any], seed: int) -> dict[str, Any]:
     sc, config, drawn = f["scenario"], f["config"], f["drawn"]
     sc["run"]["go_at_s"] = plan.SOAK_S
     sc["run"]["max_sim_s"] = plan.SOAK_S + 900
-    truth = truth_params(sc)
+    truth = params_of_scenario(sc)
     tp = Plant(truth)
     geo = model.FloatGeometry(
         length_m=truth.length_m,

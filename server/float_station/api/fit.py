@@ -57,6 +57,20 @@ def _job(request: Request, job_id: int) -> Any:
     return job
 
 
+async def _send(
+    station: Any, name: str, params: dict[str, Any], idle_timeout_s: float = 10.0
+) -> dict[str, Any]:
+    """Sends one command and waits until the float is idle again (the next command would be refused
+    while this one executes)."""
+    reply = await station.send_command(name, params)
+    deadline = asyncio.get_running_loop().time() + idle_timeout_s
+    while station.status_body().get("command"):
+        if asyncio.get_running_loop().time() > deadline:
+            raise FitRouteError(f"{name} still executing after {idle_timeout_s:g} s", 504)
+        await asyncio.sleep(0.05)
+    return reply
+
+
 @router.post("/fit/missions/{mission_id}", summary="Fit float-sim's plant to a stored mission's log")
 async def fit_mission(
     mission_id: int, station: StationDep, request: Request, geometry: Geometry | None = None
@@ -116,17 +130,17 @@ async def fit_apply(job_id: int, station: StationDep, request: Request) -> dict[
         raise FitRouteError(f"fit job {job_id} is {job.state}: nothing to apply", 409)
     replies = []
     for s in proposal(job.result):
-        r = await station.send_command("CASCADE_SET", {"name": s["name"], "value": s["value"]})
+        r = await _send(station, "CASCADE_SET", {"name": s["name"], "value": s["value"]})
         replies.append({"name": s["name"], "value": s["value"], "ack": r.get("ack")})
     return {"applied": replies, "persisted": False, "note": "CASCADE_SET is RAM only until ESPA reboots"}
 
 
 @router.post("/fit/plan", summary="Run the fitting test plan: PROFILE_SET, GO, download, profile back")
 async def fit_plan(station: StationDep, timeout_s: float = 600.0) -> dict[str, Any]:
-    await station.send_command("PROFILE_SET", dict(plan.PLAN_PROFILE_PARAMS))
+    await _send(station, "PROFILE_SET", dict(plan.PLAN_PROFILE_PARAMS))
     for line in plan.PLAN_CASCADE:
         _, name, value = line.split()
-        await station.send_command("CASCADE_SET", {"name": name, "value": float(value)})
+        await _send(station, "CASCADE_SET", {"name": name, "value": float(value)})
     try:
         await station.send_command("GO", {})
         deadline = asyncio.get_running_loop().time() + timeout_s
@@ -136,8 +150,8 @@ async def fit_plan(station: StationDep, timeout_s: float = 600.0) -> dict[str, A
             await asyncio.sleep(1.0)
         mission = await station.download_mission()
     finally:
-        await station.send_command("PROFILE_SET", dict(plan.MATE_PROFILE_PARAMS))
+        await _send(station, "PROFILE_SET", dict(plan.MATE_PROFILE_PARAMS))
         for line in plan.PLAN_RESTORE:
             _, name, value = line.split()
-            await station.send_command("CASCADE_SET", {"name": name, "value": float(value)})
+            await _send(station, "CASCADE_SET", {"name": name, "value": float(value)})
     return {"mission": mission, "profile_restored": plan.MATE_PROFILE_PARAMS, "next": plan.NEXT_STEP}

@@ -102,6 +102,10 @@ def _fit(args: argparse.Namespace) -> int:
                 json={"params": {"name": s["name"], "value": s["value"]}},
             )
             print(f"CASCADE_SET {s['name']} {s['value']}: {r.json()['ack']}")
+            for _ in range(100):  # the next command is refused until the float is idle again
+                if not _request("GET", f"{base}/status").json().get("command"):
+                    break
+                time.sleep(0.1)
         print("applied (RAM only: an ESPA reboot restores the defaults)")
     return 0
 

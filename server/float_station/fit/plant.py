@@ -9,6 +9,7 @@ import os
 from dataclasses import asdict, dataclass, fields
 from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -38,6 +39,32 @@ class PlantParams:
     water_temperature_c: float = 25.0
     atmosphere_mbar: float = 1013.25
     pool_depth_m: float = 100.0  # no floor unless the log says where it is
+
+
+def params_of_scenario(sc: dict[str, Any]) -> PlantParams:
+    """The plant parameters of a float-sim scenario (scenarioToJson's shape, e.g. a run's report), at
+    thermal equilibrium (the hull at the water's temperature)."""
+    h, y, a, w = sc["hull"], sc["hydro"], sc["actuator"], sc["water"]
+    rho = w["density_kg_m3"]
+    if not rho > 0:  # params.cpp: fresh 997.07 or salt 1023.3 kg/m^3 at 25 C, -0.256 per K
+        rho = (1023.3 if w.get("kind") == "salt" else 997.07) + w["density_per_k"] * (
+            w["temperature_c"] - 25.0
+        )
+    return PlantParams(
+        length_m=h["length_m"],
+        diameter_m=h["diameter_m"],
+        volume_full_m3=h["volume_full_m3"],
+        mass_kg=h["mass_kg"],
+        compression_m3_per_m=h["compression_m3_per_m"],
+        air_volume_m3=h["air_volume_m3"],
+        drag_coefficient=y["drag_coefficient"],
+        added_mass_coefficient=y["added_mass_coefficient"],
+        linear_drag_n_s_per_m=y["linear_drag_n_s_per_m"],
+        syringe_volume_m3=a["syringe_volume_m3"],
+        water_density_kg_m3=rho,
+        water_temperature_c=w["temperature_c"],
+        atmosphere_mbar=w["atmosphere_mbar"],
+    )
 
 
 class _CParams(ctypes.Structure):
