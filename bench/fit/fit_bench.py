@@ -35,6 +35,13 @@ REL_TOL = 0.15
 TWIN_RMS_TOL = 0.05
 
 
+def drag_at(p: Any, speed: float) -> float:
+    """Deceleration from drag at `speed`, m/s^2 (quadratic and linear), through the plant library."""
+    pl = Plant(p)
+    mass = p.syringe_volume_m3 * p.water_density_kg_m3 * 9.80665 / pl.kb_mps2()  # m + m_a
+    return pl.drag_per_m() * speed**2 + p.linear_drag_n_s_per_m * speed / mass
+
+
 def config_value(config: list[str], name: str) -> float:
     for line in config:
         parts = line.split()
@@ -86,6 +93,8 @@ def one_float(f: dict[str, Any], seed: int) -> dict[str, Any]:
     row["authority_err_rel"] = e["kb_mps2"].value / tp.kb_mps2() - 1.0
     row["drag_true"], row["drag_fit"] = tp.drag_per_m(), e["drag_per_m"].value
     row["drag_err_rel"] = e["drag_per_m"].value / tp.drag_per_m() - 1.0
+    # Quadratic plus linear drag at 0.15 m/s (the legs' speed): what the controller feels.
+    row["drag_at_0_15_err_rel"] = drag_at(res.params, 0.15) / drag_at(truth, 0.15) - 1.0
     row["residual_rms_m"] = res.residual_rms_m
     # Held-out: the MATE mission on another seed, with the team's untuned configuration.
     held = simrun.run(sc, config, seed=seed + 1000)
@@ -136,6 +145,7 @@ def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
         "authority_err_max_rel": worst("authority_err_rel"),
         "drag_err_max_rel": worst("drag_err_rel"),
         "twin_rms_m_max": worst("twin_rms_m"),
+        "drag_at_0_15_err_max_rel": worst("drag_at_0_15_err_rel"),
         "neutral_err_true_frame_max": worst("neutral_err_true_frame"),
         "tuned_pass": sum(1 for r in ok if r["tuned_pass"]),
         "untuned_pass": sum(1 for r in ok if r["untuned_pass"]),

@@ -205,7 +205,7 @@ def fit(
 def linear_drag_prior(geo: FloatGeometry) -> tuple[float, float]:
     """Mean and spread of docs/physics.md §2.4's linear drag, 0-0.3 N s/m scaled by (D / 0.125 m)^2."""
     scale = (geo.diameter_m / 0.125) ** 2
-    return 0.15 * scale, 0.05 * scale
+    return 0.15 * scale, 0.03 * scale
 
 
 def _slope(t: np.ndarray, z: np.ndarray, seg: np.ndarray, k: int, i0: int) -> float:
