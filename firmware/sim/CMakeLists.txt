@@ -72,3 +72,6 @@ target_include_directories(float_plant PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/../lib/pool_model/include)
 target_compile_definitions(float_plant PRIVATE FLOAT_HOST_BUILD=1)
 set_target_properties(float_plant PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# The C API is tested against the Plant it wraps (test/models/plant_capi_test.cpp).
+target_sources(sim_tests PRIVATE fit/plant_capi.cpp)
+target_include_directories(sim_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fit)

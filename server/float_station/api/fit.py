@@ -7,7 +7,7 @@ import asyncio
 import math
 from typing import Any
 
-from fastapi import APIRouter, Query, Request
+from fastapi import APIRouter, Path, Query, Request
 from fastapi.responses import Response
 from pydantic import BaseModel, Field, field_validator
 
@@ -73,7 +73,10 @@ async def _send(
 
 @router.post("/fit/missions/{mission_id}", summary="Fit float-sim's plant to a stored mission's log")
 async def fit_mission(
-    mission_id: int, station: StationDep, request: Request, geometry: Geometry | None = None
+    station: StationDep,
+    request: Request,
+    mission_id: int = Path(ge=1, le=2**62),
+    geometry: Geometry | None = None,
 ) -> dict[str, Any]:
     if station.store.mission(mission_id) is None:
         raise FitRouteError(f"no mission {mission_id}", 404)
@@ -111,12 +114,12 @@ async def fit_csv(
 
 
 @router.get("/fit/jobs/{job_id}", summary="A fit's progress, and when done its report and scenario")
-def fit_job(job_id: int, request: Request) -> dict[str, Any]:
+def fit_job(request: Request, job_id: int = Path(ge=1, le=2**62)) -> dict[str, Any]:
     return _job(request, job_id).as_dict()
 
 
 @router.get("/fit/jobs/{job_id}/plot.png", summary="Measured vs refitted trace")
-def fit_plot(job_id: int, request: Request) -> Response:
+def fit_plot(request: Request, job_id: int = Path(ge=1, le=2**62)) -> Response:
     job = _job(request, job_id)
     if job.png is None:
         raise FitRouteError(f"fit job {job_id} is {job.state}: no plot", 409)
@@ -124,7 +127,9 @@ def fit_plot(job_id: int, request: Request) -> Response:
 
 
 @router.post("/fit/jobs/{job_id}/apply", summary="Send the fit's controller settings (CASCADE_SET)")
-async def fit_apply(job_id: int, station: StationDep, request: Request) -> dict[str, Any]:
+async def fit_apply(
+    station: StationDep, request: Request, job_id: int = Path(ge=1, le=2**62)
+) -> dict[str, Any]:
     job = _job(request, job_id)
     if job.result is None:
         raise FitRouteError(f"fit job {job_id} is {job.state}: nothing to apply", 409)
@@ -136,7 +141,10 @@ async def fit_apply(job_id: int, station: StationDep, request: Request) -> dict[
 
 
 @router.post("/fit/plan", summary="Run the fitting test plan: PROFILE_SET, GO, download, profile back")
-async def fit_plan(station: StationDep, timeout_s: float = 600.0) -> dict[str, Any]:
+async def fit_plan(
+    station: StationDep,
+    timeout_s: float = Query(600.0, ge=30, le=1800, description="give up on the mission after this long"),
+) -> dict[str, Any]:
     await _send(station, "PROFILE_SET", dict(plan.PLAN_PROFILE_PARAMS))
     for line in plan.PLAN_CASCADE:
         _, name, value = line.split()
