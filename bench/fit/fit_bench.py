@@ -122,6 +122,17 @@ def one_float(f: dict[str, Any], seed: int) -> dict[str, Any]:
     return row
 
 
+def floats(seed: int, count: int) -> list[dict[str, Any]]:
+    """The hidden floats, from bench-control's population (fit_population)."""
+    out = subprocess.run(
+        [str(POPULATION), "--seed", str(seed), "--count", str(count)],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout
+    return [json.loads(line) for line in out.splitlines() if line.strip()]
+
+
 def summarize(rows: list[dict[str, Any]]) -> dict[str, Any]:
     ok = [r for r in rows if "error" not in r]
 
@@ -173,19 +184,12 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     if not POPULATION.is_file():
         raise SystemExit(f"{POPULATION} not built: run `make build`")
-    out = subprocess.run(
-        [str(POPULATION), "--seed", str(args.seed), "--count", str(args.floats)],
-        capture_output=True,
-        text=True,
-        check=True,
-    ).stdout
-    floats = [json.loads(line) for line in out.splitlines() if line.strip()]
     rows = []
     print(
         f"{'float':>5} {'b err':>7} {'kb err':>7} {'drag err':>8} {'twin RMS':>9} {'fit RMS':>8} "
         "tuned untuned"
     )
-    for f in floats:
+    for f in floats(args.seed, args.floats):
         r = one_float(f, seed=args.seed * 100000 + f["index"])
         rows.append(r)
         if "error" in r:
