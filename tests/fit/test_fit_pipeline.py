@@ -37,6 +37,22 @@ def hidden_float(index: int) -> dict:
     return json.loads(out.stdout)
 
 
+def sim_settings(tmp_path: Path, **kw: object) -> Settings:
+    """A station on its embedded float-sim at 40x."""
+    s = Settings(
+        port=None,
+        sim_binary=simrun.sim_binary(),
+        sim_speed=40.0,
+        sim_data_dir=tmp_path / "sim",
+        db_path=tmp_path / "station.sqlite3",
+        status_poll_s=0.5,
+        journal_flush_s=0.05,
+    )
+    for k, v in kw.items():
+        setattr(s, k, v)
+    return s
+
+
 def cli(*args: str, timeout: float = 120) -> subprocess.CompletedProcess[str]:
     return subprocess.run([str(CLI), *args], capture_output=True, text=True, timeout=timeout, check=False)
 
@@ -66,16 +82,8 @@ def test_fit_apply_and_rehearse(tmp_path: Path) -> None:
     scenario = json.loads(scenario_file.read_text())
     scenario["run"]["setup"] = config + scenario["run"]["setup"]  # the team's configuration first
     scenario_file.write_text(json.dumps(scenario))
-    settings = Settings(
-        port=None,
-        sim_binary=simrun.sim_binary(),
-        sim_speed=40.0,
-        sim_data_dir=tmp_path / "sim",
-        db_path=tmp_path / "station.sqlite3",
-        status_poll_s=0.5,
-        journal_flush_s=0.05,
-        sim_args=("--scenario", str(scenario_file)),
-        sim_scenario=scenario["name"],
+    settings = sim_settings(
+        tmp_path, sim_args=("--scenario", str(scenario_file)), sim_scenario=scenario["name"]
     )
     with run_station(settings) as st:
         st.wait_status(
@@ -131,15 +139,7 @@ def test_serve_refuses_a_scenario_it_cannot_read(tmp_path: Path) -> None:
 
 
 def test_the_fitting_plan_runs_from_the_station(tmp_path: Path) -> None:
-    settings = Settings(
-        port=None,
-        sim_binary=simrun.sim_binary(),
-        sim_speed=40.0,
-        sim_data_dir=tmp_path / "sim",
-        db_path=tmp_path / "station.sqlite3",
-        status_poll_s=0.5,
-        journal_flush_s=0.05,
-    )
+    settings = sim_settings(tmp_path)
     with run_station(settings) as st:
         st.wait_status(
             lambda b: b["bridge"] is not None and b["bridge"].get("state") == "CONNECTED", timeout=60

@@ -14,6 +14,8 @@ the firmware's own commands (under five minutes of pool time).
 
 from __future__ import annotations
 
+from ..mate import Rules
+
 PLAN_PROFILE = "PROFILE_SET 1 2.4 0.9 0.15 20 150 120"
 # Faster legs for the plan only: drag grows with the square of the speed, so 0.25 m/s instead of the
 # mission's 0.13 makes it stand out from the authority (put back to PLAN_RESTORE afterwards).
@@ -28,13 +30,15 @@ PLAN_PROFILE_PARAMS = {
     "descent_timeout_s": 150,
     "ascent_timeout_s": 120,
 }
-# Afterwards the mission profile goes back to the MATE mission (config.h's defaults).
+# Afterwards the mission profile goes back to the MATE mission: the rule book's bands (mate.Rules)
+# with config.h's phase timeouts (DESCENT_TIMEOUT_S, ASCENT_TIMEOUT_S).
+_RULES = Rules()
 MATE_PROFILE_PARAMS = {
-    "count": 2,
-    "deep_bottom_m": 2.5,
-    "shallow_top_m": 0.4,
-    "tolerance_m": 0.33,
-    "hold_s": 30,
+    "count": len(_RULES.profiles),
+    "deep_bottom_m": _RULES.deep_target_bottom_m,
+    "shallow_top_m": _RULES.shallow_target_top_m,
+    "tolerance_m": _RULES.tolerance_m,
+    "hold_s": (_RULES.hold_packets - 1) * _RULES.packet_period_s,
     "descent_timeout_s": 180,
     "ascent_timeout_s": 120,
 }
