@@ -119,7 +119,7 @@ export function mountFitPanel(root, missionSelect) {
 
   button.addEventListener("click", () => {
     const id = missionSelect.value;
-    if (!id) return show("Pick a stored mission first.", "error");
+    if (!/^[0-9]+$/.test(id)) return show("Pick a stored mission first.", "error");
     start(() => call("POST", `/fit/missions/${encodeURIComponent(id)}`));
   });
   file.addEventListener("change", () => {
