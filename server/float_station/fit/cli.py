@@ -25,6 +25,12 @@ def add_parsers(sub: Any, client: Callable[[str, str], argparse.ArgumentParser])
     f.add_argument("--diameter", type=float, default=0.10, help="hull outer diameter, m (default 0.10)")
     f.add_argument("--syringe-ml", type=float, default=38.9, help="full-stroke volume, mL (default 38.9)")
     f.add_argument("--water", type=float, default=997.0, help="water density, kg/m^3 (default 997)")
+    f.add_argument(
+        "--config",
+        type=Path,
+        help="your float's configuration, one CASCADE_SET line each (stroke_s, float_length_m, ...): put "
+        "in the scenario's run.setup before the tuned settings, so rehearse flies your stepper and geometry",
+    )
     f.add_argument("--apply", action="store_true", help="send the proposed CASCADE_SET lines to the float")
     f.add_argument("--yes", action="store_true", help="with --apply: do not ask for confirmation")
     r = client("rehearse", "fly the full MATE mission on a scenario (e.g. a fit's) in float-sim, headless")
@@ -72,6 +78,7 @@ def _fit(args: argparse.Namespace) -> int:
         text = path.read_text(errors="replace")
         name = path.stem
     lg = fitlog.from_csv_text(text, name, geo.water_kg_m3)
+    config = _config_lines(args.config) if args.config else []
     started = time.monotonic()
 
     total = model.plant_runs_budget()
@@ -83,7 +90,9 @@ def _fit(args: argparse.Namespace) -> int:
     print(f"\rfitted in {time.monotonic() - started:.1f} s{' ' * 30}", file=sys.stderr)
     args.out.mkdir(parents=True, exist_ok=True)
     stem = str(args.out / f"{name}.fit")
-    Path(stem + ".scenario.json").write_text(json.dumps(report.scenario(result, name), indent=1) + "\n")
+    Path(stem + ".scenario.json").write_text(
+        json.dumps(report.scenario(result, name, config), indent=1) + "\n"
+    )
     Path(stem + ".report.json").write_text(json.dumps(report.report(result), indent=1) + "\n")
     Path(stem + ".png").write_bytes(report.plot_png(result))
     print(report.text(result))
@@ -108,6 +117,16 @@ def _fit(args: argparse.Namespace) -> int:
                 time.sleep(0.1)
         print("applied (RAM only: an ESPA reboot restores the defaults)")
     return 0
+
+
+def _config_lines(path: Path) -> list[str]:
+    lines = [
+        ln.strip() for ln in path.read_text().splitlines() if ln.strip() and not ln.lstrip().startswith("#")
+    ]
+    bad = [ln for ln in lines if not ln.startswith("CASCADE_SET ") or len(ln.split()) != 3]
+    if bad:
+        raise ValueError(f"{path}: expected one 'CASCADE_SET name value' per line, got {bad[0]!r}")
+    return lines
 
 
 def _rehearse(args: argparse.Namespace) -> int:
