@@ -14,10 +14,11 @@ import pytest
 
 from float_station.fit import plan, simrun
 from float_station.fit.plant import REPO, Plant, library_path, params_of_scenario
-from float_station.settings import Settings
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "station"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "integration"))
 from harness import run_station  # noqa: E402
+from sim_harness import sim_settings  # noqa: E402
 
 POPULATION = REPO / "build" / "bench" / "fit" / "fit_population"
 CLI = Path(sys.executable).parent / "float-station"
@@ -35,22 +36,6 @@ def hidden_float(index: int) -> dict:
         [str(POPULATION), "--first", str(index), "--count", "1"], capture_output=True, text=True, check=True
     )
     return json.loads(out.stdout)
-
-
-def sim_settings(tmp_path: Path, **kw: object) -> Settings:
-    """A station on its embedded float-sim at 40x."""
-    s = Settings(
-        port=None,
-        sim_binary=simrun.sim_binary(),
-        sim_speed=40.0,
-        sim_data_dir=tmp_path / "sim",
-        db_path=tmp_path / "station.sqlite3",
-        status_poll_s=0.5,
-        journal_flush_s=0.05,
-    )
-    for k, v in kw.items():
-        setattr(s, k, v)
-    return s
 
 
 def cli(*args: str, timeout: float = 120) -> subprocess.CompletedProcess[str]:
@@ -144,7 +129,7 @@ def test_the_fitting_plan_runs_from_the_station(tmp_path: Path) -> None:
         st.wait_status(
             lambda b: b["bridge"] is not None and b["bridge"].get("state") == "CONNECTED", timeout=60
         )
-        r = st.http.post("/fit/plan", params={"timeout_s": 300}, timeout=400)
+        r = st.http.post("/fit/plan", timeout=400)
         assert r.status_code == 200, r.text
         body = r.json()
         assert body["mission"]["record_count"] > 0 and "DUMP_LOG" in body["next"]

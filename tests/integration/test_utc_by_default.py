@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 from harness import RunningStation, WsWatcher, of_type, run_station
-from sim_harness import SIM, SIM_SPEED, needs_sim
+from sim_harness import needs_sim, sim_settings
 
 from float_station.settings import Settings
 
@@ -17,18 +17,7 @@ pytestmark = [needs_sim, pytest.mark.sim]
 
 
 def _station(tmp_path: Path, **kw: object) -> Settings:
-    s = Settings(
-        port=None,
-        sim_binary=SIM,
-        sim_speed=SIM_SPEED,
-        sim_data_dir=tmp_path / "sim",
-        db_path=tmp_path / "station.sqlite3",
-        status_poll_s=0.5,
-        journal_flush_s=0.05,
-    )
-    for k, v in kw.items():
-        setattr(s, k, v)
-    return s
+    return sim_settings(tmp_path, **kw)
 
 
 @pytest.fixture

@@ -19,6 +19,9 @@ from ..fit.tune import proposal
 from .deps import StationDep
 
 router = APIRouter(tags=["fit"])
+# The plan's mission takes 2-3 min; GO's own timeouts end it sooner if it goes wrong. No parameter:
+# like GO, the route takes no input a client could get wrong.
+PLAN_TIMEOUT_S = 900.0
 
 
 class FitRouteError(StationError):
@@ -141,20 +144,17 @@ async def fit_apply(
 
 
 @router.post("/fit/plan", summary="Run the fitting test plan: PROFILE_SET, GO, download, profile back")
-async def fit_plan(
-    station: StationDep,
-    timeout_s: float = Query(600.0, ge=30, le=1800, description="give up on the mission after this long"),
-) -> dict[str, Any]:
+async def fit_plan(station: StationDep) -> dict[str, Any]:
     await _send(station, "PROFILE_SET", dict(plan.PLAN_PROFILE_PARAMS))
     for line in plan.PLAN_CASCADE:
         _, name, value = line.split()
         await _send(station, "CASCADE_SET", {"name": name, "value": float(value)})
     try:
         await station.send_command("GO", {})
-        deadline = asyncio.get_running_loop().time() + timeout_s
+        deadline = asyncio.get_running_loop().time() + PLAN_TIMEOUT_S
         while station.status_body().get("command"):
             if asyncio.get_running_loop().time() > deadline:
-                raise FitRouteError(f"the test plan's mission did not end within {timeout_s:g} s", 504)
+                raise FitRouteError(f"the test plan's mission did not end within {PLAN_TIMEOUT_S:g} s", 504)
             await asyncio.sleep(1.0)
         mission = await station.download_mission()
     finally:

@@ -143,9 +143,7 @@ def _plan(args: argparse.Namespace) -> int:
 
     base = args.url.rstrip("/") + "/api/v1"
     print(f"fitting test plan: {plan.PLAN_PROFILE}, GO, download (up to {args.timeout:g} s)", flush=True)
-    body = _request(
-        "POST", f"{base}/fit/plan", params={"timeout_s": args.timeout}, timeout=args.timeout + 60
-    ).json()
+    body = _request("POST", f"{base}/fit/plan", timeout=args.timeout + 60).json()
     m = body["mission"]
     print(f"mission {m['id']}: {m['record_count']} records stored; profile back to the MATE mission")
     print(f"next: {body['next']}")
