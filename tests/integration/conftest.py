@@ -11,23 +11,12 @@ import pytest
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "station"))
 
 from harness import RunningStation, WsWatcher, run_station  # noqa: E402
-from sim_harness import SIM, SIM_SPEED  # noqa: E402
-
-from float_station.settings import Settings  # noqa: E402
+from sim_harness import sim_settings  # noqa: E402
 
 
 @pytest.fixture
 def sim_station(tmp_path: Path) -> Iterator[RunningStation]:
-    settings = Settings(
-        port=None,
-        sim_binary=SIM,
-        sim_speed=SIM_SPEED,
-        sim_data_dir=tmp_path / "sim",
-        db_path=tmp_path / "station.sqlite3",
-        status_poll_s=0.5,
-        journal_flush_s=0.05,
-    )
-    with run_station(settings) as st:
+    with run_station(sim_settings(tmp_path)) as st:
         st.wait_status(lambda b: b["serial"]["connected"] and b["bridge"] is not None, timeout=20)
         yield st
 
