@@ -16,8 +16,8 @@ CXX_SOURCES = $(shell git ls-files -co --exclude-standard 'firmware/*.h' 'firmwa
 PY_PATHS    = server tests tools bench
 
 .PHONY: run serve setup system-deps venv web-deps build test test-cpp test-py lint format \
-        test-web bench bench-control bench-hil bench-station bench-watchers bench-sim faults fuzz chromium clean \
-        contract
+        test-web bench bench-control bench-hil bench-station bench-watchers bench-sim bench-fit faults fuzz \
+        chromium clean contract
 
 ## ---- setup ---------------------------------------------------------------------------------
 # Debian packages the host build needs; installed only when missing.
@@ -95,7 +95,7 @@ format: venv
 	$(VENV)/bin/clang-format -i $(CXX_SOURCES)
 
 ## ---- benchmarks (tables on stdout, JSON in bench/out/) ---------------------------------------
-bench: bench-sim bench-station bench-control bench-hil
+bench: bench-sim bench-station bench-control bench-hil bench-fit
 
 bench-control: build
 	mkdir -p bench/out
@@ -124,6 +124,12 @@ bench-sim: build
 bench-replay: setup chromium
 	mkdir -p bench/out
 	$(PY) bench/replay_bench.py --json bench/out/replay.json
+
+# The fit on 50 hidden floats (bench-control's population): fitted vs true neutral point, authority
+# and drag, the twin against a held-out mission, the MATE mission with the tuned controller.
+bench-fit: build venv
+	mkdir -p bench/out
+	$(PY) bench/fit/fit_bench.py --floats 50 --json bench/out/fit.json
 
 # The fault matrix: link loss, bursts, serial and ESPA faults -> table + bench/out/faults.json
 # (a shortened run is part of `make test` through tests/faults).

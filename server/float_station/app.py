@@ -20,6 +20,7 @@ from fastapi.staticfiles import StaticFiles
 
 from . import access
 from .api import commands, journal, missions, replay, sim, status, ws
+from .api import fit as fit_api
 from .errors import StationError
 from .guard import StationGuard
 from .hub import Hub
@@ -30,7 +31,15 @@ from .store import Store
 
 API = "/api/v1"
 # Every router of the API, mounted under /api/v1; a new resource adds its router here.
-ROUTERS = (commands.router, status.router, missions.router, journal.router, replay.router, ws.router)
+ROUTERS = (
+    commands.router,
+    status.router,
+    missions.router,
+    journal.router,
+    replay.router,
+    ws.router,
+    fit_api.router,
+)
 DOCS_ASSETS = "/docs-assets"
 MAX_ERRORS_SHOWN = 20  # a body with 700 000 bad keys gets the first few, not a 27 MB answer
 ECHO_CHARS = 200  # of any one piece of a bad request echoed back (a key, a value, a sentence)

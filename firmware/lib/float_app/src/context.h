@@ -53,8 +53,9 @@ class Context {
   // By name ("pid", "cascade"); false for an unknown name.
   bool selectController(const char* name);
   bool usingCascade() const { return controller_ == &cascade; }
-  // The fail-safe syringe position under ice: control::failsafeSinkU (the cascade's own rule) with
-  // the cascade's parameters and estimate, whichever controller flies.
+  // The fail-safe syringe position under ice (docs/physics.md 5.5): control::failsafeSinkU, the
+  // cascade's own rule (a little heavier than the heavier of its estimated and configured neutral
+  // point, so the float sinks slowly), with the cascade's parameters and estimate, whichever flies.
   float safeSinkU() const;
   // The float's configuration in the cascade table that is not the controller's own: the depth
   // geometry (DepthSensor) and the mission stroke time and acceleration (Motion). After each set.
