@@ -26,6 +26,7 @@ from .schemas import (
     Packet,
     Serial,
     Shape,
+    Simulator,
     Verdict,
 )
 from .signals import _BASE_FIELDS, SIGNALS, SignalLine
@@ -49,6 +50,7 @@ class Snapshot(Event):
     download: DownloadProgress | None
     held_download: HeldDownload | None
     clock_sync: ClockSync
+    simulator: Simulator | None
 
 
 class StatusEvent(Event):

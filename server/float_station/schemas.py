@@ -106,6 +106,10 @@ class ClockSync(Shape):
     last: ClockSyncAttempt | None
 
 
+class Simulator(Shape):
+    scenario: str | None = Field(description="the scenario float-sim runs (null: its default float)")
+
+
 class Status(Shape):
     bridge: Bridge | None
     serial: Serial
@@ -116,6 +120,7 @@ class Status(Shape):
     download: DownloadProgress | None
     held_download: HeldDownload | None
     clock_sync: ClockSync
+    simulator: Simulator | None = Field(description="the embedded float-sim's float (null: a real ESPB)")
 
 
 class Access(Shape):

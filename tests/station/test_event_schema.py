@@ -84,8 +84,8 @@ def test_every_rest_route_declares_its_response_model() -> None:
     for path, ops in doc["paths"].items():
         for method, op in ops.items():
             content = op["responses"].get("200", {}).get("content", {})
-            if "text/csv" in content:
-                continue  # a CSV file, not JSON
+            if "text/csv" in content or "image/png" in content:
+                continue  # a file (CSV, a plot), not JSON
             body = content.get("application/json", {}).get("schema", {})
             if method == "post" and path == "/api/v1/commands/{name}":
                 continue  # unknown names: always 404

@@ -15,6 +15,7 @@ from ..errors import StationError
 from ..fit import log as fitlog
 from ..fit import model, plan
 from ..fit.jobs import FitJobs
+from ..fit.schemas import FitApplied, FitJobView, FitPlanRun
 from ..fit.tune import proposal
 from .deps import StationDep
 
@@ -80,7 +81,7 @@ async def fit_mission(
     request: Request,
     mission_id: int = Path(ge=1, le=2**62),
     geometry: Geometry | None = None,
-) -> dict[str, Any]:
+) -> FitJobView:
     if station.store.mission(mission_id) is None:
         raise FitRouteError(f"no mission {mission_id}", 404)
     geo = model.FloatGeometry(**(geometry or Geometry()).model_dump())
@@ -90,7 +91,7 @@ async def fit_mission(
         job = _jobs(request).start(lg, geo)
     except fitlog.FitDataError as exc:
         raise FitRouteError(str(exc), 422) from exc
-    return job.as_dict()
+    return FitJobView.model_validate(job.as_dict())
 
 
 @router.post(
@@ -105,7 +106,7 @@ async def fit_csv(
     syringe_ml: float = Query(38.9, ge=2, le=300),
     water_kg_m3: float = Query(997.0, ge=980, le=1050),
     name: str = Query("upload", max_length=60, pattern=r"^[A-Za-z0-9_.-]+$"),
-) -> dict[str, Any]:
+) -> FitJobView:
     geo = Geometry(length_m=length_m, diameter_m=diameter_m, syringe_ml=syringe_ml, water_kg_m3=water_kg_m3)
     text = (await request.body()).decode("utf-8", errors="replace")
     try:
@@ -113,15 +114,20 @@ async def fit_csv(
         job = _jobs(request).start(lg, model.FloatGeometry(**geo.model_dump()))
     except fitlog.FitDataError as exc:
         raise FitRouteError(str(exc), 422) from exc
-    return job.as_dict()
+    return FitJobView.model_validate(job.as_dict())
 
 
 @router.get("/fit/jobs/{job_id}", summary="A fit's progress, and when done its report and scenario")
-def fit_job(request: Request, job_id: int = Path(ge=1, le=2**62)) -> dict[str, Any]:
-    return _job(request, job_id).as_dict()
+def fit_job(request: Request, job_id: int = Path(ge=1, le=2**62)) -> FitJobView:
+    return FitJobView.model_validate(_job(request, job_id).as_dict())
 
 
-@router.get("/fit/jobs/{job_id}/plot.png", summary="Measured vs refitted trace")
+@router.get(
+    "/fit/jobs/{job_id}/plot.png",
+    summary="Measured vs refitted trace",
+    response_class=Response,
+    responses={200: {"content": {"image/png": {}}, "description": "the plot, PNG"}},
+)
 def fit_plot(request: Request, job_id: int = Path(ge=1, le=2**62)) -> Response:
     job = _job(request, job_id)
     if job.png is None:
@@ -130,9 +136,7 @@ def fit_plot(request: Request, job_id: int = Path(ge=1, le=2**62)) -> Response:
 
 
 @router.post("/fit/jobs/{job_id}/apply", summary="Send the fit's controller settings (CASCADE_SET)")
-async def fit_apply(
-    station: StationDep, request: Request, job_id: int = Path(ge=1, le=2**62)
-) -> dict[str, Any]:
+async def fit_apply(station: StationDep, request: Request, job_id: int = Path(ge=1, le=2**62)) -> FitApplied:
     job = _job(request, job_id)
     if job.result is None:
         raise FitRouteError(f"fit job {job_id} is {job.state}: nothing to apply", 409)
@@ -140,11 +144,12 @@ async def fit_apply(
     for s in proposal(job.result):
         r = await _send(station, "CASCADE_SET", {"name": s["name"], "value": s["value"]})
         replies.append({"name": s["name"], "value": s["value"], "ack": r.get("ack")})
-    return {"applied": replies, "persisted": False, "note": "CASCADE_SET is RAM only until ESPA reboots"}
+    note = "CASCADE_SET is RAM only until ESPA reboots"
+    return FitApplied.model_validate({"applied": replies, "persisted": False, "note": note})
 
 
 @router.post("/fit/plan", summary="Run the fitting test plan: PROFILE_SET, GO, download, profile back")
-async def fit_plan(station: StationDep) -> dict[str, Any]:
+async def fit_plan(station: StationDep) -> FitPlanRun:
     await _send(station, "PROFILE_SET", dict(plan.PLAN_PROFILE_PARAMS))
     for line in plan.PLAN_CASCADE:
         _, name, value = line.split()
@@ -162,4 +167,7 @@ async def fit_plan(station: StationDep) -> dict[str, Any]:
         for line in plan.PLAN_RESTORE:
             _, name, value = line.split()
             await _send(station, "CASCADE_SET", {"name": name, "value": float(value)})
-    return {"mission": mission, "profile_restored": plan.MATE_PROFILE_PARAMS, "next": plan.NEXT_STEP}
+    restored = plan.MATE_PROFILE_PARAMS
+    return FitPlanRun.model_validate(
+        {"mission": mission, "profile_restored": restored, "next": plan.NEXT_STEP}
+    )
