@@ -11,9 +11,10 @@ replay never sends a line and never touches the live station.
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 import json
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Coroutine
 from typing import Any
 
 from . import mate
@@ -58,8 +59,20 @@ def events_from_journal(
         ev.setdefault("ts", now[0])
         out.append(ev)
 
-    asyncio.run(_replay(rows, rules, ack_timeout_s, emit, now))
+    _run_apart(_replay(rows, rules, ack_timeout_s, emit, now))
     return out
+
+
+def _run_apart(coro: Coroutine[Any, Any, None]) -> None:
+    """Runs the replay's own event loop; from a thread whose loop is running (a caller inside async
+    code, not the station's executor) on a worker thread, as asyncio.run cannot nest."""
+    try:
+        asyncio.get_running_loop()
+    except RuntimeError:
+        asyncio.run(coro)
+        return
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        pool.submit(asyncio.run, coro).result()
 
 
 async def _replay(

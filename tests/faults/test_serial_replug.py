@@ -10,6 +10,7 @@ import asyncio
 import concurrent.futures
 import os
 import select
+import socket
 import threading
 import tty
 from pathlib import Path
@@ -121,6 +122,23 @@ def test_unplug_hangs_up_the_pty_and_replug_moves_the_by_id_link(tmp_path: Path)
         os.close(fd)
         again = sim.replug(new_name=True)["pty"]
         assert again != first and os.path.realpath(sim.link) == again
+    finally:
+        sim.close()
+
+
+def test_unplugged_the_tcp_port_refuses_connections_and_replugged_takes_them_again(tmp_path: Path) -> None:
+    """A pulled USB device does not open: while unplugged float-sim's TCP port refuses a connect (it
+    used to accept and close at once, which the station counted as dozens of reconnects), and after
+    the replug the same port answers again."""
+    sim = faults_serial.PluggableSim(tmp_path, speed=10)
+    try:
+        port = sim.ready["tcp_port"]
+        socket.create_connection(("127.0.0.1", port), timeout=5).close()
+        sim.unplug()
+        with pytest.raises(ConnectionRefusedError):
+            socket.create_connection(("127.0.0.1", port), timeout=5)
+        sim.replug(new_name=False)
+        socket.create_connection(("127.0.0.1", port), timeout=5).close()
     finally:
         sim.close()
 

@@ -34,10 +34,15 @@ SCHEMA = schemathesis.openapi.from_dict(create_app(Settings()).openapi())
 OPERATIONS = {op.label: op for op in (r.ok() for r in SCHEMA.get_all_operations())}
 # Operations with inputs a client can get wrong (POST /commands/{name} takes any name: it answers 404
 # with the valid names, tested below).
+# Not the Simulator panel's drills: a valid request among the cases (an optional body left out, an
+# undeclared query parameter) would unplug ESPB or slow the pool under every case after it; their bad
+# input is tested in tests/integration/test_sim_drills.py.
 WITH_INPUT = sorted(
     label
     for label, op in OPERATIONS.items()
-    if (op.body or any(True for _ in op.iter_parameters())) and label != "POST /api/v1/commands/{name}"
+    if (op.body or any(True for _ in op.iter_parameters()))
+    and label != "POST /api/v1/commands/{name}"
+    and not label.startswith("POST /api/v1/sim")
 )
 # Positive inputs only where a valid request cannot move the float or wait for minutes.
 SAFE_GET = sorted(label for label in OPERATIONS if label.startswith("GET "))

@@ -4,7 +4,9 @@ finds the truth run of its own flight and no other."""
 
 from __future__ import annotations
 
+import asyncio
 import json
+from typing import Any
 
 from float_station import mate
 from float_station.replay import drill_events, events_from_journal, merge, session_window
@@ -105,3 +107,15 @@ def test_a_mission_gets_the_truth_of_its_own_flight() -> None:
     # A mission from before any run (another station, a real float): no truth rather than a wrong one.
     assert run_for_mission({"predescent_live_at": None, "started_at": T - 50}, RUNS, 250) is None
     assert run_for_mission({"predescent_live_at": T - 5000, "started_at": T - 4000}, RUNS, 250) is None
+
+
+def test_the_replay_builds_from_inside_a_running_event_loop_too() -> None:
+    # The station calls it from an executor thread; a caller on a thread whose loop runs (the browser
+    # suite's Playwright keeps one on the main thread) must get the same events, not a RuntimeError.
+    journal = rows((0, "tx", "BALANCE"), (0.2, "rx", "CMD3_RECVD"), (5, "rx", "FLOAT_IDLE"))
+    plain = events_from_journal(journal, mate.Rules(), 3.0)
+
+    async def inside() -> list[dict[str, Any]]:
+        return events_from_journal(journal, mate.Rules(), 3.0)
+
+    assert asyncio.run(inside()) == plain

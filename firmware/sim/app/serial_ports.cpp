@@ -159,13 +159,18 @@ bool TcpServer::listen(int port, std::string& error) {
   return true;
 }
 
+void TcpServer::stopListening() {
+  if (listen_fd_ >= 0) ::close(listen_fd_);
+  listen_fd_ = -1;
+}
+
 void TcpServer::addPollFds(std::vector<pollfd>& fds) const {
-  fds.push_back({listen_fd_, POLLIN, 0});
+  if (listen_fd_ >= 0) fds.push_back({listen_fd_, POLLIN, 0});
   for (int c : clients_) fds.push_back({c, POLLIN, 0});
 }
 
 std::string TcpServer::service(bool accepting) {
-  for (;;) {
+  while (listen_fd_ >= 0) {
     const int c = ::accept(listen_fd_, nullptr, nullptr);
     if (c < 0) break;
     if (!accepting) {
@@ -321,6 +326,7 @@ void StationPort::unplug() {
   last_path_ = pty_->path();
   pty_.reset();  // closing the master hangs up the station's side
   tcp_.dropClients();
+  tcp_.stopListening();
   if (!link_path_.empty()) ::unlink(link_path_.c_str());
   pty_client_ = false;
   draining_ = false;
@@ -342,6 +348,7 @@ bool StationPort::replug(bool new_name) {
   } else {
     spacer_.reset();
   }
+  if (ok) ok = tcp_.listen(tcp_.port(), error);  // the same port, as a USB device keeps its name
   if (!ok) {
     if (on_event_) on_event_("replug_failed", error);
     return false;

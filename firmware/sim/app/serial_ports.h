@@ -44,6 +44,9 @@ class TcpServer {
   TcpServer& operator=(const TcpServer&) = delete;
 
   bool listen(int port, std::string& error);  // port 0: the kernel picks a free one
+  // Unplugged: no longer listening, so a connect is refused as opening a pulled USB device fails
+  // (accepting and closing would look to the station like a port that opens and drops at once).
+  void stopListening();
   int port() const { return port_; }
   void addPollFds(std::vector<pollfd>& fds) const;
   // Accepts new clients (refused while `accepting` is false) and returns the bytes they sent.
