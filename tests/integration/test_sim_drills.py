@@ -12,10 +12,8 @@ from pathlib import Path
 import httpx
 import pytest
 from harness import RunningStation, WsWatcher, make_settings, of_type, run_station
-from sim_harness import SIM, SIM_SPEED, needs_sim
+from sim_harness import SIM_SPEED, needs_sim, sim_settings
 from test_hardening import LAN  # this machine's non-loopback address: "another computer"
-
-from float_station.settings import Settings
 
 pytestmark = [needs_sim, pytest.mark.sim]
 
@@ -135,15 +133,7 @@ def test_espa_reset_and_serial_unplug_drills(sim_station: RunningStation, sim_ws
 def lan_station(tmp_path: Path) -> Iterator[RunningStation]:
     if LAN is None:
         pytest.skip("no non-loopback IPv4 address on this machine")
-    settings = Settings(
-        port=None,
-        sim_binary=SIM,
-        sim_speed=SIM_SPEED,
-        sim_data_dir=tmp_path / "sim",
-        db_path=tmp_path / "station.sqlite3",
-        host="0.0.0.0",
-        control_token=TOKEN,
-    )
+    settings = sim_settings(tmp_path, host="0.0.0.0", control_token=TOKEN)
     with run_station(settings, bind="0.0.0.0") as st:
         yield st
 
