@@ -1,5 +1,9 @@
 """Fault matrix: every command kind and a full mission + download under link loss, bursts and faults.
 
+Over 800 lines, with a reason that is also a debt: the rows' schedule, the command-cycle driver and
+the mission rows share one float-sim launcher and one row format. Splitting the driver and the
+mission rows into modules of their own is the next clean-up here.
+
 Two kinds of rows:
 
 * command-cycle rows drive an interactive float-sim over its TCP serial port (ESPB's USB line) with

@@ -1,6 +1,9 @@
 """Serial faults: ESPB's USB cable pulled and plugged back 20 times during a mission and during a
 download, against the real station (app, Station, SerialLink, SQLite) on float-sim's real pty.
 
+Over 400 lines: the pluggable float-sim, the station rig and the two scenarios with their row, kept
+together because every row is judged by the same journal-against-transcript accounting.
+
 float-sim plays the USB device and udev: `unplug` hangs up its pty (the station's reads fail) and drops
 the by-id link; `replug` makes a new pty, every other time under a new /dev/pts name (as a replugged
 ESP32 may come back as another ttyUSBn), and points the by-id link at it. Its transcript lists every

@@ -1,6 +1,8 @@
 """Process faults at the station: `kill -9` the station in the middle of a download, restart it on the
 same database, and check that the download resumes and completes with every record exactly once.
 
+Just over 400 lines: the killable station process, its restarts and the row's accounting.
+
 Real components only: a mission flown by float-sim (headless, into a flash directory), then the
 interactive float-sim on that flash, the station as a subprocess (`python -m float_station.cli serve
 --serial socket://...`, SQLite on disk). Between them is a byte-for-byte TCP relay standing in for the

@@ -1,6 +1,8 @@
 """Station benchmarks (not tests): WebSocket latency, download time vs the serial line limit, reader
 throughput. Writes bench/out/station.json and prints a table.
 
+Over 400 lines: three benchmarks that share one scripted ESPB and one station rig.
+
 - ws_latency_ms: an ESPB line (a `# bench` log line stamped with its send time by a scripted ESPB on
   TCP) to its `log` event at each WebSocket client, p50/p99, with 1 and 50 clients.
 - download_ratio_to_line_limit: a full mission replay from float-sim (GO, then LISTENING) timed from

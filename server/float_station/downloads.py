@@ -1,5 +1,8 @@
 """The download manager: LISTENING replays collected into missions, resumed across drops and restarts.
 
+Just over 400 lines: resuming, confirming the held log and storing the mission are one state machine
+over the same fields; split, each part would reach into the others'.
+
 It owns all download state. The one source of truth for an unfinished download is the store's held
 download (written record by record as the replay arrives, so it survives the station being killed);
 in memory there is only the replay being collected now (``current``). A replay cut short (a packet not

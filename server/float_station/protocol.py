@@ -1,5 +1,8 @@
 """ESPB's USB line grammar: the command table and lines <-> typed events.
 
+Over 400 lines: one parser for every kind of line ESPB prints (replies, packets, STATUS, data
+totals, errors, logs), each line type beside the rule that recognises it; signals are in signals.py.
+
 The table, reply strings and STATUS states come from the contract (contract/float_contract.json, as
 contract_gen.py); tests/integration/test_protocol_table.py checks that the firmware's
 (``float-sim --print-protocol``), this one and the dashboard's (web/src/contract.js) agree.

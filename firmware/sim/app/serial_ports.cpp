@@ -1,3 +1,5 @@
+// Just over 400 lines: the pty, the TCP server, the UART pacer and the port that ties them (plug,
+// drain, replug, transcript) share one set of descriptors and one notion of what was delivered.
 #include "serial_ports.h"
 
 #include <arpa/inet.h>
