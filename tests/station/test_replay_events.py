@@ -5,6 +5,7 @@ finds the truth run of its own flight and no other."""
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 import json
 from typing import Any
 
@@ -118,4 +119,6 @@ def test_the_replay_builds_from_inside_a_running_event_loop_too() -> None:
     async def inside() -> list[dict[str, Any]]:
         return events_from_journal(journal, mate.Rules(), 3.0)
 
-    assert asyncio.run(inside()) == plain
+    # On a thread of its own: this one may already run a loop (after the browser suite).
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        assert pool.submit(asyncio.run, inside()).result() == plain
