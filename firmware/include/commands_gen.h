@@ -233,7 +233,7 @@ inline constexpr CommandSpec kCommands[] = {
      "SURFACE_OFF_RECVD",
      1,
      {{"m", ParamKind::F32, 0, 0.0, 1.0, "m", ""}},
-     "Set how far below the waterline the top of the float rests when floating",
+     "Set how far below the waterline the top of the float rests when floating (persisted)",
      "Tuning",
      "",
      CommandReply::Ack,
@@ -324,7 +324,7 @@ inline constexpr CommandSpec kCommands[] = {
      "CASCADE_SET_RECVD",
      2,
      {{"name", ParamKind::Text, 0, 1.0, 15.0, "", ""}, {"value", ParamKind::F32, 4, -1000000.0, 1000000.0, "", ""}},
-     "Set one cascade-controller parameter by name; the float checks it against that parameter's own range (RAM until reboot; CASCADE_GET lists names and ranges)",
+     "Set one cascade-controller parameter by name; the float checks it against that parameter's own range (persisted in the float profile; CASCADE_TRY for a RAM-only try; CASCADE_GET lists names and ranges)",
      "Tuning",
      "",
      CommandReply::Ack,
@@ -343,6 +343,84 @@ inline constexpr CommandSpec kCommands[] = {
      CommandReply::Ack,
      CommandRun::Instant,
      JobId::None,
+     false,
+     Precondition::None},
+    {"CONFIG_GET",
+     Cmd::ConfigGet,
+     "CONFIG_GET_RECVD",
+     0,
+     {},
+     "Send the whole float profile as JSON packets, then its version, field count, hash and source",
+     "Maintenance",
+     "",
+     CommandReply::Ack,
+     CommandRun::Instant,
+     JobId::None,
+     false,
+     Precondition::None},
+    {"CONFIG_SET",
+     Cmd::ConfigSet,
+     "CONFIG_SET_RECVD",
+     2,
+     {{"name", ParamKind::Text, 0, 1.0, 15.0, "", ""}, {"value", ParamKind::F32, 4, -1000000.0, 1000000.0, "", ""}},
+     "Set one numeric float-profile field by name (not PROFILE_SET's), checked against its own range (persisted)",
+     "Maintenance",
+     "",
+     CommandReply::Ack,
+     CommandRun::Instant,
+     JobId::None,
+     false,
+     Precondition::ProfileField},
+    {"CONFIG_RESET",
+     Cmd::ConfigReset,
+     "CONFIG_RESET_RECVD",
+     0,
+     {},
+     "Factory reset: every float-profile field back to its default (persisted)",
+     "Maintenance",
+     "Reset the float profile to the factory defaults: the float forgets its geometry, water, mission profile and controller settings",
+     CommandReply::Ack,
+     CommandRun::Instant,
+     JobId::None,
+     false,
+     Precondition::None},
+    {"CASCADE_TRY",
+     Cmd::CascadeTry,
+     "CASCADE_TRY_RECVD",
+     2,
+     {{"name", ParamKind::Text, 0, 1.0, 15.0, "", ""}, {"value", ParamKind::F32, 4, -1000000.0, 1000000.0, "", ""}},
+     "Try one cascade-controller parameter in RAM only (lost at reboot; the profile hash then differs from the stored one)",
+     "Tuning",
+     "",
+     CommandReply::Ack,
+     CommandRun::Instant,
+     JobId::None,
+     false,
+     Precondition::CascadeParam},
+    {"POWER_TEST",
+     Cmd::PowerTest,
+     "POWER_TEST_RECVD",
+     2,
+     {{"wait_s", ParamKind::F32, 0, 2.0, 60.0, "s", ""}, {"stroke_u", ParamKind::F32, 1, 0.1, 0.9, "", ""}},
+     "Bench (DOC-004 power figures): measure the current while waiting for wait_s, then while the syringe fills and empties over stroke_u at the mission speed (back where it started); reports SIG power lines",
+     "Bench",
+     "",
+     CommandReply::Ack,
+     CommandRun::Job,
+     JobId::PowerTest,
+     true,
+     Precondition::MotionAllowed},
+    {"LOG_FETCH",
+     Cmd::LogFetch,
+     "DATA_OR_STOP_DATA",
+     1,
+     {{"from_seq", ParamKind::I32, 0, 1.0, 2147483647.0, "", ""}},
+     "Send the whole flash log from record seq from_seq on, the 1-Hz samples included (what the fit needs), as JSON data packets after DATA_TOTAL, then STOP_DATA; resumable by seq; the log's downloaded mark is left to LISTENING",
+     "Mission",
+     "",
+     CommandReply::Data,
+     CommandRun::Job,
+     JobId::LogFetch,
      false,
      Precondition::None},
 };
@@ -364,7 +442,11 @@ inline constexpr size_t kCommandCount = sizeof(kCommands) / sizeof(kCommands[0])
   X(CompanySet) \
   X(ControllerSet) \
   X(CascadeSet) \
-  X(CascadeGet)
+  X(CascadeGet) \
+  X(ConfigGet) \
+  X(ConfigSet) \
+  X(ConfigReset) \
+  X(CascadeTry)
 
 // Typed parameters: args::<Name>::of(frame) reads each from the slot the table gives it.
 namespace args {
@@ -504,6 +586,46 @@ struct CascadeSet {
     for (size_t k = 0; k + 1 < 16 && f.payload.text[0 + k] != '\0'; ++k)
       a.name[k] = f.payload.text[0 + k];
     a.value = f.payload.f[4];
+    return a;
+  }
+};
+struct ConfigSet {
+  char name[16];
+  float value;
+  static ConfigSet of(const CommandFrame& f) {
+    ConfigSet a{};
+    for (size_t k = 0; k + 1 < 16 && f.payload.text[0 + k] != '\0'; ++k)
+      a.name[k] = f.payload.text[0 + k];
+    a.value = f.payload.f[4];
+    return a;
+  }
+};
+struct CascadeTry {
+  char name[16];
+  float value;
+  static CascadeTry of(const CommandFrame& f) {
+    CascadeTry a{};
+    for (size_t k = 0; k + 1 < 16 && f.payload.text[0 + k] != '\0'; ++k)
+      a.name[k] = f.payload.text[0 + k];
+    a.value = f.payload.f[4];
+    return a;
+  }
+};
+struct PowerTest {
+  float wait_s;
+  float stroke_u;
+  static PowerTest of(const CommandFrame& f) {
+    PowerTest a{};
+    a.wait_s = f.payload.f[0];
+    a.stroke_u = f.payload.f[1];
+    return a;
+  }
+};
+struct LogFetch {
+  int32_t from_seq;
+  static LogFetch of(const CommandFrame& f) {
+    LogFetch a{};
+    a.from_seq = f.payload.i[0];
     return a;
   }
 };

@@ -40,6 +40,12 @@ enum class Cmd : uint8_t {
   ListeningFrom = 24,
   CascadeSet = 25,
   CascadeGet = 26,
+  ConfigGet = 27,
+  ConfigSet = 28,
+  ConfigReset = 29,
+  CascadeTry = 30,
+  PowerTest = 31,
+  LogFetch = 32,
 };
 
 // How a command is answered: an ACK before it commits, or data that is the reply itself.
@@ -55,6 +61,7 @@ enum class Precondition : uint8_t {
   ControllerName,  // the name is a known depth controller
   CascadeParam,  // the name is a cascade parameter and the value passes that parameter's own check
   ValidProfile,  // the profile passes checkProfile (the shallow band lies above the deep band)
+  ProfileField,  // the name is a numeric float-profile field that CONFIG_SET may write (not one of PROFILE_SET's) and the value passes its own range and the profile's checks
 };
 // The job a command runs as (None: instant or STOP).
 enum class JobId : uint8_t {
@@ -68,6 +75,8 @@ enum class JobId : uint8_t {
   SyringeSet,
   PidHold,
   PidStep,
+  PowerTest,
+  LogFetch,
 };
 
 // Contract names of the enums above (float-sim --print-protocol).
@@ -80,11 +89,11 @@ inline constexpr const char* runName(CommandRun v) {
   return kNames[static_cast<size_t>(v)];
 }
 inline constexpr const char* preconditionName(Precondition v) {
-  constexpr const char* kNames[] = {"none", "motion_allowed", "homed", "ota_portal", "controller_name", "cascade_param", "valid_profile"};
+  constexpr const char* kNames[] = {"none", "motion_allowed", "homed", "ota_portal", "controller_name", "cascade_param", "valid_profile", "profile_field"};
   return kNames[static_cast<size_t>(v)];
 }
 inline constexpr const char* jobIdName(JobId v) {
-  constexpr const char* kNames[] = {"", "mission", "replay", "balance", "ota", "test_steps", "homing", "syringe_set", "pid_hold", "pid_step"};
+  constexpr const char* kNames[] = {"", "mission", "replay", "balance", "ota", "test_steps", "homing", "syringe_set", "pid_hold", "pid_step", "power_test", "log_fetch"};
   return kNames[static_cast<size_t>(v)];
 }
 
@@ -115,6 +124,10 @@ struct NamedText {
 namespace status {
 inline constexpr const char* kFormat = "<STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>";
 inline constexpr const char* kHilSuffix = " | HIL";
+// Then the float profile's hash from ESPA's heartbeat, 8 lowercase hex digits.
+inline constexpr const char* kCfgSuffix = " | CFG ";
+// Then the float's current draw in whole mA from ESPA's heartbeat (docs/power.md).
+inline constexpr const char* kCurrentSuffix = " | CURRENT: ";
 inline constexpr const char* kAutoModeYes = "AUTO_MODE_YES";
 inline constexpr const char* kAutoModeNo = "AUTO_MODE_NO";
 inline constexpr const char* kConnOk = "CONN_OK";
@@ -151,6 +164,8 @@ inline constexpr NamedNumber kNumbers[] = {
     {"deep_target_bottom_m", 2.5},
     {"shallow_target_top_m", 0.4},
     {"tolerance_m", 0.33},
+    {"deep_band_as_written_lo_m", 2.27},
+    {"deep_band_as_written_hi_m", 2.83},
     {"hold_s", 30.0},
     {"packet_period_s", 5.0},
     {"hold_packets", 7.0},
@@ -210,11 +225,133 @@ inline constexpr const char* kFlashColumns[] = {
     "depth_bottom_m",
     "utc_ms",
     "hil",
+    "current_ma",
     "crc",
 };
 // The flash log's header line.
-inline constexpr const char* kFlashHeader = "company_number,profile_id,time_s,pressure_kpa,depth_m,phase,sensor_depth_m,seq,syringe_u,mission,kind,depth_top_m,depth_bottom_m,utc_ms,hil,crc\r\n";
+inline constexpr const char* kFlashHeader = "company_number,profile_id,time_s,pressure_kpa,depth_m,phase,sensor_depth_m,seq,syringe_u,mission,kind,depth_top_m,depth_bottom_m,utc_ms,hil,current_ma,crc\r\n";
 }  // namespace csv
+
+// The float profile (contract float_profile): every field ESPA persists, in the order of its
+// hash and of CONFIG_GET (docs/float-profile.md).
+namespace profile {
+inline constexpr uint16_t kVersion = 1;
+enum class FieldType : uint8_t { F32, I32, Text };
+struct Field {
+  const char* name;
+  FieldType type;
+  double min;  // text: length bounds
+  double max;
+  double default_number;    // f32 / i32
+  const char* default_text;  // text
+  const char* unit;
+  const char* group;
+  const char* set_by;  // the command that writes it ("PROFILE_SET.<param>": that parameter)
+  const char* choices;  // text: the values accepted, '|'-separated ("": any valid token)
+  const char* effect;
+};
+inline constexpr Field kFields[] = {
+    {"company", FieldType::Text, 1.0, 15.0, 0.0, "EX01", "", "company", "COMPANY_SET", "", "the MATE company number carried in every packet"},
+    {"count", FieldType::I32, 1.0, 10.0, 2.0, "", "", "mission", "PROFILE_SET.count", "", "profiles flown by GO"},
+    {"deep_bottom_m", FieldType::F32, 0.3, 5.0, 2.5, "", "m", "mission", "PROFILE_SET.deep_bottom_m", "", "deep hold target (bottom of the float)"},
+    {"shallow_top_m", FieldType::F32, 0.0, 3.0, 0.4, "", "m", "mission", "PROFILE_SET.shallow_top_m", "", "shallow hold target (top of the float)"},
+    {"tolerance_m", FieldType::F32, 0.005, 1.0, 0.33, "", "m", "mission", "PROFILE_SET.tolerance_m", "", "half-width of each hold band"},
+    {"hold_s", FieldType::F32, 1.0, 600.0, 30.0, "", "s", "mission", "PROFILE_SET.hold_s", "", "length of each hold"},
+    {"descent_timeout_s", FieldType::F32, 5.0, 900.0, 180.0, "", "s", "mission", "PROFILE_SET.descent_timeout_s", "", "descent plus deep hold timeout"},
+    {"ascent_timeout_s", FieldType::F32, 5.0, 900.0, 120.0, "", "s", "mission", "PROFILE_SET.ascent_timeout_s", "", "ascent plus shallow hold timeout"},
+    {"surface_offset_m", FieldType::F32, 0.0, 1.0, 0.1, "", "m", "surface", "SURFACE_OFFSET", "", "how far below the waterline the top rests while waiting for recovery"},
+    {"controller", FieldType::Text, 1.0, 15.0, 0.0, "cascade", "", "controller", "CONTROLLER_SET", "cascade|pid", "the depth controller GO and the bench commands fly"},
+    {"float_length_m", FieldType::F32, 0.3, 1.2, 0.6, "", "m", "geometry", "CASCADE_SET", "", "hull length top to bottom: turns the port depth into the judged top and bottom depths"},
+    {"port_top_m", FieldType::F32, -0.1, 0.3, 0.02, "", "m", "geometry", "CASCADE_SET", "", "Bar02 port below the top of the float (negative: above it)"},
+    {"port_zero_m", FieldType::F32, 0.0, 0.5, 0.018, "", "m", "geometry", "CASCADE_SET", "", "depth of the port while the surface zero is taken at boot (0: out of the water)"},
+    {"water_kg_m3", FieldType::F32, 980.0, 1050.0, 997.0, "", "kg/m^3", "water", "CASCADE_SET", "", "water density the depth is computed with (fresh 995-999, World Championship salt ~1025)"},
+    {"stroke_s", FieldType::F32, 7.9, 110.0, 15.7, "", "s", "stepper", "CASCADE_SET", "", "full syringe stroke time: the mission motor speed and the controller slew limit"},
+    {"accel_steps_s2", FieldType::F32, 500.0, 50000.0, 6000.0, "", "steps/s^2", "stepper", "CASCADE_SET", "", "stepper acceleration during the mission"},
+    {"kb_mps2", FieldType::F32, 0.005, 1.0, 0.07, "", "m/s^2", "controller", "CASCADE_SET", "", "acceleration of a full syringe stroke (rho g dV / (mass x 1.15)); the controller model"},
+    {"drag_per_m", FieldType::F32, 0.0, 5.0, 0.65, "", "1/m", "controller", "CASCADE_SET", "", "quadratic drag per metre (1/2 rho C_d A / (mass x 1.15)); the controller model"},
+    {"depth_sigma_m", FieldType::F32, 0.0002, 0.1, 0.003, "", "m", "controller", "CASCADE_SET", "", "estimator: depth noise"},
+    {"accel_sigma", FieldType::F32, 0.0001, 1.0, 0.001, "", "", "controller", "CASCADE_SET", "", "estimator: unmodelled acceleration noise"},
+    {"neutral_walk", FieldType::F32, 0.0, 0.05, 0.006, "", "", "controller", "CASCADE_SET", "", "estimator: drift of the neutral point"},
+    {"neutral_initial", FieldType::F32, 0.0, 1.0, 0.5, "", "", "controller", "CASCADE_SET", "", "estimator: first guess of the neutral syringe position"},
+    {"neutral_sigma", FieldType::F32, 0.001, 1.0, 0.3, "", "", "controller", "CASCADE_SET", "", "estimator: uncertainty of that first guess"},
+    {"drag_sigma", FieldType::F32, 0.0, 2.0, 0.5, "", "", "controller", "CASCADE_SET", "", "estimator: first-guess uncertainty of the drag factor"},
+    {"drag_walk", FieldType::F32, 0.0, 0.1, 0.002, "", "", "controller", "CASCADE_SET", "", "estimator: drift of the drag factor"},
+    {"freeze_top_m", FieldType::F32, 0.0, 2.0, 0.3, "", "m", "controller", "CASCADE_SET", "", "estimator: neutral point frozen while the top is shallower than this"},
+    {"latency_s", FieldType::F32, 0.0, 1.0, 0.1, "", "s", "controller", "CASCADE_SET", "", "state forecast before the guidance uses it"},
+    {"v_max_mps", FieldType::F32, 0.01, 0.6, 0.13, "", "m/s", "controller", "CASCADE_SET", "", "guidance: cruise speed"},
+    {"lambda_per_s", FieldType::F32, 0.01, 2.0, 0.25, "", "1/s", "controller", "CASCADE_SET", "", "guidance: braking rate (braking starts about v_max / lambda out)"},
+    {"kw_per_s", FieldType::F32, 0.01, 5.0, 0.3, "", "1/s", "controller", "CASCADE_SET", "", "inner loop: velocity gain"},
+    {"near_gain_per_s", FieldType::F32, 0.0, 2.0, 0.1, "", "1/s", "controller", "CASCADE_SET", "", "guidance: extra gain near the target"},
+    {"near_band_m", FieldType::F32, 0.005, 1.0, 0.05, "", "m", "controller", "CASCADE_SET", "", "guidance: width of the near-target band"},
+    {"stroke_ref_s", FieldType::F32, 2.0, 120.0, 15.7, "", "s", "controller", "CASCADE_SET", "", "gain scaling: reference stroke time"},
+    {"kb_ref_mps2", FieldType::F32, 0.005, 1.0, 0.07, "", "m/s^2", "controller", "CASCADE_SET", "", "gain scaling: reference full-stroke acceleration"},
+    {"jerk_scale_min", FieldType::F32, 0.1, 1.0, 0.4, "", "", "controller", "CASCADE_SET", "", "gain scaling: lower limit"},
+    {"jerk_scale_max", FieldType::F32, 1.0, 2.0, 1.15, "", "", "controller", "CASCADE_SET", "", "gain scaling: upper limit"},
+    {"u_min", FieldType::F32, 0.0, 1.0, 0.0, "", "", "controller", "CASCADE_SET", "", "lowest syringe position the controller commands"},
+    {"u_max", FieldType::F32, 0.0, 1.0, 1.0, "", "", "controller", "CASCADE_SET", "", "highest syringe position the controller commands"},
+    {"rise_offset_max", FieldType::F32, 0.05, 1.0, 0.3, "", "", "controller", "CASCADE_SET", "", "inner loop: at most this much lighter than neutral"},
+    {"governor_m", FieldType::F32, 0.0, 1.0, 0.1, "", "m", "controller", "CASCADE_SET", "", "governor margin to the ice supervisor trip level (0: off)"},
+    {"failsafe_heavy", FieldType::F32, 0.005, 0.5, 0.05, "", "", "controller", "CASCADE_SET", "", "fail-safe on invalid depth: this much heavier than neutral"},
+    {"depth_timeout_s", FieldType::F32, 0.05, 10.0, 0.5, "", "s", "controller", "CASCADE_SET", "", "depth older than this is invalid (fail-safe)"},
+    {"supervisor_on", FieldType::F32, 0.0, 1.0, 1.0, "", "", "controller", "CASCADE_SET", "", "ice-ceiling supervisor: 1 on, 0 off (bench comparisons only)"},
+    {"ice_top_m", FieldType::F32, -1.0, 3.0, 0.0, "", "m", "controller", "CASCADE_SET", "", "supervisor: depth of the ice ceiling (top of the float)"},
+    {"ice_margin_m", FieldType::F32, 0.0, 1.0, 0.15, "", "m", "controller", "CASCADE_SET", "", "supervisor: trip margin below the ice"},
+    {"arm_top_m", FieldType::F32, 0.0, 3.0, 0.25, "", "m", "controller", "CASCADE_SET", "", "supervisor: armed while the top is deeper than this"},
+    {"guard_authority", FieldType::F32, 0.1, 2.0, 0.8, "", "", "controller", "CASCADE_SET", "", "supervisor: share of the sink authority it counts on"},
+    {"guard_rise_auth", FieldType::F32, 0.5, 5.0, 1.2, "", "", "controller", "CASCADE_SET", "", "supervisor: factor on the rise authority it assumes"},
+    {"guard_drag", FieldType::F32, 0.0, 2.0, 0.5, "", "", "controller", "CASCADE_SET", "", "supervisor: share of the drag it counts on"},
+    {"guard_b_margin", FieldType::F32, 0.0, 0.5, 0.02, "", "", "controller", "CASCADE_SET", "", "supervisor: neutral-point margin"},
+    {"guard_stroke", FieldType::F32, 0.5, 5.0, 1.1, "", "", "controller", "CASCADE_SET", "", "supervisor: factor on the stroke time"},
+    {"hull_diameter_m", FieldType::F32, 0.03, 0.5, 0.1, "", "m", "geometry", "CONFIG_SET", "", "outer hull diameter (records, fit and judges; the controller does not use it)"},
+    {"syringe_ml", FieldType::F32, 2.0, 300.0, 60.0, "", "mL", "syringe", "CONFIG_SET", "", "volume of one syringe (two are fitted; records, fit and judges)"},
+};
+inline constexpr size_t kFieldCount = sizeof(kFields) / sizeof(kFields[0]);
+}  // namespace profile
+
+// The cascade controller's parameters (the profile's CASCADE_SET fields), for
+// control/cascade_params.cpp: X(name, CascadeParams member, min, max, default).
+#define FS_CASCADE_PARAMS(X) \
+  X("float_length_m", float_length_m, 0.3f, 1.2f, 0.6f) \
+  X("port_top_m", port_top_m, -0.1f, 0.3f, 0.02f) \
+  X("port_zero_m", port_zero_m, 0.0f, 0.5f, 0.018f) \
+  X("water_kg_m3", water_kg_m3, 980.0f, 1050.0f, 997.0f) \
+  X("stroke_s", stroke_s, 7.9f, 110.0f, 15.7f) \
+  X("accel_steps_s2", accel_steps_s2, 500.0f, 50000.0f, 6000.0f) \
+  X("kb_mps2", kb_mps2, 0.005f, 1.0f, 0.07f) \
+  X("drag_per_m", drag_per_m, 0.0f, 5.0f, 0.65f) \
+  X("depth_sigma_m", depth_sigma_m, 0.0002f, 0.1f, 0.003f) \
+  X("accel_sigma", accel_sigma, 0.0001f, 1.0f, 0.001f) \
+  X("neutral_walk", neutral_walk, 0.0f, 0.05f, 0.006f) \
+  X("neutral_initial", neutral_initial, 0.0f, 1.0f, 0.5f) \
+  X("neutral_sigma", neutral_initial_sigma, 0.001f, 1.0f, 0.3f) \
+  X("drag_sigma", drag_factor_sigma, 0.0f, 2.0f, 0.5f) \
+  X("drag_walk", drag_factor_walk, 0.0f, 0.1f, 0.002f) \
+  X("freeze_top_m", freeze_top_m, 0.0f, 2.0f, 0.3f) \
+  X("latency_s", latency_s, 0.0f, 1.0f, 0.1f) \
+  X("v_max_mps", v_max_mps, 0.01f, 0.6f, 0.13f) \
+  X("lambda_per_s", lambda_per_s, 0.01f, 2.0f, 0.25f) \
+  X("kw_per_s", kw_per_s, 0.01f, 5.0f, 0.3f) \
+  X("near_gain_per_s", near_gain_per_s, 0.0f, 2.0f, 0.1f) \
+  X("near_band_m", near_band_m, 0.005f, 1.0f, 0.05f) \
+  X("stroke_ref_s", stroke_ref_s, 2.0f, 120.0f, 15.7f) \
+  X("kb_ref_mps2", kb_ref_mps2, 0.005f, 1.0f, 0.07f) \
+  X("jerk_scale_min", jerk_scale_min, 0.1f, 1.0f, 0.4f) \
+  X("jerk_scale_max", jerk_scale_max, 1.0f, 2.0f, 1.15f) \
+  X("u_min", u_min, 0.0f, 1.0f, 0.0f) \
+  X("u_max", u_max, 0.0f, 1.0f, 1.0f) \
+  X("rise_offset_max", rise_offset_max, 0.05f, 1.0f, 0.3f) \
+  X("governor_m", governor_margin_m, 0.0f, 1.0f, 0.1f) \
+  X("failsafe_heavy", failsafe_heavy, 0.005f, 0.5f, 0.05f) \
+  X("depth_timeout_s", depth_timeout_s, 0.05f, 10.0f, 0.5f) \
+  X("supervisor_on", supervisor_enabled, 0.0f, 1.0f, 1.0f) \
+  X("ice_top_m", ice_top_m, -1.0f, 3.0f, 0.0f) \
+  X("ice_margin_m", ice_margin_m, 0.0f, 1.0f, 0.15f) \
+  X("arm_top_m", arm_top_m, 0.0f, 3.0f, 0.25f) \
+  X("guard_authority", guard_authority, 0.1f, 2.0f, 0.8f) \
+  X("guard_rise_auth", guard_rise_authority, 0.5f, 5.0f, 1.2f) \
+  X("guard_drag", guard_drag, 0.0f, 2.0f, 0.5f) \
+  X("guard_b_margin", guard_neutral_margin, 0.0f, 0.5f, 0.02f) \
+  X("guard_stroke", guard_stroke_factor, 0.5f, 5.0f, 1.1f)
 
 }  // namespace fs
 // clang-format on

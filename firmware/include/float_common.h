@@ -39,7 +39,7 @@ struct CommandSpec {
   const char* ack;  // acceptance reply; for LISTENING(_FROM) and SEND_PACKAGE the data is the reply
   uint8_t param_count;
   ParamSpec params[kMaxParams];
-  const char* effect;   // one line, for README and /docs
+  const char* effect;   // one line, for docs/commands.md and /docs
   const char* group;    // where the dashboard's panel lists it: Mission, Tuning, Bench or Maintenance
   const char* confirm;  // what a person must agree to before it is sent ("" = no confirmation)
   // Behaviour (contract "command_fields"): ESPA's command cycle dispatches on these.
@@ -97,6 +97,13 @@ inline constexpr uint8_t kFlagNotCommitted = 0x08;
 inline constexpr uint8_t kFlagSimulated = 0x10;
 
 inline constexpr size_t kReplyTextLen = 240;
+// Heartbeats: after the idle text's NUL, at this offset, "CFG <8 hex>" (NUL-terminated): the hash of
+// the float profile ESPA flies (float_app float_profile.h). ESPB shows it in STATUS; an older ESPB
+// reads only the text before the NUL.
+inline constexpr size_t kHeartbeatCfgOffset = 32;
+// Heartbeats: at this offset, "MA <integer>" (NUL-terminated): the float's current draw in mA (INA219),
+// when it has a reading. ESPB shows it in STATUS (` | CURRENT: <mA>`); an older ESPB ignores it.
+inline constexpr size_t kHeartbeatCurrentOffset = 48;
 
 // ESPA -> ESPB.
 struct __attribute__((packed)) ReplyFrame {

@@ -72,6 +72,57 @@ def check(doc: dict[str, Any]) -> None:
                 raise ContractError(f"{where}: text parameter {p['name']} holds at most 15 characters")
     if sorted(seen) != list(range(1, len(seen) + 1)):
         raise ContractError("command numbers must run 1..N without gaps (append-only)")
+    check_profile(doc)
+
+
+PROFILE_TYPES = ("f32", "i32", "text")
+
+
+def check_profile(doc: dict[str, Any]) -> None:
+    """The float profile: known types, groups and writers; each default inside its range; a field
+    written by a command parameter has exactly that parameter's range (one range, said twice, agreed)."""
+    fp = doc["float_profile"]
+    commands = {c["name"]: c for c in doc["commands"]}
+    names: set[str] = set()
+    for f in fp["fields"]:
+        where = f"float_profile field {f['name']}"
+        if f["name"] in names:
+            raise ContractError(f"{where}: name used twice")
+        names.add(f["name"])
+        if f["set_by"] in ("CASCADE_SET", "CONFIG_SET") and len(f["name"]) > TYPES["text"] - 1:
+            raise ContractError(f"{where}: a name set by name travels in a 15-character text slot")
+        if f["type"] not in PROFILE_TYPES:
+            raise ContractError(f"{where}: type {f['type']!r} is not one of {', '.join(PROFILE_TYPES)}")
+        if f["group"] not in fp["groups"]:
+            raise ContractError(f"{where}: group {f['group']!r} is not in float_profile.groups")
+        if not f["min"] <= f["max"]:
+            raise ContractError(f"{where}: min > max")
+        default = len(f["default"]) if f["type"] == "text" else f["default"]
+        if not f["min"] <= default <= f["max"]:
+            raise ContractError(f"{where}: default {f['default']!r} is outside {f['min']}..{f['max']}")
+        command, _, param = f["set_by"].partition(".")
+        if command not in commands:
+            raise ContractError(f"{where}: set_by {f['set_by']!r} names no command")
+        if param or command == "SURFACE_OFFSET":
+            params = {p["name"]: p for p in commands[command]["params"]}
+            p = params.get(param) if param else commands[command]["params"][0]
+            if p is None:
+                raise ContractError(f"{where}: {command} has no parameter {param!r}")
+            if (p["min"], p["max"], p["type"]) != (f["min"], f["max"], f["type"]):
+                raise ContractError(f"{where}: range or type differs from {f['set_by']}'s")
+
+
+def profile_fields(doc: dict[str, Any]) -> list[dict[str, Any]]:
+    """Every profile field with all its keys (unit, choices and member filled in)."""
+    return [
+        {
+            **f,
+            "unit": f.get("unit", ""),
+            "choices": f.get("choices", []),
+            "member": f.get("member", f["name"]),
+        }
+        for f in doc["float_profile"]["fields"]
+    ]
 
 
 def ack_of(doc: dict[str, Any], c: dict[str, Any]) -> str:

@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from contract_model import BANNER, REPLIES, RUNS, TYPES, ack_of, camel, jobs, public
+from contract_model import BANNER, REPLIES, RUNS, TYPES, ack_of, camel, jobs, profile_fields, public
 
 CPP_KIND = {"f32": "F32", "i32": "I32", "u16": "U16", "u64": "U64", "text": "Text"}
 CPP_TYPE = {"f32": "float", "i32": "int32_t", "u16": "uint16_t", "u64": "uint64_t"}
@@ -20,6 +20,78 @@ def cstr(s: str) -> str:
 def cnum(v: float) -> str:
     text = repr(float(v))
     return text if ("e" in text or "." in text) else text + ".0"
+
+
+def cfloat(v: float) -> str:
+    return cnum(v) + "f"
+
+
+PROFILE_TYPE = {"f32": "F32", "i32": "I32", "text": "Text"}
+
+
+def cpp_profile(doc: dict[str, Any]) -> list[str]:
+    """The float profile's field table and the cascade parameters' X-macro (cascade_params.cpp)."""
+    fp = doc["float_profile"]
+    fields = profile_fields(doc)
+    out = [
+        "// The float profile (contract float_profile): every field ESPA persists, in the order of its",
+        "// hash and of CONFIG_GET (docs/float-profile.md).",
+        "namespace profile {",
+        f"inline constexpr uint16_t kVersion = {fp['version']};",
+        "enum class FieldType : uint8_t { F32, I32, Text };",
+        "struct Field {",
+        "  const char* name;",
+        "  FieldType type;",
+        "  double min;  // text: length bounds",
+        "  double max;",
+        "  double default_number;    // f32 / i32",
+        "  const char* default_text;  // text",
+        "  const char* unit;",
+        "  const char* group;",
+        '  const char* set_by;  // the command that writes it ("PROFILE_SET.<param>": that parameter)',
+        "  const char* choices;  // text: the values accepted, '|'-separated (\"\": any valid token)",
+        "  const char* effect;",
+        "};",
+        "inline constexpr Field kFields[] = {",
+    ]
+    for f in fields:
+        text = f["type"] == "text"
+        out.append(
+            "    {"
+            + ", ".join(
+                [
+                    cstr(f["name"]),
+                    f"FieldType::{PROFILE_TYPE[f['type']]}",
+                    cnum(f["min"]),
+                    cnum(f["max"]),
+                    "0.0" if text else cnum(f["default"]),
+                    cstr(f["default"] if text else ""),
+                    cstr(f["unit"]),
+                    cstr(f["group"]),
+                    cstr(f["set_by"]),
+                    cstr("|".join(f["choices"])),
+                    cstr(f["effect"]),
+                ]
+            )
+            + "},"
+        )
+    out += [
+        "};",
+        "inline constexpr size_t kFieldCount = sizeof(kFields) / sizeof(kFields[0]);",
+        "}  // namespace profile",
+        "",
+        "// The cascade controller's parameters (the profile's CASCADE_SET fields), for",
+        "// control/cascade_params.cpp: X(name, CascadeParams member, min, max, default).",
+        "#define FS_CASCADE_PARAMS(X) \\",
+    ]
+    cascade = [f for f in fields if f["set_by"] == "CASCADE_SET"]
+    rows = [
+        f"  X({cstr(f['name'])}, {f['member']}, "
+        f"{cfloat(f['min'])}, {cfloat(f['max'])}, {cfloat(f['default'])})"
+        for f in cascade
+    ]
+    out += [r + " \\" for r in rows[:-1]] + [rows[-1], ""]
+    return out
 
 
 def cpp_contract(doc: dict[str, Any]) -> str:
@@ -102,6 +174,10 @@ def cpp_contract(doc: dict[str, Any]) -> str:
         "namespace status {",
         f"inline constexpr const char* kFormat = {cstr(doc['status']['format'])};",
         f"inline constexpr const char* kHilSuffix = {cstr(doc['status']['hil_suffix'])};",
+        "// Then the float profile's hash from ESPA's heartbeat, 8 lowercase hex digits.",
+        f"inline constexpr const char* kCfgSuffix = {cstr(doc['status']['cfg_suffix'])};",
+        "// Then the float's current draw in whole mA from ESPA's heartbeat (docs/power.md).",
+        f"inline constexpr const char* kCurrentSuffix = {cstr(doc['status']['current_suffix'])};",
         f"inline constexpr const char* kAutoModeYes = {cstr(doc['status']['auto_mode_states'][0])};",
         f"inline constexpr const char* kAutoModeNo = {cstr(doc['status']['auto_mode_states'][1])};",
         f"inline constexpr const char* kConnOk = {cstr(doc['status']['conn_states'][0])};",
@@ -170,7 +246,9 @@ def cpp_contract(doc: dict[str, Any]) -> str:
         "inline constexpr const char* kFlashHeader = "
         f"{cstr(','.join(csv['flash_columns']) + chr(13) + chr(10))};"
     )
-    out += ["}  // namespace csv", "", "}  // namespace fs", "// clang-format on", ""]
+    out += ["}  // namespace csv", ""]
+    out += cpp_profile(doc)
+    out += ["}  // namespace fs", "// clang-format on", ""]
     return "\n".join(out)
 
 

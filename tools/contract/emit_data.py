@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from contract_model import BANNER, ack_of, public
+from contract_model import BANNER, ack_of, profile_fields, public
 
 
 def with_defaults(doc: dict[str, Any]) -> list[dict[str, Any]]:
@@ -40,6 +40,12 @@ def py_literal(v: Any, indent: str = "") -> str:
     return json.dumps(v, ensure_ascii=False)
 
 
+def profile(doc: dict[str, Any]) -> dict[str, Any]:
+    """The float profile with every field's optional keys filled in."""
+    fp = doc["float_profile"]
+    return {"version": fp["version"], "groups": fp["groups"], "fields": profile_fields(doc)}
+
+
 def python(doc: dict[str, Any]) -> str:
     commands = with_defaults(doc)
     phases = public(doc["phases"])
@@ -62,6 +68,8 @@ def python(doc: dict[str, Any]) -> str:
         f"LEGACY_PHASES: dict[str, str] = {py_literal(phases['legacy'])}",
         f"SPEC_COLUMNS: tuple[str, ...] = tuple({py_literal(doc['csv']['spec_columns'])})",
         f"FLASH_COLUMNS: tuple[str, ...] = tuple({py_literal(doc['csv']['flash_columns'])})",
+        f"SHEET_COLUMNS: list[dict[str, str]] = {py_literal(doc['csv']['sheet_columns'])}",
+        f"FLOAT_PROFILE: dict[str, Any] = {py_literal(profile(doc))}",
         "",
     ]
     return "\n".join(parts)
@@ -93,6 +101,10 @@ def js(doc: dict[str, Any]) -> str:
         "/** The spec's CSV columns, in order. */",
         f"export const SPEC_COLUMNS = Object.freeze({lit(doc['csv']['spec_columns'])});",
         f"export const FLASH_COLUMNS = Object.freeze({lit(doc['csv']['flash_columns'])});",
+        "/** The spreadsheet export's columns (name, unit, what): one depth reference per column. */",
+        f"export const SHEET_COLUMNS = Object.freeze({lit(doc['csv']['sheet_columns'])});",
+        "/** The float profile: every field ESPA persists, in its hash's order (docs/float-profile.md). */",
+        f"export const FLOAT_PROFILE = Object.freeze({lit(profile(doc))});",
         "",
     ]
     return "\n".join(parts)
