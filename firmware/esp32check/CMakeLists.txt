@@ -1,4 +1,4 @@
-# Compile check of the ESP32 board adapters (firmware/lib/esp32) and the three board mains against
+# Compile check of the ESP32 board adapters (firmware/lib/esp32*) and the three board mains against
 # the project's API-faithful stand-in headers (firmware/stand_in), with the project's -Wall -Wextra
 # -Werror. Nothing is linked: this checks types and calls, not behaviour. One object library per
 # Arduino core generation, so both ESP-NOW callback signatures (and the LEDC API change) are checked:
@@ -8,7 +8,16 @@
 #   esp32check_pool:  ESPA's main with -DPOOL_TEST_PROFILE (the espA_pool env), core 2.0.17
 #   esp32check_hil:   ESPA's main with the HIL code (pool_model, float_app, mission_log), core 2.0.17
 set(FW ${CMAKE_CURRENT_SOURCE_DIR}/..)
-file(GLOB ESP32_ADAPTER_SOURCES CONFIGURE_DEPENDS ${FW}/lib/esp32/src/*.cpp)
+# One PlatformIO library per set of third-party libraries (esp32: the core only; esp32_stepper,
+# esp32_tof, esp32_sensors, esp32_ota), so a board env compiles only the adapters its main includes.
+set(ESP32_ADAPTER_LIBS esp32 esp32_stepper esp32_tof esp32_sensors esp32_ota)
+set(ESP32_ADAPTER_SOURCES)
+set(ESP32_ADAPTER_INCLUDES)
+foreach(lib ${ESP32_ADAPTER_LIBS})
+  file(GLOB sources CONFIGURE_DEPENDS ${FW}/lib/${lib}/src/*.cpp)
+  list(APPEND ESP32_ADAPTER_SOURCES ${sources})
+  list(APPEND ESP32_ADAPTER_INCLUDES ${FW}/lib/${lib}/include)
+endforeach()
 set(ESP32_MAINS ${FW}/src/espA/main.cpp ${FW}/src/espB/main.cpp ${FW}/src/espA_manual_keyboard/main.cpp)
 set_source_files_properties(${FW}/src/espA/main.cpp PROPERTIES COMPILE_DEFINITIONS ESPA_BUILD)
 set_source_files_properties(${FW}/src/espA_manual_keyboard/main.cpp PROPERTIES COMPILE_DEFINITIONS ESPA_BUILD)
@@ -18,7 +27,7 @@ function(add_esp32_check name idf_major idf_minor)
   add_library(${name} OBJECT ${ARGN})
   target_include_directories(${name} PRIVATE
     ${FW}/stand_in
-    ${FW}/lib/esp32/include
+    ${ESP32_ADAPTER_INCLUDES}
     $<TARGET_PROPERTY:float_core,INTERFACE_INCLUDE_DIRECTORIES>)
   target_compile_definitions(${name} PRIVATE
     ESP32 ESP_PLATFORM ARDUINO_ARCH_ESP32 ARDUINO=10812
@@ -60,17 +69,17 @@ foreach(core 2 3)
     ${CMAKE_CURRENT_SOURCE_DIR}/host/fake_web.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/host/fake_devices.cpp
     ${FW}/lib/esp32/src/espnow_radio.cpp
-    ${FW}/lib/esp32/src/ota_portal.cpp
-    ${FW}/lib/esp32/src/vl53l7cx_frame.cpp
-    ${FW}/lib/esp32/src/vl53l7cx_range.cpp
-    ${FW}/lib/esp32/src/bar02_pressure.cpp
-    ${FW}/lib/esp32/src/fas_stepper.cpp
-    ${FW}/lib/esp32/src/ina219_battery.cpp
+    ${FW}/lib/esp32_ota/src/ota_portal.cpp
+    ${FW}/lib/esp32_tof/src/vl53l7cx_frame.cpp
+    ${FW}/lib/esp32_tof/src/vl53l7cx_range.cpp
+    ${FW}/lib/esp32_sensors/src/bar02_pressure.cpp
+    ${FW}/lib/esp32_stepper/src/fas_stepper.cpp
+    ${FW}/lib/esp32_sensors/src/ina219_battery.cpp
     ${FW}/lib/esp32/src/nvs_settings.cpp)
   target_include_directories(${name} PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/host
     ${FW}/stand_in
-    ${FW}/lib/esp32/include
+    ${ESP32_ADAPTER_INCLUDES}
     $<TARGET_PROPERTY:float_core,INTERFACE_INCLUDE_DIRECTORIES>)
   if(core EQUAL 2)
     target_compile_definitions(${name} PRIVATE FS_STANDIN_IDF_MAJOR=4 FS_STANDIN_IDF_MINOR=4)

@@ -17,7 +17,7 @@
 #   fw_float_app    -> fw_protocol, fw_control, fw_mission, fw_mission_log, fw_motion,
 #                      fw_pool_model, fw_hal, fw_common              ESPA
 # float_core: all of them, for float-sim, the test suites and the benches. The board adapters
-# (lib/esp32) are PlatformIO's and firmware/esp32check's, not a host library.
+# (lib/esp32*) are PlatformIO's and firmware/esp32check's, not a host library.
 
 add_library(fw_common INTERFACE)
 target_include_directories(fw_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/../include)

@@ -11,6 +11,7 @@ add_library(float_sim_models STATIC
   world/src/actuator.cpp
   world/src/devices.cpp
   world/src/judge.cpp
+  world/src/power.cpp
   world/src/radio.cpp
   world/src/scenario.cpp
   world/src/sensors.cpp)

@@ -9,6 +9,7 @@
 #include "bridge/bridge_app.h"
 #include "float_common.h"
 #include "protocol/frames.h"
+#include "support/bridge_rig.h"
 #include "support/fakes.h"
 
 namespace fs {
@@ -16,18 +17,8 @@ namespace {
 
 using test::FakeRadio;
 
-class BridgeTest : public ::testing::Test {
+class BridgeTest : public test::BridgeRig {
  protected:
-  FakeRadio radio;
-  test::FakeConsole usb;
-  test::FakeStatusLed led;
-  espb::BridgeApp app{espb::BridgeHardware{radio, usb, led}};
-  uint32_t now = 0;
-
-  void SetUp() override {
-    app.begin(now);
-    usb.takeLines();
-  }
   void run(uint32_t ms, uint32_t step = 1) {
     for (uint32_t t = 0; t < ms; t += step) {
       now += step;
@@ -96,6 +87,25 @@ TEST_F(BridgeTest, ForwardsCommandsWithIncrementingSeqAndParameters) {
   EXPECT_EQ(f.seq, 2);
   EXPECT_FLOAT_EQ(f.payload.f[0], 0.25f);
   EXPECT_FLOAT_EQ(f.payload.f[1], 12.0f);
+}
+
+// LOG_FETCH passes through like any command of the table, and its rows (sample rows included) come
+// back verbatim, bracketed by DATA_TOTAL and STOP_DATA: ESPB knows nothing of what a replay holds.
+TEST_F(BridgeTest, LogFetchIsForwardedAndItsRowsPrintedVerbatim) {
+  EXPECT_TRUE(send("LOG_FETCH 1234\n").empty());
+  const CommandFrame f = lastSent();
+  EXPECT_EQ(f.command, static_cast<uint8_t>(Cmd::LogFetch));
+  EXPECT_EQ(args::LogFetch::of(f).from_seq, 1234);
+  fromFloat(ReplyKind::Data, "DATA_TOTAL 1 60", 0, 0, 12450, 1);
+  fromFloat(ReplyKind::Data, "{\"seq\":1234,\"kind\":\"sample\",\"time_s\":12,\"syringe_u\":0.5}", 0, 0,
+            12450, 2);
+  fromFloat(ReplyKind::Data, "STOP_DATA", 0, 0, 12450, 3);
+  run(5);
+  const auto lines = usb.takeLines();
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "DATA_TOTAL 1 60");
+  EXPECT_EQ(lines[1], "{\"seq\":1234,\"kind\":\"sample\",\"time_s\":12,\"syringe_u\":0.5}");
+  EXPECT_EQ(lines[2], "STOP_DATA");
 }
 
 TEST_F(BridgeTest, RetriesAFailedForwardWithTheSameSeqThenReportsTheLinkError) {
@@ -216,6 +226,55 @@ TEST_F(BridgeTest, StatusSaysHilWhileTheFloatsDepthIsSimulated) {
   run(2);
   usb.takeLines();
   EXPECT_EQ(send("STATUS\n").back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0");
+}
+
+// The float profile's hash rides behind the heartbeat's idle text; STATUS shows the latest one, after
+// ` | HIL`, and an ESPA that sends none (older firmware) leaves the line without it.
+TEST_F(BridgeTest, StatusCarriesTheProfileHashFromTheHeartbeat) {
+  fromFloat(ReplyKind::Heartbeat, kFloatIdle, 0, 0, 12001);
+  run(2);
+  usb.takeLines();
+  EXPECT_EQ(send("STATUS\n").back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0");
+  ReplyFrame f = protocol::makeReply(ReplyKind::Heartbeat, 0, 12001, kFlagSimulated, kFloatIdle);
+  std::snprintf(f.text + kHeartbeatCfgOffset, sizeof f.text - kHeartbeatCfgOffset, "CFG 0a1b2c3d");
+  const uint8_t* b = reinterpret_cast<const uint8_t*>(&f);
+  radio.inbox.emplace_back(b, b + sizeof f);
+  run(2);
+  EXPECT_TRUE(usb.takeLines().empty()) << "the heartbeat itself is still not forwarded";
+  EXPECT_EQ(send("STATUS\n").back(),
+            "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | HIL | CFG 0a1b2c3d");
+  std::snprintf(f.text + kHeartbeatCfgOffset, sizeof f.text - kHeartbeatCfgOffset, "CFG 0A1B2C3D");
+  radio.inbox.emplace_back(b, b + sizeof f);  // not 8 lowercase hex digits: ignored
+  run(2);
+  EXPECT_EQ(send("STATUS\n").back(),
+            "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | HIL | CFG 0a1b2c3d");
+}
+
+// The float's current (INA219) rides behind the hash at kHeartbeatCurrentOffset; STATUS shows the
+// latest after ` | CFG`; an ESPA that sends none (the previous release) leaves the line as it was.
+TEST_F(BridgeTest, StatusCarriesTheFloatsCurrentFromTheHeartbeat) {
+  ReplyFrame f = protocol::makeReply(ReplyKind::Heartbeat, 0, 12001, 0, kFloatIdle);
+  std::snprintf(f.text + kHeartbeatCfgOffset, sizeof f.text - kHeartbeatCfgOffset, "CFG 0a1b2c3d");
+  const uint8_t* b = reinterpret_cast<const uint8_t*>(&f);
+  radio.inbox.emplace_back(b, b + sizeof f);
+  run(2);
+  usb.takeLines();
+  EXPECT_EQ(send("STATUS\n").back(),
+            "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | CFG 0a1b2c3d");
+  std::snprintf(f.text + kHeartbeatCurrentOffset, sizeof f.text - kHeartbeatCurrentOffset, "MA 243");
+  radio.inbox.emplace_back(b, b + sizeof f);
+  run(2);
+  EXPECT_EQ(send("STATUS\n").back(),
+            "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | CFG 0a1b2c3d | CURRENT: 243");
+  for (const char* junk : {"MA 2x3", "MA ", "MA 1234567", "ma 5"}) {
+    std::memset(f.text + kHeartbeatCurrentOffset, 0, sizeof f.text - kHeartbeatCurrentOffset);
+    std::snprintf(f.text + kHeartbeatCurrentOffset, sizeof f.text - kHeartbeatCurrentOffset, "%s", junk);
+    radio.inbox.emplace_back(b, b + sizeof f);
+    run(2);
+    EXPECT_EQ(send("STATUS\n").back(),
+              "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | CFG 0a1b2c3d | CURRENT: 243")
+        << "ignored: " << junk;
+  }
 }
 
 // ESPA resends a frame whose delivery report it missed although the frame arrived: the station must

@@ -1,5 +1,7 @@
 // FloatApp end to end on fakes and a simple pool: a full GO mission, its replay, STOP mid-mission,
 // Auto Mode (debounce, two-profile limit, no data wiped), bench commands, the extensions, LEDs.
+// Just over 400 lines: 17 end-to-end cases on one rig (FloatApp, fakes, the simple pool) whose set-up
+// is the file's first part.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -264,9 +266,9 @@ TEST_F(FloatMissionTest, ProfileSetIsValidatedPersistedAndReadBack) {
   EXPECT_TRUE(rig.sawText(
       "{\"type\":\"profile\",\"count\":1,\"deep_bottom_m\":2.000,\"shallow_top_m\":0.300,\"tolerance_m\":0."
       "200,"
-      "\"hold_s\":20.0,\"descent_timeout_s\":100.0,\"ascent_timeout_s\":90.0,\"surface_offset_m\":0.100,"
+      "\"hold_s\":20.0,\"descent_timeout_s\":100.0,\"ascent_timeout_s\":90.0,\"surface_offset_m\":0.200,"
       "\"company_number\":\"EX01\",\"float_length_m\":0.600}"))
-      << "the profile persisted; the surface offset (RAM only, like the seed) is back to 0.10";
+      << "the profile and the surface offset persisted (both fields of the float profile)";
 }
 
 TEST_F(FloatMissionTest, CompanyAndTimeSyncShowInThePreDescentPacket) {

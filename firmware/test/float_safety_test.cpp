@@ -205,7 +205,7 @@ TEST_F(FloatSafetyTest, ATofDropoutIsLoggedAndTheMissionGoesOn) {
   ASSERT_TRUE(rig.runUntil([&] { return countContaining("mission complete") > 0; }, 20 * 60 * 1000));
 }
 
-// The watch on its own: the timings the README documents.
+// The watch on its own: the timings docs/reliability.md documents.
 espa::DepthReading sample(uint32_t at_ms, float kpa, bool valid = true) {
   espa::DepthReading d;
   d.valid = valid;

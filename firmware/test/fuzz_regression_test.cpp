@@ -3,6 +3,8 @@
 // station line, text parameters ESPA must refuse, retries that must match their payload, a TEST_STEPS
 // target that must not wrap, and mission-log rows that must neither come back to life nor replay as
 // a wrong number.
+// Over 400 lines: 20 regressions, one section per fuzz target that found them, each beside the
+// reproducer it replays; a file per target would scatter the one list of findings.
 #include <gtest/gtest.h>
 
 #include <climits>
@@ -22,6 +24,7 @@
 #include "protocol/frames.h"
 #include "protocol/params.h"
 #include "protocol/safe_text.h"
+#include "support/bridge_rig.h"
 #include "support/fakes.h"
 #include "support/float_rig.h"
 
@@ -70,18 +73,8 @@ TEST(FuzzRegression, ParserRejectsNulAndControlBytesWithTheirPosition) {
 
 // ---- 2. espb_line_injection ----------------------------------------------------------------------
 
-class BridgeLines : public ::testing::Test {
+class BridgeLines : public test::BridgeRig {
  protected:
-  test::FakeRadio radio;
-  test::FakeConsole usb;
-  test::FakeStatusLed led;
-  espb::BridgeApp app{espb::BridgeHardware{radio, usb, led}};
-  uint32_t now = 0;
-
-  void SetUp() override {
-    app.begin(now);
-    usb.takeLines();
-  }
   // A frame as an older or faulty ESPA could send it: built by hand, not through makeReply (which
   // cleans the text on ESPA's side).
   void push(ReplyKind kind, const std::string& text, uint16_t seq = 0) {

@@ -1,6 +1,7 @@
 // HIL mode (issue 17): ESPA's console SIM_ON / SIM_OFF / SIM_GET / SIM_CONFIG run float-sim's plant
 // (lib/pool_model) on the board, driven by the stepper's reported position, its pressure in place of
 // the Bar02's. On fakes: the real Bar02 stays at surface pressure the whole time (a dry bench).
+// Just over 400 lines: 16 cases of the console's four SIM_ commands on one HIL rig.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -373,31 +374,49 @@ TEST(HilConfigParse, HostileArgumentsAreRejectedAndChangeNothing) {
   EXPECT_FLOAT_EQ(cfg.ice, 0.0f);
 }
 
-TEST(HilRecord, LegacyRowsWithoutTheHilColumnStillParse) {
+TEST(HilRecord, LegacyRowsWithoutTheHilOrCurrentColumnStillParse) {
   mission_log::Record r;
   mission_log::setCompany(r, "PN01");
   r.seq = 7;
   r.hil = true;
+  r.current_ma = 243.0f;
   char row[mission_log::kMaxRowLen + 8];
   const size_t n = mission_log::formatCsvRow(r, row, sizeof row);
   ASSERT_GT(n, 0u);
   mission_log::Record back;
   ASSERT_TRUE(mission_log::parseCsvRow(row, n, back));
   EXPECT_TRUE(back.hil);
-  // The same row as older firmware wrote it: no hil column, its own CRC.
-  std::string legacy(row, n - 2);
-  legacy.erase(legacy.size() - 4);  // crc
-  legacy.erase(legacy.size() - 2);  // "1,"
-  char crc[8];
-  std::snprintf(crc, sizeof crc, "%04X", mission_log::crc16(legacy.data(), legacy.size()));
-  legacy += crc;
+  EXPECT_FLOAT_EQ(back.current_ma, 243.0f);
+  auto resealed = [](std::string text) {  // a row without its crc, sealed with its own
+    char crc[8];
+    std::snprintf(crc, sizeof crc, "%04X", mission_log::crc16(text.data(), text.size()));
+    return text + crc;
+  };
+  // The previous release's row: no current_ma column.
+  std::string body(row, n - 2);
+  body.erase(body.size() - 4);  // crc
+  ASSERT_EQ(body.substr(body.size() - 7), ",1,243,");
+  body.erase(body.size() - 4);  // "243,"
+  const std::string previous = resealed(body);
+  ASSERT_TRUE(mission_log::parseCsvRow(previous.data(), previous.size(), back)) << previous;
+  EXPECT_TRUE(back.hil);
+  EXPECT_FLOAT_EQ(back.current_ma, 0.0f) << "no reading in that row";
+  // Older still: no hil column either.
+  body.erase(body.size() - 2);  // "1,"
+  const std::string legacy = resealed(body);
   ASSERT_TRUE(mission_log::parseCsvRow(legacy.data(), legacy.size(), back)) << legacy;
   EXPECT_FALSE(back.hil);
   EXPECT_EQ(back.seq, 7u);
-  // A hil column that is neither 0 nor 1 is damage.
-  std::string bad(row, n - 2);
-  bad.replace(bad.size() - 6, 1, "7");
-  EXPECT_FALSE(mission_log::parseCsvRow(bad.data(), bad.size(), back));
+  // A hil column that is neither 0 nor 1 is damage; so is a current that is not a number.
+  std::string sealed(row, n - 6);  // without crc and line ending: "...,1,243,"
+  std::string bad_hil = sealed;
+  bad_hil.replace(bad_hil.size() - 6, 1, "7");
+  const std::string bad = resealed(bad_hil);
+  EXPECT_FALSE(mission_log::parseCsvRow(bad.data(), bad.size(), back)) << bad;
+  std::string bad_current = sealed;
+  bad_current.replace(bad_current.size() - 4, 3, "2x3");
+  const std::string not_number = resealed(bad_current);
+  EXPECT_FALSE(mission_log::parseCsvRow(not_number.data(), not_number.size(), back)) << not_number;
 }
 
 }  // namespace

@@ -2,15 +2,26 @@
 // for STATUS, GO, a rejected parameter, completion and LISTENING.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
 #include "bridge/bridge_app.h"
+#include "float_profile.h"
 #include "support/float_rig.h"
 #include "support/pool_plant.h"
 
 namespace fs {
 namespace {
+
+// ESPA's heartbeat carries the hash of the profile it flies (here the defaults); STATUS ends with it.
+// What the float's heartbeat adds to STATUS: its profile's hash and its current (the fake INA219's).
+std::string cfg() {
+  char hex[48];
+  std::snprintf(hex, sizeof hex, " | CFG %08lx | CURRENT: 65",
+                static_cast<unsigned long>(espa::profileHash(espa::defaultProfileImage())));
+  return hex;
+}
 
 class LinkTest : public ::testing::Test {
  protected:
@@ -55,7 +66,7 @@ TEST_F(LinkTest, TheStationSeesTheDocumentedLines) {
   EXPECT_EQ(lines.front(), "# ESPB bridge ready (protocol 1)");
   EXPECT_EQ(count("FLOAT_IDLE"), 1);
   send("STATUS");
-  EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0");
+  EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0" + cfg());
 
   send("SYRINGE_SET 1.5 10");
   EXPECT_EQ(lines.back(), "ERR float: SYRINGE_SET u=1.5 outside [0, 1]");
@@ -67,7 +78,7 @@ TEST_F(LinkTest, TheStationSeesTheDocumentedLines) {
   EXPECT_EQ(countPrefix("{\"type\":\"pre_descent\",\"company_number\":\"EX01\""), 1);
   EXPECT_EQ(countPrefix("# EX01 0:00:"), 1);
   send("STATUS");
-  EXPECT_EQ(lines.back(), "EXECUTING_CMD | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0");
+  EXPECT_EQ(lines.back(), "EXECUTING_CMD | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0" + cfg());
   send("CLEAR_SD");
   EXPECT_EQ(countPrefix("# busy: ignored CLEAR_SD while executing GO"), 1);
   EXPECT_EQ(count("SIG busy cmd=CLEAR_SD state=executing job=GO"), 1) << "the same fact as data";
@@ -76,7 +87,7 @@ TEST_F(LinkTest, TheStationSeesTheDocumentedLines) {
   rig.run(5000);
   EXPECT_EQ(count("FLOAT_IDLE_W_DATA"), 1) << "heartbeats are not forwarded, only the change";
   send("STATUS");
-  EXPECT_EQ(lines.back(), "CONNECTED_W_DATA | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0");
+  EXPECT_EQ(lines.back(), "CONNECTED_W_DATA | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0" + cfg());
 
   const size_t from = lines.size();
   send("LISTENING");
@@ -87,7 +98,7 @@ TEST_F(LinkTest, TheStationSeesTheDocumentedLines) {
     records += lines[i].rfind("{\"company_number\":", 0) == 0 ? 1 : 0;
   EXPECT_GE(records, 20);
   send("STATUS");
-  EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0");
+  EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0" + cfg());
 }
 
 TEST_F(LinkTest, StopDuringHomingLatchesAndIsReported) {
@@ -108,7 +119,7 @@ TEST_F(LinkTest, ALinkFailureIsAnErrorLineAndNothingRuns) {
   send("GO", 300);
   EXPECT_EQ(lines.back(), "ERR link: GO not delivered to the float");
   send("STATUS", 300);
-  EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_LOST | BATTERY: 12450 | RSSI: 0");
+  EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_LOST | BATTERY: 12450 | RSSI: 0" + cfg());
 }
 
 TEST_F(LinkTest, AnAckThatArrivedButWasNeverConfirmedIsReportedNotCommitted) {

@@ -53,10 +53,12 @@ TEST(Record, CsvRowHasTheSpecColumnsInOrderAndRoundTrips) {
   r.seq = 57;
   r.mission = 3;
   r.utc_ms = 1765660000123ull;
+  r.current_ma = 243.4f;
   char row[kMaxRowLen + 8];
   const size_t n = formatCsvRow(r, row, sizeof row);
   ASSERT_GT(n, 0u);
   const std::string s(row, n);
+  EXPECT_NE(s.find(",1765660000123,0,243,"), std::string::npos) << "utc_ms, hil, current_ma (whole mA)";
   EXPECT_EQ(s.rfind("EX01,1,35.00,118.73,2.52,hold_deep,1.94,57,0.1210,3,judge,1.92,2.52,1765660000123,", 0),
             0u)
       << s;
@@ -70,6 +72,7 @@ TEST(Record, CsvRowHasTheSpecColumnsInOrderAndRoundTrips) {
   EXPECT_EQ(back.kind, RecordKind::Judge);
   EXPECT_EQ(back.utc_ms, 1765660000123ull);
   EXPECT_FLOAT_EQ(back.depth_top_m, 1.92f);
+  EXPECT_FLOAT_EQ(back.current_ma, 243.0f);
 }
 
 TEST(Record, DamagedOrTornRowsAreRejected) {

@@ -1,5 +1,7 @@
 // The protocol contract: command table lookups, frame decoding, ESPB's line parser (every row of
 // the table, accepted and rejected forms), the STATUS line and the protocol JSON.
+// Just over 400 lines: a case for every row of the table and every accepted and rejected form of
+// ESPB's line, which read best as one list beside each other.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -408,7 +410,7 @@ TEST(CommandTable, EveryCommandHasAPanelGroupAndOnlyTheRiskyOnesAskForConfirmati
     ASSERT_NE(spec.confirm, nullptr) << spec.name;
     if (spec.confirm[0] != '\0') confirmed.emplace_back(spec.name);
   }
-  EXPECT_EQ(confirmed, (std::vector<std::string>{"GO", "BALANCE", "CLEAR_SD", "TRY_UPLOAD"}));
+  EXPECT_EQ(confirmed, (std::vector<std::string>{"GO", "BALANCE", "CLEAR_SD", "TRY_UPLOAD", "CONFIG_RESET"}));
 }
 
 }  // namespace

@@ -63,5 +63,34 @@ int main() {
     formatBenchEnd(out, sizeof out, "PID_STEP", r);
     print(out);
   }
+  formatJobBegin(out, sizeof out, "homing", JobCause::Boot, -1.0f, 26.8f);
+  print(out);
+  formatJobBegin(out, sizeof out, "homing", JobCause::Boot, 3600.0f, 26.8f);
+  print(out);
+  formatJobBegin(out, sizeof out, "homing", JobCause::Command, -1.0f, -1.0f);
+  print(out);
+  for (JobResult r : {JobResult::Done, JobResult::Failed, JobResult::Aborted}) {
+    formatJobEnd(out, sizeof out, "homing", r);
+    print(out);
+  }
+  formatPowerBegin(out, sizeof out, 60.0f, 0.9f, 2940, 1.0f);
+  print(out);
+  for (PowerMode m : {PowerMode::Waiting, PowerMode::Filling, PowerMode::Emptying}) {
+    PowerFigures f;
+    f.mode = m;
+    f.mean_ma = 3199.9f;
+    f.peak_ma = 3200.0f;
+    f.mean_mv = 65535;
+    f.min_mv = 0;
+    f.n = 3000;
+    f.dur_s = 60.0f;
+    formatPowerMode(out, sizeof out, f);
+    print(out);
+  }
+  for (PowerEnd e : {PowerEnd::Done, PowerEnd::AbortedByStop, PowerEnd::AbortedByTofGuard,
+                     PowerEnd::AbortedByTimeout, PowerEnd::AbortedNoReading}) {
+    formatPowerEnd(out, sizeof out, e);
+    print(out);
+  }
   return 0;
 }

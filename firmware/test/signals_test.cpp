@@ -50,6 +50,14 @@ TEST(SignalsTest, TypedEmittersWriteTheDocumentedLines) {
   EXPECT_STREQ(out, "SIG bench_end test=SYRINGE_SET result=aborted cause=tof_guard");
   formatBenchEnd(out, sizeof out, "PID_STEP", BenchResult::Done);
   EXPECT_STREQ(out, "SIG bench_end test=PID_STEP result=done");
+  formatJobBegin(out, sizeof out, "homing", JobCause::Boot, -1.0f, 26.84f);
+  EXPECT_STREQ(out, "SIG job job=homing phase=begin cause=boot expect_s=26.8");
+  formatJobBegin(out, sizeof out, "homing", JobCause::Boot, 4.02f, 26.84f);
+  EXPECT_STREQ(out, "SIG job job=homing phase=running cause=boot elapsed_s=4.0 expect_s=26.8");
+  formatJobBegin(out, sizeof out, "homing", JobCause::Command, -1.0f, -1.0f);
+  EXPECT_STREQ(out, "SIG job job=homing phase=begin cause=command");
+  formatJobEnd(out, sizeof out, "homing", JobResult::Failed);
+  EXPECT_STREQ(out, "SIG job job=homing phase=end result=failed");
 }
 
 TEST(SignalsTest, EveryEmittedLinePassesTheGrammarCheck) {

@@ -161,6 +161,22 @@ TEST_F(DeviceTest, BatteryIsSupplySideMillivolts) {
   EXPECT_FALSE(battery.readMillivolts(mv)) << "an I2C error is not a voltage";
 }
 
+TEST_F(DeviceTest, BatteryCurrentIsTheShuntCurrent) {
+  fs::board::Ina219Battery battery;
+  float ma = -1.0f;
+  EXPECT_FALSE(battery.readMilliamps(ma)) << "before begin()";
+  ASSERT_TRUE(battery.begin());
+  fake::devices().ina_current_ma = 412.5f;
+  ASSERT_TRUE(battery.readMilliamps(ma));
+  EXPECT_FLOAT_EQ(ma, 412.5f);
+  EXPECT_TRUE(called("ina.current"));
+  fake::devices().ina_current_ma = 5000.0f;
+  EXPECT_FALSE(battery.readMilliamps(ma)) << "beyond the 3.2 A full scale of the 0.1 ohm shunt";
+  fake::devices().ina_current_ma = 30.0f;
+  fake::devices().ina_ok = false;
+  EXPECT_FALSE(battery.readMilliamps(ma)) << "an I2C error is not a current";
+}
+
 // ---- NVS ------------------------------------------------------------------------------------------------
 
 TEST_F(DeviceTest, SettingsRoundTripAndRefuseWhatNvsCannotStore) {

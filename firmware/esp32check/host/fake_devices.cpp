@@ -243,6 +243,10 @@ float Adafruit_INA219::getBusVoltage_V() {
 float Adafruit_INA219::getShuntVoltage_mV() {
   return g_dev.ina_shunt_mv;
 }
+float Adafruit_INA219::getCurrent_mA() {
+  log("ina.current");
+  return g_dev.ina_current_ma;
+}
 bool Adafruit_INA219::success() {
   return g_dev.ina_ok;
 }

@@ -30,6 +30,7 @@ struct DeviceState {
   bool ina_present = true;
   float ina_bus_v = 12.4f;
   float ina_shunt_mv = 3.0f;
+  float ina_current_ma = 30.0f;
   bool ina_ok = true;
   // Preferences
   std::map<std::string, std::vector<uint8_t>> nvs;

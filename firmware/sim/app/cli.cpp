@@ -50,6 +50,8 @@ Headless mission:
 Other:
   float-sim --print-protocol     the command table as JSON
   float-sim --list-params        every scenario parameter with its value
+  float-sim --print-power-model  the current model's POWER_TEST figures at the default mission speed
+                                 (JSON; docs/power.md), for the scenario options given
 Scenario options (later ones win):
   --scenario FILE                JSON scenario (see firmware/sim/scenarios/)
   --seed N                       random seed (same seed, same run, bit for bit)
@@ -98,6 +100,8 @@ CliOptions parseCli(int argc, char** argv) {
       o.mode = CliOptions::Mode::PrintProtocol;
     } else if (a == "--list-params") {
       o.mode = CliOptions::Mode::ListParams;
+    } else if (a == "--print-power-model") {
+      o.mode = CliOptions::Mode::PrintPowerModel;
     } else if (a == "--scenario") {
       loadScenarioFile(o.scenario, need(argc, argv, i));
     } else if (a == "--seed") {

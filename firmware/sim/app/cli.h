@@ -11,7 +11,14 @@
 namespace fs::sim {
 
 struct CliOptions {
-  enum class Mode { Interactive, Run, PrintProtocol, ListParams, Help } mode = Mode::Interactive;
+  enum class Mode {
+    Interactive,
+    Run,
+    PrintProtocol,
+    ListParams,
+    PrintPowerModel,
+    Help
+  } mode = Mode::Interactive;
   Scenario scenario;
   // interactive
   double speed = 1.0;

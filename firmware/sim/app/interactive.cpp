@@ -120,6 +120,12 @@ int runInteractive(const CliOptions& o) {
     return 1;
   }
 
+  // The station that started this float-sim passes a per-run secret in the environment (never in
+  // argv, which any local user can read): only a connection that sends it first is ESPB's station.
+  if (const char* secret = std::getenv("FLOAT_SIM_TCP_SECRET"); secret != nullptr && *secret != '\0') {
+    station.requireTcpSecret(secret);
+  }
+
   WorldOptions wo;
   wo.data_dir = data_dir;
   wo.record_trace = o.csv_given && o.csv_path != "none";

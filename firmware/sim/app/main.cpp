@@ -2,14 +2,17 @@
 // protocol table.
 #include <unistd.h>
 
+#include <cmath>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 
 #include "cli.h"
+#include "control/cascade_params.h"
 #include "interactive.h"
 #include "protocol/protocol_json.h"
 #include "sim/mission_run.h"
+#include "sim/power.h"
 
 int main(int argc, char** argv) {
   using namespace fs::sim;
@@ -32,6 +35,13 @@ int main(int argc, char** argv) {
       return 0;
     case CliOptions::Mode::ListParams:
       std::cout << describeParams(o.scenario);
+      return 0;
+    case CliOptions::Mode::PrintPowerModel:
+      // The mission speed ESPA flies with the default profile (Context::applyFloatConfig).
+      std::cout << powerModelJson(o.scenario.sim,
+                                  std::lround(static_cast<float>(fs::config::MOTOR_MAX_STEPS) /
+                                              fs::control::CascadeParams{}.stroke_s))
+                << std::endl;
       return 0;
     case CliOptions::Mode::Interactive:
       return runInteractive(o);

@@ -168,7 +168,20 @@ void TcpServer::stopListening() {
 
 void TcpServer::addPollFds(std::vector<pollfd>& fds) const {
   if (listen_fd_ >= 0) fds.push_back({listen_fd_, POLLIN, 0});
-  for (int c : clients_) fds.push_back({c, POLLIN, 0});
+  for (const Client& c : clients_) fds.push_back({c.fd, POLLIN, 0});
+}
+
+bool TcpServer::admit(Client& c, std::string& out) {
+  constexpr size_t kMaxFirstLine = 256;
+  const size_t nl = c.first.find('\n');
+  if (nl == std::string::npos) return c.first.size() <= kMaxFirstLine;
+  std::string line = c.first.substr(0, nl);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line != secret_) return false;
+  c.trusted = true;
+  out += c.first.substr(nl + 1);
+  c.first.clear();
+  return true;
 }
 
 std::string TcpServer::service(bool accepting) {
@@ -182,23 +195,32 @@ std::string TcpServer::service(bool accepting) {
     setNonBlocking(c);
     const int one = 1;
     setsockopt(c, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-    clients_.push_back(c);
+    clients_.push_back({c, secret_.empty(), {}});
   }
   std::string out;
   char buf[512];
   for (size_t i = 0; i < clients_.size();) {
+    Client& client = clients_[i];
     bool closed = false;
     for (;;) {
-      const ssize_t n = ::recv(clients_[i], buf, sizeof buf, 0);
+      const ssize_t n = ::recv(client.fd, buf, sizeof buf, 0);
       if (n > 0) {
-        out.append(buf, static_cast<size_t>(n));
+        if (client.trusted) {
+          out.append(buf, static_cast<size_t>(n));
+          continue;
+        }
+        client.first.append(buf, static_cast<size_t>(n));
+        if (!admit(client, out)) {
+          closed = true;
+          break;
+        }
         continue;
       }
       closed = n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR);
       break;
     }
     if (closed) {
-      ::close(clients_[i]);
+      ::close(client.fd);
       clients_.erase(clients_.begin() + static_cast<long>(i));
     } else {
       ++i;
@@ -209,7 +231,9 @@ std::string TcpServer::service(bool accepting) {
 
 void TcpServer::write(const std::string& data) {
   if (data.empty()) return;
-  for (int c : clients_) {
+  for (const Client& client : clients_) {
+    if (!client.trusted) continue;  // nothing of ESPB's for a connection that has not said the secret
+    const int c = client.fd;
     size_t off = 0;
     while (off < data.size()) {
       const ssize_t n = ::send(c, data.data() + off, data.size() - off, MSG_NOSIGNAL);
@@ -220,7 +244,7 @@ void TcpServer::write(const std::string& data) {
 }
 
 void TcpServer::dropClients() {
-  for (int c : clients_) ::close(c);
+  for (const Client& c : clients_) ::close(c.fd);
   clients_.clear();
 }
 

@@ -54,11 +54,21 @@ class TcpServer {
   void write(const std::string& data);
   void dropClients();
   size_t clients() const { return clients_.size(); }
+  // With a secret, a client is served only once its first line is exactly that secret (the station
+  // sends it); any other first line (an HTTP request from a web page, a stray tool) closes it unread.
+  void requireSecret(std::string secret) { secret_ = std::move(secret); }
 
  private:
+  struct Client {
+    int fd;
+    bool trusted;
+    std::string first;  // bytes of the first line so far, while not yet trusted
+  };
+  bool admit(Client& c, std::string& out);  // false: close it
   int listen_fd_ = -1;
   int port_ = 0;
-  std::vector<int> clients_;
+  std::string secret_;
+  std::vector<Client> clients_;
 };
 
 // A UART's pace: bytes leave no faster than baud / 10 per second (8N1: a start bit, 8 data bits and
@@ -111,6 +121,7 @@ class StationPort {
   size_t peakBacklog() const { return to_station_.peakBacklog(); }  // ESPB's output waiting, at most
   const std::string& ptyPath() const { return pty_ ? pty_->path() : no_pty_; }
   int tcpPort() const { return tcp_.port(); }
+  void requireTcpSecret(std::string secret) { tcp_.requireSecret(std::move(secret)); }
   bool plugged() const { return pty_ != nullptr; }
   uint64_t replugs() const { return replugs_; }
 

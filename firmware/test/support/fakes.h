@@ -157,9 +157,15 @@ class FakePressure : public hal::PressureSensor {
 class FakeBattery : public hal::Battery {
  public:
   uint16_t mv = 12450;
+  float ma = 65.0f;
+  bool current_ok = true;
   bool readMillivolts(uint16_t& v) override {
     v = mv;
     return true;
+  }
+  bool readMilliamps(float& a) override {
+    if (current_ok) a = ma;
+    return current_ok;
   }
 };
 

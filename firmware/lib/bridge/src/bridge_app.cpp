@@ -18,7 +18,7 @@
 //     FLOAT_IDLE | FLOAT_IDLE_W_DATA
 //                               once each time the cached state changes to idle (completion);
 //                               the 500 ms heartbeats themselves are not forwarded
-//     <STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>
+//     <STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>[ | HIL][ | CFG <8 hex>]
 //                               the answer to STATUS, after the command-0 probe's delivery result
 //     ERR <reason>              ESPB rejected the line: unknown command, parameter count or
 //                               syntax, line too long; or `ERR link: <NAME> not delivered to the
@@ -251,6 +251,36 @@ struct BridgeApp::Impl {
     if (result == hal::SendResult::Failed || result == hal::SendResult::Idle) attempt();  // same seq
   }
 
+  // "CFG <8 hex>" behind the heartbeat's idle text (kHeartbeatCfgOffset); an older ESPA sends none.
+  void readConfigHash(const ReplyFrame& f) {
+    const char* p = f.text + kHeartbeatCfgOffset;
+    if (std::strncmp(p, "CFG ", 4) != 0) return;
+    uint32_t v = 0;
+    for (int i = 0; i < 8; ++i) {
+      const char c = p[4 + i];
+      const int d = c >= '0' && c <= '9' ? c - '0' : (c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1);
+      if (d < 0) return;
+      v = v << 4 | static_cast<uint32_t>(d);
+    }
+    status.has_cfg = true;
+    status.cfg = v;
+  }
+
+  // "MA <integer>" at kHeartbeatCurrentOffset: the float's current draw; an older ESPA sends none.
+  void readCurrent(const ReplyFrame& f) {
+    const char* p = f.text + kHeartbeatCurrentOffset;
+    if (std::strncmp(p, "MA ", 3) != 0) return;
+    p += 3;
+    const bool negative = *p == '-';
+    if (negative) ++p;
+    long v = 0;
+    int digits = 0;
+    for (; *p >= '0' && *p <= '9' && digits < 6; ++p, ++digits) v = v * 10 + (*p - '0');
+    if (digits == 0 || *p != '\0') return;
+    status.has_current = true;
+    status.current_ma = static_cast<int32_t>(negative ? -v : v);
+  }
+
   void handleFrame(const ReplyFrame& f) {
     status.battery_mv = f.battery_mv;
     status.auto_mode = (f.flags & kFlagAutoMode) != 0;
@@ -272,6 +302,8 @@ struct BridgeApp::Impl {
             printLine(sig);
           }
         }
+        readConfigHash(f);
+        readCurrent(f);
         const int idle_state = (f.flags & kFlagHasData) != 0 ? 1 : 0;
         if (status.state_number != idle_state) printLine(idle_state == 1 ? kFloatIdleWithData : kFloatIdle);
         status.state_number = idle_state;

@@ -7,6 +7,32 @@
 
 namespace fs::espa {
 
+namespace {
+
+// How a timed bench job (SYRINGE_SET, PID_HOLD, PID_STEP) ends, said the same way by each: a console
+// line and the `SIG bench end` with its result.
+bool endedByTofGuard(Context& ctx, const char* test) {
+  if (ctx.guard_event != GuardEvent::TooFar) return false;
+  ctx.bench(true, "aborted: TOF above safe range (emergency stop)");
+  ctx.signalBenchEnd(test, protocol::BenchResult::AbortedByTofGuard);
+  return true;
+}
+
+bool endedOnTime(Context& ctx, const char* test, uint32_t elapsed_ms, uint32_t dur_ms) {
+  if (elapsed_ms < dur_ms) return false;
+  ctx.motion.stop();
+  ctx.bench(true, "done");
+  ctx.signalBenchEnd(test, protocol::BenchResult::Done);
+  return true;
+}
+
+void endedByStop(Context& ctx, const char* test) {
+  ctx.bench(true, "aborted by STOP");
+  ctx.signalBenchEnd(test, protocol::BenchResult::AbortedByStop);
+}
+
+}  // namespace
+
 // ---- TEST_STEPS ----
 
 void TestStepsJob::start(const CommandFrame& cmd, uint32_t now_ms) {
@@ -81,11 +107,7 @@ void SyringeSetJob::start(const CommandFrame& cmd, uint32_t now_ms) {
 }
 
 bool SyringeSetJob::tick(uint32_t now_ms) {
-  if (ctx_.guard_event == GuardEvent::TooFar) {
-    ctx_.bench(true, "aborted: TOF above safe range (emergency stop)");
-    ctx_.signalBenchEnd(name(), protocol::BenchResult::AbortedByTofGuard);
-    return true;
-  }
+  if (endedByTofGuard(ctx_, name())) return true;
   if (static_cast<int32_t>(now_ms - next_log_ms_) >= 0) {
     next_log_ms_ += kLogPeriodMs;
     const DepthReading& d = ctx_.depth.latest();
@@ -95,18 +117,11 @@ bool SyringeSetJob::tick(uint32_t now_ms) {
     s.motor_pos = ctx_.motion.position();
     ctx_.signalBenchSample(s);
   }
-  if (now_ms - start_ms_ >= dur_ms_) {
-    ctx_.motion.stop();
-    ctx_.bench(true, "done");
-    ctx_.signalBenchEnd(name(), protocol::BenchResult::Done);
-    return true;
-  }
-  return false;
+  return endedOnTime(ctx_, name(), now_ms - start_ms_, dur_ms_);
 }
 
 void SyringeSetJob::abort(uint32_t) {
-  ctx_.bench(true, "aborted by STOP");
-  ctx_.signalBenchEnd(name(), protocol::BenchResult::AbortedByStop);
+  endedByStop(ctx_, name());
 }
 
 // ---- PID_HOLD / PID_STEP ----
@@ -144,11 +159,7 @@ void PidBenchJob::start(const CommandFrame& cmd, uint32_t now_ms) {
 }
 
 bool PidBenchJob::tick(uint32_t now_ms) {
-  if (ctx_.guard_event == GuardEvent::TooFar) {
-    ctx_.bench(true, "aborted: TOF above safe range (emergency stop)");
-    ctx_.signalBenchEnd(name(), protocol::BenchResult::AbortedByTofGuard);
-    return true;
-  }
+  if (endedByTofGuard(ctx_, name())) return true;
   const DepthReading& d = ctx_.depth.latest();
   if (static_cast<int32_t>(now_ms - next_control_ms_) >= 0) {
     next_control_ms_ = now_ms + ctx_.pid.params().period_ms;
@@ -167,18 +178,11 @@ bool PidBenchJob::tick(uint32_t now_ms) {
     s.motor_pos = ctx_.motion.position();
     ctx_.signalBenchSample(s);
   }
-  if (now_ms - start_ms_ >= dur_ms_) {
-    ctx_.motion.stop();
-    ctx_.bench(true, "done");
-    ctx_.signalBenchEnd(name(), protocol::BenchResult::Done);
-    return true;
-  }
-  return false;
+  return endedOnTime(ctx_, name(), now_ms - start_ms_, dur_ms_);
 }
 
 void PidBenchJob::abort(uint32_t) {
-  ctx_.bench(true, "aborted by STOP");
-  ctx_.signalBenchEnd(name(), protocol::BenchResult::AbortedByStop);
+  endedByStop(ctx_, name());
 }
 
 }  // namespace fs::espa

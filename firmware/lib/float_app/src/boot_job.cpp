@@ -4,14 +4,19 @@
 
 namespace fs::espa {
 
-void BootJob::start(const CommandFrame& cmd, uint32_t) {
+// The whole boot (zeroing, then homing or the under-water fix) is the float's own job: announced
+// as the boot homing so the station shows it as such, never as a command it did not send.
+void BootJob::start(const CommandFrame& cmd, uint32_t now_ms) {
   cmd_ = cmd;
   zeroing_ = true;
   underwater_ = false;
   resume_mission_ = false;
+  announce_.begin(protocol::JobCause::Boot, DepthSensor::kZeroingMs / 1000.0f + HomingJob::expectedSeconds(),
+                  now_ms);
 }
 
 bool BootJob::tick(uint32_t now_ms) {
+  announce_.tick(now_ms);
   if (zeroing_) {
     if (!ctx_.depth.zeroing()) {
       zeroing_ = false;
@@ -19,8 +24,9 @@ bool BootJob::tick(uint32_t now_ms) {
     }
     return false;
   }
-  if (!homing_.tick(now_ms)) return false;
+  if (!homing_.finished()) return false;
   if (underwater_) afterUnderwaterFix();
+  announce_.end(ctx_.motion.homed() ? protocol::JobResult::Done : protocol::JobResult::Failed);
   return true;
 }
 
@@ -56,7 +62,7 @@ void BootJob::decide(uint32_t now_ms) {
   if (have_pressure) ctx_.boot_state.saveSurfaceZero(measured);
   ctx_.event("boot: surface zero %.1f mbar%s", static_cast<double>(measured),
              have_pressure ? "" : " (no valid pressure: default)");
-  homing_.start(cmd_, now_ms);
+  homing_.startForBoot(cmd_, now_ms);
 }
 
 void BootJob::afterUnderwaterFix() {

@@ -9,17 +9,18 @@
 #include "context.h"
 #include "homing_job.h"
 #include "job.h"
+#include "job_announcer.h"
 
 namespace fs::espa {
 
 class BootJob final : public Job {
  public:
-  BootJob(Context& ctx, HomingJob& homing) : ctx_(ctx), homing_(homing) {}
+  BootJob(Context& ctx, HomingJob& homing) : ctx_(ctx), homing_(homing), announce_(ctx, "homing") {}
   const char* name() const override { return "booting"; }
   void start(const CommandFrame& cmd, uint32_t now_ms) override;
   bool tick(uint32_t now_ms) override;
-  // Booting has no job for STOP to abort: the cycle leaves the boot and goes idle.
-  void abort(uint32_t) override {}
+  // Booting has no job for STOP to abort: the cycle leaves the boot and goes idle (and says so).
+  void abort(uint32_t) override { announce_.end(protocol::JobResult::Aborted); }
   // Green while the surface zero is averaged, purple while homing or fixing the syringe position.
   LEDState led() const override { return zeroing_ ? LEDState::INIT : LEDState::HOMING; }
 
@@ -33,6 +34,7 @@ class BootJob final : public Job {
 
   Context& ctx_;
   HomingJob& homing_;
+  JobAnnouncer announce_;  // the whole boot is announced as the boot homing
   CommandFrame cmd_{};
   bool zeroing_ = true;
   bool underwater_ = false;

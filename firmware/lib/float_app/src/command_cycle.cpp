@@ -1,5 +1,6 @@
 #include "command_cycle.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 
@@ -44,6 +45,11 @@ void CommandCycle::sendHeartbeat(bool completion) {
   if (!completion && ctx_.link.queued() >= 4) return;
   ReplyFrame f = ctx_.frame(ReplyKind::Heartbeat, decided_seq_, data ? kFloatIdleWithData : kFloatIdle);
   if (!decided_committed_) f.flags |= kFlagNotCommitted;
+  std::snprintf(f.text + kHeartbeatCfgOffset, sizeof f.text - kHeartbeatCfgOffset, "CFG %08lx",
+                static_cast<unsigned long>(ctx_.profile_hash));
+  if (ctx_.battery_ma_valid)
+    std::snprintf(f.text + kHeartbeatCurrentOffset, sizeof f.text - kHeartbeatCurrentOffset, "MA %ld",
+                  std::lround(ctx_.battery_ma));
   hb_ticket_ = ctx_.link.send(f, 0, false);
 }
 

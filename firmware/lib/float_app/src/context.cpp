@@ -19,8 +19,96 @@ Context::Context(const FloatHardware& h)
       motion(h.stepper, h.range),
       log(h.files, h.settings, config::FLASH_LOG_PATH),
       pid(control::defaultPidParams()),
-      boot_state(h.settings) {
+      boot_state(h.settings),
+      profile_store(h.settings) {
   applyFloatConfig();
+  stored_profile = liveProfile();
+  stored_hash = profileHash(stored_profile);
+  refreshProfileHash();
+}
+
+namespace {
+void applyImage(Context& ctx, const ProfileImage& img) {
+  control::CascadeParams c = ctx.cascade.params();
+  applyProfile(img, ctx.settings, c);
+  char why[kReplyTextLen];
+  ctx.cascade.setParams(c, why, sizeof why);  // checked with the image
+  if (!ctx.selectController(ctx.settings.controller)) ctx.selectController("pid");
+  ctx.applyFloatConfig();
+}
+}  // namespace
+
+void Context::loadProfile() {
+  char why[100] = "";
+  ProfileImage img;
+  const ProfileLoad got = profile_store.load(img, why, sizeof why);
+  if (got == ProfileLoad::Stored) {
+    applyImage(*this, img);
+    stored_profile = img;
+    std::snprintf(profile_source, sizeof profile_source, "stored");
+  } else if (got == ProfileLoad::Refused) {
+    // Never half applied: the defaults fly, the record stays until the team writes a new profile.
+    stored_profile = defaultProfileImage();
+    applyImage(*this, stored_profile);
+    std::snprintf(profile_source, sizeof profile_source, "refused:%s", why);
+    protocol::replaceControlChars(profile_source);
+    event(
+        "float profile refused: %s: flying the defaults (CONFIG_GET shows them; write a profile or "
+        "CONFIG_RESET)",
+        why);
+  } else if (settings.loadLegacy(hw.settings)) {
+    applyImage(*this, liveProfile());
+    stored_profile = liveProfile();
+    const bool saved = profile_store.save(stored_profile);
+    std::snprintf(profile_source, sizeof profile_source, "migrated");
+    event("float profile migrated from the old keys (profile, company, controller)%s",
+          saved ? "" : ": NOT persisted");
+  } else {
+    stored_profile = liveProfile();
+    std::snprintf(profile_source, sizeof profile_source, "defaults");
+  }
+  stored_hash = profileHash(stored_profile);
+  refreshProfileHash();
+}
+
+bool Context::persistProfile(const char* set_by, const char* name) {
+  const ProfileImage live = liveProfile();
+  ProfileImage next = stored_profile;
+  const size_t prefix = std::strlen(set_by);
+  for (size_t i = 0; i < profile::kFieldCount; ++i) {
+    const profile::Field& f = profile::kFields[i];
+    const bool writer =
+        std::strncmp(f.set_by, set_by, prefix) == 0 && (f.set_by[prefix] == '\0' || f.set_by[prefix] == '.');
+    if (!writer || (name != nullptr && std::strcmp(f.name, name) != 0)) continue;
+    const size_t at = profileFieldOffset(i);
+    std::memcpy(next.bytes + at, live.bytes + at, profileFieldBytes(f.type));
+  }
+  char why[160];
+  if (!checkProfileImage(next, why, sizeof why)) {
+    // The stored fields and this one do not fit together (e.g. after an experiment): not stored.
+    event("float profile not stored: %s", why);
+    return false;
+  }
+  if (!profile_store.save(next)) return false;
+  stored_profile = next;
+  stored_hash = profileHash(next);
+  std::snprintf(profile_source, sizeof profile_source, "stored");
+  return true;
+}
+
+bool Context::resetProfile() {
+  const ProfileImage d = defaultProfileImage();
+  applyImage(*this, d);
+  const bool saved = profile_store.save(d);
+  stored_profile = d;
+  stored_hash = profileHash(d);
+  std::snprintf(profile_source, sizeof profile_source, saved ? "stored" : "defaults");
+  refreshProfileHash();
+  return saved;
+}
+
+void Context::refreshProfileHash() {
+  profile_hash = profileHash(liveProfile());
 }
 
 void Context::applyFloatConfig() {
@@ -43,7 +131,7 @@ bool Context::selectController(const char* name) {
   } else {
     return false;
   }
-  std::snprintf(settings.controller, sizeof settings.controller, "%s", name);
+  if (name != settings.controller) std::snprintf(settings.controller, sizeof settings.controller, "%s", name);
   return true;
 }
 

@@ -10,9 +10,11 @@
 #include "control/pid.h"
 #include "depth_sensor.h"
 #include "float_app/float_app.h"
+#include "float_profile.h"
 #include "hil_pool.h"
 #include "mission_log/mission_log.h"
 #include "motion/motion.h"
+#include "profile_store.h"
 #include "protocol/signals.h"
 #include "radio_link.h"
 #include "sensor_watch.h"
@@ -39,8 +41,17 @@ class Context {
   control::CascadeController cascade;
   SensorWatch sensors;
   BootState boot_state;
+  // The float profile (float_profile.h): the stored image (what a reboot flies) and the hashes of
+  // it and of the live values (they differ after a CASCADE_TRY experiment).
+  ProfileStore profile_store;
+  ProfileImage stored_profile;
+  uint32_t stored_hash = 0;
+  uint32_t profile_hash = 0;              // live: the heartbeat carries it
+  char profile_source[120] = "defaults";  // stored | defaults | migrated | refused:<reason>
 
   uint16_t battery_mv = 0;
+  float battery_ma = 0.0f;  // the float's current draw (INA219), last good reading
+  bool battery_ma_valid = false;
   bool executing = false;
   uint32_t now_ms = 0;                        // time of the current tick
   GuardEvent guard_event = GuardEvent::None;  // the TOF guard's verdict of this tick
@@ -60,6 +71,16 @@ class Context {
   // The float's configuration in the cascade table that is not the controller's own: the depth
   // geometry (DepthSensor) and the mission stroke time and acceleration (Motion). After each set.
   void applyFloatConfig();
+
+  // Boot: the stored profile (or the old keys, migrated; or the defaults) into the live state.
+  void loadProfile();
+  // The live values of the fields `set_by` writes (one CASCADE_SET / CONFIG_SET field when `name`
+  // is given) into the stored image, written as one record. False when the store refused it.
+  bool persistProfile(const char* set_by, const char* name = nullptr);
+  // Factory reset: the contract's defaults, live and stored.
+  bool resetProfile();
+  ProfileImage liveProfile() const { return captureProfile(settings, cascade.params()); }
+  void refreshProfileHash();
 
   uint8_t flags() const;
   ReplyFrame frame(ReplyKind kind, uint16_t seq, const char* text) const;

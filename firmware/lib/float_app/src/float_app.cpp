@@ -115,6 +115,11 @@ struct FloatApp::Impl {
     last_battery_ms = now_ms;
     uint16_t mv = 0;
     if (ctx.hw.battery.readMillivolts(mv)) ctx.battery_mv = mv;
+    float ma = 0.0f;
+    if (ctx.hw.battery.readMilliamps(ma)) {
+      ctx.battery_ma = ma;
+      ctx.battery_ma_valid = true;
+    }
   }
 
   // The cycle's (boot, job, ACK in flight), else the float's own state.
@@ -160,13 +165,13 @@ FloatApp::~FloatApp() {
 void FloatApp::begin(uint32_t now_ms) {
   Context& ctx = impl_->ctx;
   ctx.now_ms = now_ms;
-  ctx.settings.load(ctx.hw.settings);
-  if (!ctx.selectController(ctx.settings.controller)) ctx.selectController("pid");
+  ctx.loadProfile();  // before the boot job decides whether a mission resumes: it flies this float
   ctx.log.begin();
   ctx.motion.begin();
   ctx.depth.beginZeroing(now_ms);
-  ctx.event("ESPA boot: protocol %u, company %s, controller %s, log %lu record(s)%s%s",
+  ctx.event("ESPA boot: protocol %u, company %s, controller %s, profile %08lx (%.40s), log %lu record(s)%s%s",
             static_cast<unsigned>(kProtocolVersion), ctx.settings.company, ctx.controller().name(),
+            static_cast<unsigned long>(ctx.profile_hash), ctx.profile_source,
             static_cast<unsigned long>(ctx.log.recordCount()), ctx.log.hasUnsentData() ? ", unsent data" : "",
             ctx.log.tornRows() > 0 ? ", torn row skipped" : "");
   impl_->cycle.begin(now_ms);

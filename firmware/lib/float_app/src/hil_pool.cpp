@@ -208,7 +208,7 @@ bool HilPool::parseConfig(const char* args, HilConfig& cfg, char* err, size_t ca
         return false;
       }
     }
-    // The reference's z'' = accelGain (u - uNeutral) - dragQuad v|v| in our model's terms (README HIL):
+    // The reference's z'' = accelGain (u - uNeutral) - dragQuad v|v| in our model's terms (docs/hil.md):
     // accelGain = rho g V_syr / (m + m_a), dragQuad = rho C_d A / (2 (m + m_a)), with the dry mass m
     // trimmed so that uNeutral is neutral at 1.5 m: m = rho (V_sub(1.5 m, u = 1) + V_syr (1 - uNeutral)).
     const double rho = plant_.density();

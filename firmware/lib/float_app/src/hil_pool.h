@@ -62,7 +62,7 @@ class HilPool {
   void configure(const HilConfig& cfg);  // takes effect at once (re-initialises the pool)
   // Parses SIM_CONFIG's arguments (the text after the command word) on top of the current config:
   // either the reference firmware's four positionals `<uNeutral> <accelGain> <dragQuad> <poolDepth>`,
-  // mapped onto our model (README "HIL"), or any number of `key=value`. On error returns false and
+  // mapped onto our model (docs/hil.md), or any number of `key=value`. On error returns false and
   // says why in `err` (naming the valid keys and ranges); `cfg` is then untouched.
   bool parseConfig(const char* args, HilConfig& cfg, char* err, size_t cap) const;
 

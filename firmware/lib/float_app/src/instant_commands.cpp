@@ -23,6 +23,7 @@ void InstantCommands::apply(const CommandSpec& spec, const CommandFrame& f) {
   for (const Entry& e : kHandlers) {
     if (e.number == spec.number) {
       (this->*e.handler)(f);
+      ctx_.refreshProfileHash();  // the heartbeat carries the hash of what now flies
       return;
     }
   }
@@ -84,13 +85,14 @@ void InstantCommands::onParamsExt(const CommandFrame& f) {
 
 void InstantCommands::onSurfaceOffset(const CommandFrame& f) {
   ctx_.settings.surface_offset_m = args::SurfaceOffset::of(f).m;
-  ctx_.event("Surface target offset set to %.3f m (until reboot)",
-             static_cast<double>(ctx_.settings.surface_offset_m));
+  const bool saved = ctx_.persistProfile("SURFACE_OFFSET");
+  ctx_.event("Surface target offset set to %.3f m%s", static_cast<double>(ctx_.settings.surface_offset_m),
+             saved ? " (saved)" : " (NOT persisted)");
 }
 
 void InstantCommands::onProfileSet(const CommandFrame& f) {
   ctx_.settings.profile = profileFrom(f);
-  const bool saved = ctx_.settings.saveProfile(ctx_.hw.settings);
+  const bool saved = ctx_.persistProfile("PROFILE_SET");
   const MissionProfile& p = ctx_.settings.profile;
   ctx_.event(
       "Profile config %s: %ld profile(s), deep %.3f m bottom, shallow %.3f m top, tol %.3f, hold %.1f s, "
@@ -121,13 +123,13 @@ void InstantCommands::onCompanySet(const CommandFrame& f) {
   const args::CompanySet a = args::CompanySet::of(f);
   static_assert(sizeof a.company <= sizeof ctx_.settings.company, "the settings hold any valid company");
   std::memcpy(ctx_.settings.company, a.company, sizeof a.company);
-  const bool saved = ctx_.settings.saveCompany(ctx_.hw.settings);
+  const bool saved = ctx_.persistProfile("COMPANY_SET");
   ctx_.event("company number %s%s", ctx_.settings.company, saved ? " (saved)" : " (NOT persisted)");
 }
 
 void InstantCommands::onControllerSet(const CommandFrame& f) {
   ctx_.selectController(args::ControllerSet::of(f).name);
-  const bool saved = ctx_.settings.saveController(ctx_.hw.settings);
+  const bool saved = ctx_.persistProfile("CONTROLLER_SET");
   ctx_.event("depth controller %s%s", ctx_.controller().name(), saved ? " (saved)" : " (NOT persisted)");
 }
 
@@ -136,10 +138,53 @@ void InstantCommands::onCascadeSet(const CommandFrame& f) {
   char why[kReplyTextLen];
   if (!ctx_.cascade.setParam(a.name, a.value, why, sizeof why)) {
     ctx_.event("CASCADE_SET %s not applied: %s", a.name, why);  // validated before the ACK
-  } else {
-    ctx_.applyFloatConfig();
-    ctx_.event("cascade %s=%.6g", a.name, static_cast<double>(a.value));
+    return;
   }
+  ctx_.applyFloatConfig();
+  const bool saved = ctx_.persistProfile("CASCADE_SET", a.name);
+  ctx_.event("cascade %s=%.6g%s", a.name, static_cast<double>(a.value),
+             saved ? " (saved)" : " (NOT persisted)");
+}
+
+void InstantCommands::onCascadeTry(const CommandFrame& f) {
+  const args::CascadeTry a = args::CascadeTry::of(f);
+  char why[kReplyTextLen];
+  if (!ctx_.cascade.setParam(a.name, a.value, why, sizeof why)) {
+    ctx_.event("CASCADE_TRY %s not applied: %s", a.name, why);
+    return;
+  }
+  ctx_.applyFloatConfig();
+  ctx_.event("cascade %s=%.6g (a try: RAM only, lost at reboot; CASCADE_SET stores it)", a.name,
+             static_cast<double>(a.value));
+}
+
+void InstantCommands::onConfigGet(const CommandFrame&) {
+  sendFloatProfile(ctx_);
+}
+
+void InstantCommands::onConfigSet(const CommandFrame& f) {
+  const args::ConfigSet a = args::ConfigSet::of(f);
+  const int field = findProfileField(a.name);  // checked before the ACK (profile_field)
+  if (field < 0) return;
+  ProfileImage live = ctx_.liveProfile();
+  if (profile::kFields[field].type == profile::FieldType::I32) {
+    live.setI32(static_cast<size_t>(field), static_cast<int32_t>(a.value));
+  } else {
+    live.setF32(static_cast<size_t>(field), a.value);
+  }
+  control::CascadeParams c = ctx_.cascade.params();
+  applyProfile(live, ctx_.settings, c);
+  char why[kReplyTextLen];
+  ctx_.cascade.setParams(c, why, sizeof why);
+  ctx_.applyFloatConfig();
+  const bool saved = ctx_.persistProfile(profile::kFields[field].set_by, a.name);
+  ctx_.event("profile %s=%.9g%s", a.name, static_cast<double>(a.value),
+             saved ? " (saved)" : " (NOT persisted)");
+}
+
+void InstantCommands::onConfigReset(const CommandFrame&) {
+  const bool saved = ctx_.resetProfile();
+  ctx_.event("float profile reset to the factory defaults%s", saved ? " (saved)" : " (NOT persisted)");
 }
 
 void InstantCommands::onCascadeGet(const CommandFrame&) {

@@ -14,5 +14,9 @@ namespace fs::espa {
 void formatProfilePacket(const Context& ctx, char* out, size_t cap);
 // {"type":"cascade_params","part":k,"params":{"name":[value,min,max],...}}, as many parts as needed.
 void sendCascadeParams(Context& ctx);
+// CONFIG_GET: {"type":"float_profile","part":N,"fields":{...}} packets with the live values in the
+// contract's order, then {"type":"float_profile_end","version":V,"fields":N,"hash":"8 hex",
+// "source":"...","experiment":bool} (experiment: the live values are not the stored ones).
+void sendFloatProfile(Context& ctx);
 
 }  // namespace fs::espa

@@ -10,6 +10,8 @@ Job* Jobs::find(JobId id) {
       return &mission;
     case JobId::Replay:
       return &replay;
+    case JobId::LogFetch:
+      return &log_fetch;
     case JobId::Homing:
       return &homing;
     case JobId::Balance:
@@ -24,6 +26,8 @@ Job* Jobs::find(JobId id) {
       return &pid_step;
     case JobId::Ota:
       return &ota;
+    case JobId::PowerTest:
+      return &power_test;
   }
   return nullptr;
 }

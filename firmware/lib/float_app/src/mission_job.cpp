@@ -157,6 +157,7 @@ void MissionJob::row(const mission::Row& r) {
   rec.depth_top_m = r.sample.top_m;
   rec.depth_bottom_m = r.sample.bottom_m;
   rec.utc_ms = ctx_.settings.utcMs(ctx_.now_ms);
+  rec.current_ma = ctx_.battery_ma;
   if (!ctx_.log.append(rec) && r.kind != mission::RowKind::Sample) {
     ctx_.event("flash write failed (mission continues): %s", r.phase);
   }

@@ -63,11 +63,51 @@ bool preconditionHolds(const Context& ctx, const CommandSpec& spec, const Comman
         std::snprintf(err, cap, "%s refused: %.160s", spec.name, why);
         return false;
       }
+      // The whole profile must still hold with it (a longer float_length_m can make the mission's
+      // shallow band overlap its deep band).
+      ProfileImage img = ctx.liveProfile();
+      img.setF32(static_cast<size_t>(findProfileField(a.name)), a.value);
+      if (!checkProfileImage(img, why, sizeof why)) {
+        std::snprintf(err, cap, "%s refused: %.160s", spec.name, why);
+        return false;
+      }
+      return true;
+    }
+    case Precondition::ProfileField: {
+      const args::ConfigSet a = args::ConfigSet::of(f);
+      const int field = findProfileField(a.name);
+      if (field < 0 || !configSettable(static_cast<size_t>(field))) {
+        std::snprintf(
+            err, cap,
+            "%s name=\"%s\" is not a field CONFIG_SET writes (numeric profile fields, not PROFILE_SET's; "
+            "CONFIG_GET lists them)",
+            spec.name, a.name);
+        return false;
+      }
+      const profile::Field& pf = profile::kFields[field];
+      const double v = static_cast<double>(a.value);
+      if (!(v >= pf.min && v <= pf.max) ||
+          (pf.type == profile::FieldType::I32 && v != static_cast<double>(static_cast<int32_t>(v)))) {
+        std::snprintf(err, cap, "%s %s=%g out of range: valid %g..%g%s", spec.name, pf.name, v, pf.min,
+                      pf.max, pf.type == profile::FieldType::I32 ? " (whole numbers)" : "");
+        return false;
+      }
+      ProfileImage next = ctx.liveProfile();
+      if (pf.type == profile::FieldType::I32) {
+        next.setI32(static_cast<size_t>(field), static_cast<int32_t>(v));
+      } else {
+        next.setF32(static_cast<size_t>(field), a.value);
+      }
+      char why[kReplyTextLen];
+      if (!checkProfileImage(next, why, sizeof why)) {
+        std::snprintf(err, cap, "%s refused: %.160s", spec.name, why);
+        return false;
+      }
       return true;
     }
     case Precondition::ValidProfile: {
       char why[160];
-      if (!checkProfile(profileFrom(f), why, sizeof why)) {
+      if (!checkProfile(profileFrom(f), why, sizeof why, ctx.cascade.params().float_length_m)) {
         std::snprintf(err, cap, "%s refused: %s", spec.name, why);
         return false;
       }

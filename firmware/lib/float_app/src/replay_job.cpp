@@ -8,8 +8,9 @@ namespace fs::espa {
 
 void ReplayJob::start(const CommandFrame& cmd, uint32_t now_ms) {
   // LISTENING_FROM resumes a download: the station already holds every record before from_seq.
-  const int32_t from =
-      cmd.command == static_cast<uint8_t>(Cmd::ListeningFrom) ? args::ListeningFrom::of(cmd).from_seq : 0;
+  int32_t from = 0;
+  if (cmd.command == static_cast<uint8_t>(Cmd::ListeningFrom)) from = args::ListeningFrom::of(cmd).from_seq;
+  if (cmd.command == static_cast<uint8_t>(Cmd::LogFetch)) from = args::LogFetch::of(cmd).from_seq;
   from_seq_ = from > 0 ? static_cast<uint32_t>(from) : 0;
   reader_.rewind();
   ticket_ = 0;
@@ -24,8 +25,13 @@ void ReplayJob::start(const CommandFrame& cmd, uint32_t now_ms) {
   count();
 }
 
+bool ReplayJob::sends(const mission_log::Record& r) const {
+  if (r.seq < from_seq_) return false;
+  return rows_ == Rows::FullLog || r.kind != mission_log::RecordKind::Sample;
+}
+
 size_t ReplayJob::packetFor(const mission_log::Record& r) {
-  if (r.kind == mission_log::RecordKind::Sample || r.seq < from_seq_) return 0;
+  if (!sends(r)) return 0;
   return mission_log::formatJson(r, text_, sizeof text_);
 }
 
@@ -53,10 +59,10 @@ bool ReplayJob::sendNext(uint32_t now_ms) {
   mission_log::Record r;
   while (reader_.next(r)) {
     if (r.seq > last_seq_) last_seq_ = r.seq;
-    if (r.kind == mission_log::RecordKind::Sample || r.seq < from_seq_) continue;
+    if (!sends(r)) continue;
     if (packetFor(r) == 0) {  // never silently: say which one
-      ctx_.event("LISTENING: record seq %lu (%s) fits no packet, left out", static_cast<unsigned long>(r.seq),
-                 mission_log::kindName(r.kind));
+      ctx_.event("%s: record seq %lu (%s) fits no packet, left out", name(),
+                 static_cast<unsigned long>(r.seq), mission_log::kindName(r.kind));
       continue;
     }
     ticket_ = ctx_.sendData(text_, kPacketRetryMs);
@@ -89,14 +95,19 @@ bool ReplayJob::tick(uint32_t now_ms) {
   const TxStatus s = ctx_.link.status(ticket_);
   if (s == TxStatus::Pending) return false;
   if (s != TxStatus::Delivered) {
-    ctx_.event("LISTENING aborted: packet %lu not delivered; data kept, send LISTENING_FROM <next seq> again",
-               static_cast<unsigned long>(sent_));
+    ctx_.event("%s aborted: packet %lu not delivered; data kept, send %s <next seq> again", name(),
+               static_cast<unsigned long>(sent_), rows_ == Rows::FullLog ? "LOG_FETCH" : "LISTENING_FROM");
     return true;
   }
   if (sending_stop_) {
     if (reader_.skipped() > 0) {
-      ctx_.event("LISTENING skipped %lu unreadable row(s) (torn or damaged)",
+      ctx_.event("%s skipped %lu unreadable row(s) (torn or damaged)", name(),
                  static_cast<unsigned long>(reader_.skipped()));
+    }
+    if (rows_ == Rows::FullLog) {
+      ctx_.event("LOG_FETCH complete from seq %lu: %lu row(s), samples included",
+                 static_cast<unsigned long>(from_seq_), static_cast<unsigned long>(sent_));
+      return true;
     }
     ctx_.log.markDownloaded(last_seq_);
     if (from_seq_ > 0) {

@@ -10,6 +10,11 @@
 // so the station can show n / N and an ETA. Counting reads the log once before the replay, a few rows
 // per tick (the job never blocks, STOP still ends it at once); the total uses the same filter and the
 // same JSON formatting as the replay itself, so it is exact.
+//
+// LOG_FETCH from_seq (the full-log instance) is the same replay over every row, the 1-Hz samples
+// included: the whole flash log over the radio for the fit, resumed by seq like LISTENING_FROM. It
+// leaves the downloaded mark alone: the mission's download is LISTENING's (judge packets), and a
+// float whose mission was never downloaded must keep saying it has data.
 #pragma once
 
 #include "context.h"
@@ -19,8 +24,9 @@ namespace fs::espa {
 
 class ReplayJob final : public Job {
  public:
-  explicit ReplayJob(Context& ctx) : ctx_(ctx), reader_(ctx.log) {}
-  const char* name() const override { return "LISTENING"; }
+  enum class Rows : uint8_t { Mission, FullLog };
+  explicit ReplayJob(Context& ctx, Rows rows = Rows::Mission) : ctx_(ctx), reader_(ctx.log), rows_(rows) {}
+  const char* name() const override { return rows_ == Rows::FullLog ? "LOG_FETCH" : "LISTENING"; }
   LEDState led() const override { return LEDState::COMMUNICATION; }
   void start(const CommandFrame& cmd, uint32_t now_ms) override;
   bool tick(uint32_t now_ms) override;
@@ -35,9 +41,11 @@ class ReplayJob final : public Job {
   bool sendNext(uint32_t now_ms);
   // Formats record `r` into text_ when the replay sends it; the packet's length, 0 when it does not.
   size_t packetFor(const mission_log::Record& r);
+  bool sends(const mission_log::Record& r) const;
 
   Context& ctx_;
   mission_log::MissionLog::Reader reader_;
+  Rows rows_;
   uint32_t ticket_ = 0;
   bool counting_ = false;  // the counting pass before the total is sent
   bool sending_stop_ = false;

@@ -29,10 +29,10 @@ MissionProfile defaultProfile() {
                         static_cast<float>(config::ASCENT_TIMEOUT_S)};
 }
 
-bool checkProfile(const MissionProfile& p, char* err, size_t cap) {
+bool checkProfile(const MissionProfile& p, char* err, size_t cap, float float_length_m) {
   const char* why = nullptr;
   // The shallow band (top reference) must lie wholly above the deep band (bottom reference).
-  const float shallow_bottom = p.shallow_top_m + static_cast<float>(config::FLOAT_LENGTH_M);
+  const float shallow_bottom = p.shallow_top_m + float_length_m;
   if (p.count < 1 || p.count > 10) {
     why = "count must be 1..10";
   } else if (!(p.tolerance_m > 0.0f)) {
@@ -51,17 +51,30 @@ bool checkProfile(const MissionProfile& p, char* err, size_t cap) {
   return false;
 }
 
+namespace {
+float contractDefault(const char* name) {
+  for (const profile::Field& f : profile::kFields) {
+    if (std::strcmp(f.name, name) == 0) return static_cast<float>(f.default_number);
+  }
+  return 0.0f;
+}
+}  // namespace
+
 Settings::Settings() {
   std::snprintf(company, sizeof company, "%s", config::COMPANY_NUMBER);
   surface_offset_m = static_cast<float>(config::SURFACE_TARGET_OFFSET_M);
+  hull_diameter_m = contractDefault("hull_diameter_m");
+  syringe_ml = contractDefault("syringe_ml");
   test_freq_hz = static_cast<uint16_t>(config::TEST_FREQ_MAX);
 }
 
-void Settings::load(hal::KeyValueStore& kv) {
+bool Settings::loadLegacy(hal::KeyValueStore& kv) {
+  bool found = false;
   StoredProfile sp{};
   if (kv.get(kProfileKey, &sp, sizeof sp) == sizeof sp && sp.magic == kProfileMagic &&
       checkProfile(sp.profile, nullptr, 0)) {
     profile = sp.profile;
+    found = true;
   }
   char c[sizeof company] = {};
   const size_t n = kv.get(kCompanyKey, c, sizeof c - 1);
@@ -72,26 +85,16 @@ void Settings::load(hal::KeyValueStore& kv) {
   if (company_ok) {
     c[n] = '\0';
     std::snprintf(company, sizeof company, "%s", c);
+    found = true;
   }
   char k[sizeof controller] = {};
   const size_t m = kv.get(kControllerKey, k, sizeof k - 1);
   if (m > 0 && m < sizeof controller) {
     k[m] = '\0';
     std::snprintf(controller, sizeof controller, "%s", k);
+    found = true;
   }
-}
-
-bool Settings::saveProfile(hal::KeyValueStore& kv) const {
-  const StoredProfile sp{kProfileMagic, profile};
-  return kv.put(kProfileKey, &sp, sizeof sp);
-}
-
-bool Settings::saveController(hal::KeyValueStore& kv) const {
-  return kv.put(kControllerKey, controller, std::strlen(controller));
-}
-
-bool Settings::saveCompany(hal::KeyValueStore& kv) const {
-  return kv.put(kCompanyKey, company, std::strlen(company));
+  return found;
 }
 
 uint64_t Settings::utcMs(uint32_t now_ms) const {

@@ -1,11 +1,12 @@
-// ESPA's runtime settings. The mission profile and the company number persist in the key-value
-// store (NVS); PID gains, the test speed and the surface offset are RAM-only like the seed's
-// ("persists until the next reboot"); Auto Mode is off at every boot so a reboot on deck never
-// arms an autonomous dive.
+// ESPA's runtime settings. The mission profile, company number, controller, surface offset and the
+// descriptive geometry are fields of the float profile (float_profile.h), persisted as one record
+// (profile_store.h); PID gains and the test speed are RAM-only like the seed's ("persists until the
+// next reboot"); Auto Mode is off at every boot so a reboot on deck never arms an autonomous dive.
 #pragma once
 
 #include <cstdint>
 
+#include "config.h"
 #include "hal/storage.h"
 
 namespace fs::espa {
@@ -21,8 +22,10 @@ struct MissionProfile {
 };
 
 MissionProfile defaultProfile();
-// True when valid; otherwise false and `err` says why (e.g. the shallow band overlaps the deep band).
-bool checkProfile(const MissionProfile& p, char* err, size_t cap);
+// True when valid; otherwise false and `err` says why (e.g. the shallow band overlaps the deep band, for
+// a float of `float_length_m`: the profile's own, CASCADE_SET float_length_m).
+bool checkProfile(const MissionProfile& p, char* err, size_t cap,
+                  float float_length_m = static_cast<float>(config::FLOAT_LENGTH_M));
 
 struct Settings {
   MissionProfile profile = defaultProfile();
@@ -31,6 +34,9 @@ struct Settings {
   // section 4); the cascade estimates the neutral point itself, so it flies by default.
   char controller[16] = "cascade";
   float surface_offset_m = 0;
+  // Not used by the controller; recorded with the profile for the fit, the judges and the records.
+  float hull_diameter_m = 0;
+  float syringe_ml = 0;  // one syringe (two are fitted)
   uint16_t test_freq_hz = 0;
   bool auto_mode = false;
   bool debug = false;
@@ -39,10 +45,9 @@ struct Settings {
   uint32_t sync_local_ms = 0;
 
   Settings();
-  void load(hal::KeyValueStore& kv);
-  bool saveProfile(hal::KeyValueStore& kv) const;
-  bool saveCompany(hal::KeyValueStore& kv) const;
-  bool saveController(hal::KeyValueStore& kv) const;
+  // The keys an older firmware (before the float profile) wrote; true when any was found. Read once,
+  // to migrate them into the first profile record.
+  bool loadLegacy(hal::KeyValueStore& kv);
   // UTC now in ms, or 0 when never synced.
   uint64_t utcMs(uint32_t now_ms) const;
 };

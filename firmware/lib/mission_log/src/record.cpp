@@ -9,8 +9,9 @@
 namespace fs::mission_log {
 namespace {
 
-constexpr int kFieldCount = 16;
-constexpr int kLegacyFieldCount = 15;  // before the hil column
+constexpr int kFieldCount = 17;
+constexpr int kNoCurrentFieldCount = 16;  // before the current_ma column
+constexpr int kLegacyFieldCount = 15;     // before the hil column
 
 bool phaseChar(char c) {
   return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == ':' || c == '.' || c == '=' ||
@@ -34,6 +35,7 @@ constexpr Limit kTimeLimit{0.0, kMaxTimeS};
 constexpr Limit kPressureLimit{kMinPressureKpa, kMaxPressureKpa};
 constexpr Limit kDepthLimit{-kMaxAbsDepthM, kMaxAbsDepthM};
 constexpr Limit kSyringeLimit{-kMaxAbsSyringeU, kMaxAbsSyringeU};
+constexpr Limit kCurrentLimit{-kMaxAbsCurrentMa, kMaxAbsCurrentMa};
 
 // The value as written: finite (NaN is stored as 0) and clamped to its column, so the reader
 // never rejects a row the writer produced.
@@ -104,14 +106,14 @@ uint16_t crc16(const char* data, size_t len) {
 }
 
 size_t formatCsvRow(const Record& r, char* buf, size_t cap) {
-  const int n =
-      std::snprintf(buf, cap, "%s,%u,%.2f,%.2f,%.2f,%s,%.2f,%lu,%.4f,%u,%s,%.2f,%.2f,%llu,%d,", r.company,
-                    static_cast<unsigned>(r.profile_id), stored(r.time_s, kTimeLimit),
-                    stored(r.pressure_kpa, kPressureLimit), stored(r.depth_m, kDepthLimit), r.phase,
-                    stored(r.sensor_depth_m, kDepthLimit), static_cast<unsigned long>(r.seq),
-                    stored(r.syringe_u, kSyringeLimit), static_cast<unsigned>(r.mission), kindName(r.kind),
-                    stored(r.depth_top_m, kDepthLimit), stored(r.depth_bottom_m, kDepthLimit),
-                    static_cast<unsigned long long>(r.utc_ms), r.hil ? 1 : 0);
+  const int n = std::snprintf(
+      buf, cap, "%s,%u,%.2f,%.2f,%.2f,%s,%.2f,%lu,%.4f,%u,%s,%.2f,%.2f,%llu,%d,%.0f,", r.company,
+      static_cast<unsigned>(r.profile_id), stored(r.time_s, kTimeLimit),
+      stored(r.pressure_kpa, kPressureLimit), stored(r.depth_m, kDepthLimit), r.phase,
+      stored(r.sensor_depth_m, kDepthLimit), static_cast<unsigned long>(r.seq),
+      stored(r.syringe_u, kSyringeLimit), static_cast<unsigned>(r.mission), kindName(r.kind),
+      stored(r.depth_top_m, kDepthLimit), stored(r.depth_bottom_m, kDepthLimit),
+      static_cast<unsigned long long>(r.utc_ms), r.hil ? 1 : 0, stored(r.current_ma, kCurrentLimit));
   if (n <= 0 || static_cast<size_t>(n) + 7 > cap) return 0;
   const uint16_t crc = crc16(buf, static_cast<size_t>(n));
   const int m = std::snprintf(buf + n, cap - static_cast<size_t>(n), "%04X\r\n", static_cast<unsigned>(crc));
@@ -138,7 +140,7 @@ bool parseCsvRow(const char* line, size_t len, Record& out) {
     *p = '\0';
     fields[count++] = p + 1;
   }
-  if (count != kFieldCount && count != kLegacyFieldCount) return false;
+  if (count != kFieldCount && count != kNoCurrentFieldCount && count != kLegacyFieldCount) return false;
   // CRC over the original text up to and including the comma before the crc field.
   const size_t crc_offset = static_cast<size_t>(fields[count - 1] - row);
   if (std::strlen(fields[count - 1]) != 4) return false;
@@ -175,10 +177,11 @@ bool parseCsvRow(const char* line, size_t len, Record& out) {
     return false;
   if (!parseUnsigned(fields[13], UINT64_MAX, u)) return false;
   r.utc_ms = u;
-  if (count == kFieldCount) {
+  if (count >= kNoCurrentFieldCount) {
     if (std::strcmp(fields[14], "0") != 0 && std::strcmp(fields[14], "1") != 0) return false;
     r.hil = fields[14][0] == '1';
   }
+  if (count == kFieldCount && !parseFloat(fields[15], kCurrentLimit, r.current_ma)) return false;
   out = r;
   return true;
 }

@@ -28,14 +28,17 @@ const char* faultName(FaultKind kind) {
       return "tof_dropout";
     case FaultKind::Retrieve:
       return "retrieve";
+    case FaultKind::ProfilePowerCut:
+      return "profile_power_cut";
   }
   return "?";
 }
 
 bool parseFaultKind(const std::string& name, FaultKind& out) {
-  for (FaultKind k : {FaultKind::LinkDrop, FaultKind::SerialClose, FaultKind::EspaReset,
-                      FaultKind::PressureStick, FaultKind::LoseSteps, FaultKind::BatterySag,
-                      FaultKind::PressureInvalid, FaultKind::TofDropout, FaultKind::Retrieve}) {
+  for (FaultKind k :
+       {FaultKind::LinkDrop, FaultKind::SerialClose, FaultKind::EspaReset, FaultKind::PressureStick,
+        FaultKind::LoseSteps, FaultKind::BatterySag, FaultKind::PressureInvalid, FaultKind::TofDropout,
+        FaultKind::Retrieve, FaultKind::ProfilePowerCut}) {
     if (name == faultName(k)) {
       out = k;
       return true;

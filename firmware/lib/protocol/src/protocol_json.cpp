@@ -166,7 +166,41 @@ void writeProtocolJson(std::ostream& out) {
   writeStrings(out, csv::kSpecColumns);
   out << ",\"flash_columns\":";
   writeStrings(out, csv::kFlashColumns);
-  out << '}';
+  out << ",\"cfg_suffix\":";
+  writeString(out, status::kCfgSuffix);
+  out << ",\"float_profile\":{\"version\":" << profile::kVersion << ",\"fields\":[";
+  const char* const types[] = {"f32", "i32", "text"};
+  bool first_field = true;
+  for (const profile::Field& f : profile::kFields) {
+    if (!first_field) out << ',';
+    first_field = false;
+    out << "{\"name\":";
+    writeString(out, f.name);
+    out << ",\"type\":";
+    writeString(out, types[static_cast<int>(f.type)]);
+    out << ",\"min\":";
+    writeNumber(out, f.min);
+    out << ",\"max\":";
+    writeNumber(out, f.max);
+    out << ",\"default\":";
+    if (f.type == profile::FieldType::Text) {
+      writeString(out, f.default_text);
+    } else {
+      writeNumber(out, f.default_number);
+    }
+    out << ",\"unit\":";
+    writeString(out, f.unit);
+    out << ",\"group\":";
+    writeString(out, f.group);
+    out << ",\"set_by\":";
+    writeString(out, f.set_by);
+    out << ",\"choices\":";
+    writeString(out, f.choices);
+    out << ",\"effect\":";
+    writeString(out, f.effect);
+    out << '}';
+  }
+  out << "]}}";
 }
 
 std::string protocolJson() {

@@ -176,4 +176,51 @@ void formatBenchEnd(char* out, size_t cap, const char* test, BenchResult result)
   if (result == BenchResult::AbortedByTofGuard) w.token("cause", "tof_guard");
 }
 
+void formatJobBegin(char* out, size_t cap, const char* job, JobCause cause, float elapsed_s, float expect_s) {
+  SignalWriter w(out, cap, "job");
+  w.token("job", job).token("phase", elapsed_s >= 0.0f ? "running" : "begin");
+  w.token("cause", cause == JobCause::Boot ? "boot" : "command");
+  if (elapsed_s >= 0.0f) w.number("elapsed_s", elapsed_s, 1);
+  if (expect_s >= 0.0f) w.number("expect_s", expect_s, 1);
+}
+
+const char* powerModeName(PowerMode m) {
+  static constexpr const char* kNames[] = {"waiting", "filling", "emptying"};
+  return nameOf(m, kNames);
+}
+
+void formatPowerBegin(char* out, size_t cap, float wait_s, float stroke_u, uint32_t speed_hz, float u) {
+  SignalWriter(out, cap, "power_begin")
+      .number("wait_s", wait_s, 1)
+      .number("stroke_u", stroke_u, 3)
+      .integer("speed_hz", speed_hz)
+      .number("u", u, 4);
+}
+
+void formatPowerMode(char* out, size_t cap, const PowerFigures& f) {
+  SignalWriter(out, cap, "power")
+      .token("mode", powerModeName(f.mode))
+      .number("mean_ma", f.mean_ma, 1)
+      .number("peak_ma", f.peak_ma, 1)
+      .integer("mean_mv", f.mean_mv)
+      .integer("min_mv", f.min_mv)
+      .integer("n", f.n)
+      .number("dur_s", f.dur_s, 2);
+}
+
+void formatPowerEnd(char* out, size_t cap, PowerEnd end) {
+  static constexpr const char* kCauses[] = {"", "stop", "tof_guard", "timeout", "no_reading"};
+  SignalWriter w(out, cap, "power_end");
+  w.token("result", end == PowerEnd::Done ? "done" : "aborted");
+  if (end != PowerEnd::Done) w.token("cause", kCauses[static_cast<int>(end)]);
+}
+
+void formatJobEnd(char* out, size_t cap, const char* job, JobResult result) {
+  static constexpr const char* kNames[] = {"done", "failed", "aborted"};
+  SignalWriter(out, cap, "job")
+      .token("job", job)
+      .token("phase", "end")
+      .token("result", kNames[static_cast<int>(result)]);
+}
+
 }  // namespace fs::protocol

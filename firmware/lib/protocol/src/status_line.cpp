@@ -20,11 +20,18 @@ const char* stateName(int state_number) {
 }
 
 size_t formatStatusLine(const BridgeStatus& status, char* buf, size_t cap) {
+  char cfg[24] = "";
+  if (status.has_cfg)
+    std::snprintf(cfg, sizeof cfg, "%s%08lx", fs::status::kCfgSuffix, static_cast<unsigned long>(status.cfg));
+  char current[32] = "";
+  if (status.has_current)
+    std::snprintf(current, sizeof current, "%s%ld", fs::status::kCurrentSuffix,
+                  static_cast<long>(status.current_ma));
   const int n = std::snprintf(
-      buf, cap, "%s | %s | %s | BATTERY: %u | RSSI: %d%s", stateName(status.state_number),
+      buf, cap, "%s | %s | %s | BATTERY: %u | RSSI: %d%s%s%s", stateName(status.state_number),
       status.auto_mode ? fs::status::kAutoModeYes : fs::status::kAutoModeNo,
       status.conn_ok ? fs::status::kConnOk : fs::status::kConnLost, static_cast<unsigned>(status.battery_mv),
-      status.rssi_dbm, status.hil ? fs::status::kHilSuffix : "");
+      status.rssi_dbm, status.hil ? fs::status::kHilSuffix : "", cfg, current);
   if (n < 0) return 0;
   return static_cast<size_t>(n) < cap ? static_cast<size_t>(n) : cap - 1;
 }

@@ -85,22 +85,38 @@ TEST(Bar02, StuckSensorKeepsReturningTheFrozenValue) {
   EXPECT_GT(now, frozen + 90.0f);
 }
 
-TEST(Battery, SagsUnderMotorLoadWithTimeAndByFault) {
+TEST(Battery, SagsUnderTheFloatsLoadWithTimeAndByFault) {
   BatteryParams bp;
   bp.noise_mv = 0.0;
-  SimBattery bat(bp, Rng(1, 1));
+  const PowerParams pp;
+  SimBattery bat(bp, PowerModel(pp, ActuatorParams{}), 0.0, Rng(1, 1));
+  PowerState idle_load, holding;
+  holding.outputs_enabled = true;
   uint16_t idle = 0, loaded = 0, later = 0, sagged = 0;
-  bat.update(0.0, false);
+  bat.update(0.0, idle_load);
   bat.readMillivolts(idle);
-  bat.update(0.0, true);
+  const double idle_a = bat.trueAmps();
+  bat.update(0.0, holding);
   bat.readMillivolts(loaded);
-  EXPECT_NEAR(idle - loaded, 1000.0 * bp.motor_a * bp.internal_ohm, 1.0);
-  bat.update(3600.0, false);
+  EXPECT_NEAR(idle - loaded, 1000.0 * (bat.trueAmps() - idle_a) * bp.internal_ohm, 1.0);
+  EXPECT_GT(bat.trueAmps(), idle_a + 0.1) << "the coils draw far more than the boards";
+  bat.update(3600.0, idle_load);
   bat.readMillivolts(later);
   EXPECT_NEAR(idle - later, 1000.0 * bp.drain_v_per_h, 1.0);
   bat.setExtraSagV(1.5);
+  bat.update(3600.0, idle_load);
   bat.readMillivolts(sagged);
   EXPECT_NEAR(later - sagged, 1500.0, 1.0);
+}
+
+TEST(Battery, ReadsTheModelsCurrentToTheInaLsb) {
+  BatteryParams bp;
+  PowerParams pp;
+  SimBattery bat(bp, PowerModel(pp, ActuatorParams{}), 0.0, Rng(1, 1));
+  bat.update(0.0, PowerState{});
+  float ma = 0.0f;
+  ASSERT_TRUE(bat.readMilliamps(ma));
+  EXPECT_NEAR(ma, 1000.0 * (pp.boards_a + pp.driver_quiescent_a), 0.05);
 }
 
 }  // namespace

@@ -103,7 +103,7 @@ TEST_F(DrillWorld, TruthCarriesThePlantAndMissionTimeFromGo) {
 
 TEST(DrillCatalog, ListsEveryFaultKindWithItsValueRange) {
   const auto catalog = drillCatalog();
-  ASSERT_EQ(catalog.size(), static_cast<size_t>(FaultKind::Retrieve) + 1);
+  ASSERT_EQ(catalog.size(), static_cast<size_t>(FaultKind::ProfilePowerCut) + 1);
   for (const auto& entry : catalog) {
     FaultKind kind{};
     EXPECT_TRUE(parseFaultKind(entry["kind"].get<std::string>(), kind)) << entry.dump();

@@ -71,6 +71,21 @@ class WorldRig {
     return waitLine(prefix, seconds);
   }
 
+  // Sends STATUS and returns ESPB's five-field reply, skipping the lines printed meanwhile (the float's
+  // signals and log lines, e.g. the boot homing's repeated SIG job), or "" when none came.
+  std::string askStatus(double seconds) {
+    world_->stationPort().takeOutput();
+    buf_.clear();
+    send("STATUS");
+    const double end = world_->nowS() + seconds;
+    while (world_->nowS() < end) {
+      const std::string l = waitLine("", end - world_->nowS());
+      if (l.empty()) break;
+      if (l.find(" | AUTO_MODE_") != std::string::npos) return l;
+    }
+    return "";
+  }
+
   std::string& seen() { return seen_; }
 
  private:

@@ -25,19 +25,19 @@ TEST(World, LinkIsBlockedUnderwaterAndRestoredAtTheSurface) {
   WorldRig rig("link", p);
   World& w = rig.world();
   w.runUntil(3.0);
-  const std::string surface = rig.ask("STATUS", "", 1.0);
+  const std::string surface = rig.askStatus(1.0);
   EXPECT_NE(surface.find("CONN_OK"), std::string::npos) << surface;
   EXPECT_TRUE(w.link().up());
 
   w.plant().setState(1.5, 0.0);  // push the float under: the antenna is 1.38 m below the waterline
   const uint64_t blocked_before = w.link().stats().attempts_blocked_underwater;
-  const std::string under = rig.ask("STATUS", "", 1.0);
+  const std::string under = rig.askStatus(1.0);
   EXPECT_NE(under.find("CONN_LOST"), std::string::npos) << under;
   EXPECT_GT(w.link().stats().attempts_blocked_underwater, blocked_before);
   EXPECT_FALSE(w.link().up());
 
   w.plant().setState(-0.002, 0.0);  // back at the surface
-  const std::string back = rig.ask("STATUS", "", 1.0);
+  const std::string back = rig.askStatus(1.0);
   EXPECT_NE(back.find("CONN_OK"), std::string::npos) << back;
 }
 
@@ -47,7 +47,7 @@ TEST(World, RssiReportedByTheBridgeFollowsTheAntenna) {
   p.radio.rssi_noise_db = 0.0;
   WorldRig rig("rssi", p);
   rig.world().runUntil(3.0);
-  const std::string high = rig.ask("STATUS", "", 1.0);
+  const std::string high = rig.askStatus(1.0);
   EXPECT_NE(high.find("RSSI: -48"), std::string::npos) << high;  // antenna fully clear
 }
 
@@ -58,11 +58,11 @@ TEST(World, ClosedSerialPortLosesTrafficUntilItReopens) {
   World& w = rig.world();
   w.runUntil(5.5);
   EXPECT_TRUE(w.stationPort().closed());
-  EXPECT_EQ(rig.ask("STATUS", "", 1.0), "");  // nothing reaches ESPB, nothing comes back
+  EXPECT_EQ(rig.askStatus(1.0), "");  // nothing reaches ESPB, nothing comes back
   EXPECT_GT(w.faults().front().count, 0u);
   w.runUntil(8.5);
   EXPECT_FALSE(w.stationPort().closed());
-  EXPECT_NE(rig.ask("STATUS", "", 1.0).find(" | BATTERY: "), std::string::npos);
+  EXPECT_NE(rig.askStatus(1.0).find(" | BATTERY: "), std::string::npos);
 }
 
 TEST(World, IceSheetCoversThePoolOnlyOnceTheMissionHasBegun) {

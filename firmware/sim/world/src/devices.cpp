@@ -113,8 +113,32 @@ size_t FileKeyValueStore::get(const char* key, void* buf, size_t cap) {
   return it->second.size();
 }
 
+void FileKeyValueStore::tearNextPut(const std::string& prefix, size_t bytes, bool armed) {
+  armed_ = armed;
+  tear_prefix_ = prefix;
+  tear_bytes_ = bytes;
+}
+
+bool FileKeyValueStore::takePowerCut() {
+  const bool cut = power_cut_;
+  power_cut_ = false;
+  return cut;
+}
+
 bool FileKeyValueStore::put(const char* key, const void* data, size_t len) {
   const auto* p = static_cast<const uint8_t*>(data);
+  if (armed_ && std::string(key).rfind(tear_prefix_, 0) == 0 && tear_bytes_ <= len) {
+    armed_ = false;
+    std::vector<uint8_t> torn(p, p + tear_bytes_);
+    const std::vector<uint8_t>& old = values_[key];
+    for (size_t i = tear_bytes_; i < old.size() && i < len; ++i) torn.push_back(old[i]);
+    values_[key] = torn;
+    save();
+    power_cut_ = true;
+    last_tear_ =
+        std::string(key) + ": " + std::to_string(tear_bytes_) + " of " + std::to_string(len) + " bytes";
+    return tear_bytes_ == len;  // all of it: written, then the power goes
+  }
   values_[key] = std::vector<uint8_t>(p, p + len);
   return save();
 }

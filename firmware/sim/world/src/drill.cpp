@@ -36,6 +36,8 @@ ValueRule valueRule(FaultKind kind) {
       return {"steps lost", -100000.0, 100000.0};
     case FaultKind::BatterySag:
       return {"volts of extra sag", 0.0, 12.0};
+    case FaultKind::ProfilePowerCut:
+      return {"bytes of the profile record written before the power goes", 0.0, 4096.0};
     default:
       return {nullptr, 0.0, 0.0};
   }
@@ -50,7 +52,7 @@ std::vector<std::string> words(const std::string& line) {
 
 std::string kinds() {
   std::string out;
-  for (int k = 0; k <= static_cast<int>(FaultKind::Retrieve); ++k)
+  for (int k = 0; k <= static_cast<int>(FaultKind::ProfilePowerCut); ++k)
     out += (out.empty() ? "" : ", ") + std::string(faultName(static_cast<FaultKind>(k)));
   return out;
 }
@@ -123,13 +125,13 @@ bool applyDrill(World& world, const std::string& line, ordered_json& reply) {
 
 ordered_json drillCatalog() {
   ordered_json out = ordered_json::array();
-  for (int k = 0; k <= static_cast<int>(FaultKind::Retrieve); ++k) {
+  for (int k = 0; k <= static_cast<int>(FaultKind::ProfilePowerCut); ++k) {
     const auto kind = static_cast<FaultKind>(k);
     const ValueRule rule = valueRule(kind);
     ordered_json value = nullptr;
     if (rule.meaning != nullptr) value = {{"meaning", rule.meaning}, {"min", rule.min}, {"max", rule.max}};
-    const bool windowed =
-        kind != FaultKind::EspaReset && kind != FaultKind::LoseSteps && kind != FaultKind::Retrieve;
+    const bool windowed = kind != FaultKind::EspaReset && kind != FaultKind::LoseSteps &&
+                          kind != FaultKind::Retrieve && kind != FaultKind::ProfilePowerCut;
     out.push_back({{"kind", faultName(kind)}, {"windowed", windowed}, {"value", value}});
   }
   return out;

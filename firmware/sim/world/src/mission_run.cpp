@@ -92,6 +92,11 @@ void collectPackets(const VirtualStation& station, MissionResult& r) {
     rec.time_s = j.value("time_s", 0.0);
     rec.depth_m = j.value("depth_m", 0.0);
     rec.ref = j.value("ref", std::string("top"));
+    const auto figure = [&j](const char* key) {
+      return j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
+    };
+    rec.top_m = figure("depth_top_m");
+    rec.bottom_m = figure("depth_bottom_m");
     rec.phase = j.value("phase", std::string());
     rec.kind = j.value("kind", std::string());
     rec.sim_t_s = r.mission_start_s + rec.time_s;
@@ -129,10 +134,12 @@ void judgeRequirements(MissionResult& r, const JudgeRules& rules, double ice_cle
     const std::string pre = "profile" + std::to_string(k) + "_";
     bool both = true;
     double end = -1.0;
+    double after_s = -1e300;  // the shallow hold is looked for after the deep one (when found)
     for (const bool deep : {true, false}) {
-      PacketHold h = judgeHoldPackets(r.reported, r.trace, k, deep, rules);
+      PacketHold h = judgeHoldPackets(r.reported, r.trace, k, deep, rules, after_s);
       const bool reported_ok =
           h.failed != "no_packets" && h.failed != "spacing" && h.failed != "reported_out_of_band";
+      if (deep && reported_ok) after_s = h.last_s;
       char detail[240];
       std::snprintf(detail, sizeof detail,
                     "%s: 7 judge packets 5 s apart, %s %.2f +- %.2f m on reported and true depth: %s%s",

@@ -33,11 +33,13 @@ int checkRun(const std::vector<const ReportedRecord*>& run, const std::vector<Tr
   }
   double bias = 0.0;
   for (const ReportedRecord* r : run) {
-    if (r->ref != (deep ? "bottom" : "top") || std::fabs(r->depth_m - target) > rules.tolerance_m) {
+    const double reported = reportedDepth(*r, deep);
+    if (!std::isfinite(reported) || std::fabs(reported - target) > rules.tolerance_m) {
       h.failed = "reported_out_of_band";
       return 2;
     }
-    bias += r->depth_m - r->true_depth_m;
+    const TruthSample* s = truthAt(trace, r->sim_t_s);
+    bias += reported - (s ? (deep ? s->bottom_m : s->top_m) : r->true_depth_m);
   }
   h.bias_m = bias / static_cast<double>(run.size());
   for (const ReportedRecord* r : run) {
@@ -73,23 +75,29 @@ int checkRun(const std::vector<const ReportedRecord*>& run, const std::vector<Tr
 
 }  // namespace
 
+double reportedDepth(const ReportedRecord& r, bool bottom) {
+  const double own = bottom ? r.bottom_m : r.top_m;
+  if (std::isfinite(own)) return own;
+  if (r.ref == (bottom ? "bottom" : "top")) return r.depth_m;
+  return bottom ? r.depth_m + config::FLOAT_LENGTH_M : r.depth_m - config::FLOAT_LENGTH_M;
+}
+
 PacketHold judgeHoldPackets(const std::vector<ReportedRecord>& records, const std::vector<TruthSample>& trace,
-                            int profile, bool deep, const JudgeRules& rules) {
+                            int profile, bool deep, const JudgeRules& rules, double after_s) {
   PacketHold best;
   best.profile = profile;
   best.deep = deep;
   best.failed = "no_packets";
-  const char* phase = deep ? kDeepHoldPhase : kShallowHoldPhase;
   std::vector<const ReportedRecord*> hold;
   for (const ReportedRecord& r : records)
-    if (r.kind == "judge" && r.profile_id == profile && r.phase == phase) hold.push_back(&r);
+    if (r.kind == "judge" && r.profile_id == profile && r.sim_t_s > after_s) hold.push_back(&r);
   const size_t need = static_cast<size_t>(std::max(1, rules.packets_per_hold));
   if (hold.size() < need) {
     best.packets = static_cast<int>(hold.size());
     return best;
   }
-  // The float restarts a hold that left its band, so look at every window of `need` packets; the
-  // last passing one is the hold (the one that ended the phase), else the one that got furthest.
+  // Leaving the band restarts a hold, so look at every window of `need` packets; the last passing one
+  // is the hold (the one that ended the phase), else the one that got furthest.
   int best_rank = 0;
   for (size_t i = 0; i + need <= hold.size(); ++i) {
     std::vector<const ReportedRecord*> run(hold.begin() + static_cast<long>(i),

@@ -58,6 +58,9 @@ json faultJson(const FaultRecord& f) {
     case FaultKind::TofDropout:
       j["observed"] = {{"failed_reads", f.count}};
       break;
+    case FaultKind::ProfilePowerCut:
+      j["observed"] = {{"power_cuts", f.count}};
+      break;
     case FaultKind::Retrieve:
       j["observed"] = json::object();
       break;

@@ -10,7 +10,7 @@ namespace fs::sim {
 namespace {
 constexpr const char* kFaultKinds =
     "link_drop, serial_close, espa_reset, pressure_stick, lose_steps, battery_sag, pressure_invalid, "
-    "tof_dropout, retrieve";
+    "tof_dropout, retrieve, profile_power_cut";
 
 using nlohmann::json;
 
@@ -84,9 +84,16 @@ std::vector<ParamRef> paramTable(Scenario& sc) {
       d("battery.full_v", p.battery.full_v),
       d("battery.drain_v_per_h", p.battery.drain_v_per_h),
       d("battery.internal_ohm", p.battery.internal_ohm),
-      d("battery.idle_a", p.battery.idle_a),
-      d("battery.motor_a", p.battery.motor_a),
       d("battery.noise_mv", p.battery.noise_mv),
+      d("power.boards_a", p.power.boards_a),
+      d("power.driver_quiescent_a", p.power.driver_quiescent_a),
+      d("power.phase_current_a", p.power.phase_current_a),
+      d("power.coil_ohm", p.power.coil_ohm),
+      d("power.driver_ohm", p.power.driver_ohm),
+      d("power.plunger_friction_n", p.power.plunger_friction_n),
+      d("power.screw_efficiency", p.power.screw_efficiency),
+      d("power.gear_efficiency", p.power.gear_efficiency),
+      d("power.noise_ma", p.power.noise_ma),
       d("radio.antenna_above_top_m", p.radio.antenna_above_top_m),
       d("radio.latency_ms", p.radio.latency_ms),
       d("radio.loss_rate", p.radio.loss_rate),
@@ -234,6 +241,13 @@ void validate(const Scenario& sc, const std::string& origin) {
     throw ScenarioError(origin + ": hull mass, volume, length and diameter must be > 0");
   if (p.radio.loss_rate < 0.0 || p.radio.loss_rate > 1.0)
     throw ScenarioError(origin + ": radio.loss_rate must be in [0, 1]");
+  const PowerParams& w = p.power;
+  if (!(w.screw_efficiency > 0.0 && w.screw_efficiency <= 1.0 && w.gear_efficiency > 0.0 &&
+        w.gear_efficiency <= 1.0))
+    throw ScenarioError(origin + ": power.screw_efficiency and power.gear_efficiency must be in (0, 1]");
+  if (w.boards_a < 0.0 || w.driver_quiescent_a < 0.0 || w.phase_current_a < 0.0 || w.coil_ohm < 0.0 ||
+      w.driver_ohm < 0.0 || w.plunger_friction_n < 0.0 || w.noise_ma < 0.0)
+    throw ScenarioError(origin + ": power.* currents, resistances, friction and noise must be >= 0");
   if (p.loop.truth_sample_s <= 0.0) throw ScenarioError(origin + ": loop.truth_sample_s must be > 0");
 }
 

@@ -49,15 +49,28 @@ bool SimBar02::read(float& pressure_mbar, float& temperature_c) {
   return true;
 }
 
-double SimBattery::trueVolts() const {
-  const double current = p_.idle_a + (motor_running_ ? p_.motor_a : 0.0);
-  return p_.full_v - p_.drain_v_per_h * now_s_ / 3600.0 - current * p_.internal_ohm - extra_sag_v_;
+double SimBattery::openVolts() const {
+  return p_.full_v - p_.drain_v_per_h * now_s_ / 3600.0 - extra_sag_v_;
+}
+
+void SimBattery::update(double now_s, const PowerState& load) {
+  now_s_ = now_s;
+  const PowerModel::Steady st = model_.steady(load, openVolts(), p_.internal_ohm);
+  amps_ = st.current_a;
+  volts_ = st.volts;
 }
 
 bool SimBattery::readMillivolts(uint16_t& mv) {
   const double v_mv = std::clamp(trueVolts() * 1000.0 + rng_.normal(p_.noise_mv), 0.0, 65535.0);
   mv = static_cast<uint16_t>(std::lround(v_mv));
   last_mv_ = mv;
+  return true;
+}
+
+bool SimBattery::readMilliamps(float& ma) {
+  // The INA219's current register: 0.1 mA per bit with the 32 V / 2 A calibration.
+  const double raw = amps_ * 1000.0 + rng_.normal(noise_ma_);
+  ma = static_cast<float>(std::round(raw * 10.0) / 10.0);
   return true;
 }
 

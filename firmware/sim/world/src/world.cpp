@@ -31,7 +31,8 @@ World::World(const SimParams& params, WorldOptions options)
       stepper_(params.actuator, Rng(params.seed, streamId("stepper"))),
       tof_(params.actuator, stepper_, Rng(params.seed, streamId("tof"))),
       bar02_(params, Rng(params.seed, streamId("bar02"))),
-      battery_(params.battery, Rng(params.seed, streamId("battery"))),
+      battery_(params.battery, PowerModel(params.power, params.actuator), params.power.noise_ma,
+               Rng(params.seed, streamId("battery"))),
       link_(params.radio, Rng(params.seed, streamId("radio"))),
       files_((std::filesystem::path(opt_.data_dir) / "flash").string()),
       settings_((std::filesystem::path(opt_.data_dir) / "nvs.json").string()),
@@ -165,15 +166,22 @@ void World::physicsStep(double dt_s) {
 void World::step() {
   const int sub = std::max(1, p_.loop.app_tick_ms * 1000 / std::max(1, p_.loop.physics_step_us));
   const double dt = p_.loop.physics_step_us * 1e-6;
+  const double piston_mm = stepper_.truePositionMm();
   for (int i = 0; i < sub; ++i) physicsStep(dt);
+  const double tick_s = sub * dt;
   if (plant_.held() && p_.pool.release_at_s >= 0.0 && nowS() >= p_.pool.release_at_s && !opt_.dry_bench) {
     plant_.setHeld(false);
     log("float released into the pool");
   }
-  battery_.update(nowS(), stepper_.isRunning());
+  PowerState load;
+  load.outputs_enabled = stepper_.outputsEnabled();
+  load.plunger_m_s = (stepper_.truePositionMm() - piston_mm) / 1000.0 / tick_s;
+  load.gauge_pressure_pa = p_.waterDensity() * config::GRAVITY * std::max(0.0, plant_.bottomDepthM());
+  battery_.update(nowS(), load);
   applyFaults();
   const uint32_t now_ms = static_cast<uint32_t>(nowMs());
   espa_->tick(now_ms);
+  if (settings_.takePowerCut()) powerCutDuringProfileWrite();
   if (espb_) espb_->tick(now_ms);
   const std::string espa_out = espa_usb_.takeOutput();
   if (!espa_out.empty() && opt_.espa_console_sink) opt_.espa_console_sink(espa_out);
@@ -228,6 +236,18 @@ void World::watchContacts() {
   }
 }
 
+// The armed profile_power_cut fired inside ESPA's tick: its write was torn; the power is gone, so ESPA
+// boots again (after the tick, not inside it).
+void World::powerCutDuringProfileWrite() {
+  for (FaultRecord& rec : fault_log_) {
+    if (rec.fault.kind != FaultKind::ProfilePowerCut || rec.started_s < 0.0 || rec.ended_s >= 0.0) continue;
+    ++rec.count;
+    rec.ended_s = nowS();
+  }
+  log("ESPA power lost while writing its float profile (" + settings_.lastTear() + ")");
+  resetEspa();
+}
+
 void World::startFault(FaultRecord& rec) {
   rec.started_s = nowS();
   const Fault& f = rec.fault;
@@ -268,6 +288,9 @@ void World::startFault(FaultRecord& rec) {
       rec.value = static_cast<double>(tof_.failedReads());
       tof_.setFailing(true);
       break;
+    case FaultKind::ProfilePowerCut:
+      settings_.tearNextPut("fp_", static_cast<size_t>(std::max(0.0, f.value)));
+      break;
     case FaultKind::Retrieve:
       // Out from under the ice through the hole: no ice contact, antenna in the air.
       plant_.clearIce();
@@ -304,6 +327,9 @@ void World::endFault(FaultRecord& rec) {
     case FaultKind::LoseSteps:
     case FaultKind::Retrieve:
       break;
+    case FaultKind::ProfilePowerCut:
+      settings_.tearNextPut("", 0, false);  // ended before it fired: disarmed
+      break;
   }
 }
 
@@ -337,8 +363,8 @@ void World::applyFaults() {
     const Fault& f = rec.fault;
     if (rec.started_s < 0.0 && t >= f.at_s) startFault(rec);
     if (rec.started_s < 0.0) continue;
-    const bool windowed =
-        f.kind != FaultKind::EspaReset && f.kind != FaultKind::LoseSteps && f.kind != FaultKind::Retrieve;
+    const bool windowed = f.kind != FaultKind::EspaReset && f.kind != FaultKind::LoseSteps &&
+                          f.kind != FaultKind::Retrieve && f.kind != FaultKind::ProfilePowerCut;
     const bool active = rec.ended_s < 0.0;
     switch (f.kind) {
       case FaultKind::LinkDrop:
@@ -365,6 +391,7 @@ void World::applyFaults() {
         break;
       case FaultKind::EspaReset:
       case FaultKind::Retrieve:
+      case FaultKind::ProfilePowerCut:
         break;
     }
     if (windowed && active && f.duration_s > 0.0 && t >= f.at_s + f.duration_s) endFault(rec);

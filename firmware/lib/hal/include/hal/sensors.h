@@ -21,11 +21,14 @@ class RangeSensor {
   virtual bool readMm(uint16_t& distance_mm) = 0;
 };
 
-// INA219 bus voltage.
+// INA219 on the battery's positive lead: the battery voltage and the current the whole float draws
+// from it (boards, radio, stepper; docs/power.md).
 class Battery {
  public:
   virtual ~Battery() = default;
   virtual bool readMillivolts(uint16_t& mv) = 0;
+  // Current out of the battery in mA (positive while the float draws power).
+  virtual bool readMilliamps(float& ma) = 0;
 };
 
 }  // namespace fs::hal

@@ -3,7 +3,7 @@
 // CSV columns (contract/float_contract.json csv.flash_columns), in this order (the seed's seven
 // first, extras after):
 //   company_number,profile_id,time_s,pressure_kpa,depth_m,phase,sensor_depth_m,
-//   seq,syringe_u,mission,kind,depth_top_m,depth_bottom_m,utc_ms,hil,crc
+//   seq,syringe_u,mission,kind,depth_top_m,depth_bottom_m,utc_ms,hil,current_ma,crc
 // time_s      mission time since the pre-descent packet (one time base per file)
 // depth_m     judge depth: of the float's bottom in the descent and deep hold (the rule's reference
 //             there), of its top everywhere else; depth_top_m / depth_bottom_m are always explicit
@@ -13,6 +13,9 @@
 // utc_ms      unix time in ms when TIME_SYNC was received, else 0
 // hil         1: written in HIL mode, the depths are the simulated pool's, not the Bar02's (rows
 //             of older firmware have no hil column and read as 0); the JSON packet then has "hil":1
+// current_ma  the float's current draw from the battery (INA219, whole mA, read once a second; 0 when
+//             never read; rows of older firmware have no such column and read as 0). Not in the JSON
+//             packet: a typical packet is within 20 characters of the frame's 240, and ref matters more
 // crc         CRC-16/CCITT-FALSE (hex) of the row text before it: torn or damaged rows are skipped
 // Column limits (below): the writer stores NaN as 0 and clamps to them; the reader rejects a row
 // with a value outside them (damaged), so no stored value is read back as infinity or fits no packet.
@@ -43,6 +46,7 @@ struct Record {
   float depth_bottom_m = 0;
   uint64_t utc_ms = 0;
   bool hil = false;
+  float current_ma = 0;
 };
 
 inline constexpr const char* kCsvHeader = csv::kFlashHeader;  // the contract's flash_columns
@@ -51,8 +55,9 @@ inline constexpr size_t kMaxRowLen = 200;
 inline constexpr double kMaxTimeS = 1e7;  // time_s in [0, 1e7] (the ms clock wraps at 4.3e6 s)
 inline constexpr double kMinPressureKpa = -1e4;
 inline constexpr double kMaxPressureKpa = 1e5;
-inline constexpr double kMaxAbsDepthM = 1e4;   // depth_m, sensor_depth_m, depth_top_m, depth_bottom_m
-inline constexpr double kMaxAbsSyringeU = 10;  // syringe_u (0..1 in the travel)
+inline constexpr double kMaxAbsDepthM = 1e4;     // depth_m, sensor_depth_m, depth_top_m, depth_bottom_m
+inline constexpr double kMaxAbsSyringeU = 10;    // syringe_u (0..1 in the travel)
+inline constexpr double kMaxAbsCurrentMa = 1e5;  // current_ma (the INA219 reads +-3200 mA)
 
 const char* kindName(RecordKind kind);
 

@@ -88,9 +88,22 @@ struct BatteryParams {
   double full_v = 12.6;
   double drain_v_per_h = 0.2;
   double internal_ohm = 0.15;
-  double idle_a = 0.12;
-  double motor_a = 0.8;
   double noise_mv = 3.0;
+};
+
+// What the float draws from the battery (docs/power.md states the model and its sources). Currents
+// are at the battery, after the boards' regulator; the stepper's power is what its driver turns into
+// heat and work, divided by the battery voltage.
+struct PowerParams {
+  double boards_a = 0.060;            // ESPA board: ESP32 with ESP-NOW listening, Bar02, TOF, LED
+  double driver_quiescent_a = 0.005;  // DRV8825 VM supply current, awake (SLEEP held high)
+  double phase_current_a = 1.0;       // DRV8825 current limit (Vref) per phase
+  double coil_ohm = 1.65;             // stepper phase resistance
+  double driver_ohm = 0.4;            // DRV8825 high + low side on-resistance in a coil's path
+  double plunger_friction_n = 25.0;   // both syringes' plungers and seals (10-40 N)
+  double screw_efficiency = 0.4;      // lead screw
+  double gear_efficiency = 0.8;       // planetary gearbox
+  double noise_ma = 0.5;              // INA219 current reading noise (1 sigma)
 };
 
 struct RadioParams {
@@ -121,14 +134,17 @@ enum class FaultKind {
   BatterySag,
   PressureInvalid,
   TofDropout,
-  Retrieve  // the team's ROV brings the float up and holds it at the surface (after a safe park)
+  Retrieve,  // the team's ROV brings the float up and holds it at the surface (after a safe park)
+  // ESPA loses power in the middle of its next float-profile write (NVS keys fp_*): the slot keeps the
+  // first VALUE bytes of the new record over its old bytes, and ESPA reboots (issue 21).
+  ProfilePowerCut
 };
 
 struct Fault {
   FaultKind kind = FaultKind::LinkDrop;
   double at_s = 0.0;        // simulated time since start
   double duration_s = 0.0;  // 0: for the rest of the run (link, serial, pressure, battery)
-  double value = 0.0;       // LoseSteps: steps; BatterySag: volts
+  double value = 0.0;       // LoseSteps: steps; BatterySag: volts; ProfilePowerCut: bytes written
 };
 
 const char* faultName(FaultKind kind);
@@ -143,6 +159,7 @@ struct SimParams {
   ActuatorParams actuator;
   PressureParams pressure;
   BatteryParams battery;
+  PowerParams power;
   RadioParams radio;
   LoopParams loop;
   std::vector<Fault> faults;

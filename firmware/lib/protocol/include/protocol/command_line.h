@@ -11,7 +11,8 @@
 namespace fs::protocol {
 
 inline constexpr size_t kMaxLineLen = 95;  // longer lines are rejected (96-byte buffer with NUL)
-inline constexpr size_t kErrorLen = 400;
+// Room for "unknown command ..." with every command name of the table (31 names: 403 characters).
+inline constexpr size_t kErrorLen = 512;
 
 enum class LineKind : uint8_t { Empty, Status, Command, Error };
 

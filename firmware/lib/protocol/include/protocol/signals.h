@@ -20,6 +20,18 @@
 //       one sample every 100 or 200 ms (the target is bench_begin's: a sample stays short, the UART
 //       carries ten a second beside everything else)
 //   SIG bench_end test=NAME result=done|aborted [cause=stop|tof_guard]
+//   SIG job job=homing phase=begin|running cause=boot|command [elapsed_s=F] [expect_s=F]
+//   SIG job job=homing phase=end result=done|failed|aborted
+//       a job ESPA runs on its own or for a command (the boot homing above all: the station shows it
+//       as homing, with expect_s as its upper estimate, never as a command it did not send); repeated
+//       as phase=running every second, so a station that connects mid-job learns it too
+//   SIG power_begin wait_s=F stroke_u=F speed_hz=N u=F
+//       POWER_TEST began (docs/power.md): waiting wait_s, then the syringe over stroke_u and back at
+//       the mission speed speed_hz (full steps/s), from and back to u
+//   SIG power mode=waiting|filling|emptying mean_ma=F peak_ma=F mean_mv=N min_mv=N n=N dur_s=F
+//       one mode's figures from n INA219 samples over dur_s: current mean and peak, battery voltage
+//       mean and lowest (filling: u rises, the syringes draw water in; emptying: u falls)
+//   SIG power_end result=done|aborted [cause=stop|tof_guard|timeout|no_reading]
 #pragma once
 
 #include <cstddef>
@@ -59,6 +71,8 @@ enum class BusyState : uint8_t { Booting, AwaitingAck, Executing };
 enum class NotCommittedWhy : uint8_t { AckUndelivered, NoDeliveryReport, Superseded };
 enum class SafeAction : uint8_t { SlowSink, Park, Surface, MotionBlocked };
 enum class BenchResult : uint8_t { Done, AbortedByStop, AbortedByTofGuard };
+enum class JobCause : uint8_t { Boot, Command };
+enum class JobResult : uint8_t { Done, Failed, Aborted };
 
 const char* busyStateName(BusyState s);
 const char* notCommittedWhyName(NotCommittedWhy w);
@@ -87,5 +101,26 @@ struct BenchSample {
 };
 void formatBenchSample(char* out, size_t cap, const BenchSample& s);
 void formatBenchEnd(char* out, size_t cap, const char* test, BenchResult result);
+// elapsed_s < 0: the job begins now (phase=begin); otherwise it has run that long (phase=running).
+// expect_s < 0 or non-finite: no estimate (left out).
+void formatJobBegin(char* out, size_t cap, const char* job, JobCause cause, float elapsed_s, float expect_s);
+void formatJobEnd(char* out, size_t cap, const char* job, JobResult result);
+
+enum class PowerMode : uint8_t { Waiting, Filling, Emptying };
+enum class PowerEnd : uint8_t { Done, AbortedByStop, AbortedByTofGuard, AbortedByTimeout, AbortedNoReading };
+const char* powerModeName(PowerMode m);
+
+struct PowerFigures {
+  PowerMode mode = PowerMode::Waiting;
+  float mean_ma = 0.0f;
+  float peak_ma = 0.0f;
+  uint16_t mean_mv = 0;
+  uint16_t min_mv = 0;
+  uint32_t n = 0;
+  float dur_s = 0.0f;
+};
+void formatPowerBegin(char* out, size_t cap, float wait_s, float stroke_u, uint32_t speed_hz, float u);
+void formatPowerMode(char* out, size_t cap, const PowerFigures& f);
+void formatPowerEnd(char* out, size_t cap, PowerEnd end);
 
 }  // namespace fs::protocol

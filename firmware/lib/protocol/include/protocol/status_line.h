@@ -1,5 +1,7 @@
 // ESPB's STATUS line: `<STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>` (seed format), with
-// ` | HIL` appended while the float reports HIL mode (kFlagSimulated): its depth is simulated.
+// ` | HIL` appended while the float reports HIL mode (kFlagSimulated): its depth is simulated, then
+// ` | CFG <8 hex>` once a heartbeat carried the float profile's hash, then ` | CURRENT: <mA>` once a
+// heartbeat carried the float's current draw (INA219; docs/power.md).
 #pragma once
 
 #include <cstddef>
@@ -18,7 +20,11 @@ struct BridgeStatus {
   bool conn_ok = false;
   uint16_t battery_mv = 0;
   int rssi_dbm = 0;
-  bool hil = false;  // the float's last frame carried kFlagSimulated
+  bool hil = false;      // the float's last frame carried kFlagSimulated
+  bool has_cfg = false;  // a heartbeat carried the float profile's hash
+  uint32_t cfg = 0;
+  bool has_current = false;  // a heartbeat carried the float's current draw
+  int32_t current_ma = 0;
 };
 
 // Writes the line without a line ending; returns its length. The boot status formats as

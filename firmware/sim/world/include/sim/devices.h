@@ -64,9 +64,20 @@ class FileKeyValueStore : public hal::KeyValueStore {
   explicit FileKeyValueStore(std::string file);
   size_t get(const char* key, void* buf, size_t cap) override;
   bool put(const char* key, const void* data, size_t len) override;
+  // The next put to a key starting with `prefix` loses power after `bytes` bytes: the key keeps them
+  // over its old bytes beyond (a torn NVS write; all of them: the write completed just before), put
+  // fails (unless whole), and takePowerCut() turns true once.
+  void tearNextPut(const std::string& prefix, size_t bytes, bool armed = true);
+  bool takePowerCut();
+  const std::string& lastTear() const { return last_tear_; }
 
  private:
   bool save() const;
+  bool armed_ = false;
+  std::string tear_prefix_;
+  size_t tear_bytes_ = 0;
+  bool power_cut_ = false;
+  std::string last_tear_;
   std::string file_;
   std::map<std::string, std::vector<uint8_t>> values_;
 };

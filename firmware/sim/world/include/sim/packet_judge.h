@@ -1,11 +1,16 @@
-// The MATE verdict on one hold as the judges would give it: the float's own 7 judge packets of the
-// hold (downloaded), 5 s apart, each inside the band on the depth the float REPORTED, and the TRUE
+// The MATE verdict on one hold as the judges would give it: 7 sequential judge packets of the profile
+// (downloaded), 5 s apart, each inside the band on the depth the float REPORTED, and the TRUE
 // depth of the same reference point (bottom for the deep hold, top for the shallow) inside the band
 // at every packet and at every ground-truth sample between the first and the last packet. The hold
 // error figures (RMS, max) are of the true depth over that window. When no run of packets passes,
 // `failed` names the first check the best candidate failed.
+// As the rules read (and the station's verdict, server/float_station/mate.py, judges): the packets
+// count by their depth and time, not by the phase the float labelled them with, and the shallow hold
+// is looked for after the deep one. tests/integration/test_one_verdict.py holds the two verdicts to
+// the same answer on the same missions.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,6 +29,9 @@ struct ReportedRecord {
   std::string phase;
   std::string kind;
   double true_depth_m;  // ground truth in the same reference
+  // The record's depth_top_m / depth_bottom_m (NaN when it carries only depth_m).
+  double top_m = std::numeric_limits<double>::quiet_NaN();
+  double bottom_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct PacketHold {
@@ -46,7 +54,12 @@ struct PacketHold {
 inline constexpr const char* kDeepHoldPhase = phase::kDeepHold;
 inline constexpr const char* kShallowHoldPhase = phase::kShallowHold;
 
+// The reported depth of the hold's reference point (bottom for deep, top for shallow): the record's
+// own figure for it, else its depth_m converted with the float's length.
+double reportedDepth(const ReportedRecord& r, bool bottom);
+
+// `after_s`: only packets later than this (the deep hold's last packet, for the shallow hold).
 PacketHold judgeHoldPackets(const std::vector<ReportedRecord>& records, const std::vector<TruthSample>& trace,
-                            int profile, bool deep, const JudgeRules& rules);
+                            int profile, bool deep, const JudgeRules& rules, double after_s = -1e300);
 
 }  // namespace fs::sim

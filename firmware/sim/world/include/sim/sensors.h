@@ -6,6 +6,7 @@
 
 #include "hal/sensors.h"
 #include "sim/params.h"
+#include "sim/power.h"
 #include "sim/rng.h"
 
 namespace fs::sim {
@@ -53,26 +54,32 @@ class SimBar02 : public hal::PressureSensor {
   uint64_t stuck_reads_ = 0;
 };
 
-// Battery bus voltage: slow drain, sag under motor load through the internal resistance, and an
-// extra sag injected by a fault.
+// INA219 on the battery: the current the float draws (sim/power.h) and the battery voltage, with a
+// slow drain, the sag of that current through the internal resistance, and an extra sag injected by a
+// fault.
 class SimBattery : public hal::Battery {
  public:
-  SimBattery(const BatteryParams& params, Rng rng) : p_(params), rng_(rng) {}
+  SimBattery(const BatteryParams& battery, const PowerModel& model, double noise_ma, Rng rng)
+      : p_(battery), model_(model), noise_ma_(noise_ma), rng_(rng) {}
   bool readMillivolts(uint16_t& mv) override;
-  void update(double now_s, bool motor_running) {
-    now_s_ = now_s;
-    motor_running_ = motor_running;
-  }
+  bool readMilliamps(float& ma) override;
+  void update(double now_s, const PowerState& load);
   void setExtraSagV(double v) { extra_sag_v_ = v; }
-  double trueVolts() const;
+  double trueVolts() const { return volts_; }
+  double trueAmps() const { return amps_; }
+  double openVolts() const;
   uint16_t lastReadMv() const { return last_mv_; }
+  const PowerModel& model() const { return model_; }
 
  private:
   BatteryParams p_;
+  PowerModel model_;
+  double noise_ma_;
   Rng rng_;
   double now_s_ = 0.0;
-  bool motor_running_ = false;
   double extra_sag_v_ = 0.0;
+  double volts_ = 0.0;
+  double amps_ = 0.0;
   uint16_t last_mv_ = 0;
 };
 

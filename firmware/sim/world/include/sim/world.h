@@ -97,6 +97,7 @@ class World {
   // Power-cycles ESPA (flash and NVS survive). `tear_bytes` > 0: the power went mid-write, the log's
   // last row loses that many bytes (a torn row, as a LittleFS append cut short leaves).
   void resetEspa(int tear_bytes = 0);
+  void powerCutDuringProfileWrite();
   // ESPB is powered by its USB cable: unplugged it is off (hears nothing, says nothing); plugged in
   // again it boots afresh (cached STATUS unknown, seq back at 1).
   void setEspbPowered(bool powered);
