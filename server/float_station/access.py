@@ -7,7 +7,7 @@
   route runs.
 - Watching (GET, the WebSocket, which carries no commands: it is server to client only) is open to
   every client that can reach the station; the station binds 127.0.0.1 unless told otherwise.
-- Commanding (POST/PUT/PATCH/DELETE under /api, and ``GET /status?refresh=true``, which writes to
+- Commanding (POST/PUT/PATCH/DELETE under /api, ``POST /status/refresh`` included: it writes to
   ESPB) is allowed to clients on this computer (loopback) and to clients presenting the control token
   (``Authorization: Bearer <token>`` or ``X-Float-Token``), set with FLOAT_STATION_TOKEN or
   ``--token``. Served on the LAN without a token, the station is watch only for every other client.
@@ -131,6 +131,7 @@ def origin_allowed(settings: Settings, origin: str, host: str | None, arrived_on
         return False
     default = 443 if parts.scheme == "https" else 80
     name, _ = split_host(parts.netloc)
+    req_port: int | None
     if host is None:
         req_name, req_port = name, settings.http_port
     else:
@@ -181,15 +182,45 @@ class TokenGuard:
         self._until.pop(key, None)
 
 
-def is_operator(settings: Settings, client_host: str | None, headers: dict[str, str]) -> bool:
-    """The station's own computer, or a client presenting the right control token: never throttled
-    (a watcher's flood must not slow the operator's commands)."""
-    if is_loopback(client_host):
-        return True
+TokenVerdict = Literal["none", "right", "wrong", "wait"]
+SCOPE_KEY = "float_station.token"  # the request's one token check (guard.py), read by the routes
+
+
+def token_verdict(
+    settings: Settings, client_host: str | None, headers: dict[str, str], guard: TokenGuard | None
+) -> TokenVerdict:
+    """The one token check, with the one back-off, for every path that looks at a token (commands,
+    /access, the WebSocket handshake and its caps, the watchers' request caps): "wait" while the back-off
+    runs, and then the token is not even compared, so no answer can tell a right one from a wrong one."""
     token, given = settings.control_token, presented_token(headers)
     if not token or given is None:
-        return False
-    return hmac.compare_digest(given.encode(), token.encode())
+        return "none"
+    right = hmac.compare_digest(given.encode(), token.encode())
+    if is_loopback(client_host):
+        return "right" if right else "wrong"  # this computer needs no token: never slowed down
+    guard = guard or TokenGuard()
+    if guard.wait_s(client_host) > 0:
+        return "wait"
+    if right:
+        guard.right(client_host)
+        return "right"
+    guard.wrong(client_host)
+    return "wrong"
+
+
+def is_operator(
+    settings: Settings,
+    client_host: str | None,
+    headers: dict[str, str],
+    guard: TokenGuard | None = None,
+    checked: TokenVerdict | None = None,
+) -> bool:
+    """The station's own computer, or a client presenting the right control token: never throttled
+    (a watcher's flood must not slow the operator's commands). ``checked``: this request's token check
+    already made (guard.py), so one request counts as one try."""
+    if is_loopback(client_host):
+        return True
+    return (checked or token_verdict(settings, client_host, headers, guard)) == "right"
 
 
 def presented_token(headers: dict[str, str]) -> str | None:
@@ -209,6 +240,7 @@ def refusal(
     *,
     commands: bool = False,
     arrived_on: str | None = None,
+    checked: TokenVerdict | None = None,
 ) -> tuple[int, str] | None:
     """None when the request may go on; else (status, message saying what is needed). ``commands``:
     the request needs command rights although it is a GET (it writes to ESPB)."""
@@ -229,17 +261,16 @@ def refusal(
         return 401, "wrong control token (send Authorization: Bearer <the station's --token>)"
     if token and given is not None:
         guard = guard or TokenGuard()
-        wait = guard.wait_s(client_host)
-        if wait > 0:
+        verdict = checked or token_verdict(settings, client_host, headers, guard)
+        if verdict == "wait":
+            wait = max(guard.wait_s(client_host), 0.1)
             return 429, (
                 f"too many wrong control tokens from this client: try again in {wait:.0f} s"
                 if wait >= 1
                 else f"too many wrong control tokens from this client: try again in {wait:.1f} s"
             )
-        if hmac.compare_digest(given.encode(), token.encode()):
-            guard.right(client_host)
+        if verdict == "right":
             return None
-        guard.wrong(client_host)
         return 401, "wrong control token (send Authorization: Bearer <the station's --token>)"
     if is_loopback(client_host):
         return None
@@ -255,7 +286,11 @@ def refusal(
 
 
 def control_mode(
-    settings: Settings, client_host: str | None, headers: dict[str, str], guard: TokenGuard | None = None
+    settings: Settings,
+    client_host: str | None,
+    headers: dict[str, str],
+    guard: TokenGuard | None = None,
+    checked: TokenVerdict | None = None,
 ) -> dict[str, Any]:
     """What a command from this client, with these headers, would get; never the token itself.
 
@@ -263,7 +298,7 @@ def control_mode(
     check is left out: it concerns the page a command comes from, not who the client is.
     """
     same_client = {k: v for k, v in headers.items() if k != "origin"}
-    why = refusal(settings, "POST", "/api/v1/commands", client_host, same_client, guard)
+    why = refusal(settings, "POST", "/api/v1/commands", client_host, same_client, guard, checked=checked)
     offered = presented_token(headers) is not None and bool(settings.control_token)
     control: Control
     if why is None:

@@ -6,25 +6,37 @@ import base64
 import hashlib
 import mimetypes
 import re
+import time
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 from typing import Any
 
 from fastapi import FastAPI, Request
-from fastapi.encoders import jsonable_encoder
-from fastapi.exceptions import RequestValidationError
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.openapi.docs import get_swagger_ui_html
 from fastapi.responses import FileResponse, HTMLResponse, JSONResponse
 from fastapi.staticfiles import StaticFiles
 
-from . import access
-from .api import commands, journal, missions, replay, sim, status, ws
+from . import access, error_answers
+from .api import (
+    auto_download,
+    commands,
+    flash_log,
+    float_profile,
+    history,
+    journal,
+    missions,
+    power,
+    replay,
+    sim,
+    status,
+    ws,
+)
 from .api import fit as fit_api
-from .errors import StationError
+from .error_answers import PagesMount, publish_errors
+from .errors import error_body
 from .guard import StationGuard
 from .hub import Hub
-from .protocol import COMMANDS_BY_NAME, ParamError, describe_range
 from .settings import Settings
 from .station import Station
 from .store import Store
@@ -36,13 +48,16 @@ ROUTERS = (
     status.router,
     missions.router,
     journal.router,
+    history.router,
+    auto_download.router,
     replay.router,
     ws.router,
     fit_api.router,
+    float_profile.router,
+    power.router,
+    flash_log.router,
 )
 DOCS_ASSETS = "/docs-assets"
-MAX_ERRORS_SHOWN = 20  # a body with 700 000 bad keys gets the first few, not a 27 MB answer
-ECHO_CHARS = 200  # of any one piece of a bad request echoed back (a key, a value, a sentence)
 
 
 def create_app(settings: Settings) -> FastAPI:
@@ -61,6 +76,9 @@ def create_app(settings: Settings) -> FastAPI:
             await station.start()
             yield
         finally:
+            fits = getattr(app.state, "fit_jobs", None)
+            if fits is not None:
+                fits.close()  # their worker processes end now, not when they are done
             await station.stop()
             store.close()
 
@@ -91,8 +109,11 @@ def create_app(settings: Settings) -> FastAPI:
             {k.lower(): v for k, v in request.headers.items()},
             token_guard,
             arrived_on=(request.scope.get("server") or (None,))[0],
+            checked=request.scope.get(access.SCOPE_KEY),  # the one token check (guard.py)
         )
         if why is not None:
+            if request.url.path.startswith(f"{API}/sim/"):
+                _journal_refused_drill(app, request, why)
             return _refused(why)
         return await call_next(request)
 
@@ -104,42 +125,39 @@ def create_app(settings: Settings) -> FastAPI:
             allow_headers=["Authorization", "Content-Type", "X-Float-Token"],
         )
 
-    @app.exception_handler(StationError)
-    async def station_error(_: Request, exc: StationError) -> JSONResponse:
-        return JSONResponse(
-            {"detail": exc.detail, **jsonable_encoder(exc.extra)}, status_code=exc.status_code
-        )
-
-    @app.exception_handler(ParamError)
-    async def param_error(_: Request, exc: ParamError) -> JSONResponse:
-        return JSONResponse({"detail": str(exc), "parameter": exc.param}, status_code=422)
-
-    @app.exception_handler(RequestValidationError)
-    async def validation_error(request: Request, exc: RequestValidationError) -> JSONResponse:
-        all_errors = exc.errors()
-        errors = jsonable_encoder(all_errors[:MAX_ERRORS_SHOWN])
-        for e in errors:  # echo a bad request back as text: not a megabyte of it, nor a NaN JSON cannot carry
-            e["loc"] = [x if isinstance(x, int) else _cut(str(x)) for x in e.get("loc", ())]
-            e["msg"] = _cut(str(e.get("msg", "")))
-            e.pop("ctx", None)  # repeats the pattern or limit the msg already names
-            e.pop("url", None)
-        detail = _human(request.url.path, errors)
-        for e in errors:
-            if "input" in e:
-                e["input"] = _short(e["input"], ECHO_CHARS)
-        if len(all_errors) > MAX_ERRORS_SHOWN:
-            detail += f"; and {len(all_errors) - MAX_ERRORS_SHOWN} more errors not shown"
-        return JSONResponse(
-            {"detail": detail, "errors": errors, "error_count": len(all_errors)}, status_code=422
-        )
-
+    error_answers.install(app)
+    _publish_document(app)
     _mount_docs(app)
     _mount_web(app, settings)
     # Outermost, outside even Starlette's ServerErrorMiddleware (so a 500 carries the security headers
     # too): host allow-list, WebSocket origins, watchers' requests in flight, body limit, headers.
     build_stack = app.build_middleware_stack
-    app.build_middleware_stack = lambda: StationGuard(build_stack(), settings=settings)  # type: ignore[method-assign]
+    app.build_middleware_stack = lambda: StationGuard(  # type: ignore[method-assign]
+        build_stack(), settings=settings, token_guard=token_guard
+    )
     return app
+
+
+REFUSED_DRILLS_BURST = (30, 10.0)  # refused drills journaled: at most 30 per 10 s (a flood fills no disk)
+
+
+def _journal_refused_drill(app: FastAPI, request: Request, why: tuple[int, str]) -> None:
+    """A drill the access layer refused is journaled like one float-sim refused (the drill journal
+    says who tried what), at most REFUSED_DRILLS_BURST of them in a window."""
+    sim_store = getattr(getattr(app.state, "station", None), "sim_store", None)
+    if sim_store is None:
+        return
+    now = time.monotonic()
+    count, window_s = REFUSED_DRILLS_BURST
+    recent = [t for t in getattr(app.state, "refused_drills_at", []) if now - t < window_s]
+    if len(recent) >= count:
+        return
+    app.state.refused_drills_at = [*recent, now]
+    client = request.client.host if request.client else None
+    line = f"{request.method} {request.url.path[:120]}"
+    sim_store.add_drill(
+        time.time(), client, line, False, {"event": "refused", "status": why[0], "error": why[1]}
+    )
 
 
 def _refused(why: tuple[int, str]) -> JSONResponse:
@@ -147,7 +165,23 @@ def _refused(why: tuple[int, str]) -> JSONResponse:
     headers = {}
     if status_code == 429 and (m := re.search(r"in ([\d.]+) s", detail)):
         headers["Retry-After"] = str(max(1, round(float(m[1]) + 0.49)))
-    return JSONResponse({"detail": detail}, status_code=status_code, headers=headers)
+    return JSONResponse(error_body(status_code, detail), status_code=status_code, headers=headers)
+
+
+def _publish_document(app: FastAPI) -> None:
+    """/openapi.json: FastAPI's document, with every error status of every operation (error_answers)
+    and the drills of the float-sim this station runs (api/sim.py), built once when first asked."""
+    build = app.openapi
+
+    def document() -> dict[str, Any]:
+        if app.openapi_schema is None:
+            doc = publish_errors(build())
+            station = getattr(app.state, "station", None)
+            sim.publish_drills(doc, getattr(station, "sim_control", None))
+            app.openapi_schema = doc
+        return app.openapi_schema
+
+    app.openapi = document  # type: ignore[method-assign]
 
 
 def _mount_docs(app: FastAPI) -> None:
@@ -156,13 +190,14 @@ def _mount_docs(app: FastAPI) -> None:
     import swagger_ui_bundle
 
     app.mount(DOCS_ASSETS, StaticFiles(directory=swagger_ui_bundle.swagger_ui_path), name="docs-assets")
-    page = get_swagger_ui_html(
+    body = get_swagger_ui_html(
         openapi_url=app.openapi_url or "/openapi.json",
         title=f"{app.title} - API",
         swagger_js_url=f"{DOCS_ASSETS}/swagger-ui-bundle.js",
         swagger_css_url=f"{DOCS_ASSETS}/swagger-ui.css",
         swagger_favicon_url=f"{DOCS_ASSETS}/favicon-32x32.png",
-    ).body.decode()
+    ).body
+    page = bytes(body).decode()
     hashes = " ".join(
         "'sha256-" + base64.b64encode(hashlib.sha256(code.encode()).digest()).decode() + "'"
         for code in re.findall(r"<script>(.*?)</script>", page, flags=re.S)
@@ -175,46 +210,6 @@ def _mount_docs(app: FastAPI) -> None:
     @app.get("/docs", include_in_schema=False)
     def docs() -> HTMLResponse:
         return HTMLResponse(page, headers={"Content-Security-Policy": csp})
-
-
-def _human(path: str, errors: list[dict[str, Any]]) -> str:
-    """One readable sentence per error, naming the parameter and, for commands, its valid range."""
-    name = path.rstrip("/").rsplit("/", 1)[-1]
-    spec = COMMANDS_BY_NAME.get(name) if path.startswith(f"{API}/commands/") else None
-    msgs = []
-    for e in errors:
-        loc = [_cut(str(x), 80) for x in e.get("loc", ()) if x not in ("body", "query", "path")]
-        got = f"; got {_short(e['input'])}" if "input" in e and e.get("type") != "missing" else ""
-        if spec is not None:
-            params = {p.name: p for p in spec.params}
-            pname = loc[-1] if loc else ""
-            if pname in params:
-                what = "is missing" if e.get("type") == "missing" else "must be"
-                rng = describe_range(params[pname])
-                msgs.append(
-                    f"{spec.name}: parameter {pname} {what}"
-                    + (f"; it must be {rng}" if what == "is missing" else f" {rng}{got}")
-                )
-                continue
-            if e.get("type") == "extra_forbidden":
-                valid = ", ".join(params) or "none"
-                msgs.append(f"{spec.name}: unknown parameter {pname} (valid parameters: {valid})")
-                continue
-            if loc == ["params"] and e.get("type") == "missing":
-                need = ", ".join(f"{p.name} ({describe_range(p)})" for p in spec.params)
-                msgs.append(f'{spec.name}: body {{"params": {{...}}}} is required with {need}')
-                continue
-        msgs.append(f"{'.'.join(loc) or 'request'}: {e.get('msg', 'invalid')}{got}")
-    return "; ".join(_cut(m, 2 * ECHO_CHARS) for m in msgs)
-
-
-def _cut(text: str, limit: int = ECHO_CHARS) -> str:
-    return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
-def _short(value: Any, limit: int = 80) -> str:
-    text = repr(value)
-    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 def _mount_web(app: FastAPI, settings: Settings) -> None:
@@ -234,7 +229,8 @@ def _mount_web(app: FastAPI, settings: Settings) -> None:
 
             app.add_api_route(route, serve, methods=["GET", "HEAD"], include_in_schema=False)
     if (web / "index.html").is_file():
-        app.mount("/", StaticFiles(directory=web, html=True), name="web")
+        # Never over the API's paths: there a wrong method is the API's 405, an unknown path its 404.
+        app.router.routes.append(PagesMount("/", StaticFiles(directory=web, html=True), name="web"))
     else:
 
         @app.get("/", include_in_schema=False)

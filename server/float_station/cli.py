@@ -3,16 +3,19 @@
 from __future__ import annotations
 
 import argparse
+import faulthandler
 import json
 import logging
 import os
 import re
+import signal
 import sys
 from importlib import metadata
 from pathlib import Path
 from typing import Any
 
 from .fit import cli as fit_cli
+from .profiles import cli as profile_cli
 from .settings import Settings
 
 DEFAULT_URL = os.environ.get("FLOAT_STATION_URL", "http://127.0.0.1:8000")
@@ -30,6 +33,7 @@ examples:
   float-station send GO                          (against a running station; --url or FLOAT_STATION_URL)
   float-station send SYRINGE_SET u=0.5 dur_s=10
   float-station status --refresh
+  float-station wait                             until the float is idle (homed, or back after GO)
   float-station download && float-station export 1 -o mission-1.csv
 """
 
@@ -68,17 +72,38 @@ def _parser() -> argparse.ArgumentParser:
     send = client("send", "send a command, e.g. `send GO` or `send SYRINGE_SET u=0.5 dur_s=10`")
     send.add_argument("name")
     send.add_argument("params", nargs="*", metavar="NAME=VALUE")
+    send.add_argument(
+        "--force-profile",
+        action="store_true",
+        help="GO: fly even though the float's profile is not the one the station expects",
+    )
+    send.add_argument(
+        "--force-company",
+        action="store_true",
+        help="GO: fly although the float's company number is the placeholder EX01 (a rehearsal)",
+    )
     st = client("status", "print the station status")
     st.add_argument("--refresh", action="store_true", help="ask ESPB for a fresh STATUS first")
     dl = client("download", "send LISTENING and wait until the mission is stored")
     dl.add_argument("--timeout", type=float, default=300.0)
+    wt = client("wait", "wait until the float is idle at the surface (homed after power-up, back after GO)")
+    wt.add_argument("--timeout", type=float, default=900.0, help="seconds (default 900: a whole mission)")
     client("missions", "list stored missions")
-    ex = client("export", "write a mission as CSV (default) or JSON")
-    ex.add_argument("id", type=int)
-    ex.add_argument("--format", choices=("csv", "json"), default="csv")
+    ex = client(
+        "export",
+        "write a mission as the float's CSV (default), JSON, the spreadsheet CSV (sheet), its judge packets"
+        " only (judge) or the sheet's metadata (meta); docs/judges-and-csv.md",
+    )
+    ex.add_argument("id", type=_mission_ref, help="a mission id, or `last` (the latest stored)")
+    ex.add_argument("--format", choices=tuple(EXPORTS), default="csv")
     ex.add_argument("-o", "--output", type=Path, help="file to write (default: stdout)")
     fit_cli.add_parsers(sub, client)
+    profile_cli.add_parsers(sub, client)
     return ap
+
+
+# `export --format` and the route suffix of each.
+EXPORTS = {"csv": ".csv", "json": ".json", "sheet": ".sheet.csv", "judge": ".judge.csv", "meta": ".meta.json"}
 
 
 def _serve_args(p: argparse.ArgumentParser) -> None:
@@ -140,7 +165,30 @@ def _serve_args(p: argparse.ArgumentParser) -> None:
         action="store_false",
         help="do not set the float's clock to UTC (TIME_SYNC) after a (re)connect and before GO",
     )
+    p.add_argument(
+        "--no-auto-download",
+        dest="auto_download",
+        action="store_false",
+        help="do not download a mission's data by itself once the float is back with it (the dashboard "
+        "can switch it on again)",
+    )
+    p.add_argument(
+        "--float-profile",
+        type=Path,
+        metavar="FILE",
+        help="the team's float-profile file: the profile the station expects the float to fly (kept in "
+        "the data dir; GO is refused while the float's profile differs, unless forced)",
+    )
     p.add_argument("--log-level", default="info")
+
+
+def _mission_ref(value: str) -> int | str:
+    if value == "last":
+        return value
+    try:
+        return int(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{value!r}: a mission id (an integer) or `last`") from None
 
 
 class UsageError(Exception):
@@ -206,16 +254,32 @@ def settings_from_args(args: argparse.Namespace) -> Settings:
     settings.cors_origins = tuple(args.cors_origin)
     settings.allowed_hosts = tuple(args.allow_host)
     settings.time_sync = args.time_sync
+    settings.auto_download = args.auto_download
     if args.sim_binary:
         settings.sim_binary = args.sim_binary
     if args.db:
         settings.db_path = args.db
     if args.sim_data_dir:
         settings.sim_data_dir = args.sim_data_dir
+    if args.float_profile is not None:
+        settings.float_profile_file = _float_profile(args.float_profile)
     if args.scenario is not None:
         settings.sim_args = (*settings.sim_args, "--scenario", str(args.scenario))
         settings.sim_scenario = _scenario_name(args.scenario, serial)
+        settings.sim_setup = _scenario_setup(args.scenario)
     return settings
+
+
+def _float_profile(path: Path) -> Path:
+    """A profile file the station could not read is refused now, with the reason."""
+    from .profiles.document import parse
+    from .profiles.schema import ProfileError
+
+    try:
+        parse(path.read_bytes())
+    except (OSError, ProfileError) as exc:
+        raise UsageError(f"--float-profile {path}: {exc}") from exc
+    return path
 
 
 def _scenario_name(path: Path, serial: str | None) -> str:
@@ -229,6 +293,21 @@ def _scenario_name(path: Path, serial: str | None) -> str:
     if not isinstance(doc, dict):
         raise UsageError(f"--scenario {path}: a scenario is a JSON object (see firmware/sim/scenarios/)")
     return str(doc.get("name") or path.stem)
+
+
+def _scenario_setup(path: Path) -> tuple[str, ...]:
+    """The scenario's run.setup lines, each checked against the command table now (scenario_setup.py)."""
+    from .scenario_setup import SetupError, settings_lines
+
+    run = json.loads(path.read_text()).get("run") or {}
+    setup = run.get("setup") or [] if isinstance(run, dict) else None
+    if not isinstance(setup, list):
+        raise UsageError(f"--scenario {path}: run.setup must be a list of command lines")
+    try:
+        settings_lines(setup)
+    except SetupError as exc:
+        raise UsageError(f"--scenario {path}: run.setup: {exc}") from exc
+    return tuple(setup)
 
 
 def serve(args: argparse.Namespace) -> int:
@@ -268,6 +347,7 @@ def serve(args: argparse.Namespace) -> int:
             flush=True,
         )
     raise_open_file_limit()  # 1 024 open files is a few hundred idle sockets from the LAN
+    faulthandler.register(signal.SIGUSR1)  # `kill -USR1 <pid>`: every thread's stack, for a hung station
     uvicorn.Server(server_config(create_app(settings), settings, log_level=args.log_level)).run()
     return 0
 
@@ -300,11 +380,13 @@ def client(args: argparse.Namespace) -> int:
             if not sep:
                 raise SystemExit(f"float-station: parameter {item!r} must be NAME=VALUE")
             params[key] = value  # as typed: the station converts by the table and names a bad one
-        r = _request("POST", f"{base}/commands/{args.name}", json={"params": params})
+        forced = {"force_profile": args.force_profile, "force_company": args.force_company}
+        query = {k: "true" for k, v in forced.items() if v} or None
+        r = _request("POST", f"{base}/commands/{args.name}", json={"params": params}, params=query)
         body = r.json()
         print(f"{body['command']}: {body['ack']} ({body['elapsed_ms']} ms)")
     elif args.cmd == "status":
-        r = _request("GET", f"{base}/status", params={"refresh": "true"} if args.refresh else None)
+        r = _request("POST", f"{base}/status/refresh") if args.refresh else _request("GET", f"{base}/status")
         print(json.dumps(r.json(), indent=2))
     elif args.cmd == "download":
         from .download_progress import run_with_progress
@@ -326,16 +408,35 @@ def client(args: argparse.Namespace) -> int:
             + (" (already stored)" if m.get("duplicate") else "")
             + (" - HIL: simulated depth, not a wet run" if m.get("hil") else "")
         )
+    elif args.cmd == "wait":
+        from .cli_wait import wait
+
+        return wait(lambda: _request("GET", f"{base}/status", timeout=10.0).json(), args.timeout)
     elif args.cmd == "missions":
         for m in _request("GET", f"{base}/missions").json():
-            verdict = "PASS" if m.get("mate_pass") else "FAIL"
+            # Each by its kind's own standard: a fit test plan is "plan flown", never a MATE FAIL.
+            judged = m.get("judged") or {}
+            verdict = "MATE " + ("PASS" if m.get("mate_pass") else "FAIL")
+            if judged.get("standard") == "fit test plan":
+                verdict = f"fit test plan: {judged.get('summary')}"
             done = "complete" if m["complete"] else "incomplete"
             hil = "\tHIL (simulated depth)" if m.get("hil") else ""
-            print(f"{m['id']}\t{m['record_count']} records\t{done}\tMATE {verdict}{hil}")
+            kind = f"\t{m.get('kind_label') or 'mission'}\tGO {m.get('go_at_utc') or 'not known'}"
+            print(f"{m['id']}\t{m['record_count']} records\t{done}\t{verdict}{hil}{kind}")
     elif args.cmd == "export":
-        r = _request("GET", f"{base}/missions/{args.id}.{args.format}")
+        if args.id == "last":
+            stored = _request("GET", f"{base}/missions").json()  # oldest first
+            if not stored:
+                raise SystemExit("float-station: no mission stored yet: `float-station download` first")
+            args.id = stored[-1]["id"]
+        r = _request("GET", f"{base}/missions/{args.id}{EXPORTS[args.format]}")
         if args.output:
             args.output.write_bytes(r.content)
+            if args.format == "csv" and "link" in r.headers:
+                # The CSV keeps the spec's columns; its float profile is the sidecar beside it.
+                side = args.output.with_suffix(".profile.json")
+                side.write_bytes(_request("GET", f"{base}/missions/{args.id}.profile.json").content)
+                print(f"float profile of mission {args.id}: {side}", file=sys.stderr)
         else:
             sys.stdout.buffer.write(r.content)
     return 0
@@ -347,6 +448,8 @@ def main(argv: list[str] | None = None) -> int:
         return serve(args)
     if args.cmd in fit_cli.COMMANDS:
         return fit_cli.run(args)
+    if args.cmd in profile_cli.COMMANDS:
+        return profile_cli.run(args, _request)
     return client(args)
 
 

@@ -16,6 +16,7 @@ _ERRORS: dict[str, type[StationError]] = {
     "bridge_busy": LinkIsDown,
     "busy": CommandBusy,
     "refused": CommandBusy,
+    "preempted": CommandBusy,  # STOP was sent before its ACK came
 }
 
 

@@ -5,7 +5,12 @@ FLOAT_IDLE_W_DATA. No ACK in time, a wrong ACK or an ``ERR`` line about this com
 committed. An ``ERR`` about another line (``ERR busy: bridge queue full, STATUS dropped``) or about no
 command at all is journaled and shown, and the command goes on waiting for its ACK. Only STOP
 may be sent while another command executes (the float polls it even mid-mission); it takes over the
-cycle once STOP_RECVD arrives.
+cycle once STOP_RECVD arrives. STOP also preempts a command still awaiting its ACK (the station's own
+TIME_SYNC, or the operator's): that one fails as preempted and STOP is sent at once.
+
+Correlated: a command that timed out or was preempted is remembered for a while as unanswered, so its
+ACK arriving late is recognised as late (logged: the float did run it) and never taken as a wrong ACK
+of the command awaiting its own.
 """
 
 from __future__ import annotations
@@ -18,7 +23,7 @@ from enum import StrEnum
 from typing import Any
 
 from .protocol import (
-    DOWNLOAD_COMMANDS,
+    DATA_COMMANDS,
     AckLine,
     CommandSpec,
     DataTotalLine,
@@ -33,6 +38,7 @@ from .protocol import (
 from .signals import BusySignal, NotCommittedSignal
 
 STOP = "STOP"
+LATE_ACK_WINDOW_S = 60.0  # how long an unanswered command's ACK is still recognised as its late one
 
 
 class Phase(StrEnum):
@@ -62,6 +68,7 @@ class InFlight:
     # The reply was a packet the station rejected (a NaN, a value out of range): why. The float did
     # answer, so the command is committed all the same.
     rejected: str | None = None
+    auto: bool = False  # the station's own (TIME_SYNC): STOP preempts it, it never makes STOP wait
     # Resolved when the command is accepted or fails before acceptance.
     settled: asyncio.Future[InFlight] = field(
         default_factory=lambda: asyncio.get_running_loop().create_future()
@@ -96,6 +103,7 @@ class CommandCycle:
         self.current: InFlight | None = None
         self._interrupted: InFlight | None = None  # the command a pending STOP would end
         self.last: InFlight | None = None
+        self._unanswered: list[tuple[str, float]] = []  # (command, sent_at) whose ACK never came
 
     # ---- sending ----------------------------------------------------------------------------------
 
@@ -104,30 +112,37 @@ class CommandCycle:
         if cur is None:
             return None
         age = self._clock() - cur.sent_at
-        if cur.phase is Phase.AWAITING_ACK:
+        if cur.phase is Phase.AWAITING_ACK and not (spec.name == STOP and cur.spec.name != STOP):
             return (
                 f"{cur.spec.name} is awaiting its acceptance reply ({_expected(cur.spec)}) since {age:.1f} s;"
                 " one command at a time"
             )
-        if spec.name == STOP and cur.spec.name != STOP:
+        if spec.name == STOP:  # over an executing command, or a STOP still winding down: sent again
             return None
         return (
             f"{cur.spec.name} is executing (accepted with {cur.ack}); wait for FLOAT_IDLE / "
-            "FLOAT_IDLE_W_DATA" + ("" if cur.spec.name == STOP else " or send STOP")
+            "FLOAT_IDLE_W_DATA or send STOP"
         )
 
-    def begin(self, spec: CommandSpec, line: str) -> InFlight:
+    def begin(self, spec: CommandSpec, line: str, *, auto: bool = False) -> InFlight:
         reason = self.busy_reason(spec)
         if reason is not None:
             raise Busy(reason)
+        cur = self.current
+        if cur is not None and cur.phase is Phase.AWAITING_ACK:  # STOP first: it does not wait
+            self._remember_unanswered(cur)
+            self._fail(
+                cur, "preempted by STOP before its acceptance reply: not known to be committed", "preempted"
+            )
         if self.current is not None:  # STOP over an executing command
             self._interrupted = self.current
-        self.current = InFlight(spec, line, self._clock())
+        self.current = InFlight(spec, line, self._clock(), auto=auto)
         self._publish(self.current)
         return self.current
 
     def ack_timed_out(self, inflight: InFlight, timeout_s: float) -> None:
         if inflight is self.current and inflight.phase is Phase.AWAITING_ACK:
+            self._remember_unanswered(inflight)
             self._fail(
                 inflight, f"no {_expected(inflight.spec)} within {timeout_s:g} s: not committed", "timeout"
             )
@@ -145,6 +160,9 @@ class CommandCycle:
 
     def on_line(self, ev: Line) -> None:
         cur = self.current
+        awaited = cur is not None and cur.phase is Phase.AWAITING_ACK and ev.text == cur.spec.ack
+        if isinstance(ev, AckLine) and not awaited and self._late(ev):
+            return
         if cur is None:
             return
         if cur.phase is Phase.AWAITING_ACK:
@@ -182,16 +200,42 @@ class CommandCycle:
             self._fail(cur, f"the float is busy ({_busy_text(ev)}): not committed", "busy")
         elif isinstance(ev, NotCommittedSignal) and ev.command == spec.name:
             self._fail(cur, f"the float reports {spec.name} not committed ({ev.why})", "error")
-        elif spec.name in DOWNLOAD_COMMANDS and isinstance(ev, PacketLine | StopDataLine | DataTotalLine):
+        elif spec.name in DATA_COMMANDS and isinstance(ev, PacketLine | StopDataLine | DataTotalLine):
             self._accept(cur, "STOP_DATA" if isinstance(ev, StopDataLine) else "first data packet", ev.ts)
         elif spec.name == "SEND_PACKAGE" and isinstance(ev, PacketLine):
             self._accept(cur, "live packet", ev.ts)
         elif isinstance(ev, RejectedLine) and ev.packet is not None:
             # The float answered with a packet carrying a value no float can send: that is the reply.
-            if spec.name in DOWNLOAD_COMMANDS:
+            if spec.name in DATA_COMMANDS:
                 self._accept(cur, "first data packet", ev.ts, rejected=ev.reason)
             elif spec.name == "SEND_PACKAGE":
                 self._accept(cur, "live packet", ev.ts, rejected=ev.reason)
+
+    # ---- late replies -----------------------------------------------------------------------------
+
+    def _remember_unanswered(self, cur: InFlight) -> None:
+        now = self._clock()
+        self._unanswered = [u for u in self._unanswered if now - u[1] < LATE_ACK_WINDOW_S][-15:]
+        self._unanswered.append((cur.spec.name, cur.sent_at))
+
+    def _late(self, ev: AckLine) -> bool:
+        """The ACK of a command that timed out or was preempted: logged as late, never a failure."""
+        now = self._clock()
+        self._unanswered = [u for u in self._unanswered if now - u[1] < LATE_ACK_WINDOW_S]
+        for i, (name, sent_at) in enumerate(self._unanswered):
+            if name == ev.command:
+                del self._unanswered[i]
+                self._emit(
+                    {
+                        "type": "log",
+                        "text": f"# station: late {ev.text} for the {name} sent {now - sent_at:.1f} s ago"
+                        " (it had failed as unanswered): the float did receive it",
+                        "known": True,
+                        "ts": ev.ts,
+                    }
+                )
+                return True
+        return False
 
     # ---- transitions ------------------------------------------------------------------------------
 
@@ -259,7 +303,7 @@ def _error_kind(text: str) -> str:
 
 
 def _expected(spec: CommandSpec) -> str:
-    if spec.name in DOWNLOAD_COMMANDS:
+    if spec.name in DATA_COMMANDS:
         return "a data packet or STOP_DATA"
     if spec.name == "SEND_PACKAGE":
         return "live packet"

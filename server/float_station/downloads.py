@@ -22,6 +22,7 @@ import time
 from collections.abc import Awaitable, Callable
 from typing import Any
 
+from . import record_shape
 from .cycle import CommandCycle, Phase
 from .download import Download, LogChanged
 from .errors import CommandBusy, LinkIsDown, NoData, NoReply, StationError
@@ -29,7 +30,7 @@ from .protocol import DOWNLOAD_COMMANDS, DataTotalLine, PacketLine, parse_line
 from .settings import Settings
 from .store import Store
 from .utc import record_utc_ms
-from .verdicts import Verdicts
+from .verdicts import Provisional, Verdicts
 
 log = logging.getLogger(__name__)
 
@@ -65,6 +66,7 @@ class Downloads:
         # What the download route answers when every attempt to resume the held part fails: that part's
         # stored mission (the records themselves are the store's held download).
         self._part_result: dict[str, Any] | None = None
+        self._provisional = Provisional(verdicts.rules)  # the verdict on what ``current`` holds
 
     # ---- state ------------------------------------------------------------------------------------
 
@@ -139,6 +141,11 @@ class Downloads:
         if prior is None:
             self.close_held("a new replay of the float's log began")
             self.store.hold_begin(time.time())
+        if prior is None:
+            self._provisional = Provisional(self.verdicts.rules)
+        elif len(self._provisional.packets) != len(prior.records):  # else: it holds these already
+            held = [record_shape.read(raw)[0] or {} for _, raw in prior.records]
+            self._provisional = Provisional(self.verdicts.rules, held)
         self.current = self._started = Download(
             started_at=prior.started_at if prior else time.time(),
             records=list(prior.records) if prior else [],
@@ -178,6 +185,12 @@ class Downloads:
                 ev.ts,
             )
             return True  # the record asked again only to check; it is held already
+        shaped = record_shape.shape(ev.packet, ev.text)
+        if shaped.packet is None:
+            self._log(f"a replayed line was not stored: {shaped.note}", ev.ts)
+            return True
+        if shaped.dropped:
+            ev = PacketLine(shaped.raw, ev.ts, packet=shaped.packet)
         if not dl.add(ev.ts, ev.text):
             self._log(f"record seq {ev.packet.get('seq')} is already held; not stored twice", ev.ts)
             return True
@@ -194,9 +207,11 @@ class Downloads:
             }
         )
         self._emit(dl.progress("running"))
-        # The judges' view follows the holds as they arrive: the station's verdict on what is held.
-        packets = [json.loads(raw) for _, raw in dl.records]
-        self._emit({"type": "verdict", "provisional": True, "verdict": self.verdicts.provisional(packets)})
+        # The judges' view follows the holds as they arrive: the station's verdict on what is held,
+        # judged again in amortised O(1) per record (verdicts.Provisional).
+        judged = self._provisional.add(ev.packet)
+        if judged is not None:
+            self._emit({"type": "verdict", "provisional": True, "verdict": judged})
         return True
 
     def on_live_predescent(self, ts: float, text: str) -> None:
@@ -217,6 +232,8 @@ class Downloads:
         dl, self.current = self.current, None
         if dl is None:
             return
+        if self._provisional.stale and not dl.log_changed:  # the judges' view ends on every record held
+            self._emit({"type": "verdict", "provisional": True, "verdict": self._provisional.final()})
         if dl.log_changed or (complete and dl.unconfirmed):  # unconfirmed at STOP_DATA: the record is gone
             self.close_held("the float's log changed since the download was interrupted")
             self._emit(dl.progress("failed"))
@@ -245,10 +262,15 @@ class Downloads:
             predescent_live=live[1] if live else None,
             predescent_live_at=live[0] if live else None,
             port=self._port(),
+            simulated=self.settings.embedded_sim,
             release_held=complete,  # an incomplete one stays held: the next download resumes it
         )
         try:
-            if not duplicate:
+            if not duplicate and not complete and not self._provisional.stale:
+                # A part cut short (by STOP, a drop): the verdict already judged on exactly these
+                # records, so a STOP mid-download does not judge thousands of records again on the loop.
+                self.store.save_verdict(mission_id, self.verdicts.judge, self._provisional.final())
+            elif not duplicate:
                 self.verdicts.judge_mission(mission_id)  # its verdict, once, now its records are stored
             summary = self.summary(mission_id)
         except Exception:  # the mission is stored: whoever waits for it must hear so, not time out
@@ -285,6 +307,7 @@ class Downloads:
             predescent_live=None,
             predescent_live_at=None,
             port=self._port(),
+            simulated=self.settings.embedded_sim,
             release_held=True,
         )
         self._log(

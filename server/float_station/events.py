@@ -16,12 +16,15 @@ from typing import Annotated, Any, Literal, Union
 from pydantic import Discriminator, Field, Tag, TypeAdapter, create_model
 
 from .schemas import (
+    AutoDownloadState,
     Bridge,
     ClockSync,
     Command,
     Consistency,
     DownloadProgress,
+    FloatJob,
     HeldDownload,
+    LogFetchProgress,
     MissionSummary,
     Packet,
     Serial,
@@ -47,10 +50,13 @@ class Snapshot(Event):
     last_command: Command | None
     float_idle: str | None
     consistency: Consistency
+    float_job: FloatJob | None
     download: DownloadProgress | None
     held_download: HeldDownload | None
+    log_fetch: LogFetchProgress | None = None
     clock_sync: ClockSync
     simulator: Simulator | None
+    auto_download: AutoDownloadState
 
 
 class StatusEvent(Event):
@@ -100,6 +106,13 @@ class DownloadEvent(DownloadProgress):
     """A download's progress changed (a record, DATA_TOTAL) or it ended (stored, incomplete, ...)."""
 
     type: Literal["download"]
+    ts: float
+
+
+class LogFetchEvent(LogFetchProgress):
+    """A flash-log fetch (LOG_FETCH) progressed or ended: stored (complete) or incomplete."""
+
+    type: Literal["log_fetch"]
     ts: float
 
 
@@ -185,6 +198,12 @@ class SimEvent(Event):
     text: str | None = None
 
 
+class AutoDownloadEvent(AutoDownloadState, Event):
+    """The automatic download changed state: armed by a mission, downloading, done, gave up, switched."""
+
+    type: Literal["auto_download"]
+
+
 def _signal_event(sig: str, line: type[SignalLine]) -> Any:
     """The event of one signal type, its fields those of its parser's dataclass (signals.py)."""
     hints = typing.get_type_hints(line)
@@ -214,7 +233,8 @@ def _signal_kind(raw: Any) -> str:
 
 
 # A machine signal (SIG <type> key=value ...): one model per signal type, told apart by ``sig``.
-SignalEvent = Annotated[
+# (mypy cannot read a Union built at import time from the parser's table: hence its ignores.)
+SignalEvent = Annotated[  # type: ignore[valid-type]
     Union[  # noqa: UP007 (a tuple of types, built from the parser's table)
         tuple(_signal_event(sig, line) for sig, (line, _) in SIGNALS.items())
         + (Annotated[UnknownSignalEvent, Tag("unknown")],)
@@ -231,6 +251,7 @@ AnyEvent = Annotated[
     | RecordEvent
     | StopDataEvent
     | DownloadEvent
+    | LogFetchEvent
     | VerdictEvent
     | MissionEvent
     | ErrorEvent
@@ -242,7 +263,8 @@ AnyEvent = Annotated[
     | SerialEvent
     | NoticeEvent
     | SimEvent
-    | SignalEvent,
+    | AutoDownloadEvent
+    | SignalEvent,  # type: ignore[valid-type]
     Field(discriminator="type"),
 ]
 

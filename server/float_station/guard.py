@@ -5,8 +5,12 @@ WebSocket handshake alike:
 - a WebSocket from a foreign page (its Origin) is refused at the handshake;
 - request bodies are limited (a command body is a few hundred bytes);
 - another computer without the control token may have only ``requests_per_client`` requests in
-  flight at once (429 beyond), so a watcher's flood cannot slow the operator's commands; the
-  station's own computer and token holders are never throttled;
+  flight at once, and all such watchers together ``watcher_requests_total`` (429 beyond), so a
+  watcher's flood, from one computer or many, cannot slow the operator's commands; the station's own
+  computer and token holders are never throttled;
+- a presented token is checked here once per request or handshake, with the one back-off
+  (access.token_verdict), and the result is left in the scope for the routes: no path compares a
+  token outside the back-off (the WebSocket caps once did, and told right from wrong at full speed);
 - every HTTP response carries the security headers (no framing, no sniffing, no referrer).
 """
 
@@ -18,6 +22,7 @@ from collections.abc import Awaitable, Callable, MutableMapping
 from typing import Any
 
 from . import access
+from .errors import error_body
 from .settings import Settings
 
 Scope = MutableMapping[str, Any]
@@ -36,10 +41,14 @@ SECURITY_HEADERS: tuple[tuple[bytes, bytes], ...] = (
 
 
 class StationGuard:
-    def __init__(self, app: ASGIApp, settings: Settings) -> None:
+    def __init__(
+        self, app: ASGIApp, settings: Settings, token_guard: access.TokenGuard | None = None
+    ) -> None:
         self.app = app
         self.settings = settings
+        self.token_guard = token_guard or access.TokenGuard()
         self._in_flight: Counter[str] = Counter()  # requests running per watching client address
+        self._watchers_in_flight = 0
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         kind = scope["type"]
@@ -51,11 +60,15 @@ class StationGuard:
         arrived_on = (scope.get("server") or (None,))[0]
         if not access.host_allowed(self.settings, host, arrived_on):
             why = (
-                f"this station is not {host[:100]!r}: use http://127.0.0.1:{self.settings.http_port}/ "
+                f"this station is not {str(host)[:100]!r}: "
+                f"use http://127.0.0.1:{self.settings.http_port}/ "
                 f"or an allowed name; start the station with --allow-host NAME to add one"
             )
             await (_refuse_ws(send, scope, why) if kind == "websocket" else _answer(send, 403, why))
             return
+        client = (scope.get("client") or ("",))[0] or ""
+        checked = access.token_verdict(self.settings, client, headers, self.token_guard)
+        scope[access.SCOPE_KEY] = checked
         if kind == "websocket":
             origin = headers.get("origin")
             if origin is not None and not access.origin_allowed(self.settings, origin, host, arrived_on):
@@ -66,8 +79,7 @@ class StationGuard:
                 return
             await self.app(scope, receive, send)
             return
-        client = (scope.get("client") or ("",))[0] or ""
-        if access.is_operator(self.settings, client, headers):
+        if access.is_operator(self.settings, client, headers, checked=checked):
             await self._serve(scope, headers, receive, send)
             return
         # The dashboard's own files get more room: a page whose module failed to load is dead, and a
@@ -82,10 +94,21 @@ class StationGuard:
                 [(b"retry-after", b"1")],
             )
             return
+        total = self.settings.watcher_requests_total
+        if self._watchers_in_flight >= total:
+            await _answer(
+                send,
+                429,
+                f"the station is serving {total} watchers' requests at once; try again shortly",
+                [(b"retry-after", b"1")],
+            )
+            return
         self._in_flight[client] += 1
+        self._watchers_in_flight += 1
         try:
             await self._serve(scope, headers, receive, send)
         finally:
+            self._watchers_in_flight -= 1
             self._in_flight[client] -= 1
             if self._in_flight[client] <= 0:
                 del self._in_flight[client]
@@ -158,7 +181,7 @@ def _with_security_headers(send: Send) -> Send:
 async def _answer(
     send: Send, status: int, detail: str, extra: list[tuple[bytes, bytes]] | None = None
 ) -> None:
-    body = json.dumps({"detail": detail}).encode()
+    body = json.dumps(error_body(status, detail)).encode()
     await _with_security_headers(send)(
         {
             "type": "http.response.start",
@@ -176,7 +199,7 @@ async def _answer(
 async def _refuse_ws(send: Send, scope: Scope | None = None, detail: str = "") -> None:
     if scope is not None and "websocket.http.response" in scope.get("extensions", {}):
         # An HTTP 403 the station writes itself, so it carries the security headers and the reason.
-        body = json.dumps({"detail": detail}).encode()
+        body = json.dumps(error_body(403, detail)).encode()
         headers = [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())]
         headers += [*SECURITY_HEADERS, (b"content-security-policy", CSP.encode())]
         await send({"type": "websocket.http.response.start", "status": 403, "headers": headers})

@@ -4,7 +4,9 @@ Requirements checked (the numbers are the contract's ``mate`` rules, contract/fl
 - min_packets: at least 20 judge packets in the download;
 - both_profiles: profile 1 and profile 2 each have packets;
 - per profile, deep_hold: 7 sequential packets (0, 5, ..., 30 s) with the bottom of the float within
-  2.5 m +/- 0.33 m;
+  2.5 m +/- 0.33 m. The 2026 manual states this band two ways: 2.27-2.83 m as written, 2.17-2.83 m
+  from +/- 0.33 m (and its own sensor-offset example). The verdict judges each hold on both, and says
+  which one its pass/fail is on (``Rules.deep_band``: ``plus_minus`` by default, ``as_written``);
 - per profile, shallow_hold: 7 sequential packets with the top of the float within 0.40 m +/- 0.33 m;
 - per profile, no_surface_breach: once submerged and until the shallow hold is done, the top of the
   float never breaks the surface (top < 0 m) nor rises above the shallow band toward the ice
@@ -38,6 +40,12 @@ class Rules:
     hold_packets: int = MATE["hold_packets"]  # 0, 5, ..., 30 s
     packet_period_s: float = float(MATE["packet_period_s"])
     period_slack_s: float = MATE["period_slack_s"]
+    # The deep band as the manual's text writes it (the other reading is target +/- tolerance).
+    deep_band_as_written_m: tuple[float, float] = (
+        MATE["deep_band_as_written_lo_m"],
+        MATE["deep_band_as_written_hi_m"],
+    )
+    deep_band: str = "plus_minus"  # the reading pass/fail is judged on: plus_minus | as_written
     # Converts between top and bottom reference when a packet carries only ``depth_m``.
     float_length_m: float = 0.60
     depth_m_reference: str = "top"  # what ``depth_m`` measures when no explicit *_top_m/_bottom_m
@@ -85,6 +93,13 @@ def to_sample(seq: int, packet: dict[str, Any], rules: Rules) -> Sample | None:
             return None
     elif any(w in phase for w in _NON_PROFILE_WORDS):
         return None
+    ends = float_ends(packet, rules)
+    return None if ends is None else Sample(seq, int(profile), t, ends[0], ends[1], phase)
+
+
+def float_ends(packet: dict[str, Any], rules: Rules) -> tuple[float, float] | None:
+    """(top, bottom) of the float for any packet: its explicit depths, else ``depth_m`` at the end
+    ``ref`` names and the other end one float length away; None without any depth."""
     top = _num(packet.get("depth_top_m"))
     bottom = _num(packet.get("depth_bottom_m"))
     depth = _num(packet.get("depth_m"))
@@ -99,7 +114,7 @@ def to_sample(seq: int, packet: dict[str, Any], rules: Rules) -> Sample | None:
         top = bottom - rules.float_length_m  # type: ignore[operator]
     if bottom is None:
         bottom = top + rules.float_length_m
-    return Sample(seq, int(profile), t, top, bottom, phase)
+    return top, bottom
 
 
 def _hold_run(samples: list[Sample], in_band: Any, rules: Rules) -> tuple[list[Sample], list[Sample]]:
@@ -142,18 +157,40 @@ def _judge_profile(pid: int, samples: list[Sample], rules: Rules) -> dict[str, A
     n = rules.hold_packets
     reqs = []
 
-    deep, deep_best = _hold_run(samples, lambda s: deep_lo <= s.bottom_m <= deep_hi, rules)
-    band = f"bottom of the float within {rules.deep_target_bottom_m:g} m ± {tol:g} m"
-    reqs.append(
-        _req(
-            "deep_hold",
-            bool(deep),
+    bands = {
+        "plus_minus": (deep_lo, deep_hi, f"{rules.deep_target_bottom_m:g} m ± {tol:g} m"),
+        "as_written": (*rules.deep_band_as_written_m, "as written"),
+    }
+    runs = {
+        name: _hold_run(samples, lambda s, lo=lo, hi=hi: lo <= s.bottom_m <= hi, rules)
+        for name, (lo, hi, _) in bands.items()
+    }
+    judged = rules.deep_band if rules.deep_band in bands else "plus_minus"
+    deep, deep_best = runs[judged]
+    lo, hi, words = bands[judged]
+    band = "bottom of the float within " + (
+        f"the band as written ({lo:.2f}-{hi:.2f} m)" if judged == "as_written" else words
+    )
+    other = next(k for k in bands if k != judged)
+    olo, ohi, owords = bands[other]
+    also = f" ({owords} {olo:.2f}-{ohi:.2f} m: {'pass' if runs[other][0] else 'fail'})"
+    deep_req = _req(
+        "deep_hold",
+        bool(deep),
+        (
             f"{n} sequential packets {_span(deep)} with {band}"
             if deep
-            else f"no {n} sequential packets with {band}; longest run {len(deep_best)} ({_span(deep_best)})",
-            deep or deep_best,
+            else f"no {n} sequential packets with {band}; longest run {len(deep_best)} ({_span(deep_best)})"
         )
+        + also,
+        deep or deep_best,
     )
+    deep_req["judged_on"] = judged
+    deep_req["bands"] = [
+        {"name": k, "label": w, "lo_m": round(b_lo, 3), "hi_m": round(b_hi, 3), "pass": bool(runs[k][0])}
+        for k, (b_lo, b_hi, w) in bands.items()
+    ]
+    reqs.append(deep_req)
 
     after_deep = [s for s in samples if not deep or s.seq > deep[-1].seq]
     shallow, shal_best = _hold_run(after_deep, lambda s: shal_lo <= s.top_m <= shal_hi, rules)

@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 from . import contract_gen as contract
+from .float_profile import fields_set_by
 
 ParamKind = Literal["f32", "i32", "u16", "u64", "text"]
 # Text parameters: one token ESPB can carry. Anchored for the schema (Pydantic and OpenAPI search with
@@ -96,8 +97,11 @@ def _command(c: dict[str, Any]) -> CommandSpec:
 
 
 COMMANDS: tuple[CommandSpec, ...] = tuple(_command(c) for c in contract.COMMANDS)
-# The replays: LISTENING (the whole log) and LISTENING_FROM (resume from a record seq).
-DOWNLOAD_COMMANDS = frozenset(c.name for c in COMMANDS if c.reply == "data")
+# The commands whose reply is data packets then STOP_DATA (the cycle's view of their reply).
+DATA_COMMANDS = frozenset(c.name for c in COMMANDS if c.reply == "data")
+# The mission's download: LISTENING (the whole log) and LISTENING_FROM (resume from a record seq).
+# LOG_FETCH (the whole flash log for the fit, log_fetch.py) is a data reply but no mission download.
+DOWNLOAD_COMMANDS = frozenset(c.name for c in COMMANDS if c.reply == "data" and c.job == "replay")
 COMMANDS_BY_NAME: dict[str, CommandSpec] = {c.name: c for c in COMMANDS}
 ACKS: dict[str, CommandSpec] = {c.ack: c for c in COMMANDS if not c.ack_is_data}
 
@@ -170,6 +174,27 @@ def f32_text(v: float) -> str:
     return f"{target:.9g}"
 
 
+# The commands that write one float-profile field by name: the name must be one they write and the value
+# inside that field's own range (the contract's float_profile), before anything reaches the radio.
+PROFILE_FIELD_COMMANDS = ("CASCADE_SET", "CASCADE_TRY", "CONFIG_SET")
+
+
+def _check_profile_field(spec: CommandSpec, params: dict[str, Any]) -> None:
+    if spec.name not in PROFILE_FIELD_COMMANDS:
+        return
+    fields = fields_set_by(spec.name)
+    name = params["name"]
+    if name not in fields:
+        raise ParamError(
+            spec.name,
+            "name",
+            f"{spec.name}: {name!r} is not a field it sets; valid: {', '.join(fields)}",
+        )
+    why = fields[name].check(params["value"])
+    if why is not None:
+        raise ParamError(spec.name, "value", f"{spec.name}: {why}")
+
+
 def command_line(spec: CommandSpec, params: dict[str, Any] | None) -> str:
     """Validate ``params`` against the table and build the USB line, e.g. ``SYRINGE_SET 0.5 10.0``."""
     params = dict(params or {})
@@ -188,6 +213,7 @@ def command_line(spec: CommandSpec, params: dict[str, Any] | None) -> str:
                 f"{spec.name}: parameter {p.name} is missing; it must be {describe_range(p)}",
             )
         tokens.append(_format_value(p, _check_value(spec, p, params[p.name])))
+    _check_profile_field(spec, params)
     line = " ".join(tokens)
     if len(line) > MAX_LINE:
         raise ParamError(
@@ -207,14 +233,18 @@ _S = contract.STATUS
 _STATUS_RE = re.compile(
     rf"^(?P<state>[A-Z_]+) \| (?P<am>{'|'.join(_S['auto_mode_states'])})"
     rf" \| (?P<conn>{'|'.join(_S['conn_states'])})"
-    rf" \| BATTERY: (?P<batt>\d+) \| RSSI: (?P<rssi>-?\d+)(?P<hil>{re.escape(_S['hil_suffix'])})?$"
+    rf" \| BATTERY: (?P<batt>\d+) \| RSSI: (?P<rssi>-?\d+)(?P<hil>{re.escape(_S['hil_suffix'])})?"
+    rf"(?:{re.escape(_S['cfg_suffix'])}(?P<cfg>[0-9a-f]{{8}}))?"
+    rf"(?:{re.escape(_S['current_suffix'])}(?P<ma>-?\d{{1,6}}))?$"
 )
 
 
 @dataclass(frozen=True)
 class BridgeStatus:
     """ESPB's cached five-field STATUS reply; ``| HIL`` appended while the float runs in HIL mode
-    (its depth is simulated: firmware kFlagSimulated)."""
+    (its depth is simulated: firmware kFlagSimulated), then ``| CFG <8 hex>``: the hash of the float
+    profile ESPA flies (float_profile.py), then ``| CURRENT: <mA>``: the float's current draw (INA219,
+    docs/power.md); each None from an ESPB or ESPA that does not send it (an older release)."""
 
     state: str
     state_number: int | None
@@ -225,6 +255,8 @@ class BridgeStatus:
     line: str
     received_at: float
     hil: bool = False
+    config_hash: str | None = None
+    current_ma: int | None = None
 
     @property
     def idle(self) -> bool:
@@ -241,6 +273,8 @@ class BridgeStatus:
             "line": self.line,
             "received_at": self.received_at,
             "hil": self.hil,
+            "config_hash": self.config_hash,
+            "current_ma": self.current_ma,
         }
 
 
@@ -366,12 +400,19 @@ def parse_line(text: str, ts: float) -> Line:
     m = _STATUS_RE.match(text)
     if m:
         battery, rssi = int(m["batt"]), int(m["rssi"])
+        current = None if m["ma"] is None else int(m["ma"])
         if not (0 <= battery <= BATTERY_MV_MAX and RSSI_DBM_MIN <= rssi <= RSSI_DBM_MAX):
             return RejectedLine(
                 text,
                 ts,
                 reason=f"STATUS rejected: BATTERY must be 0..{BATTERY_MV_MAX} mV and RSSI "
                 f"{RSSI_DBM_MIN}..{RSSI_DBM_MAX} dBm; got {_clip(m['batt'])} and {_clip(m['rssi'])}",
+            )
+        if current is not None and abs(current) > CURRENT_MA_MAX:
+            return RejectedLine(
+                text,
+                ts,
+                reason=f"STATUS rejected: CURRENT must be within +-{CURRENT_MA_MAX} mA; got {current}",
             )
         state = m["state"]
         status = BridgeStatus(
@@ -384,6 +425,8 @@ def parse_line(text: str, ts: float) -> Line:
             line=text,
             received_at=ts,
             hil=m["hil"] is not None,
+            config_hash=m["cfg"],
+            current_ma=current,
         )
         return StatusLine(text, ts, status=status)
     return LogLine(text, ts, known=text.startswith(LOG_PREFIX) or text == "#")
@@ -418,6 +461,8 @@ def error_subject(text: str) -> str | None:
 # ---- values a float can send ------------------------------------------------------------------------
 # ESPB's STATUS fields: battery_mv is a uint16_t, RSSI an 8-bit dBm (protocol/status_line.h).
 BATTERY_MV_MAX = 65535
+# The float's current (STATUS ' | CURRENT: <mA>'): the INA219 reads +-3.2 A; the rules' fuse is 5 A.
+CURRENT_MA_MAX = 10000
 RSSI_DBM_MIN, RSSI_DBM_MAX = -128, 127
 # No packet field is larger than a UTC time in milliseconds (TIME_SYNC allows up to 4.1e12); beyond
 # this a value is garbage, and a float64 stops holding integers exactly near 9e15.

@@ -12,12 +12,15 @@ from __future__ import annotations
 
 import asyncio
 import concurrent.futures
+import gzip
+import hashlib
 import json
 import math
+import sqlite3
 from collections.abc import Callable, Coroutine
 from typing import Any
 
-from . import mate
+from . import mate, record_shape
 from .cycle import CommandCycle
 from .protocol import (
     COMMANDS_BY_NAME,
@@ -32,6 +35,8 @@ from .protocol import (
     StopDataLine,
     parse_line,
 )
+from .replay_cache import Encoded
+from .verdicts import Provisional
 
 LEAD_S = 10.0  # seconds of the session shown before GO (the float idle at the surface)
 TAIL_S = 5.0  # after the mission was stored
@@ -84,7 +89,7 @@ async def _replay(
 ) -> None:
     # The cycle's futures need a running loop; this one is private to the replay (a worker thread).
     cycle = CommandCycle(emit, clock=lambda: now[0])
-    records: list[dict[str, Any]] = []
+    records = Provisional(rules)  # the live download's verdict, judged as often as the station did
     downloading = False
     for row in rows:
         ts, text = float(row["ts"]), str(row["text"])
@@ -105,7 +110,7 @@ async def _replay(
             if spec.name in DOWNLOAD_COMMANDS:
                 downloading = True
                 if spec.name == "LISTENING":
-                    records = []
+                    records = Provisional(rules)
             continue
         try:
             ev = parse_line(text, ts)
@@ -116,19 +121,15 @@ async def _replay(
         elif isinstance(ev, IdleLine):
             emit({"type": "idle", "text": ev.text, "has_data": ev.has_data, "ts": ts})
         elif isinstance(ev, PacketLine):
-            emit({"type": "packet", "kind": ev.kind, "packet": ev.packet, "text": ev.text, "ts": ts})
-            if downloading:
-                records.append(ev.packet)
-                emit({"type": "record", "seq": len(records) - 1, "packet": ev.packet, "ts": ts})
-                emit({"type": "download", "state": "running", "records": len(records), "ts": ts})
-                emit(
-                    {
-                        "type": "verdict",
-                        "provisional": True,
-                        "verdict": mate.verdict(records, rules),
-                        "ts": ts,
-                    }
-                )
+            packet = record_shape.flat(ev.packet)  # a nested value is never replayed (nor stored)
+            emit({"type": "packet", "kind": ev.kind, "packet": packet, "text": ev.text[:4096], "ts": ts})
+            if downloading and record_shape.shape(ev.packet, ev.text).packet is not None:
+                judged = records.add(packet)
+                n = len(records.packets)
+                emit({"type": "record", "seq": n - 1, "packet": packet, "ts": ts})
+                emit({"type": "download", "state": "running", "records": n, "ts": ts})
+                if judged is not None:
+                    emit({"type": "verdict", "provisional": True, "verdict": judged, "ts": ts})
         elif isinstance(ev, DataTotalLine):
             emit(
                 {
@@ -155,11 +156,51 @@ async def _replay(
                 {
                     "type": "download",
                     "state": "stored" if isinstance(ev, StopDataLine) else "incomplete",
-                    "records": len(records),
+                    "records": len(records.packets),
                     "ts": ts,
                 }
             )
-            emit({"type": "verdict", "provisional": False, "verdict": mate.verdict(records, rules), "ts": ts})
+            emit({"type": "verdict", "provisional": False, "verdict": records.final(), "ts": ts})
+
+
+def session_bytes(
+    head: dict[str, Any],
+    db_path: str,
+    drills: list[dict[str, Any]],
+    rules: mate.Rules,
+    ack_timeout_s: float,
+) -> bytes:
+    """A replay session encoded (the replay route's body): run in a worker process (heavy.py), which
+    reads the session's journal span itself (its own SQLite connection: the rows never cross into the
+    station's process, whose interpreter lock the event loop needs)."""
+    con = sqlite3.connect(f"file:{db_path}?mode=ro", uri=True)
+    try:
+        con.row_factory = sqlite3.Row
+        cur = con.execute(
+            "SELECT id, ts, direction, text FROM journal WHERE ts >= ? AND ts <= ? ORDER BY id LIMIT ?",
+            (head["start"], head["end"], MAX_LINES),
+        )
+        rows = [dict(r) for r in cur]
+    finally:
+        con.close()
+    lines = events_from_journal(rows, rules, ack_timeout_s)
+    session = {**head, "lines": len(rows), "truncated": len(rows) >= MAX_LINES}
+    session["events"] = merge(lines, drill_events(drills))
+    return json.dumps(finite(session), separators=(",", ":"), allow_nan=False).encode()
+
+
+def session_encoded(
+    head: dict[str, Any],
+    db_path: str,
+    drills: list[dict[str, Any]],
+    rules: mate.Rules,
+    ack_timeout_s: float,
+) -> Encoded:
+    """The session as the replay route sends it: gzip-compressed once, here in the worker (only the
+    compressed bytes cross back to the station), with an ETag of its content."""
+    body = session_bytes(head, db_path, drills, rules, ack_timeout_s)
+    etag = '"' + hashlib.sha256(body).hexdigest()[:32] + '"'
+    return Encoded(gzip.compress(body, compresslevel=6, mtime=0), len(body), etag)
 
 
 def drill_events(drills: list[dict[str, Any]]) -> list[dict[str, Any]]:

@@ -11,6 +11,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from .profiles.models import MissionProfile
+
 
 class Shape(BaseModel):
     model_config = ConfigDict(extra="allow", populate_by_name=True)
@@ -34,6 +36,13 @@ class Bridge(Shape):
     line: str = Field(description="the STATUS line as received")
     received_at: float
     hil: bool = Field(False, description="the float runs in HIL mode: its depth is simulated")
+    config_hash: str | None = Field(
+        None, description="hash of the float profile ESPA flies (STATUS ' | CFG <8 hex>'); None when not sent"
+    )
+    current_ma: int | None = Field(
+        None,
+        description="the float's current draw in mA (STATUS ' | CURRENT: <mA>', INA219); None when not sent",
+    )
 
 
 class Serial(Shape):
@@ -70,6 +79,28 @@ class Consistency(Shape):
     consistent: bool
     reason: str | None = Field(description="why ESPB's cached state cannot be trusted, when it cannot")
     auto_mode_risk: bool
+    note: str | None = Field(
+        default=None, description="an expected condition worth saying, no alarm (radio silent under water)"
+    )
+
+
+class FloatJob(Shape):
+    """A job the float announced it runs (SIG job), above all the boot homing."""
+
+    job: str = Field(description="e.g. homing")
+    cause: Literal["boot", "command"] | None
+    since: float = Field(description="when it began (station clock, UTC seconds)")
+    expect_s: float | None = Field(description="the float's upper estimate of how long it takes")
+
+
+class AutoDownloadState(Shape):
+    """The post-recovery transmission without asking (auto_download.py)."""
+
+    enabled: bool = Field(description="the station downloads a mission's data by itself (serve default: on)")
+    armed: bool = Field(description="a mission started: its data is still to be downloaded")
+    state: Literal["idle", "waiting", "downloading", "done", "gave_up", "off"]
+    mission_id: int | None = Field(description="the mission it stored (state done)")
+    detail: str = Field(description="what it is doing, for a person")
 
 
 class DownloadProgress(Shape):
@@ -83,6 +114,37 @@ class DownloadProgress(Shape):
     total_bytes: int | None
     eta_s: float | None
     elapsed_s: float
+
+
+class LogFetchProgress(Shape):
+    """A LOG_FETCH under way: the mission's flash-log rows held and the float's announced total."""
+
+    type: Literal["log_fetch"] = "log_fetch"
+    state: Literal["running", "stored", "incomplete"]
+    mission_id: int
+    rows: int = Field(description="rows of the mission held (1-Hz samples, packets, events)")
+    total_records: int | None = Field(description="rows the whole fetch brings (null: DATA_TOTAL not yet in)")
+    attempts: int = Field(description="LOG_FETCH commands sent (a radio drop resumes from the next seq)")
+    elapsed_s: float
+
+
+class FlashLog(Shape):
+    """The float's whole flash log kept with a stored mission (LOG_FETCH over the radio)."""
+
+    mission_id: int
+    end_seq: int | None = Field(
+        description="the next mission's first row, where this one's ended (null: none)"
+    )
+    first_seq: int
+    last_seq: int = Field(description="the highest seq the float sent")
+    rows: int
+    top_seq: int | None
+    total_records: int | None
+    complete: bool = Field(description="STOP_DATA came: no row of the mission is missing")
+    updated_at: float
+    attempts: int | None = Field(None, description="LOG_FETCH commands this fetch sent")
+    stopped: bool | None = Field(None, description="true: the operator's STOP ended it; POST again to resume")
+    packets: list[dict[str, Any]] | None = Field(None, description="the rows, in seq order (GET only)")
 
 
 class HeldDownload(Shape):
@@ -108,6 +170,7 @@ class ClockSync(Shape):
 
 class Simulator(Shape):
     scenario: str | None = Field(description="the scenario float-sim runs (null: its default float)")
+    speed: float = Field(default=1.0, description="float-sim's pace: simulated seconds per wall second")
 
 
 class Status(Shape):
@@ -117,10 +180,13 @@ class Status(Shape):
     last_command: Command | None
     float_idle: str | None = Field(description="the last FLOAT_IDLE / FLOAT_IDLE_W_DATA line")
     consistency: Consistency
+    float_job: FloatJob | None = Field(description="what the float runs on its own (null: nothing announced)")
     download: DownloadProgress | None
     held_download: HeldDownload | None
+    log_fetch: LogFetchProgress | None = Field(None, description="a flash-log fetch under way (LOG_FETCH)")
     clock_sync: ClockSync
     simulator: Simulator | None = Field(description="the embedded float-sim's float (null: a real ESPB)")
+    auto_download: AutoDownloadState
 
 
 class Access(Shape):
@@ -165,11 +231,23 @@ class Evidence(Shape):
     phase: str
 
 
+class DeepBand(Shape):
+    name: Literal["plus_minus", "as_written"]
+    label: str
+    lo_m: float
+    hi_m: float
+    passed: bool = Field(alias="pass", description="a hold of 7 packets inside this band")
+
+
 class Requirement(Shape):
     id: str
     passed: bool = Field(alias="pass")
     detail: str
     evidence: list[Evidence]
+    judged_on: str | None = Field(None, description="deep_hold: the band reading pass/fail is judged on")
+    bands: list[DeepBand] | None = Field(
+        None, description="deep_hold: both ways the 2026 manual states the deep band, each judged"
+    )
 
 
 class ProfileVerdict(Shape):
@@ -190,6 +268,17 @@ class Verdict(Shape):
 
 class VerdictBrief(Shape):
     passed: bool = Field(alias="pass")
+    standard: str | None = Field(None, description="what it was judged by: MATE 2026, or the fit test plan")
+
+
+class Judged(Shape):
+    """A mission judged by its kind's own standard (mission_kind.py): MATE for a MATE run or a
+    rehearsal, the plan's own profile for a fit test plan."""
+
+    standard: Literal["MATE 2026", "fit test plan"]
+    passed: bool = Field(alias="pass")
+    summary: str = Field(description="PASS / FAIL, or plan flown / plan not completed")
+    verdict: Verdict | None = Field(None, description="fit test plan: its verdict on the plan's own rules")
 
 
 class Mission(Shape):
@@ -207,6 +296,20 @@ class Mission(Shape):
     predescent_live_at: float | None = None
     port: str | None = None
     hil: bool | None = Field(None, description="flown in HIL mode: the depths are simulated")
+    simulated: bool | None = Field(
+        None, description="flown by the station's embedded float-sim (null: stored before this was kept)"
+    )
+    kind: Literal["mate_run", "fit_plan", "rehearsal"] | None = Field(
+        None, description="MATE run, fit test plan (its GO profile is the plan's), rehearsal (float-sim, HIL)"
+    )
+    kind_label: str | None = None
+    go_at: float | None = Field(None, description="when GO flew it (UTC, unix seconds; null: not known)")
+    go_at_utc: str | None = Field(None, description="go_at as ISO 8601 UTC")
+    judged: Judged | None = Field(None, description="the verdict by the kind's own standard")
+    profile: MissionProfile | None = Field(
+        None,
+        description="the float's profile at the GO that flew it (null: this station saw no GO before it)",
+    )
 
 
 class MissionSummary(Mission):
@@ -216,7 +319,7 @@ class MissionSummary(Mission):
 
 
 class MissionListItem(Mission):
-    mate_pass: bool
+    mate_pass: bool | None = Field(description="the MATE verdict; null for a fit test plan (not a MATE run)")
     verdict: VerdictBrief
 
 
@@ -239,6 +342,36 @@ class MissionExport(Shape):
     verdict: Verdict
 
 
+class SheetColumn(Shape):
+    name: str
+    unit: str
+    what: str
+
+
+class MissionMetadata(Shape):
+    """What a mission's spreadsheet CSV does not say (sheet.py, docs/judges-and-csv.md)."""
+
+    format: Literal["float-station/mission-metadata"]
+    version: int
+    mission: int
+    kind: Literal["mate_run", "fit_plan", "rehearsal"]
+    kind_label: str
+    go_at_utc: str | None
+    company_number: str | None
+    complete: bool | None
+    record_count: int | None
+    judge_packets: int = Field(description="the rows of the judge-only CSV")
+    judged: dict[str, Any] = Field(description="standard, pass and summary by the kind's own standard")
+    mate_pass: bool | None
+    float_profile: dict[str, Any] | None = Field(description="hash and fields at the GO that flew it")
+    sensor: dict[str, Any] | None = Field(
+        description="the Bar02 port's place in the hull and the bands as the sensor reads them"
+    )
+    rules: dict[str, Any]
+    columns: list[SheetColumn] = Field(description="the sheet CSV's columns (contract csv.sheet_columns)")
+    files: dict[str, str]
+
+
 class DownloadResult(MissionSummary):
     """A download's outcome: the mission it stored."""
 
@@ -253,3 +386,42 @@ class JournalLine(Shape):
     direction: Literal["rx", "tx"]
     text: str
     note: str | None = Field(None, description="why the station rejected the line, if it did")
+
+
+# ---- DOC-004 power figures (power.py) ---------------------------------------------------------------
+
+
+class PowerRow(Shape):
+    """One row of DOC-004's table: a mode's current and the battery voltage meanwhile."""
+
+    mode: Literal["waiting", "buoyancy_change", "filling", "emptying"] = Field(
+        description="waiting; buoyancy_change = filling and emptying together; then each leg"
+    )
+    mean_a: float
+    peak_a: float
+    mean_v: float = Field(description="battery voltage, mean over the mode")
+    min_v: float = Field(description="battery voltage, lowest sample")
+    samples: int
+    dur_s: float
+
+
+class PowerRun(Shape):
+    """One POWER_TEST run as the float reported it."""
+
+    id: int
+    started_at: float
+    ended_at: float
+    result: Literal["done", "aborted"]
+    cause: str | None = Field(
+        description="stop, tof_guard, timeout or no_reading when aborted; unfinished: its end never arrived"
+    )
+    config_hash: str | None = Field(description="the float profile it flew, if the station knew it")
+    setup: dict[str, Any] = Field(description="wait_s, stroke_u, speed_hz (mission speed), u (start)")
+    table: list[PowerRow]
+
+
+class PowerFigures(Shape):
+    """DOC-004: the latest completed run's table, and the latest runs (any result), newest first."""
+
+    latest: PowerRun | None = Field(description="the latest run that completed; None before the first")
+    runs: list[PowerRun]

@@ -1,7 +1,8 @@
 """Bytes <-> lines on ESPB's USB serial port (or float-sim's TCP socket), with reconnect.
 
 A reader thread owns all blocking reads and posts received lines to the event loop, so the loop never
-blocks on the port. Writes run in the default executor under a lock. When the port goes away the
+blocks on the port. Writes go through a writer thread of their own, in priority order (serial_writer.py:
+STOP first), never through a pool other work shares. When the port goes away the
 thread keeps looking for it: the configured port first, then its stable /dev/serial/by-id name, then
 (if that name has not come back within a few seconds) any other serial device that answers a STATUS
 handshake like ESPB (an unplugged ESP32 may come back as another /dev/ttyUSB*).
@@ -23,6 +24,14 @@ from dataclasses import dataclass, field
 import serial
 
 from .protocol import STATUS_REQUEST, StatusLine, parse_line
+from .serial_writer import Priority, SerialWriter
+
+
+def settle(fut: asyncio.Future[None]) -> None:
+    """Resolve ``fut`` unless it already is (a callback posted to the loop from another thread)."""
+    if not fut.done():
+        fut.set_result(None)
+
 
 log = logging.getLogger(__name__)
 
@@ -50,6 +59,8 @@ class PortFinder:
     by_id_dir: str = "/dev/serial/by-id"
     scan_globs: Sequence[str] = ("/dev/ttyUSB*", "/dev/ttyACM*")
     stable_path: str | None = field(default=None)
+    # The embedded float-sim's per-run secret: the first line on its TCP port (never journaled).
+    secret: str | None = field(default=None, repr=False)
 
     @property
     def is_device(self) -> bool:
@@ -129,6 +140,7 @@ class SerialLink:
         self._ever_connected = False
         self.lines_rx = 0
         self._pending = b""  # bytes of ESPB's next line read during the handshake
+        self._writer: SerialWriter | None = None
 
     @property
     def connected(self) -> bool:
@@ -139,21 +151,40 @@ class SerialLink:
         return self._port
 
     def start(self) -> None:
+        self._writer = SerialWriter(self._loop, self._write_blocking)
         self._thread = threading.Thread(target=self._run, name="espb-reader", daemon=True)
         self._thread.start()
 
     def stop(self) -> None:
         self._stop.set()
+        if self._writer is not None:
+            self._writer.stop()
         s = self._serial
         if s is not None:
             with contextlib.suppress(Exception):  # closing a dead port must not mask shutdown
                 s.close()
         if self._thread is not None:
-            self._thread.join(timeout=3)
+            self._thread.join(timeout=1.5)
 
-    async def write_line(self, text: str) -> float:
-        """Send one line (``\\n`` appended); returns the time it was written."""
-        return await self._loop.run_in_executor(None, self._write_blocking, text)
+    async def write_line(self, text: str, priority: Priority = Priority.OPERATOR) -> float:
+        """Send one line (``\\n`` appended) on the write path; returns the time it was written."""
+        if self._writer is None:
+            raise LinkDown("serial link to ESPB is not started")
+        try:
+            fut = self._writer.submit(text, priority)
+        except RuntimeError as exc:
+            raise LinkDown(str(exc)) from exc
+        try:
+            return await asyncio.shield(fut)
+        except RuntimeError as exc:  # the writer stopped with the line still queued
+            raise LinkDown(str(exc)) from exc
+
+    async def lines_in(self) -> None:
+        """Returns once every line the reader had posted by now has been handled on the loop (the
+        loop runs posted callbacks in order), so an ACK already read is never timed out."""
+        fut: asyncio.Future[None] = self._loop.create_future()
+        self._loop.call_soon_threadsafe(settle, fut)
+        await fut
 
     # ---- reader thread ----------------------------------------------------------------------------
 
@@ -221,6 +252,8 @@ class SerialLink:
         for port in self.finder.trusted(self._ever_connected):
             try:
                 s = self._open(port)
+                if self.finder.secret and port.startswith("socket://"):
+                    s.write(self.finder.secret.encode() + b"\n")  # float-sim's first line: never journaled
             except (serial.SerialException, OSError, ValueError) as exc:
                 log.debug("open %s failed: %s", port, exc)
                 continue

@@ -1,5 +1,5 @@
 """How uvicorn serves the station: connection limits that keep the station's own computer able to send
-STOP while the LAN misbehaves (README, Security, lists each value).
+STOP while the LAN misbehaves (docs/security.md lists each value).
 
 uvicorn has no timeout for a request's headers (its keep-alive timeout only runs between requests),
 so a client sending half a header held a connection forever; and 1 024 such sockets used up the
@@ -31,6 +31,7 @@ LIMIT_CONCURRENCY = 1000  # connections + running requests beyond which other co
 MAX_HEADER_BYTES = 16 * 1024  # the largest incomplete request head kept (h11; httptools: 80 KiB built in)
 WS_MAX_MESSAGE_BYTES = 64 * 1024  # clients send nothing the station reads
 OPEN_FILES_WANTED = 65536
+GRACEFUL_S = 1.5  # in-flight requests get this long after SIGTERM (then the lifespan's shutdown)
 
 
 class GuardedHttp(HttpToolsProtocol):
@@ -106,6 +107,10 @@ def server_config(app: Any, settings: Settings, **overrides: Any) -> uvicorn.Con
         # No per-message deflate: the dashboard is on loopback or the deck LAN, and compressing every
         # small event costs more CPU than the bytes saved when 50 clients listen.
         "ws_per_message_deflate": False,
+        # SIGTERM (a deck laptop shutting down, `docker compose down`): requests still running after
+        # this long (a download waiting for its replay, a replay being built) are cancelled, so the
+        # station is gone within 5 s whatever it was doing; everything stored is committed as it came.
+        "timeout_graceful_shutdown": GRACEFUL_S,
     }
     options.update(overrides)
     return uvicorn.Config(app, **options)

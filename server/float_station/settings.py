@@ -26,6 +26,9 @@ class Settings:
     sim_data_dir: Path | None = None  # default: next to the database
     sim_args: tuple[str, ...] = ()
     sim_scenario: str | None = None  # serve --scenario: the float the embedded float-sim runs (its name)
+    sim_setup: tuple[str, ...] = ()  # serve --scenario: its run.setup lines, sent once the float is idle
+    # serve --float-profile: the team's file, from then on the profile the station expects (profiles/).
+    float_profile_file: Path | None = None
     host: str = "127.0.0.1"
     http_port: int = 8000
     db_path: Path = field(default_factory=_default_db)
@@ -35,13 +38,16 @@ class Settings:
     ack_timeout_s: float = 3.0
     status_poll_s: float = 3.0  # the reference GUI polled every 3 s
     status_timeout_s: float = 2.0
-    # GET /status?refresh=true writes STATUS at most this often, whoever asks (refreshes share it).
+    # POST /status/refresh writes STATUS at most this often, whoever asks (refreshes share it).
     status_refresh_min_s: float = 1.0
     download_timeout_s: float = 300.0
     # A download attempt not delivered (radio drop) is retried after about this long (jittered).
     download_retry_s: float = 1.0
     # Attempts in a row that bring no new record before a download gives up.
     download_attempts: int = 8
+    # The post-recovery transmission without asking: once a mission's float is back idle with data,
+    # the station downloads it by itself (auto_download.py; serve --no-auto-download, the dashboard).
+    auto_download: bool = True
     # UTC by default: TIME_SYNC (this computer's clock) when the float is first found idle after a
     # (re)connect and again right before GO, so the pre-descent packet and every record carry UTC.
     time_sync: bool = True
@@ -54,7 +60,7 @@ class Settings:
     cors_origins: tuple[str, ...] = ()
     # Names (besides loopback and --host) browsers may use for the station, e.g. "deck-laptop.local".
     allowed_hosts: tuple[str, ...] = ()
-    # Limits (README, Security): request bodies, WebSocket clients per address and in all.
+    # Limits (docs/security.md): request bodies, WebSocket clients per address and in all.
     max_body_bytes: int = 64 * 1024
     ws_per_client: int = 16
     ws_total: int = 256
@@ -63,6 +69,8 @@ class Settings:
     ws_queue_events: int = 5000
     # Requests one other computer without the token may have in flight (a browser opens 6 connections).
     requests_per_client: int = 8
+    # Requests all other computers without the token may have in flight together.
+    watcher_requests_total: int = 48
     # Journal rows per page for watch-only clients (the operator may ask up to 5000).
     watcher_journal_rows: int = 500
 

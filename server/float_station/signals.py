@@ -127,6 +127,55 @@ class BenchEndSignal(SignalLine):
     cause: str | None = None  # stop | tof_guard (aborted only)
 
 
+@dataclass(frozen=True)
+class JobSignal(SignalLine):
+    """ESPA began or ended a job, on its own (the boot homing) or for a command: ``phase`` begin (with
+    its ``cause`` and ``expect_s``, an upper estimate of its length), running (repeated once a second
+    with ``elapsed_s``, for a station that connects mid-job) or end (with its ``result``)."""
+
+    job: str = ""
+    phase: str = ""  # begin | running | end
+    cause: str | None = None  # boot | command (begin, running)
+    elapsed_s: float | None = None  # running only
+    expect_s: float | None = None
+    result: str | None = None  # done | failed | aborted (end only)
+
+
+@dataclass(frozen=True)
+class PowerBeginSignal(SignalLine):
+    """POWER_TEST began: waiting ``wait_s``, then the syringe over ``stroke_u`` and back at the mission
+    speed ``speed_hz`` (full steps/s), from and back to ``u`` (docs/power.md)."""
+
+    wait_s: float = 0.0
+    stroke_u: float = 0.0
+    speed_hz: int = 0
+    u: float = 0.0
+
+
+@dataclass(frozen=True)
+class PowerSignal(SignalLine):
+    """One POWER_TEST mode's figures (DOC-004): the current's mean and peak, the battery voltage's mean
+    and lowest, from ``n`` INA219 samples over ``dur_s``."""
+
+    mode: str = ""  # waiting | filling | emptying
+    mean_ma: float = 0.0
+    peak_ma: float = 0.0
+    mean_mv: int = 0
+    min_mv: int = 0
+    n: int = 0
+    dur_s: float = 0.0
+
+
+@dataclass(frozen=True)
+class PowerEndSignal(SignalLine):
+    result: str = ""  # done | aborted
+    cause: str | None = None  # stop | tof_guard | timeout | no_reading (aborted only)
+
+
+POWER_MODES = ("waiting", "filling", "emptying")
+_CURRENT_MA = (-10000.0, 10000.0)  # protocol.CURRENT_MA_MAX
+
+
 # ---- field readers: each takes (key, fields) and returns the typed value or raises SignalError -----
 
 Reader = Callable[[str, dict[str, str]], Any]
@@ -261,6 +310,45 @@ SIGNALS: dict[str, tuple[type[SignalLine], dict[str, tuple[str, Reader]]]] = {
             "test": ("test", choice(*BENCH_TESTS)),
             "result": ("result", choice("done", "aborted")),
             "cause": ("cause", choice("stop", "tof_guard", optional=True)),
+        },
+    ),
+    "power_begin": (
+        PowerBeginSignal,
+        {
+            "wait_s": ("wait_s", number(0.0, 3600.0)),
+            "stroke_u": ("stroke_u", number(*_U)),
+            "speed_hz": ("speed_hz", integer(0, 100000)),
+            "u": ("u", number(*_U)),
+        },
+    ),
+    "power": (
+        PowerSignal,
+        {
+            "mode": ("mode", choice(*POWER_MODES)),
+            "mean_ma": ("mean_ma", number(*_CURRENT_MA)),
+            "peak_ma": ("peak_ma", number(*_CURRENT_MA)),
+            "mean_mv": ("mean_mv", integer(0, 65535)),
+            "min_mv": ("min_mv", integer(0, 65535)),
+            "n": ("n", integer(1, 2**32 - 1)),
+            "dur_s": ("dur_s", number(0.0, 3600.0)),
+        },
+    ),
+    "power_end": (
+        PowerEndSignal,
+        {
+            "result": ("result", choice("done", "aborted")),
+            "cause": ("cause", choice("stop", "tof_guard", "timeout", "no_reading", optional=True)),
+        },
+    ),
+    "job": (
+        JobSignal,
+        {
+            "job": ("job", token()),
+            "phase": ("phase", choice("begin", "running", "end")),
+            "cause": ("cause", choice("boot", "command", optional=True)),
+            "elapsed_s": ("elapsed_s", number(0.0, 86400.0, optional=True)),
+            "expect_s": ("expect_s", number(0.0, 3600.0, optional=True)),
+            "result": ("result", choice("done", "failed", "aborted", optional=True)),
         },
     ),
 }

@@ -9,6 +9,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+import secrets
 import select
 import subprocess
 import threading
@@ -35,6 +36,7 @@ class SimProcess:
         truth_every_s: float = 0.5,
     ) -> None:
         self.binary = Path(binary)
+        self.secret: str | None = None  # this run's TCP secret (start())
         self.truth_every_s = truth_every_s  # simulated seconds between ground-truth lines (0: none)
         self.on_event: Callable[[dict[str, Any]], None] | None = None
         self._stdin_lock = threading.Lock()
@@ -62,8 +64,12 @@ class SimProcess:
         if self.truth_every_s > 0:
             args += ["--truth-every", f"{self.truth_every_s:g}"]
         args += list(self.extra)
+        # A new secret per run: float-sim serves its TCP port only to a connection that sends it first
+        # (this station), so a web page's fetch to 127.0.0.1:<port> or another program cannot command it.
+        self.secret = secrets.token_hex(16)
+        env = {**os.environ, "FLOAT_SIM_TCP_SECRET": self.secret}
         self.proc = subprocess.Popen(
-            args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE
+            args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env
         )
         assert self.proc.stdout is not None
         deadline = time.monotonic() + timeout_s
@@ -128,10 +134,10 @@ class SimProcess:
             return
         p.terminate()
         try:
-            p.wait(timeout=3)
+            p.wait(timeout=1.5)  # the station's own SIGTERM must end within 5 s
         except subprocess.TimeoutExpired:
             p.kill()
-            p.wait(timeout=3)
+            p.wait(timeout=2)
 
 
 def _event(line: bytes) -> dict[str, Any] | None:

@@ -1,12 +1,15 @@
 """Support shared by the tests (tests/) and the benchmarks (bench/): one of each helper, never a copy.
 
-- ``FloatSim``: float-sim started as another program would (its ready line parsed, stopped on close);
+- ``FloatSim``: float-sim started as another program would (its ready line parsed, stopped on close),
+  the one way tests and benches start an interactive float-sim;
+- ``headless_run``: one headless mission (``float-sim run --go``), its JSON report and its log;
 - ``free_port``: a TCP port free on loopback now;
 - ``lan_address``: this computer's own non-loopback address, for tests that play "another computer";
 - ``socket_lines``: the lines a socket receives, one by one;
 - ``stop_process``: a child process terminated and reaped (killed if it will not stop);
 - ``rows_main``: the command line of a bench that prints its rows as JSON;
-- ``flash_seqs``: the seqs of every row of the float's flash log that a download must bring.
+- ``flash_seqs``: the seqs of every row of the float's flash log that a download must bring;
+- ``name_the_team``: COMPANY_SET before GO, as a team does on deck (GO refuses the placeholder EX01).
 
 It ships with the station so that `python bench/x.py` imports it like the tests do.
 """
@@ -19,7 +22,8 @@ import json
 import socket
 import subprocess
 import sys
-from collections.abc import Callable, Iterator
+import time
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from types import TracebackType
 from typing import IO, Any
@@ -29,6 +33,7 @@ from .settings import Settings
 SIM = Settings().sim_binary  # build/float-sim, or $FLOAT_SIM
 FLASH_CSV = Path("flash") / "mission" / "current_profile.csv"  # in float-sim's --data-dir
 REPLAYED_KINDS = frozenset({"pre_descent", "judge", "event"})  # the rows LISTENING replays
+TEAM_COMPANY = "EX42"  # the company number tests and benches fly (a float leaves the factory with EX01)
 
 
 def rows_main(description: str, rows: Callable[[bool], Any], quick_help: str) -> int:
@@ -78,6 +83,34 @@ def stop_process(proc: subprocess.Popen[Any], timeout_s: float = 10.0) -> None:
         proc.wait()
 
 
+def name_the_team(
+    api: str, company: str = TEAM_COMPANY, headers: dict[str, str] | None = None, timeout_s: float = 60.0
+) -> None:
+    """COMPANY_SET through the station at ``api`` (its ``.../api/v1``), once the float is idle, then
+    wait until the command cycle is free again, so the GO that follows is not refused as busy."""
+    import httpx  # noqa: PLC0415 - the benches that never GO do not need it
+
+    def free() -> bool:
+        body = httpx.get(api + "/status", headers=headers, timeout=10).json()
+        state = (body.get("bridge") or {}).get("state")
+        return body.get("command") is None and state in ("CONNECTED", "CONNECTED_W_DATA")
+
+    deadline = time.monotonic() + timeout_s
+    while not free():
+        if time.monotonic() > deadline:
+            raise TimeoutError(f"the float was not idle within {timeout_s:g} s to set its company number")
+        time.sleep(0.1)
+    r = httpx.post(
+        api + "/commands/COMPANY_SET", json={"params": {"company": company}}, headers=headers, timeout=30
+    )
+    if r.status_code != 200:
+        raise RuntimeError(f"COMPANY_SET {company} answered {r.status_code}: {r.text}")
+    while httpx.get(api + "/status", headers=headers, timeout=10).json().get("command") is not None:
+        if time.monotonic() > deadline:
+            raise TimeoutError("COMPANY_SET did not finish")
+        time.sleep(0.05)
+
+
 def lan_address() -> str | None:
     """An address of this computer that is not loopback (clients from it are 'other computers'): the
     outgoing interface's, else any non-loopback one of its name; None when it has none."""
@@ -115,7 +148,8 @@ class FloatSim:
     """float-sim as a separate program: ``args`` after the binary (``--speed``, ``--fault``, ...).
 
     ``ready`` is its ready line ({"event": "ready", "pty", "tcp_port", ...}); ``url`` the pyserial URL
-    of ESPB's serial over TCP. ``stderr``: where its log goes (default: nowhere)."""
+    of ESPB's serial over TCP. ``stderr``: where its log goes (default: nowhere); ``stdin``: PIPE for
+    ``--control-stdin``."""
 
     def __init__(
         self,
@@ -125,6 +159,7 @@ class FloatSim:
         quiet: bool = True,
         exit_with_parent: bool = True,
         stderr: int | IO[Any] | None = subprocess.DEVNULL,
+        stdin: int | None = None,
         binary: Path = SIM,
     ) -> None:
         cmd = [str(binary), *args]
@@ -136,7 +171,7 @@ class FloatSim:
             cmd.append("--exit-with-parent")
         if quiet:
             cmd.append("--quiet")
-        self.proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=stderr, text=True)
+        self.proc = subprocess.Popen(cmd, stdin=stdin, stdout=subprocess.PIPE, stderr=stderr, text=True)
         assert self.proc.stdout is not None
         line = self.proc.stdout.readline()
         try:
@@ -166,3 +201,16 @@ class FloatSim:
         self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
     ) -> None:
         self.close()
+
+
+def headless_run(
+    *args: str, binary: Path = SIM, timeout: float | None = None, prefix: Sequence[str] = ()
+) -> tuple[dict[str, Any], list[str]]:
+    """One headless mission, ``float-sim run --go <args>``: its JSON report and its log lines (stderr).
+    ``prefix``: a command float-sim runs under (``taskset -c 0`` for a timing bench)."""
+    cmd = [*prefix, str(binary), "run", "--go", *args]
+    out = subprocess.run(cmd, check=False, capture_output=True, text=True, timeout=timeout)
+    if out.returncode != 0:
+        tail = "\n".join(out.stderr.splitlines()[-10:])
+        raise RuntimeError(f"float-sim run failed ({out.returncode}): {' '.join(cmd)}\n{tail}")
+    return json.loads(out.stdout), out.stderr.splitlines()

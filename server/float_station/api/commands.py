@@ -3,13 +3,22 @@
 No ``from __future__ import annotations`` here: the route signatures use models built at runtime.
 """
 
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
-from fastapi import APIRouter
+from fastapi import APIRouter, Query
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, create_model
 
-from ..errors import UnknownCommand
-from ..protocol import COMMANDS, COMMANDS_BY_NAME, TEXT_RE, CommandSpec, describe_range, table_as_json
+from ..errors import UnknownCommand, answers
+from ..float_profile import fields_set_by
+from ..protocol import (
+    COMMANDS,
+    COMMANDS_BY_NAME,
+    PROFILE_FIELD_COMMANDS,
+    TEXT_RE,
+    CommandSpec,
+    describe_range,
+    table_as_json,
+)
 from ..schemas import CommandEntry
 from .deps import StationDep
 
@@ -29,19 +38,26 @@ class CommandResult(BaseModel):
     elapsed_ms: int = Field(description="from writing the line to the acceptance reply")
 
 
-ERRORS: dict[int | str, dict[str, Any]] = {
-    409: {
-        "description": "a command is awaiting its ACK or executing (the message names it), or the float "
-        "refused it in its current state (ERR float: ..., e.g. emergency stop latched)"
+# A command's own error answers (error_answers.py adds those every route shares: 401/403/422/...).
+ERRORS = answers(
+    409,
+    502,
+    503,
+    504,
+    why={
+        409: "a command is awaiting its ACK or executing (the message names it; GO and the other jobs "
+        "run for minutes, so a script sending while one runs gets this), a download is running, or the "
+        "float refused it in its current state (ERR float: ..., e.g. emergency stop latched); GO: the "
+        "float's profile is not the one the station expects (the fields that differ; force_profile=true "
+        "flies it); GO: the float's company number is still the placeholder EX01 (COMPANY_SET first; "
+        "force_company=true flies it)",
+        502: "ESPB rejected the line (ERR ...) or a wrong ACK came back: not committed",
+        503: "the serial link to ESPB is down (e.g. a drill holds ESPB unplugged: nothing was sent), "
+        "or ESPB's queue is full (ERR busy: ...)",
+        504: "no acceptance reply within the timeout, or ESPB could not deliver it to the float "
+        "(ERR link: ...): failed and not committed",
     },
-    422: {"description": "a parameter is missing, not a number, or out of range (named, with the range)"},
-    502: {"description": "ESPB rejected the line (ERR ...) or a wrong ACK came back: not committed"},
-    503: {"description": "the serial link to ESPB is down, or ESPB's queue is full (ERR busy: ...)"},
-    504: {
-        "description": "no acceptance reply within the timeout, or ESPB could not deliver it to the float "
-        "(ERR link: ...): failed and not committed"
-    },
-}
+)
 
 
 @router.get("/commands", summary="The command table (names, numbers, ACKs, parameters with ranges)")
@@ -56,9 +72,41 @@ def _not_bool(value: Any) -> Any:
     return value
 
 
+def _one_of_fields(command: str) -> dict[str, Any]:
+    """name=value commands (CASCADE_SET, CASCADE_TRY, CONFIG_SET): in the document, one variant per
+    float-profile field the command writes, with that field's own range. The route checks the same
+    (protocol._check_profile_field) and names the field and its range in its 422."""
+    variants = []
+    for f in fields_set_by(command).values():
+        value: dict[str, Any] = {"type": "integer" if f.type == "i32" else "number"}
+        value |= {"minimum": f.min, "maximum": f.max, "description": f"{f.describe_range()}: {f.effect}"}
+        variants.append(
+            {
+                "type": "object",
+                "additionalProperties": False,
+                "required": ["name", "value"],
+                "properties": {"name": {"const": f.name}, "value": value},
+            }
+        )
+    return {"oneOf": variants}
+
+
 def _params_model(spec: CommandSpec) -> type[BaseModel]:
+    if spec.name in PROFILE_FIELD_COMMANDS:
+        variants = _one_of_fields(spec.name)
+
+        def document(schema: dict[str, Any]) -> None:
+            schema.clear()
+            schema.update(variants)
+
+        config = ConfigDict(extra="forbid", allow_inf_nan=False, strict=False, json_schema_extra=document)
+    else:
+        config = ConfigDict(extra="forbid", allow_inf_nan=False, strict=False)
     fields: dict[str, Any] = {}
     for p in spec.params:
+        if p.kind == "text" and p.choices:  # the contract's choices (CONTROLLER_SET name): an enum
+            fields[p.name] = (Literal[p.choices], Field(description=describe_range(p)))  # type: ignore[valid-type]
+            continue
         if p.kind == "text":
             field = Field(
                 min_length=int(p.min),
@@ -69,16 +117,12 @@ def _params_model(spec: CommandSpec) -> type[BaseModel]:
             fields[p.name] = (str, field)
             continue
         base: type = float if p.kind == "f32" else int
-        typ = Annotated[base, BeforeValidator(_not_bool)]
+        typ = Annotated[base, BeforeValidator(_not_bool)]  # type: ignore[valid-type]  # float or int
         fields[p.name] = (
             typ,
             Field(ge=p.min, le=p.max, description=f"{describe_range(p)}", json_schema_extra={"unit": p.unit}),
         )
-    return create_model(
-        f"{spec.name.title().replace('_', '')}Params",
-        __config__=ConfigDict(extra="forbid", allow_inf_nan=False, strict=False),
-        **fields,
-    )
+    return create_model(f"{spec.name.title().replace('_', '')}Params", __config__=config, **fields)
 
 
 def _add_route(spec: CommandSpec) -> None:
@@ -96,9 +140,31 @@ def _add_route(spec: CommandSpec) -> None:
             params = body.params.model_dump()  # type: ignore[attr-defined]
             return CommandResult.model_validate(await station.send_command(spec.name, params))
 
+    elif spec.name == "GO":
+        # GO checks the float's profile first (profiles/service.py): 409 naming the fields that differ.
+        async def send(  # type: ignore[misc]  # one route function per command
+            station: StationDep,
+            body: body_model | None = None,  # type: ignore[valid-type]
+            force_profile: bool = Query(
+                False,
+                description="fly even though the float's profile (its STATUS / CONFIG_GET hash) is not the "
+                "one the station expects; without it such a GO is refused with 409 naming the fields",
+            ),
+            force_company: bool = Query(
+                False,
+                description="fly although the float's company number is the placeholder (MATE's example "
+                "EX01, the factory default); without it such a GO is refused with 409 saying how to set it",
+            ),
+        ) -> CommandResult:
+            return CommandResult.model_validate(
+                await station.send_command(
+                    spec.name, {}, force_profile=force_profile, force_company=force_company
+                )
+            )
+
     else:
 
-        async def send(station: StationDep, body: body_model | None = None) -> CommandResult:  # type: ignore[valid-type]
+        async def send(station: StationDep, body: body_model | None = None) -> CommandResult:  # type: ignore[valid-type,misc]
             return CommandResult.model_validate(await station.send_command(spec.name, {}))
 
     router.add_api_route(
@@ -117,6 +183,11 @@ for _spec in COMMANDS:
     _add_route(_spec)
 
 
-@router.post("/commands/{name}", summary="Unknown command names answer 404 with the valid names")
+@router.post(
+    "/commands/{name}",
+    summary="Unknown command names answer 404 with the valid names",
+    include_in_schema=False,  # not an operation: each command has its own route above
+    responses=answers(404, why={404: "no such command (the message lists the valid names)"}),
+)
 async def unknown_command(name: str) -> None:
     raise UnknownCommand(f"unknown command {name!r}; valid commands: {', '.join(COMMANDS_BY_NAME)}")

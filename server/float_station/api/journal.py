@@ -29,6 +29,6 @@ def journal(
 ) -> list[JournalLine]:
     client = request.client.host if request.client else None
     headers = {k.lower(): v for k, v in request.headers.items()}
-    if not access.is_operator(station.settings, client, headers):
+    if not access.is_operator(station.settings, client, headers, checked=request.scope.get(access.SCOPE_KEY)):
         limit = min(limit, station.settings.watcher_journal_rows)  # a page costs the station's CPU
     return [JournalLine.model_validate(row) for row in station.store.journal_lines(after_id, limit)]

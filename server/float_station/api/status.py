@@ -5,48 +5,64 @@ from __future__ import annotations
 from fastapi import APIRouter, Query, Request
 
 from .. import access
-from ..errors import Refused
+from ..errors import StationError, answers
 from ..schemas import Access, Status
 from .deps import StationDep
 
 router = APIRouter(tags=["status"])
 
 
-@router.get("/status", summary="Bridge status, serial link, command in flight and state consistency")
+class UseRefreshPost(StationError):
+    status_code = 405
+    reason = "use_post"
+
+
+@router.get(
+    "/status",
+    summary="Bridge status, serial link, command in flight and state consistency",
+    responses=answers(
+        405, why={405: "refresh=true: a GET never writes to ESPB; POST /api/v1/status/refresh instead"}
+    ),
+)
 async def get_status(
     station: StationDep,
-    request: Request,
     refresh: bool = Query(
         False,
-        description="send STATUS to ESPB now and wait for its reply; needs command rights (it writes to "
-        "ESPB), and refreshes within 1 s of the last one share its answer",
+        description="no longer accepted on GET (a GET never writes to ESPB): use POST /api/v1/status/refresh",
+        json_schema_extra={"enum": [False]},
+        deprecated=True,
     ),
 ) -> Status:
     if refresh:
-        # Writing to the serial port on a watcher's behalf would let watchers fill ESPB's queue and
-        # fail the operator's commands; the cached status (polled every few seconds) is theirs.
-        why = access.refusal(
-            station.settings,
-            request.method,
-            request.url.path,
-            request.client.host if request.client else None,
-            {k.lower(): v for k, v in request.headers.items()},
-            request.app.state.token_guard,
-            commands=True,
-            arrived_on=(request.scope.get("server") or (None,))[0],
+        # A GET has no side effects: a cross-site <img src=".../status?refresh=true"> from the team's
+        # browser (no Origin header on an image) once wrote STATUS to ESPB.
+        raise UseRefreshPost(
+            "GET /api/v1/status never writes to ESPB: send POST /api/v1/status/refresh (command rights) "
+            "for a fresh STATUS; GET /api/v1/status answers with the status ESPB sent last"
         )
-        if why is not None:
-            raise Refused(
-                f"refresh=true writes STATUS to ESPB, which needs command rights: {why[1]}; "
-                "GET /api/v1/status without refresh answers with the status ESPB sent last",
-                why[0],
-            )
-        await station.refresh_status()
+    return Status.model_validate(station.status_body())
+
+
+@router.post(
+    "/status/refresh",
+    summary="Send STATUS to ESPB now and answer with its reply (command rights; refreshes within 1 s of "
+    "the last one share its answer)",
+    responses=answers(
+        503,
+        504,
+        why={503: "the serial link to ESPB is down", 504: "no STATUS reply from ESPB in time"},
+    ),
+)
+async def refresh_status(station: StationDep) -> Status:
+    # POST: the access layer checks command rights and the page's Origin like any command, so neither a
+    # watcher nor a foreign page can fill ESPB's queue with STATUS lines.
+    await station.refresh_status()
     return Status.model_validate(station.status_body())
 
 
 @router.get(
     "/access",
+    responses=answers(429, why={429: "too many wrong tokens from this client: wait Retry-After s"}),
     summary="Whether this client may command: local, token or watch-only (send a token to check it)",
 )
 async def get_access(station: StationDep, request: Request) -> Access:
@@ -57,5 +73,6 @@ async def get_access(station: StationDep, request: Request) -> Access:
             request.client.host if request.client else None,
             headers,
             request.app.state.token_guard,
+            checked=request.scope.get(access.SCOPE_KEY),
         )
     )

@@ -16,7 +16,7 @@ from typing import Any
 from fastapi import APIRouter, WebSocket, WebSocketDisconnect
 
 from .. import events as event_models
-from ..access import is_operator
+from ..access import SCOPE_KEY, is_operator
 from ..station import Station
 from .deps import StationWsDep
 
@@ -53,7 +53,9 @@ async def events(websocket: WebSocket, station: StationWsDep) -> None:
     await websocket.accept()
     client = websocket.client.host if websocket.client else None
     headers = {k.lower(): v for k, v in websocket.headers.items()}
-    operator = is_operator(station.settings, client, headers)
+    # The token was checked once, with the back-off, at the handshake (guard.py): while the back-off
+    # runs a token counts as none, so the caps below tell nobody whether it was right.
+    operator = is_operator(station.settings, client, headers, checked=websocket.scope.get(SCOPE_KEY))
     full = _over_cap(station, client, operator)
     if full is not None:
         await websocket.close(code=1013, reason=full)  # 1013: try again later

@@ -21,10 +21,28 @@ def add_parsers(sub: Any, client: Callable[[str, str], argparse.ArgumentParser])
     f.add_argument(
         "-o", "--out", type=Path, default=Path("."), help="directory for the scenario, report, plot"
     )
-    f.add_argument("--length", type=float, default=0.60, help="float length top to bottom, m (default 0.60)")
-    f.add_argument("--diameter", type=float, default=0.10, help="hull outer diameter, m (default 0.10)")
-    f.add_argument("--syringe-ml", type=float, default=38.9, help="full-stroke volume, mL (default 38.9)")
-    f.add_argument("--water", type=float, default=997.0, help="water density, kg/m^3 (default 997)")
+    # Each one, unless given: the mission's own float profile (a MISSION_ID) or --profile's file, else the
+    # contract's default (the default float); the report says where each came from (docs/fit.md).
+    f.add_argument(
+        "--length", type=float, help="float length top to bottom, m (profile float_length_m; default 0.6)"
+    )
+    f.add_argument(
+        "--diameter", type=float, help="hull outer diameter, m (profile hull_diameter_m; default 0.1)"
+    )
+    f.add_argument(
+        "--syringe-ml",
+        type=float,
+        help="one syringe's size as on its barrel, mL, two fitted (profile syringe_ml; default 60: the "
+        "default float's 2 x 60 mL, whose 35 mm of travel move 38.9 mL)",
+    )
+    f.add_argument(
+        "--stroke-ml",
+        type=float,
+        help="the volume a full stroke of both syringes moves, mL, if measured (default: from --syringe-ml, "
+        "38.9 for 2 x 60 mL)",
+    )
+    f.add_argument("--water", type=float, help="water density, kg/m^3 (profile water_kg_m3; default 997)")
+    f.add_argument("--profile", type=Path, help="for a FILE.csv: the float-profile file the float flew with")
     f.add_argument(
         "--config",
         type=Path,
@@ -59,25 +77,51 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _fit(args: argparse.Namespace) -> int:
+    import httpx
+
     from ..cli import _request
+    from ..fit import geometry, model, report
     from ..fit import log as fitlog
-    from ..fit import model, report
     from ..fit.tune import command_lines, proposal
 
-    geo = model.FloatGeometry(
-        length_m=args.length, diameter_m=args.diameter, syringe_ml=args.syringe_ml, water_kg_m3=args.water
-    )
     base = args.url.rstrip("/") + "/api/v1"
+    profile: dict[str, Any] | None = None
+    where = "default"
+    rows: list[dict[str, Any]] | None = None
     if args.source.isdigit():
-        text = _request("GET", f"{base}/missions/{args.source}.csv").text
         name = f"mission_{args.source}"
+        stored = (_request("GET", f"{base}/missions/{args.source}").json().get("profile") or {}).get("fields")
+        profile, where = stored, "the mission's float profile"
+        # The whole flash log fetched over the radio (LOG_FETCH) when the station holds it, else the
+        # mission's export (judge packets only: the fit says what it needs).
+        held = httpx.get(f"{base}/missions/{args.source}/flash-log", params={"packets": "true"}, timeout=60.0)
+        if held.status_code == 200 and held.json().get("packets"):
+            rows = held.json()["packets"]
+            print(f"fitting mission {args.source}'s flash log fetched over the radio", file=sys.stderr)
+        text = "" if rows else _request("GET", f"{base}/missions/{args.source}.csv").text
     else:
         path = Path(args.source)
         if not path.is_file():
             raise ValueError(f"{path}: no such file (give a MISSION_ID or a CSV file)")
         text = path.read_text(errors="replace")
         name = path.stem
-    lg = fitlog.from_csv_text(text, name, geo.water_kg_m3)
+    if args.profile is not None:
+        from ..profiles.document import parse
+
+        profile, where = parse(args.profile.read_text(encoding="utf-8")).values, str(args.profile)
+    entered = {
+        "length_m": args.length,
+        "diameter_m": args.diameter,
+        "syringe_ml": args.syringe_ml,
+        "stroke_ml": args.stroke_ml,
+        "water_kg_m3": args.water,
+    }
+    geo, account = geometry.resolve(entered, profile, where)
+    lg = (
+        fitlog.from_rows(rows, name, geo.water_kg_m3)
+        if rows
+        else fitlog.from_csv_text(text, name, geo.water_kg_m3)
+    )
     config = _config_lines(args.config) if args.config else []
     started = time.monotonic()
 
@@ -93,9 +137,9 @@ def _fit(args: argparse.Namespace) -> int:
     Path(stem + ".scenario.json").write_text(
         json.dumps(report.scenario(result, name, config), indent=1) + "\n"
     )
-    Path(stem + ".report.json").write_text(json.dumps(report.report(result), indent=1) + "\n")
+    Path(stem + ".report.json").write_text(json.dumps(report.report(result, account), indent=1) + "\n")
     Path(stem + ".png").write_bytes(report.plot_png(result))
-    print(report.text(result))
+    print(report.text(result, account))
     print(f"wrote {stem}.scenario.json (float-sim --scenario), {stem}.report.json, {stem}.png")
     if args.apply:
         lines = command_lines(proposal(result))
@@ -115,7 +159,11 @@ def _fit(args: argparse.Namespace) -> int:
                 if not _request("GET", f"{base}/status").json().get("command"):
                     break
                 time.sleep(0.1)
-        print("applied (RAM only: an ESPA reboot restores the defaults)")
+        r = _request("POST", f"{base}/float/adopt", timeout=60.0).json()
+        print(
+            f"applied and written to the float's stored profile (hash {r['float']['hash']}); the station "
+            "expects this profile from now on"
+        )
     return 0
 
 
@@ -145,6 +193,6 @@ def _plan(args: argparse.Namespace) -> int:
     print(f"fitting test plan: {plan.PLAN_PROFILE}, GO, download (up to {args.timeout:g} s)", flush=True)
     body = _request("POST", f"{base}/fit/plan", timeout=args.timeout + 60).json()
     m = body["mission"]
-    print(f"mission {m['id']}: {m['record_count']} records stored; profile back to the MATE mission")
+    print(f"mission {m['id']}: {m['record_count']} records stored; the float's own profile and v_max back")
     print(f"next: {body['next']}")
     return 0

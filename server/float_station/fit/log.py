@@ -1,6 +1,7 @@
 """The trace a fit needs: time, top depth and piston position, from a mission CSV (the station's
-export, the float's flash CSV or ESPA's DUMP_LOG, which adds the 1-Hz sample rows) or a stored
-mission's records. Bad or thin logs get an error that says what the fit needs."""
+export, the float's flash CSV or ESPA's DUMP_LOG, which adds the 1-Hz sample rows), a stored mission's
+flash log fetched over the radio (LOG_FETCH, the samples included) or its records. Bad or thin logs
+get an error that says what the fit needs."""
 
 from __future__ import annotations
 
@@ -22,8 +23,9 @@ NEEDS = (
     "the fit needs a continuous trace of depth and syringe position at 1 Hz or faster: at least "
     f"{MIN_SAMPLES} samples with the float's top deeper than {MIN_SUBMERGED_TOP_M} m and the syringe moving "
     f"over at least {MIN_U_SPAN:.2f} of its travel, e.g. the fitting test plan's mission "
-    "(PROFILE_SET + GO) dumped with DUMP_LOG on ESPA's USB console (the radio download leaves out the "
-    "1-Hz sample rows)"
+    "(PROFILE_SET + GO) with its whole flash log fetched over the radio (POST /missions/{id}/flash-log, "
+    "LOG_FETCH; the mission's download leaves out the 1-Hz sample rows) or dumped with DUMP_LOG on "
+    "ESPA's USB console"
 )
 
 
@@ -69,18 +71,19 @@ def from_rows(rows: list[dict[str, Any]], source: str, water_kg_m3: float = 997.
     if not pts:
         raise FitDataError(f"{source}: no rows with time_s, syringe_u and depth_top_m; {NEEDS}")
     pts.sort(key=lambda p: p[0])
-    t = np.array([p[0] for p in pts])
-    keep = np.concatenate(([True], np.diff(t) > 1e-6))  # an event row at a sample's time: keep the first
+    times = np.array([p[0] for p in pts])
+    # an event row at a sample's time: keep the first
+    keep = np.concatenate((np.array([True]), np.diff(times) > 1e-6))
     pts = [p for p, k in zip(pts, keep, strict=True) if k]
-    t = np.array([p[0] for p in pts])
-    top = np.array([p[1] for p in pts])
-    u = np.array([p[2] for p in pts])
+    times = np.array([p[0] for p in pts])
+    tops = np.array([p[1] for p in pts])
+    us = np.array([p[2] for p in pts])
     kpa = [p[3] for p in pts]
     if all(k is not None for k in kpa):
         # Depth from pressure (1 mm) aligned on the 1-cm depth column by its mean offset.
         from_p = np.array(kpa, dtype=float) * 1000.0 / (water_kg_m3 * GRAVITY)
-        top = from_p + float(np.mean(top - from_p))
-    return FitLog(t, top, u, source)
+        tops = from_p + float(np.mean(tops - from_p))
+    return FitLog(times, tops, us, source)
 
 
 def from_csv_text(text: str, source: str, water_kg_m3: float = 997.0) -> FitLog:
@@ -90,7 +93,11 @@ def from_csv_text(text: str, source: str, water_kg_m3: float = 997.0) -> FitLog:
             f"{source}: not a mission CSV (no time_s column; expected the station's export, the float's "
             f"flash CSV or DUMP_LOG output); {NEEDS}"
         )
-    return from_rows(list(reader), source, water_kg_m3)
+    try:
+        rows = list(reader)
+    except csv.Error as exc:  # e.g. a lone carriage return inside a field: no CSV any export writes
+        raise FitDataError(f"{source}: not a readable CSV (line {reader.line_num}: {exc}); {NEEDS}") from exc
+    return from_rows(rows, source, water_kg_m3)
 
 
 def from_records(records: list[dict[str, Any]], source: str, water_kg_m3: float = 997.0) -> FitLog:

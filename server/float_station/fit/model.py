@@ -11,7 +11,10 @@ minutes. The float's parameters are shared by every window:
                    two hold depths cannot tell them apart, so both are carried by this slope)
   linear_drag      N s/m, the drag that dominates below a few cm/s
 
-Uncertainties are the covariance from the Jacobian at the optimum, scaled by the residual variance."""
+Uncertainties are the covariance from the Jacobian at the optimum, scaled by the residual variance;
+the report also gives that covariance as correlations between the five: how far the log tells each
+parameter apart from the others (C_d against the linear drag is the pair a 3-minute test cannot split:
+docs/physics.md §8)."""
 
 from __future__ import annotations
 
@@ -42,7 +45,7 @@ class FloatGeometry:
     length_m: float = 0.60
     diameter_m: float = 0.10
     volume_l: float | None = None  # None: a cylinder of length and diameter
-    syringe_ml: float = 38.9  # nominal full stroke (2 x 60 mL syringes)
+    stroke_ml: float = 38.9  # nominal full stroke, both syringes (2 x 60 mL over 35 mm: geometry.py)
     water_kg_m3: float = 997.0
     water_c: float = 25.0
     added_mass_coefficient: float = 0.15  # docs/physics.md's nominal; the fit's authority absorbs the rest
@@ -77,6 +80,7 @@ class FitResult:
     segment: np.ndarray = field(repr=False)
     iterations: int = 0
     source: str = ""
+    correlation: dict[str, dict[str, float]] = field(default_factory=dict)  # GLOBALS x GLOBALS
 
 
 def plant_params(g: np.ndarray, geo: FloatGeometry) -> PlantParams:
@@ -89,7 +93,7 @@ def plant_params(g: np.ndarray, geo: FloatGeometry) -> PlantParams:
         drag_coefficient=math.exp(g[2]),
         added_mass_coefficient=geo.added_mass_coefficient,
         linear_drag_n_s_per_m=float(g[4]),
-        syringe_volume_m3=geo.syringe_ml * 1e-6 * math.exp(g[1]),
+        syringe_volume_m3=geo.stroke_ml * 1e-6 * math.exp(g[1]),
         water_density_kg_m3=geo.water_kg_m3,
         water_temperature_c=geo.water_c,
     )
@@ -111,7 +115,7 @@ def windows(log: FitLog, window_s: float = WINDOW_S) -> tuple[np.ndarray, np.nda
             start_t = log.t_s[i]
         idx.append(int(i))
         seg.append(k)
-        prev = i
+        prev = int(i)
     idx_a, seg_a = np.array(idx, dtype=int), np.array(seg, dtype=int)
     counts = np.bincount(seg_a) if seg_a.size else np.array([], dtype=int)
     good = counts[seg_a] >= MIN_WINDOW_SAMPLES
@@ -186,6 +190,8 @@ def fit(
     cov = np.linalg.pinv(jac.T @ jac) * rss / dof
     cov_g = cov[:ng, :ng]
     estimates = _estimates(g, cov_g, geo, rss / dof, dof)
+    sd = np.sqrt(np.maximum(np.diag(cov_g), 1e-300))
+    corr = np.clip(cov_g / np.outer(sd, sd), -1.0, 1.0)
     return FitResult(
         params=params,
         estimates=estimates,
@@ -199,6 +205,7 @@ def fit(
         segment=seg,
         iterations=int(res.nfev),
         source=log.source,
+        correlation={a: {b: float(corr[i, j]) for j, b in enumerate(GLOBALS)} for i, a in enumerate(GLOBALS)},
     )
 
 
@@ -242,7 +249,7 @@ def _estimates(
         ("neutral_u_2_0m", "of travel"),
         ("kb_mps2", "m/s^2"),
         ("drag_per_m", "1/m"),
-        ("syringe_ml", "mL"),
+        ("stroke_ml", "mL"),
         ("drag_coefficient", ""),
         ("compression_ml_per_m", "mL/m"),
         ("linear_drag_n_s_per_m", "N s/m"),

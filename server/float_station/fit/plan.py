@@ -7,10 +7,11 @@ the firmware's own commands (under five minutes of pool time).
      at 2.4 m (bottom) and one at 0.9 m (top): the neutral point at two depths gives its slope (hull
      compression and trapped air); the descent and the ascent at up to 0.25 m/s swing the syringe far
      from neutral: authority and drag
-  3. GO, wait until the float is back, LISTENING (the station stores the mission), then PROFILE_SET
-     back to the MATE mission's profile and v_max_mps back to 0.13
-  4. DUMP_LOG on ESPA's USB console (the radio download leaves out the 1-Hz sample rows the fit needs)
-     and `float-station fit dump.csv`"""
+  3. GO, wait until the float is back, LISTENING (the station stores the mission), LOG_FETCH (the
+     whole flash log over the radio, the 1-Hz samples the fit needs, kept with the mission), then
+     PROFILE_SET back to the MATE mission's profile and v_max_mps back to 0.13
+  4. `float-station fit <mission id>` or *Fit float-sim* on that mission in the dashboard (DUMP_LOG on
+     ESPA's USB console stays for the bench: `float-station fit dump.csv`)"""
 
 from __future__ import annotations
 
@@ -18,7 +19,8 @@ from ..mate import Rules
 
 PLAN_PROFILE = "PROFILE_SET 1 2.4 0.9 0.15 20 150 120"
 # Faster legs for the plan only: drag grows with the square of the speed, so 0.25 m/s instead of the
-# mission's 0.13 makes it stand out from the authority (put back to PLAN_RESTORE afterwards).
+# mission's 0.13 makes it stand out from the authority (the float's own value is put back afterwards,
+# PLAN_RESTORE when it cannot be read).
 PLAN_CASCADE = ("CASCADE_SET v_max_mps 0.25",)
 PLAN_RESTORE = ("CASCADE_SET v_max_mps 0.13",)
 PLAN_PROFILE_PARAMS = {
@@ -42,9 +44,16 @@ MATE_PROFILE_PARAMS = {
     "descent_timeout_s": 180,
     "ascent_timeout_s": 120,
 }
-NEXT_STEP = (
-    "dump the float's log with DUMP_LOG on ESPA's USB console (the radio download leaves out the 1-Hz "
-    "samples the fit needs) and run `float-station fit dump.csv`"
-)
+
+
+def next_step(mission: dict[str, object]) -> str:
+    """fit-plan's "next:" line: the mission and its radio log are stored, so the fit needs no cable."""
+    m = mission.get("id")
+    return (
+        f"fit mission {m} from its flash log fetched over the radio: `float-station fit {m}`, or Fit "
+        "float-sim on that mission in the dashboard (DUMP_LOG on ESPA's USB console stays for the bench)"
+    )
+
+
 SOAK_S = 900.0  # the bench's soak: hull thermal time constants are 60-300 s
 POOL_TIME_S = 300.0  # the plan's budget: GO to back at the surface

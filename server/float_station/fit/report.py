@@ -8,6 +8,8 @@ import math
 import re
 from typing import Any
 
+import numpy as np
+
 from .log import GRAVITY
 from .model import FitResult
 from .tune import command_lines, proposal
@@ -45,10 +47,14 @@ def scenario(result: FitResult, name: str, config: list[str] | None = None) -> d
     }
 
 
-def report(result: FitResult) -> dict[str, Any]:
+def report(result: FitResult, geometry: dict[str, Any] | None = None) -> dict[str, Any]:
+    """``geometry``: geometry.resolve's account (each input's value and source, what it affects)."""
     return {
         "source": result.source,
+        "geometry": geometry,
         "parameters": {k: v.as_dict() for k, v in result.estimates.items()},
+        # Near -1 or +1: the log cannot tell the two apart; one is then set by the other (and the prior).
+        "correlation": result.correlation,
         "residual_rms_m": result.residual_rms_m,
         "samples": result.samples,
         "windows": result.windows,
@@ -57,8 +63,15 @@ def report(result: FitResult) -> dict[str, Any]:
     }
 
 
-def plot_png(result: FitResult, title: str = "") -> bytes:
-    """Measured vs refitted top depth (each window starts on its fitted state) and the piston."""
+def plot_png(
+    result: FitResult,
+    title: str = "",
+    twin: dict[str, Any] | None = None,
+    truth: list[tuple[float, float]] | None = None,
+) -> bytes:
+    """Measured vs refitted top depth (each window starts on its fitted state) and the piston; with
+    ``twin`` (predict.py) the twin's closed-loop prediction of the whole mission beside them, with
+    ``truth`` float-sim's ground truth of the flight (time_s, top_m)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -79,6 +92,22 @@ def plot_png(result: FitResult, title: str = "") -> bytes:
             lw=1.3,
             label="refitted plant" if k == 0 else None,
         )
+    if truth:
+        tt = np.array([p[0] for p in truth]) - t0
+        ax.plot(
+            tt, [p[1] for p in truth], "-", color="#7f7f7f", lw=0.8, alpha=0.8, label="float-sim ground truth"
+        )
+    if twin is not None and twin.get("t_s"):
+        rms = twin.get("rms_m")
+        ax.plot(
+            np.asarray(twin["t_s"]) - t0,
+            twin["top_m"],
+            "--",
+            color="#2ca02c",
+            lw=1.2,
+            label="twin's prediction" + (f" (RMS {rms * 100:.1f} cm)" if rms is not None else ""),
+        )
+    ax.set_xlim(-15.0, float(result.t_s[-1]) - t0 + 10.0)  # the fitted span (truth goes on at the surface)
     ax.invert_yaxis()
     ax.set_ylabel("top depth (m)")
     e = result.estimates
@@ -102,9 +131,15 @@ def plot_png(result: FitResult, title: str = "") -> bytes:
     return buf.getvalue()
 
 
-def text(result: FitResult) -> str:
+def text(result: FitResult, geometry: dict[str, Any] | None = None) -> str:
     """The report as a table for a terminal."""
     lines = [f"fit of {result.source}: {result.samples} samples in {result.windows} windows"]
+    if geometry is not None:
+        lines.append("geometry (what it moves: docs/fit.md):")
+        for k, v in geometry["inputs"].items():
+            moves = geometry["affects"].get(k, {}).get("moves")
+            what = f"moves {', '.join(moves)}" if moves else "only the fit's start" if moves == [] else ""
+            lines.append(f"  {k:<12} {v['value']:<9g} {v['unit']:<7} from {v['source']}; {what}".rstrip("; "))
     for k, v in result.estimates.items():
         digits = max(2, 2 - int(math.floor(math.log10(v.sigma)))) if v.sigma > 0 else 4
         lines.append(f"  {k:<24} {v.value:.{digits}f} ± {v.sigma:.{digits}f} {v.unit}")

@@ -24,7 +24,9 @@ class FitJobView(Shape):
     progress: FitProgress
     error: str | None
     report: dict[str, Any] | None = Field(
-        None, description="each parameter's value, sigma and unit; residual_rms_m; controller settings"
+        None,
+        description="each parameter's value, sigma and unit; the fitted parameters' correlation; "
+        "residual_rms_m; controller settings",
     )
     scenario: dict[str, Any] | None = Field(None, description="float-sim scenario JSON for this float")
     plot: str | None = Field(None, description="where the measured vs refitted plot is")
@@ -40,7 +42,10 @@ class FitApplied(Shape):
     """The fit's controller settings, each sent as CASCADE_SET."""
 
     applied: list[AppliedSetting]
-    persisted: bool = Field(description="false: CASCADE_SET is RAM only until ESPA reboots")
+    persisted: bool = Field(
+        description="true: the float stored them in its profile (CONFIG_GET read back) and the station "
+        "expects that profile from now on"
+    )
     note: str
 
 
@@ -48,5 +53,8 @@ class FitPlanRun(Shape):
     """The fitting test plan flown and downloaded; the MATE profile put back."""
 
     mission: dict[str, Any] = Field(description="the downloaded mission (as POST /missions/download)")
+    flash_log: dict[str, Any] | None = Field(
+        None, description="its whole flash log fetched over the radio (as POST /missions/{id}/flash-log)"
+    )
     profile_restored: dict[str, Any]
-    next: str = Field(description="what to do next (dump the log over USB and fit it)")
+    next: str = Field(description="what to do next (fit the mission from its radio log)")
