@@ -3,21 +3,24 @@
 
 const API = "/api/v1";
 
-/** A REST call that the station answered with an error status; `detail` is its human message. */
+/**
+ * A REST call that the station answered with an error status. Every error body is the station's
+ * ErrorBody (docs/station-api.md, "Errors"): `detail` is its human message, `reason` a short code,
+ * `field` and `valid` (min, max, choices, pattern) the input it is about, when it is about one.
+ */
 export class ApiError extends Error {
-  constructor(status, detail) {
+  constructor(status, detail, body = null) {
     super(detail);
     this.status = status;
     this.detail = detail;
+    this.reason = body?.reason ?? null;
+    this.field = body?.field ?? null;
+    this.valid = body?.valid ?? null;
   }
 }
 
 function detailOf(body, status) {
   if (body && typeof body.detail === "string") return body.detail;
-  // FastAPI's own 422 body is a list of {loc, msg}; name the parameter in the message.
-  if (body && Array.isArray(body.detail)) {
-    return body.detail.map((d) => `${(d.loc || []).slice(-1)[0] ?? "?"}: ${d.msg}`).join("; ");
-  }
   return `HTTP ${status}`;
 }
 
@@ -90,7 +93,7 @@ export async function request(method, path, body, token = method === "GET" ? nul
       parsed = { detail: `HTTP ${response.status} ${response.statusText}`.trim() };
     }
   }
-  if (!response.ok) throw new ApiError(response.status, detailOf(parsed, response.status));
+  if (!response.ok) throw new ApiError(response.status, detailOf(parsed, response.status), parsed);
   return parsed;
 }
 
@@ -104,8 +107,24 @@ export const api = {
    */
   access: (token) => request("GET", "/access", undefined, token ?? currentToken()),
   /** Sends a command; resolves with the acceptance result or rejects with ApiError (409, 422, 504...). */
-  send: (name, params) =>
-    request("POST", `/commands/${encodeURIComponent(name)}`, params ? { params } : undefined),
+  send: (name, params, query = "") =>
+    request("POST", `/commands/${encodeURIComponent(name)}${query}`, params ? { params } : undefined),
+  // The float profile (docs/station-api.md "Float profile"); `file` is the team's file as an object.
+  // A GET never writes to ESPB: reading the float now (CONFIG_GET) is a POST with command rights.
+  floatProfile: (read = false) => (read ? request("POST", "/float/read") : request("GET", "/float")),
+  floatFields: () => request("GET", "/float/fields"),
+  power: () => request("GET", "/float/power"),
+  floatDiff: (file) => request("POST", "/float/diff", file),
+  floatApply: (file) => request("POST", "/float/apply?confirm=true", file),
+  floatReset: () => request("POST", "/float/reset?confirm=true"),
+  floatVenue: (file, query) => request("POST", `/float/venue?${new URLSearchParams(query)}`, file),
+  floatExportUrl: () => `${API}/float/export`,
+  /** The event log so far (journal without chatter, and the station's notes), oldest first. */
+  history: (limit = 300) => request("GET", `/history?limit=${limit}`),
+  /** Switches the station's automatic download of a mission's data (journaled). */
+  autoDownload: (enabled) => request("PUT", "/auto-download", { enabled }),
+  /** The embedded float-sim's drill journal: {id, ts, client, command, ok, reply}, oldest first. */
+  drills: () => request("GET", "/sim/drills?limit=500"),
   missions: () => request("GET", "/missions"),
   mission: (id) => request("GET", `/missions/${encodeURIComponent(id)}`),
   missionCsvUrl: (id) => `${API}/missions/${encodeURIComponent(id)}.csv`,

@@ -1,6 +1,9 @@
 // What the command panel shows, decided from the station's command table and the float's reported
 // values: pure functions, unit-tested in the browser (tests/browser/test_web_logic.py).
 
+import { goProfileCheck } from "./float_profile_model.js";
+import { goSummary } from "./pre_go_checklist.js";
+
 /** Panel sections in order; a command's section is its `group` in the table (contract/float_contract.json). */
 export const GROUPS = ["Mission", "Tuning", "Bench", "Maintenance"];
 
@@ -29,14 +32,26 @@ export function hasUnsentData(state) {
  * `confirm`; GO additionally warns while the float holds data not yet downloaded. */
 export function confirmationFor(command, state) {
   if (!command.confirm) return null;
-  let warning = null;
+  const warnings = [];
+  let canForce = false;
   if (command.name === "GO" && hasUnsentData(state)) {
-    warning =
+    warnings.push(
       "The float still holds data that was not downloaded (" +
-      (state.bridge?.state ?? state.floatIdle) +
-      "). Download it first with LISTENING; GO now adds the new mission to the same log.";
+        (state.bridge?.state ?? state.floatIdle) +
+        "). Download it first with LISTENING; GO now adds the new mission to the same log.",
+    );
   }
-  return { text: `${command.name}: ${command.confirm}.`, warning };
+  if (command.name === "GO") {
+    // The station refuses GO while the float's profile is not the expected one, unless forced.
+    const profile = goProfileCheck(state.floatProfile);
+    if (profile) {
+      warnings.push(profile.warning);
+      canForce = profile.canForce;
+    }
+  }
+  // GO's dialog names what flies: the company number every packet carries, and the float's profile.
+  const text = command.name === "GO" ? `GO: ${command.confirm}. ${goSummary(state.floatProfile)}` : `${command.name}: ${command.confirm}.`;
+  return { text, warning: warnings.join(" ") || null, canForce };
 }
 
 // Where the float reports a command's current values: PROFILE_GET's {"type":"profile",...} packet

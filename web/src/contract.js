@@ -31,7 +31,9 @@ export const STATUS = Object.freeze({
     "CONN_OK",
     "CONN_LOST"
   ],
-  "hil_suffix": " | HIL"
+  "hil_suffix": " | HIL",
+  "cfg_suffix": " | CFG ",
+  "current_suffix": " | CURRENT: "
 });
 export const COMMANDS = Object.freeze([
   {
@@ -406,7 +408,7 @@ export const COMMANDS = Object.freeze([
         "choices": []
       }
     ],
-    "effect": "Set how far below the waterline the top of the float rests when floating",
+    "effect": "Set how far below the waterline the top of the float rests when floating (persisted)",
     "group": "Tuning",
     "confirm": "",
     "job": ""
@@ -630,7 +632,7 @@ export const COMMANDS = Object.freeze([
         "choices": []
       }
     ],
-    "effect": "Set one cascade-controller parameter by name; the float checks it against that parameter's own range (RAM until reboot; CASCADE_GET lists names and ranges)",
+    "effect": "Set one cascade-controller parameter by name; the float checks it against that parameter's own range (persisted in the float profile; CASCADE_TRY for a RAM-only try; CASCADE_GET lists names and ranges)",
     "group": "Tuning",
     "confirm": "",
     "job": ""
@@ -648,6 +650,157 @@ export const COMMANDS = Object.freeze([
     "group": "Tuning",
     "confirm": "",
     "job": ""
+  },
+  {
+    "name": "CONFIG_GET",
+    "number": 27,
+    "ack": "CONFIG_GET_RECVD",
+    "reply": "ack",
+    "runs": "instant",
+    "motion": false,
+    "precondition": "none",
+    "params": [],
+    "effect": "Send the whole float profile as JSON packets, then its version, field count, hash and source",
+    "group": "Maintenance",
+    "confirm": "",
+    "job": ""
+  },
+  {
+    "name": "CONFIG_SET",
+    "number": 28,
+    "ack": "CONFIG_SET_RECVD",
+    "reply": "ack",
+    "runs": "instant",
+    "motion": false,
+    "precondition": "profile_field",
+    "params": [
+      {
+        "name": "name",
+        "type": "text",
+        "slot": 0,
+        "min": 1.0,
+        "max": 15.0,
+        "unit": "",
+        "choices": []
+      },
+      {
+        "name": "value",
+        "type": "f32",
+        "slot": 4,
+        "min": -1000000.0,
+        "max": 1000000.0,
+        "unit": "",
+        "choices": []
+      }
+    ],
+    "effect": "Set one numeric float-profile field by name (not PROFILE_SET's), checked against its own range (persisted)",
+    "group": "Maintenance",
+    "confirm": "",
+    "job": ""
+  },
+  {
+    "name": "CONFIG_RESET",
+    "number": 29,
+    "ack": "CONFIG_RESET_RECVD",
+    "reply": "ack",
+    "runs": "instant",
+    "motion": false,
+    "precondition": "none",
+    "params": [],
+    "effect": "Factory reset: every float-profile field back to its default (persisted)",
+    "group": "Maintenance",
+    "confirm": "Reset the float profile to the factory defaults: the float forgets its geometry, water, mission profile and controller settings",
+    "job": ""
+  },
+  {
+    "name": "CASCADE_TRY",
+    "number": 30,
+    "ack": "CASCADE_TRY_RECVD",
+    "reply": "ack",
+    "runs": "instant",
+    "motion": false,
+    "precondition": "cascade_param",
+    "params": [
+      {
+        "name": "name",
+        "type": "text",
+        "slot": 0,
+        "min": 1.0,
+        "max": 15.0,
+        "unit": "",
+        "choices": []
+      },
+      {
+        "name": "value",
+        "type": "f32",
+        "slot": 4,
+        "min": -1000000.0,
+        "max": 1000000.0,
+        "unit": "",
+        "choices": []
+      }
+    ],
+    "effect": "Try one cascade-controller parameter in RAM only (lost at reboot; the profile hash then differs from the stored one)",
+    "group": "Tuning",
+    "confirm": "",
+    "job": ""
+  },
+  {
+    "name": "POWER_TEST",
+    "number": 31,
+    "ack": "POWER_TEST_RECVD",
+    "reply": "ack",
+    "runs": "job",
+    "job": "power_test",
+    "motion": true,
+    "precondition": "motion_allowed",
+    "params": [
+      {
+        "name": "wait_s",
+        "type": "f32",
+        "slot": 0,
+        "min": 2.0,
+        "max": 60.0,
+        "unit": "s",
+        "choices": []
+      },
+      {
+        "name": "stroke_u",
+        "type": "f32",
+        "slot": 1,
+        "min": 0.1,
+        "max": 0.9,
+        "unit": "",
+        "choices": []
+      }
+    ],
+    "effect": "Bench (DOC-004 power figures): measure the current while waiting for wait_s, then while the syringe fills and empties over stroke_u at the mission speed (back where it started); reports SIG power lines",
+    "group": "Bench",
+    "confirm": ""
+  },
+  {
+    "name": "LOG_FETCH",
+    "number": 32,
+    "reply": "data",
+    "runs": "job",
+    "job": "log_fetch",
+    "motion": false,
+    "precondition": "none",
+    "params": [
+      {
+        "name": "from_seq",
+        "type": "i32",
+        "slot": 0,
+        "min": 1.0,
+        "max": 2147483647.0,
+        "unit": "",
+        "choices": []
+      }
+    ],
+    "effect": "Send the whole flash log from record seq from_seq on, the 1-Hz samples included (what the fit needs), as JSON data packets after DATA_TOTAL, then STOP_DATA; resumable by seq; the log's downloaded mark is left to LISTENING",
+    "group": "Mission",
+    "ack": "DATA_OR_STOP_DATA",
+    "confirm": ""
   }
 ]);
 /** MATE Task 4.1 rules (the station's verdict.rules carry the same names). */
@@ -656,6 +809,8 @@ export const MATE = Object.freeze({
   "deep_target_bottom_m": 2.5,
   "shallow_target_top_m": 0.4,
   "tolerance_m": 0.33,
+  "deep_band_as_written_lo_m": 2.27,
+  "deep_band_as_written_hi_m": 2.83,
   "hold_s": 30,
   "packet_period_s": 5,
   "hold_packets": 7,
@@ -703,5 +858,792 @@ export const FLASH_COLUMNS = Object.freeze([
   "depth_bottom_m",
   "utc_ms",
   "hil",
+  "current_ma",
   "crc"
 ]);
+/** The spreadsheet export's columns (name, unit, what): one depth reference per column. */
+export const SHEET_COLUMNS = Object.freeze([
+  {
+    "name": "utc",
+    "unit": "ISO 8601, UTC",
+    "what": "the record's UTC (the float's clock, set by TIME_SYNC, to the ms); empty when the float's clock was never set"
+  },
+  {
+    "name": "time_s",
+    "unit": "s",
+    "what": "mission time since the pre-descent packet: the X axis of the judges' graph"
+  },
+  {
+    "name": "company_number",
+    "unit": "",
+    "what": "the company number the float sent"
+  },
+  {
+    "name": "profile_id",
+    "unit": "",
+    "what": "0: the pre-descent packet; 1, 2: the profiles"
+  },
+  {
+    "name": "phase",
+    "unit": "",
+    "what": "the float's mission phase (hold_deep, hold_shallow, ...)"
+  },
+  {
+    "name": "kind",
+    "unit": "",
+    "what": "judge: a 5-s packet the MATE verdict counts; else the float's row kind (pre_descent, event, ...)"
+  },
+  {
+    "name": "pressure_kpa",
+    "unit": "kPa",
+    "what": "absolute pressure at the Bar02 port"
+  },
+  {
+    "name": "depth_top_m",
+    "unit": "m",
+    "what": "depth of the float's top in every row (the shallow hold is judged on it)"
+  },
+  {
+    "name": "depth_bottom_m",
+    "unit": "m",
+    "what": "depth of the float's bottom in every row (the deep hold is judged on it)"
+  },
+  {
+    "name": "depth_m",
+    "unit": "m",
+    "what": "the depth the float's packet states, as the judge reads it in the MATE line; its end is depth_m_ref"
+  },
+  {
+    "name": "depth_m_ref",
+    "unit": "",
+    "what": "top or bottom: the end of the float depth_m measures in this row"
+  },
+  {
+    "name": "sensor_depth_m",
+    "unit": "m",
+    "what": "the Bar02 port's own depth"
+  },
+  {
+    "name": "hold",
+    "unit": "",
+    "what": "deep or shallow: the row is one of the seven packets of that hold the station points out"
+  },
+  {
+    "name": "hold_packet",
+    "unit": "",
+    "what": "1 to 7: the packet's place among the hold's seven"
+  },
+  {
+    "name": "seq",
+    "unit": "",
+    "what": "the record's order in the download (the verdict's evidence seq)"
+  }
+]);
+/** The float profile: every field ESPA persists, in its hash's order (docs/float-profile.md). */
+export const FLOAT_PROFILE = Object.freeze({
+  "version": 1,
+  "groups": [
+    "company",
+    "geometry",
+    "syringe",
+    "stepper",
+    "water",
+    "mission",
+    "controller",
+    "surface"
+  ],
+  "fields": [
+    {
+      "name": "company",
+      "type": "text",
+      "min": 1,
+      "max": 15,
+      "default": "EX01",
+      "group": "company",
+      "set_by": "COMPANY_SET",
+      "effect": "the MATE company number carried in every packet",
+      "unit": "",
+      "choices": [],
+      "member": "company"
+    },
+    {
+      "name": "count",
+      "type": "i32",
+      "min": 1,
+      "max": 10,
+      "default": 2,
+      "group": "mission",
+      "set_by": "PROFILE_SET.count",
+      "effect": "profiles flown by GO",
+      "unit": "",
+      "choices": [],
+      "member": "count"
+    },
+    {
+      "name": "deep_bottom_m",
+      "type": "f32",
+      "unit": "m",
+      "min": 0.3,
+      "max": 5.0,
+      "default": 2.5,
+      "group": "mission",
+      "set_by": "PROFILE_SET.deep_bottom_m",
+      "effect": "deep hold target (bottom of the float)",
+      "choices": [],
+      "member": "deep_bottom_m"
+    },
+    {
+      "name": "shallow_top_m",
+      "type": "f32",
+      "unit": "m",
+      "min": 0.0,
+      "max": 3.0,
+      "default": 0.4,
+      "group": "mission",
+      "set_by": "PROFILE_SET.shallow_top_m",
+      "effect": "shallow hold target (top of the float)",
+      "choices": [],
+      "member": "shallow_top_m"
+    },
+    {
+      "name": "tolerance_m",
+      "type": "f32",
+      "unit": "m",
+      "min": 0.005,
+      "max": 1.0,
+      "default": 0.33,
+      "group": "mission",
+      "set_by": "PROFILE_SET.tolerance_m",
+      "effect": "half-width of each hold band",
+      "choices": [],
+      "member": "tolerance_m"
+    },
+    {
+      "name": "hold_s",
+      "type": "f32",
+      "unit": "s",
+      "min": 1.0,
+      "max": 600.0,
+      "default": 30.0,
+      "group": "mission",
+      "set_by": "PROFILE_SET.hold_s",
+      "effect": "length of each hold",
+      "choices": [],
+      "member": "hold_s"
+    },
+    {
+      "name": "descent_timeout_s",
+      "type": "f32",
+      "unit": "s",
+      "min": 5.0,
+      "max": 900.0,
+      "default": 180.0,
+      "group": "mission",
+      "set_by": "PROFILE_SET.descent_timeout_s",
+      "effect": "descent plus deep hold timeout",
+      "choices": [],
+      "member": "descent_timeout_s"
+    },
+    {
+      "name": "ascent_timeout_s",
+      "type": "f32",
+      "unit": "s",
+      "min": 5.0,
+      "max": 900.0,
+      "default": 120.0,
+      "group": "mission",
+      "set_by": "PROFILE_SET.ascent_timeout_s",
+      "effect": "ascent plus shallow hold timeout",
+      "choices": [],
+      "member": "ascent_timeout_s"
+    },
+    {
+      "name": "surface_offset_m",
+      "type": "f32",
+      "unit": "m",
+      "min": 0.0,
+      "max": 1.0,
+      "default": 0.1,
+      "group": "surface",
+      "set_by": "SURFACE_OFFSET",
+      "effect": "how far below the waterline the top rests while waiting for recovery",
+      "choices": [],
+      "member": "surface_offset_m"
+    },
+    {
+      "name": "controller",
+      "type": "text",
+      "min": 1,
+      "max": 15,
+      "default": "cascade",
+      "choices": [
+        "cascade",
+        "pid"
+      ],
+      "group": "controller",
+      "set_by": "CONTROLLER_SET",
+      "effect": "the depth controller GO and the bench commands fly",
+      "unit": "",
+      "member": "controller"
+    },
+    {
+      "name": "float_length_m",
+      "type": "f32",
+      "unit": "m",
+      "min": 0.3,
+      "max": 1.2,
+      "default": 0.6,
+      "group": "geometry",
+      "set_by": "CASCADE_SET",
+      "effect": "hull length top to bottom: turns the port depth into the judged top and bottom depths",
+      "choices": [],
+      "member": "float_length_m"
+    },
+    {
+      "name": "port_top_m",
+      "type": "f32",
+      "unit": "m",
+      "min": -0.1,
+      "max": 0.3,
+      "default": 0.02,
+      "group": "geometry",
+      "set_by": "CASCADE_SET",
+      "effect": "Bar02 port below the top of the float (negative: above it)",
+      "choices": [],
+      "member": "port_top_m"
+    },
+    {
+      "name": "port_zero_m",
+      "type": "f32",
+      "unit": "m",
+      "min": 0.0,
+      "max": 0.5,
+      "default": 0.018,
+      "group": "geometry",
+      "set_by": "CASCADE_SET",
+      "effect": "depth of the port while the surface zero is taken at boot (0: out of the water)",
+      "choices": [],
+      "member": "port_zero_m"
+    },
+    {
+      "name": "water_kg_m3",
+      "type": "f32",
+      "unit": "kg/m^3",
+      "min": 980.0,
+      "max": 1050.0,
+      "default": 997.0,
+      "group": "water",
+      "set_by": "CASCADE_SET",
+      "effect": "water density the depth is computed with (fresh 995-999, World Championship salt ~1025)",
+      "choices": [],
+      "member": "water_kg_m3"
+    },
+    {
+      "name": "stroke_s",
+      "type": "f32",
+      "unit": "s",
+      "min": 7.9,
+      "max": 110.0,
+      "default": 15.7,
+      "group": "stepper",
+      "set_by": "CASCADE_SET",
+      "effect": "full syringe stroke time: the mission motor speed and the controller slew limit",
+      "choices": [],
+      "member": "stroke_s"
+    },
+    {
+      "name": "accel_steps_s2",
+      "type": "f32",
+      "unit": "steps/s^2",
+      "min": 500.0,
+      "max": 50000.0,
+      "default": 6000.0,
+      "group": "stepper",
+      "set_by": "CASCADE_SET",
+      "effect": "stepper acceleration during the mission",
+      "choices": [],
+      "member": "accel_steps_s2"
+    },
+    {
+      "name": "kb_mps2",
+      "type": "f32",
+      "unit": "m/s^2",
+      "min": 0.005,
+      "max": 1.0,
+      "default": 0.07,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "acceleration of a full syringe stroke (rho g dV / (mass x 1.15)); the controller model",
+      "choices": [],
+      "member": "kb_mps2"
+    },
+    {
+      "name": "drag_per_m",
+      "type": "f32",
+      "unit": "1/m",
+      "min": 0.0,
+      "max": 5.0,
+      "default": 0.65,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "quadratic drag per metre (1/2 rho C_d A / (mass x 1.15)); the controller model",
+      "choices": [],
+      "member": "drag_per_m"
+    },
+    {
+      "name": "depth_sigma_m",
+      "type": "f32",
+      "unit": "m",
+      "min": 0.0002,
+      "max": 0.1,
+      "default": 0.003,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "estimator: depth noise",
+      "choices": [],
+      "member": "depth_sigma_m"
+    },
+    {
+      "name": "accel_sigma",
+      "type": "f32",
+      "min": 0.0001,
+      "max": 1.0,
+      "default": 0.001,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "estimator: unmodelled acceleration noise",
+      "unit": "",
+      "choices": [],
+      "member": "accel_sigma"
+    },
+    {
+      "name": "neutral_walk",
+      "type": "f32",
+      "min": 0.0,
+      "max": 0.05,
+      "default": 0.006,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "estimator: drift of the neutral point",
+      "unit": "",
+      "choices": [],
+      "member": "neutral_walk"
+    },
+    {
+      "name": "neutral_initial",
+      "type": "f32",
+      "min": 0.0,
+      "max": 1.0,
+      "default": 0.5,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "estimator: first guess of the neutral syringe position",
+      "unit": "",
+      "choices": [],
+      "member": "neutral_initial"
+    },
+    {
+      "name": "neutral_sigma",
+      "type": "f32",
+      "min": 0.001,
+      "max": 1.0,
+      "default": 0.3,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "estimator: uncertainty of that first guess",
+      "member": "neutral_initial_sigma",
+      "unit": "",
+      "choices": []
+    },
+    {
+      "name": "drag_sigma",
+      "type": "f32",
+      "min": 0.0,
+      "max": 2.0,
+      "default": 0.5,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "estimator: first-guess uncertainty of the drag factor",
+      "member": "drag_factor_sigma",
+      "unit": "",
+      "choices": []
+    },
+    {
+      "name": "drag_walk",
+      "type": "f32",
+      "min": 0.0,
+      "max": 0.1,
+      "default": 0.002,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "estimator: drift of the drag factor",
+      "member": "drag_factor_walk",
+      "unit": "",
+      "choices": []
+    },
+    {
+      "name": "freeze_top_m",
+      "type": "f32",
+      "unit": "m",
+      "min": 0.0,
+      "max": 2.0,
+      "default": 0.3,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "estimator: neutral point frozen while the top is shallower than this",
+      "choices": [],
+      "member": "freeze_top_m"
+    },
+    {
+      "name": "latency_s",
+      "type": "f32",
+      "unit": "s",
+      "min": 0.0,
+      "max": 1.0,
+      "default": 0.1,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "state forecast before the guidance uses it",
+      "choices": [],
+      "member": "latency_s"
+    },
+    {
+      "name": "v_max_mps",
+      "type": "f32",
+      "unit": "m/s",
+      "min": 0.01,
+      "max": 0.6,
+      "default": 0.13,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "guidance: cruise speed",
+      "choices": [],
+      "member": "v_max_mps"
+    },
+    {
+      "name": "lambda_per_s",
+      "type": "f32",
+      "unit": "1/s",
+      "min": 0.01,
+      "max": 2.0,
+      "default": 0.25,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "guidance: braking rate (braking starts about v_max / lambda out)",
+      "choices": [],
+      "member": "lambda_per_s"
+    },
+    {
+      "name": "kw_per_s",
+      "type": "f32",
+      "unit": "1/s",
+      "min": 0.01,
+      "max": 5.0,
+      "default": 0.3,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "inner loop: velocity gain",
+      "choices": [],
+      "member": "kw_per_s"
+    },
+    {
+      "name": "near_gain_per_s",
+      "type": "f32",
+      "unit": "1/s",
+      "min": 0.0,
+      "max": 2.0,
+      "default": 0.1,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "guidance: extra gain near the target",
+      "choices": [],
+      "member": "near_gain_per_s"
+    },
+    {
+      "name": "near_band_m",
+      "type": "f32",
+      "unit": "m",
+      "min": 0.005,
+      "max": 1.0,
+      "default": 0.05,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "guidance: width of the near-target band",
+      "choices": [],
+      "member": "near_band_m"
+    },
+    {
+      "name": "stroke_ref_s",
+      "type": "f32",
+      "unit": "s",
+      "min": 2.0,
+      "max": 120.0,
+      "default": 15.7,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "gain scaling: reference stroke time",
+      "choices": [],
+      "member": "stroke_ref_s"
+    },
+    {
+      "name": "kb_ref_mps2",
+      "type": "f32",
+      "unit": "m/s^2",
+      "min": 0.005,
+      "max": 1.0,
+      "default": 0.07,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "gain scaling: reference full-stroke acceleration",
+      "choices": [],
+      "member": "kb_ref_mps2"
+    },
+    {
+      "name": "jerk_scale_min",
+      "type": "f32",
+      "min": 0.1,
+      "max": 1.0,
+      "default": 0.4,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "gain scaling: lower limit",
+      "unit": "",
+      "choices": [],
+      "member": "jerk_scale_min"
+    },
+    {
+      "name": "jerk_scale_max",
+      "type": "f32",
+      "min": 1.0,
+      "max": 2.0,
+      "default": 1.15,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "gain scaling: upper limit",
+      "unit": "",
+      "choices": [],
+      "member": "jerk_scale_max"
+    },
+    {
+      "name": "u_min",
+      "type": "f32",
+      "min": 0.0,
+      "max": 1.0,
+      "default": 0.0,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "lowest syringe position the controller commands",
+      "unit": "",
+      "choices": [],
+      "member": "u_min"
+    },
+    {
+      "name": "u_max",
+      "type": "f32",
+      "min": 0.0,
+      "max": 1.0,
+      "default": 1.0,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "highest syringe position the controller commands",
+      "unit": "",
+      "choices": [],
+      "member": "u_max"
+    },
+    {
+      "name": "rise_offset_max",
+      "type": "f32",
+      "min": 0.05,
+      "max": 1.0,
+      "default": 0.3,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "inner loop: at most this much lighter than neutral",
+      "unit": "",
+      "choices": [],
+      "member": "rise_offset_max"
+    },
+    {
+      "name": "governor_m",
+      "type": "f32",
+      "unit": "m",
+      "min": 0.0,
+      "max": 1.0,
+      "default": 0.1,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "governor margin to the ice supervisor trip level (0: off)",
+      "member": "governor_margin_m",
+      "choices": []
+    },
+    {
+      "name": "failsafe_heavy",
+      "type": "f32",
+      "min": 0.005,
+      "max": 0.5,
+      "default": 0.05,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "fail-safe on invalid depth: this much heavier than neutral",
+      "unit": "",
+      "choices": [],
+      "member": "failsafe_heavy"
+    },
+    {
+      "name": "depth_timeout_s",
+      "type": "f32",
+      "unit": "s",
+      "min": 0.05,
+      "max": 10.0,
+      "default": 0.5,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "depth older than this is invalid (fail-safe)",
+      "choices": [],
+      "member": "depth_timeout_s"
+    },
+    {
+      "name": "supervisor_on",
+      "type": "f32",
+      "min": 0.0,
+      "max": 1.0,
+      "default": 1.0,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "ice-ceiling supervisor: 1 on, 0 off (bench comparisons only)",
+      "member": "supervisor_enabled",
+      "unit": "",
+      "choices": []
+    },
+    {
+      "name": "ice_top_m",
+      "type": "f32",
+      "unit": "m",
+      "min": -1.0,
+      "max": 3.0,
+      "default": 0.0,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "supervisor: depth of the ice ceiling (top of the float)",
+      "choices": [],
+      "member": "ice_top_m"
+    },
+    {
+      "name": "ice_margin_m",
+      "type": "f32",
+      "unit": "m",
+      "min": 0.0,
+      "max": 1.0,
+      "default": 0.15,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "supervisor: trip margin below the ice",
+      "choices": [],
+      "member": "ice_margin_m"
+    },
+    {
+      "name": "arm_top_m",
+      "type": "f32",
+      "unit": "m",
+      "min": 0.0,
+      "max": 3.0,
+      "default": 0.25,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "supervisor: armed while the top is deeper than this",
+      "choices": [],
+      "member": "arm_top_m"
+    },
+    {
+      "name": "guard_authority",
+      "type": "f32",
+      "min": 0.1,
+      "max": 2.0,
+      "default": 0.8,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "supervisor: share of the sink authority it counts on",
+      "unit": "",
+      "choices": [],
+      "member": "guard_authority"
+    },
+    {
+      "name": "guard_rise_auth",
+      "type": "f32",
+      "min": 0.5,
+      "max": 5.0,
+      "default": 1.2,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "supervisor: factor on the rise authority it assumes",
+      "member": "guard_rise_authority",
+      "unit": "",
+      "choices": []
+    },
+    {
+      "name": "guard_drag",
+      "type": "f32",
+      "min": 0.0,
+      "max": 2.0,
+      "default": 0.5,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "supervisor: share of the drag it counts on",
+      "unit": "",
+      "choices": [],
+      "member": "guard_drag"
+    },
+    {
+      "name": "guard_b_margin",
+      "type": "f32",
+      "min": 0.0,
+      "max": 0.5,
+      "default": 0.02,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "supervisor: neutral-point margin",
+      "member": "guard_neutral_margin",
+      "unit": "",
+      "choices": []
+    },
+    {
+      "name": "guard_stroke",
+      "type": "f32",
+      "min": 0.5,
+      "max": 5.0,
+      "default": 1.1,
+      "group": "controller",
+      "set_by": "CASCADE_SET",
+      "effect": "supervisor: factor on the stroke time",
+      "member": "guard_stroke_factor",
+      "unit": "",
+      "choices": []
+    },
+    {
+      "name": "hull_diameter_m",
+      "type": "f32",
+      "unit": "m",
+      "min": 0.03,
+      "max": 0.5,
+      "default": 0.1,
+      "group": "geometry",
+      "set_by": "CONFIG_SET",
+      "effect": "outer hull diameter (records, fit and judges; the controller does not use it)",
+      "choices": [],
+      "member": "hull_diameter_m"
+    },
+    {
+      "name": "syringe_ml",
+      "type": "f32",
+      "unit": "mL",
+      "min": 2.0,
+      "max": 300.0,
+      "default": 60.0,
+      "group": "syringe",
+      "set_by": "CONFIG_SET",
+      "effect": "volume of one syringe (two are fitted; records, fit and judges)",
+      "choices": [],
+      "member": "syringe_ml"
+    }
+  ]
+});

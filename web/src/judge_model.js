@@ -26,8 +26,10 @@ function fixed(value, digits) {
 export function mateLine(packet, utcMs = null) {
   if (!packet) return "—";
   let time;
-  if (typeof packet.time === "string" && packet.time) time = packet.time;
-  else if (num(utcMs) !== null && utcMs > 0) time = clockUtc(utcMs);
+  const utc = num(utcMs) ?? num(packet.utc_ms); // the record's UTC (station), else the packet's own
+  if (typeof packet.time === "string" && packet.time.endsWith(" UTC")) time = packet.time;
+  else if (utc !== null && utc > 0) time = clockUtc(utc);
+  else if (typeof packet.time === "string" && packet.time) time = packet.time;
   else if (num(packet.time_s) !== null) time = `t=${packet.time_s.toFixed(0)} s`;
   else time = "—";
   const kpa = num(packet.pressure_kpa) !== null ? `${fixed(packet.pressure_kpa, 1)} kPa` : "— kPa";
@@ -57,4 +59,47 @@ export function holdsOf(verdict, records, needed = MATE.hold_packets) {
 /** The checklist items of the verdict (the dashboard's labels): [{name, pass, detail, profile}]. */
 export function checklistOf(verdict) {
   return missionModel({ verdict, records: [] }).checklist;
+}
+
+/** The company number the judges see: the float profile's (COMPANY_SET), else the packet's. */
+export function companyOf(profile, packet) {
+  const fromProfile = profile?.fields?.company;
+  if (typeof fromProfile === "string" && fromProfile) return fromProfile;
+  return packet?.company_number || null;
+}
+
+function utcClock(seconds) {
+  return new Date(seconds * 1000).toISOString().slice(11, 19);
+}
+
+/**
+ * The download line, agreeing with what the page shows. `diving`: the float is under water;
+ * `download`: the store's download state; `downloadText`: its progress text; `shown`: the stored
+ * mission on the page ({id, complete, records, storedAt}) or null; `cleared`: a new mission began (GO).
+ */
+export function downloadStatus({ diving, download, downloadText, shown, cleared }) {
+  if (download?.active) return `downloading · ${downloadText}`;
+  if (diving) return "float under water: its packets are downloaded once it is back on the surface";
+  if (cleared) return "mission in progress: its packets are downloaded after recovery";
+  if (shown) {
+    const when = typeof shown.storedAt === "number" ? ` at ${utcClock(shown.storedAt)} UTC` : "";
+    const rest = shown.complete === false ? " · incomplete: the rest is still on the float" : "";
+    return `mission #${shown.id} downloaded${when} · ${shown.records} packets${rest}`;
+  }
+  if (download?.state === "failed") return "download failed: the data stays on the float";
+  return "no download yet";
+}
+
+/** What the graph's traces and marks are, from the mission's float profile (or the rules' length). */
+export function graphKey(profile, rules) {
+  const f = profile?.fields ?? {};
+  const length = num(f.float_length_m) ?? num(rules?.float_length_m);
+  const port = num(f.port_top_m);
+  const hull = length !== null ? ` (top + ${length.toFixed(2)} m hull)` : "";
+  const lines = [
+    `Solid line: top of the float. Dashed line: bottom of the float${hull}.`,
+    "◆ the seven packets of each hold, on the end it is judged on: deep hold at the float's bottom, shallow hold at its top.",
+  ];
+  if (port !== null) lines.push(`Depth sensor (Bar02 port) ${port.toFixed(2)} m below the top of the float.`);
+  return lines;
 }

@@ -16,14 +16,19 @@ const MATE_RULES = {
  * packet fields follow them. */
 export const SPEC_COLUMNS = [...CSV_SPEC_COLUMNS, "syringe_u"];
 
-const tol = `±${MATE.tolerance_m}`;
-const REQUIREMENT_LABELS = {
-  min_packets: `at least ${MATE.min_packets} judge packets`,
-  both_profiles: "both profiles present",
-  deep_hold: `deep hold: ${MATE.hold_packets} packets at ${MATE.deep_target_bottom_m} m ${tol} (bottom)`,
-  shallow_hold: `shallow hold: ${MATE.hold_packets} packets at ${MATE.shallow_target_top_m.toFixed(2)} m ${tol} (top)`,
-  no_surface_breach: "no surface breach / ice contact",
-};
+/** The checklist's names, from the rules the verdict was judged by (MATE's, or a fit plan's own). */
+function requirementLabels(rules) {
+  const r = { ...MATE, ...(rules || {}) };
+  const tol = `±${r.tolerance_m}`;
+  const profiles = Array.isArray(r.profiles) ? r.profiles.length : r.profiles;
+  return {
+    min_packets: `at least ${r.min_packets} judge packets`,
+    both_profiles: profiles === 1 ? "its profile present" : "both profiles present",
+    deep_hold: `deep hold: ${r.hold_packets} packets at ${r.deep_target_bottom_m} m ${tol} (bottom)`,
+    shallow_hold: `shallow hold: ${r.hold_packets} packets at ${Number(r.shallow_target_top_m).toFixed(2)} m ${tol} (top)`,
+    no_surface_breach: "no surface breach / ice contact",
+  };
+}
 
 const HOLDS = ["deep_hold", "shallow_hold"];
 
@@ -62,9 +67,10 @@ function depths(p, rules) {
 
 function checklistOf(verdict) {
   if (!verdict) return { pass: null, items: [] };
+  const labels = requirementLabels(verdict.rules);
   const item = (r, profile) => ({
     id: r.id,
-    name: REQUIREMENT_LABELS[r.id] || r.id,
+    name: labels[r.id] || r.id,
     pass: !!r.pass,
     detail: r.detail || "",
     profile,
@@ -131,12 +137,19 @@ export function missionModel(mission) {
   };
 }
 
-/** One line for the missions list. */
+const utcMinute = (seconds) => `${new Date(seconds * 1000).toISOString().slice(0, 16).replace("T", " ")} UTC`;
+
+/** One line for the missions list: id, kind, GO time in UTC, packets, and the verdict by the kind's
+ * own standard (a fit test plan is "plan flown", never a MATE FAIL). */
 export function missionLabel(m) {
-  const date = typeof m.stored_at === "number" ? new Date(m.stored_at * 1000).toLocaleString() : "";
-  const verdict = m.verdict?.pass === true ? "PASS" : m.verdict?.pass === false ? "FAIL" : "";
+  let date = "";
+  if (typeof m.go_at === "number") date = `GO ${utcMinute(m.go_at)}`;
+  else if (typeof m.stored_at === "number" && m.stored_at > 0) date = `stored ${utcMinute(m.stored_at)}`;
+  let verdict = m.verdict?.pass === true ? "PASS" : m.verdict?.pass === false ? "FAIL" : "";
+  if (typeof m.judged?.summary === "string") verdict = m.judged.summary;
   const parts = [
     `#${m.id}`,
+    m.kind_label ?? "",
     m.hil === true ? "HIL (simulated depth)" : "",
     date,
     `${m.record_count ?? "?"} packets`,

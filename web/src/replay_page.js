@@ -3,6 +3,7 @@
 // a replay. It opens no WebSocket and has no command panel: nothing can be sent from here, and the
 // live dashboard in another tab is not disturbed.
 
+import { showValue } from "./float_profile_model.js";
 import { ReplayTimeline } from "./replay_model.js";
 import { simApi } from "./sim_api.js";
 import { Store } from "./store.js";
@@ -75,6 +76,8 @@ async function main() {
   banner.textContent =
     `REPLAY of mission #${m.id} · recorded ${when} · ${m.record_count} records` +
     `${m.mate_pass === true ? " · PASS" : m.mate_pass === false ? " · FAIL" : ""}` +
+    // The float profile it flew with (the geometry that turned the sensor's depth into top and bottom).
+    `${m.profile?.fields ? ` · profile ${m.profile.hash}: float ${showValue(m.profile.fields.float_length_m)} m, port ${showValue(m.profile.fields.port_top_m)} m below the top${m.profile.forced ? " (forced)" : ""}` : " · float profile not known"}` +
     `${body.truncated ? " · session cut to its first lines" : ""}` +
     `${body.lines === 0 ? " · the journal holds no lines of its session" : ""} — nothing can be sent from a replay`;
   document.title = `REPLAY · mission #${m.id} · Float Station`;

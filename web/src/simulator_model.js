@@ -12,6 +12,11 @@ export const DRILL_TEXT = {
   battery_sag: { label: "Battery sag", hint: "the battery voltage drops by the volts given" },
   pressure_invalid: { label: "Bar02 failing", hint: "pressure reads fail" },
   tof_dropout: { label: "TOF dropout", hint: "the piston's distance sensor reads fail" },
+  profile_power_cut: {
+    label: "Power cut while saving the profile",
+    hint: "the float's next profile write keeps only the bytes given, then it reboots (old or new profile, never a mix)",
+    confirm: true,
+  },
   retrieve: {
     label: "ROV retrieve",
     hint: "the ROV lifts the float to the surface and holds it there",
@@ -88,10 +93,33 @@ export const UNPLUG_CONFIRMATION = {
   ok: "Unplug",
 };
 
-/** "link_drop for 20 s (12 s left)" style text for an active fault, given the simulated time now. */
-export function activeText(fault, nowS) {
+/**
+ * A drill's duration as the crew reads it: float-sim counts simulated seconds, and runs `speed` times
+ * faster than real time, so "6 s" at 5× lasts 1.2 s on the deck's clock.
+ */
+export function durationText(simS, speed = 1) {
+  if (typeof simS !== "number" || !Number.isFinite(simS)) return "";
+  const s = `${Number(simS.toPrecision(4))} s`;
+  if (!(typeof speed === "number" && speed > 0) || speed === 1) return s;
+  const wall = simS / speed;
+  return `${s} simulated ≈ ${wall < 10 ? Number(wall.toFixed(1)) : Math.round(wall)} s wall at ${speed}×`;
+}
+
+/** "active, 12 s left" for an active fault, given the simulated time now (and the pace: wall time). */
+export function activeText(fault, nowS, speed = 1) {
   if (!fault) return "";
   if (fault.ends_at_s === null || fault.ends_at_s === undefined) return "active until ended";
-  if (typeof nowS !== "number") return `active for ${fault.duration_s} s`;
-  return `active, ${Math.max(0, Math.ceil(fault.ends_at_s - nowS))} s left`;
+  if (typeof nowS !== "number") return `active for ${durationText(fault.duration_s, speed)}`;
+  return `active, ${durationText(Math.max(0, Math.ceil(fault.ends_at_s - nowS)), speed)} left`;
+}
+
+/**
+ * A drill's state for the crew: "sent" (float-sim took it, not active yet, or an instant one),
+ * "active …" while float-sim reports it, "ended" once it was active and is no more; "" before any.
+ */
+export function drillState(row, seen, nowS, speed = 1) {
+  if (row.active) return { state: "active", text: activeText(row.active, nowS, speed) };
+  if (seen?.wasActive) return { state: "ended", text: "ended" };
+  if (seen?.sent) return { state: "sent", text: row.windowed ? "sent" : "sent (an instant drill: it has happened)" };
+  return { state: "", text: "" };
 }

@@ -4,6 +4,7 @@
 import { BenchLogParser } from "./bench_log.js";
 import { mergeCascade } from "./command_model.js";
 import { REPLIES } from "./contract.js";
+import { nextFloatJob } from "./float_job.js";
 
 const LOG_LIMIT = 400;
 const LIVE_LIMIT = 2000;
@@ -32,10 +33,17 @@ function initialState() {
     // The float's own values as it last reported them: profile (PROFILE_GET's packet), cascade
     // ({name: [value, min, max]} from CASCADE_GET's packets). The command panel pre-fills from them.
     floatValues: { profile: null, cascade: null },
+    floatProfile: null, // GET /api/v1/float: the float's profile, the expected one and their differences
     consistency: null, // {consistent, reason, auto_mode_risk}: whether ESPB's cached state can be trusted
+    floatJob: null, // {job, cause, since, expect_s}: what the float runs on its own (the boot homing)
     missions: [],
     mission: null, // the selected stored mission (full body)
     sim: null, // GET /api/v1/sim (embedded float-sim only): pace, loss rate, active faults, drills
+    simSpeed: 1, // simulated seconds per wall second (1 on a real float): the dive timeline runs on it
+    clockSync: null, // {enabled, needed, last}: the station's TIME_SYNC of the float (GET /status)
+    autoDownload: null, // {enabled, armed, state, mission_id, detail}: the download without asking
+    preGo: null, // the pre-GO checklist's verdict {blocked, blockers} (views/pre_go_panel.js)
+    marks: [], // {ts, kind, text}: drills, resets, faults this session (mission_marks.js)
   };
 }
 
@@ -87,8 +95,29 @@ export class Store {
     this.set({ log });
   }
 
-  /** True when a new command would be refused by the station (the cycle allows one at a time). */
+  /**
+   * The event log so far (GET /api/v1/history: {ts, kind: rx|tx|station, text}) in front of what the
+   * WebSocket brought since the page opened; an entry already shown (same time and text) once.
+   */
+  loadHistory(rows) {
+    const seen = new Set(this.state.log.map((e) => `${e.ts}|${e.text}`));
+    const first = this.state.log.length ? this.state.log[0].ts : Infinity;
+    const older = [];
+    for (const r of rows ?? []) {
+      if (typeof r?.ts !== "number" || typeof r.text !== "string" || r.ts > first) continue;
+      const kind = r.kind === "station" ? "info" : r.kind === "tx" ? "tx" : "rx";
+      if (seen.has(`${r.ts}|${r.text}`)) continue;
+      older.push({ id: ++logId, ts: r.ts, kind, text: r.text, history: true });
+    }
+    const log = older.concat(this.state.log);
+    if (log.length > LOG_LIMIT) log.splice(0, log.length - LOG_LIMIT);
+    this.set({ log });
+  }
+
+  /** True when a new command would be refused (the cycle allows one at a time; the float ignores
+   * commands while it runs a job of its own, such as the boot homing). */
   commandBusy() {
+    if (this.state.floatJob) return true;
     return this.state.command !== null && this.state.command.phase !== "done" && this.state.command.phase !== "failed";
   }
 
@@ -102,6 +131,8 @@ export class Store {
   apply(event) {
     if (typeof event.ts === "number") this.clockSkewMs = Date.now() - event.ts * 1000;
     const ts = event.ts ?? Date.now() / 1000;
+    const floatJob = nextFloatJob(this.state.floatJob, event);
+    if (floatJob !== this.state.floatJob) this.set({ floatJob });
     switch (event.type) {
       case "snapshot":
         this.setBridge(event.bridge, ts);
@@ -110,6 +141,9 @@ export class Store {
           command: event.command ?? null,
           consistency: event.consistency ?? null,
           floatIdle: event.float_idle ?? this.state.floatIdle,
+          simSpeed: event.simulator?.speed ?? 1,
+          clockSync: event.clock_sync ?? this.state.clockSync,
+          autoDownload: event.auto_download ?? this.state.autoDownload,
           download: event.download ? downloadState(event.download) : this.state.download,
         });
         break;
@@ -123,6 +157,7 @@ export class Store {
         break;
       case "signal":
         this.applyBenchSignal(event);
+        if (event.sig === "power_end") this.set({ powerRunEndedAt: ts }); // the Power panel re-reads
         break;
       case "ack":
         if (event.unsolicited) {
@@ -157,6 +192,10 @@ export class Store {
       case "download":
         this.set({ download: downloadState(event) });
         break;
+      case "log_fetch": // LOG_FETCH: a mission's whole flash log over the radio (the Fit panel shows it)
+        this.set({ logFetch: event.state === "running" ? event : null });
+        if (event.state !== "running") this.addLog("info", `flash log of mission #${event.mission_id}: ${event.rows} rows, ${event.state}`, ts);
+        break;
       case "idle":
         this.set({ floatIdle: event.text ?? null });
         break;
@@ -167,8 +206,12 @@ export class Store {
       case "consistency":
         this.set({ consistency: event });
         break;
+      case "auto_download":
+        this.set({ autoDownload: event });
+        if (event.state === "done" && event.mission_id != null) this.addLog("info", `automatic download done: mission #${event.mission_id}`, ts);
+        break;
       case "sim":
-        this.set({ sim: event.sim ?? null });
+        this.set({ sim: event.sim ?? null, simSpeed: event.sim?.speed ?? this.state.simSpeed });
         if (event.text) this.addLog("info", event.text, ts);
         break;
       default:
@@ -189,7 +232,10 @@ export class Store {
       return;
     }
     const previous = this.state.command;
-    this.set({ command: { ...(previous && previous.name === name ? previous : {}), name, phase } });
+    const same = previous && previous.name === name ? previous : {};
+    // When it was accepted (the dive timeline counts from there); a snapshot brings the station's own.
+    const accepted_at = same.accepted_at ?? (phase === "executing" ? ts : null);
+    this.set({ command: { ...same, name, phase, accepted_at } });
   }
 
   applyBenchSignal(signal) {

@@ -51,8 +51,10 @@ test("a kept token goes with commands as a bearer header, never with a GET", asy
 test("an error status rejects with ApiError carrying the station's detail", async () => {
   answer(json(409, { detail: "GO is executing" }));
   await assert.rejects(api.send("GO"), (e) => e instanceof ApiError && e.status === 409 && e.detail === "GO is executing");
-  answer(json(422, { detail: [{ loc: ["body", "params", "deep_m"], msg: "too large" }] }));
-  await assert.rejects(api.send("PROFILE_SET", { deep_m: 99 }), { detail: "deep_m: too large" });
+  const why = "PROFILE_SET: parameter deep_m must be a number in [0, 3] m; got 99";
+  answer(json(422, { detail: why, reason: "less_than_equal", field: "deep_m", valid: { min: 0, max: 3 } }));
+  await assert.rejects(api.send("PROFILE_SET", { deep_m: 99 }), (e) =>
+    e.detail === why && e.reason === "less_than_equal" && e.field === "deep_m" && e.valid.max === 3);
   answer(() => new Response("<html>proxy</html>", { status: 502, statusText: "Bad Gateway" }));
   await assert.rejects(api.missions(), { status: 502, detail: "HTTP 502 Bad Gateway" });
   answer(new TypeError("connection refused"));

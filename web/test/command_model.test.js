@@ -30,7 +30,10 @@ test("GO asks first, and warns while the float holds data not yet downloaded", (
   assert.equal(confirmationFor(table[1], {}), null);
   assert.equal(confirmationFor(go, { bridge: { state: "CONNECTED" } }).warning, null);
   const c = confirmationFor(go, { bridge: { state: "CONNECTED_W_DATA" } });
-  assert.equal(c.text, "GO: starts the mission.");
+  // GO's dialog names the company number and profile it flies (here: not read yet)
+  assert.equal(c.text, "GO: starts the mission. Company number and profile: not read yet (the station reads and checks them before GO).");
+  const read = confirmationFor(go, { floatProfile: { float: { hash: "1a2b3c4d", fields: { company: "EX42" } }, expected: null } });
+  assert.match(read.text, /^GO: starts the mission\. Company EX42 · float profile 1a2b3c4d \(no team file\)/);
   assert.match(c.warning, /CONNECTED_W_DATA/);
   assert.match(confirmationFor(go, { bridge: null, floatIdle: "FLOAT_IDLE_W_DATA" }).warning, /LISTENING/);
 });

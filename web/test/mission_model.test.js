@@ -82,3 +82,20 @@ test("missionLabel: id, HIL, packets, incomplete and the verdict", () => {
   assert.equal(label, "#4 · HIL (simulated depth) · 57 packets · incomplete · PASS");
   assert.equal(missionLabel({ id: 5, record_count: 9, verdict: { pass: false } }), "#5 · 9 packets · FAIL");
 });
+
+test("missionLabel: the kind, the GO time in UTC and the verdict by the kind's own standard", () => {
+  const go = Date.UTC(2026, 11, 22, 7, 31, 40) / 1000;
+  const plan = { id: 6, kind_label: "fit test plan", go_at: go, record_count: 24, verdict: { pass: true }, mate_pass: null, judged: { summary: "plan flown" } };
+  assert.equal(missionLabel(plan), "#6 · fit test plan · GO 2026-12-22 07:31 UTC · 24 packets · plan flown");
+  assert.doesNotMatch(missionLabel({ ...plan, judged: { summary: "plan not completed" } }), /FAIL/);
+  const run = { id: 7, kind_label: "MATE run", go_at: go, record_count: 58, verdict: { pass: false }, judged: { summary: "FAIL" } };
+  assert.equal(missionLabel(run), "#7 · MATE run · GO 2026-12-22 07:31 UTC · 58 packets · FAIL");
+  assert.equal(missionLabel({ id: 8, stored_at: go, record_count: 3 }), "#8 · stored 2026-12-22 07:31 UTC · 3 packets");
+});
+
+test("missionModel: a fit plan's verdict names its own holds in the checklist", () => {
+  const rules = { min_packets: 10, profiles: [1], deep_target_bottom_m: 2.4, shallow_target_top_m: 0.9, tolerance_m: 0.15, hold_packets: 5 };
+  const verdict = { pass: true, rules, requirements: [{ id: "both_profiles", pass: true }], profiles: [{ profile_id: 1, requirements: [{ id: "deep_hold", pass: true, evidence: [] }] }] };
+  const names = missionModel({ id: 1, records: [], verdict }).checklist.items.map((i) => i.name);
+  assert.deepEqual(names, ["its profile present", "deep hold: 5 packets at 2.4 m ±0.15 (bottom)"]);
+});

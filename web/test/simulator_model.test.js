@@ -1,7 +1,7 @@
 import assert from "node:assert/strict";
 import { test } from "node:test";
 
-import { activeText, drillConfirmation, drillRows, faultRequest, lossRequest } from "../src/simulator_model.js";
+import { activeText, drillConfirmation, drillRows, drillState, durationText, faultRequest, lossRequest } from "../src/simulator_model.js";
 
 const SIM = {
   drills: [
@@ -53,4 +53,21 @@ test("disruptive drills ask first, the others do not", () => {
 test("an active fault says how long it has left", () => {
   assert.equal(activeText(SIM.active_faults[0], 18.2), "active, 12 s left");
   assert.equal(activeText({ ends_at_s: null }, 5), "active until ended");
+});
+
+test("a drill's duration says its unit and what it is on the deck's clock at float-sim's pace", () => {
+  assert.equal(durationText(6, 1), "6 s");
+  assert.equal(durationText(6, 5), "6 s simulated ≈ 1.2 s wall at 5×");
+  assert.equal(durationText(120, 2), "120 s simulated ≈ 60 s wall at 2×");
+  assert.equal(activeText({ ends_at_s: 30, duration_s: 20 }, 18.2, 5), "active, 12 s simulated ≈ 2.4 s wall at 5× left");
+  assert.equal(durationText(NaN, 5), "");
+});
+
+test("a drill is sent, then active while float-sim says so, then ended; an instant one says it happened", () => {
+  const windowed = { windowed: true, active: null };
+  assert.deepEqual(drillState(windowed, undefined), { state: "", text: "" });
+  assert.deepEqual(drillState(windowed, { sent: true }), { state: "sent", text: "sent" });
+  assert.equal(drillState({ windowed: true, active: { ends_at_s: null } }, { sent: true }).state, "active");
+  assert.deepEqual(drillState(windowed, { sent: true, wasActive: true }), { state: "ended", text: "ended" });
+  assert.match(drillState({ windowed: false, active: null }, { sent: true }).text, /instant drill/);
 });

@@ -111,3 +111,31 @@ test("downloadState: a progress event's fields, running unless it says otherwise
   });
   assert.equal(downloadState({ state: "stored" }).active, false);
 });
+
+test("the event log so far goes in front of what the WebSocket brought, each line once", () => {
+  const s = new Store();
+  s.apply({ type: "line", direction: "rx", text: "GO_RECVD", ts: ts + 10 });
+  s.loadHistory([
+    { ts: ts + 1, kind: "tx", text: "GO" },
+    { ts: ts + 2, kind: "station", text: "# station: GO accepted: its data will be downloaded automatically" },
+    { ts: ts + 10, kind: "rx", text: "GO_RECVD" }, // the WebSocket brought it already
+    { ts: ts + 20, kind: "rx", text: "LATER" }, // after the first live entry: the WebSocket's to bring
+  ]);
+  assert.deepEqual(
+    s.state.log.map((e) => [e.kind, e.text, !!e.history]),
+    [
+      ["tx", "GO", true],
+      ["info", "# station: GO accepted: its data will be downloaded automatically", true],
+      ["rx", "GO_RECVD", false],
+    ],
+  );
+});
+
+test("the automatic download's state follows its events and says when it is done", () => {
+  const s = new Store();
+  s.apply({ type: "snapshot", ts, bridge: null, serial: { connected: true }, auto_download: { enabled: true, state: "idle" } });
+  assert.equal(s.state.autoDownload.state, "idle");
+  s.apply({ type: "auto_download", ts, enabled: true, armed: false, state: "done", mission_id: 3, detail: "mission 3 downloaded" });
+  assert.equal(s.state.autoDownload.mission_id, 3);
+  assert.equal(s.state.log.at(-1).text, "automatic download done: mission #3");
+});

@@ -23,9 +23,13 @@ export function mountAccessPanel(store, root) {
     root.dataset.control = control;
     mode.textContent = MODE_TEXT[control] ?? "Control: checking…";
     if (control === "watch-only" && access.token_accepted) {
-      detail.textContent = "This computer is not the station's. Enter the control token (the station's --token) to command.";
+      detail.textContent =
+        "You can watch everything here. To command from this computer, ask the operator for the control token and enter it below.";
     } else if (control === "watch-only") {
-      detail.textContent = access.detail; // e.g. a LAN station started without a token: say how to fix it
+      // A LAN station started without a token: no token can help, and a viewer cannot restart it.
+      detail.textContent =
+        "You can watch everything here. This station takes commands only on its own computer: ask the operator " +
+        "to send them, or to restart the station with a control token (--token or FLOAT_STATION_TOKEN) and give it to you.";
     } else {
       detail.textContent = "";
     }

@@ -68,12 +68,18 @@ export function checkParam(param, raw) {
   return [value, null];
 }
 
-function confirmWith(dialog, name, { text, warning }) {
+function confirmWith(dialog, name, { text, warning, canForce }) {
   return new Promise((resolve) => {
     dialog.querySelector("#confirm-text").textContent = text;
     const warn = dialog.querySelector("#confirm-warning");
     warn.textContent = warning ?? "";
     warn.hidden = !warning;
+    // GO while the float's profile differs: the station refuses it unless this is ticked.
+    const forceRow = dialog.querySelector("#confirm-force-row");
+    if (forceRow) {
+      forceRow.hidden = !canForce;
+      forceRow.querySelector("input").checked = false;
+    }
     dialog.dataset.command = name;
     dialog.querySelector("#confirm-ok").textContent = `Send ${name}`;
     dialog.returnValue = "";
@@ -118,7 +124,7 @@ export function mountCommandPanel(store, root) {
     }
     entry.error.textContent = "";
     if (watchOnly(store.state)) {
-      showResult(`${command.name} not sent: watch only (enter the control token above)`, "bad");
+      showResult(`${command.name} not sent: watch only (ask the operator for the control token)`, "bad");
       return;
     }
     const confirmation = confirmationFor(command, store.state);
@@ -126,6 +132,7 @@ export function mountCommandPanel(store, root) {
       showResult(`${command.name} cancelled`, "info");
       return;
     }
+    const force = confirmation?.canForce && dialog.querySelector("#confirm-force-profile")?.checked;
     if (busy() && !ALWAYS_AVAILABLE.has(command.name)) {
       const other = store.state.command?.name ?? [...sending][0];
       showResult(`${command.name} refused: ${other} is still in flight`, "bad");
@@ -135,7 +142,7 @@ export function mountCommandPanel(store, root) {
     render(store.state);
     showResult(`${command.name} sent, waiting for ACK…`, "busy");
     try {
-      const reply = await api.send(command.name, command.params.length ? params : undefined);
+      const reply = await api.send(command.name, command.params.length ? params : undefined, force ? "?force_profile=true" : "");
       const took = typeof reply.elapsed_ms === "number" ? ` (${reply.elapsed_ms} ms)` : "";
       if (command.params.length) {
         lastSent[command.name] = params;
@@ -152,6 +159,8 @@ export function mountCommandPanel(store, root) {
       // A command that reached ESPB and failed (502, 504) is already in the log from the station's
       // "command failed" event; refusals before sending are not.
       if (status !== 502 && status !== 504) store.addLog("error", text);
+      // GO refused for the float's profile: the Float panel reads it again, and GO's dialog then offers the override.
+      if (command.name === "GO" && status === 409 && store.onProfileChanged) store.onProfileChanged();
       // The station's token changed (restart) or this browser never had the right one: re-check access.
       if ((status === 401 || status === 403) && store.onAccessRefused) store.onAccessRefused();
     } finally {
@@ -302,9 +311,21 @@ export function mountCommandPanel(store, root) {
     const inFlight = busy();
     const watching = watchOnly(state);
     for (const [name, entry] of forms) {
-      const locked = watching || (inFlight && !ALWAYS_AVAILABLE.has(name));
+      // GO waits for the pre-GO checklist's blockers (the placeholder company number, pre_go_panel.js).
+      const held = name === "GO" && !!state.preGo?.blocked;
+      const locked = watching || (inFlight && !ALWAYS_AVAILABLE.has(name)) || held;
       entry.form.classList.toggle("locked", locked);
-      for (const control of entry.form.querySelectorAll("button, input, select")) control.disabled = locked;
+      entry.form.dataset.held = held ? "true" : "";
+      for (const control of entry.form.querySelectorAll("button, input, select")) {
+        control.disabled = locked;
+        control.title = watching
+          ? "watch only: ask the operator for the control token"
+          : held
+            ? `held by the checklist: ${state.preGo.blockers.join("; ")}`
+            : control.dataset.command
+              ? entry.command.effect || ""
+              : "";
+      }
     }
     const who = state.command?.name ?? [...sending][0];
     root.classList.toggle("busy", inFlight);
@@ -313,6 +334,8 @@ export function mountCommandPanel(store, root) {
     root.dataset.inFlight = inFlight ? who : "";
     if (watching) {
       root.querySelector("#command-heading").textContent = "Commands — watch only";
+    } else if (state.floatJob && !state.command) {
+      root.querySelector("#command-heading").textContent = "Commands — the float is homing, others wait for idle";
     } else if (inFlight && state.command) {
       const phase = state.command.phase === "awaiting_ack" ? "awaiting ACK" : "executing";
       root.querySelector("#command-heading").textContent = `Commands — ${who} ${phase}, others wait for idle`;

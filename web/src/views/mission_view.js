@@ -5,8 +5,34 @@
 import { api } from "../api.js";
 import { downloadView } from "../download_progress.js";
 import { el, fixed } from "../format.js";
+import { mateLine } from "../judge_model.js";
+import { MARK_TEXT, missionMarks } from "../mission_marks.js";
 import { missionLabel, missionModel } from "../mission_model.js";
+import { holdPackets, packetMarkerDatasets } from "../packet_markers.js";
 import { chartColors, depthAxis, timeAxis } from "./chart_theme.js";
+import { marksPlugin } from "./marks_plugin.js";
+
+const MARK_COLORS = { reset: "#a3001b", restart: "#b35900", fault: "#6b3d00", drill: "#5b2a86" };
+
+/** The marks under the MATE checklist: what happened to the flight, at which mission time. */
+function renderMarks(root, marks) {
+  let list = root.querySelector("#mission-marks");
+  if (!list) {
+    list = el("ul", { id: "mission-marks", class: "mission-marks", "aria-label": "Marks: resets, restarted holds, faults, drills" });
+    root.querySelector("#checklist").append(list);
+  }
+  list.replaceChildren(
+    ...marks.map((m) =>
+      el(
+        "li",
+        { "data-kind": m.kind, style: `color: ${MARK_COLORS[m.kind]}` },
+        el("span", { class: "check-name", text: `${Math.round(m.t)} s · ${MARK_TEXT[m.kind]}` }),
+        el("span", { class: "check-detail", text: m.text }),
+      ),
+    ),
+  );
+  list.hidden = marks.length === 0;
+}
 
 // A PNG saved from the canvas must not have a transparent background.
 const opaqueBackground = {
@@ -149,10 +175,13 @@ function renderPreDescent(root, mission, model) {
   const p = model.preDescent;
   line.hidden = !p;
   if (!p) return;
-  const seen = mission.predescent_received_at
-    ? ` · seen live by the station at ${new Date(mission.predescent_received_at * 1000).toISOString().slice(11, 19)} UTC`
-    : "";
-  line.textContent = `Pre-descent packet: ${p.company_number ?? ""} ${p.time ?? fixed(p.time_s, 2) + " s"} ${fixed(p.pressure_kpa, 1)} kPa ${fixed(p.depth_m, 2)} m${seen}`;
+  const at = mission.predescent_live_at ?? mission.predescent_received_at;
+  const seen = typeof at === "number" ? ` · seen live by the station at ${new Date(at * 1000).toISOString().slice(11, 19)} UTC` : "";
+  // In UTC: the live packet's own, else the UTC the station gave the replayed pre-descent record.
+  const record = (mission.records ?? []).find((r) => r.packet?.phase === "deployed" || r.packet?.kind === "pre_descent");
+  const live = mission.predescent_live;
+  const text = live ? mateLine(live, live.utc_ms ?? record?.utc_ms) : mateLine(p, record?.utc_ms ?? p.utc_ms);
+  line.textContent = `Pre-descent packet: ${text}${seen}`;
 }
 
 function cell(column, value) {
@@ -197,6 +226,12 @@ export function mountMissionView(store, root) {
   const colors = chartColors();
   const select = root.querySelector("#mission-select");
   const csv = root.querySelector("#csv-download");
+  // The spreadsheet exports (docs/judges-and-csv.md): graphable CSV, judge packets only, metadata.
+  const sheets = [
+    [root.querySelector("#sheet-download"), ".sheet.csv", "sheet.csv"],
+    [root.querySelector("#judge-csv-download"), ".judge.csv", "judge.csv"],
+    [root.querySelector("#meta-download"), ".meta.json", "meta.json"],
+  ].filter(([link]) => link);
   const png = root.querySelector("#png-save");
   const progress = root.querySelector("#download");
   const bar = root.querySelector("#download-progress");
@@ -206,24 +241,46 @@ export function mountMissionView(store, root) {
   const chart = new window.Chart(root.querySelector("#mission-chart"), {
     type: "line",
     data: { datasets: [] },
-    plugins: [opaqueBackground],
+    plugins: [opaqueBackground, marksPlugin],
     options: missionChartOptions(colors),
   });
+  chart.options.plugins.missionMarks = { marks: [], colors: MARK_COLORS };
   chart.options.plugins.opaqueBackground = {
     color: getComputedStyle(document.documentElement).getPropertyValue("--bg").trim() || "#fff",
   };
 
-  function show(mission) {
-    const model = missionModel(mission);
-    chart.data.datasets = datasets(model, colors);
+  async function drillJournal() {
+    // Only the embedded float-sim journals drills; elsewhere there are none to mark.
+    if (!store.state.sim) return [];
+    try {
+      return await api.drills();
+    } catch {
+      return [];
+    }
+  }
+
+  async function show(mission) {
+    // A fit test plan is judged by its own profile (the station's `judged`), not as a MATE run.
+    const judged = mission.judged?.verdict ? { ...mission, verdict: mission.judged.verdict } : mission;
+    const model = missionModel(judged);
+    const marks = missionMarks(mission, await drillJournal());
+    chart.data.datasets = [...datasets(model, colors), ...packetMarkerDatasets(holdPackets(judged.verdict), colors)];
     chart.options.plugins.annotation.annotations = annotations(model, colors);
+    chart.options.plugins.missionMarks.marks = marks;
     chart.update();
     renderChecklist(root, model);
+    renderMarks(root, marks);
+    root.dataset.marks = marks.map((m) => m.kind).join(" ");
     renderPreDescent(root, mission, model);
     renderTable(root, model);
     csv.href = api.missionCsvUrl(model.id);
     csv.setAttribute("download", `mission-${model.id}.csv`);
     csv.removeAttribute("aria-disabled");
+    for (const [link, suffix, name] of sheets) {
+      link.href = api.missionCsvUrl(model.id).replace(/\.csv$/, suffix);
+      link.setAttribute("download", `mission-${model.id}-${name}`);
+      link.removeAttribute("aria-disabled");
+    }
     png.disabled = false;
     root.dataset.missionId = String(model.id);
     root.dataset.profiles = String(model.profiles.length);
@@ -232,7 +289,7 @@ export function mountMissionView(store, root) {
 
   async function open(id) {
     try {
-      show(await api.mission(id));
+      await show(await api.mission(id));
     } catch (err) {
       store.addLog("error", `could not load mission ${id}: ${err.message}`);
     }
@@ -259,9 +316,11 @@ export function mountMissionView(store, root) {
   }
 
   select.addEventListener("change", () => open(select.value));
-  csv.addEventListener("click", (ev) => {
-    if (csv.getAttribute("aria-disabled") === "true") ev.preventDefault();
-  });
+  for (const link of [csv, ...sheets.map(([l]) => l)]) {
+    link.addEventListener("click", (ev) => {
+      if (link.getAttribute("aria-disabled") === "true") ev.preventDefault();
+    });
+  }
   png.addEventListener("click", () => {
     const link = el("a", { href: chart.toBase64Image("image/png"), download: `mission-${root.dataset.missionId}.png` });
     document.body.append(link);

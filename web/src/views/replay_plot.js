@@ -2,6 +2,7 @@
 // brought the records, drawn by the mission view's own datasets and annotations.
 
 import { missionModel } from "../mission_model.js";
+import { holdPackets, packetMarkerDatasets } from "../packet_markers.js";
 import { chartColors } from "./chart_theme.js";
 import { annotations, datasets, missionChartOptions } from "./mission_view.js";
 
@@ -39,7 +40,7 @@ export function mountReplayPlot(root, missionId) {
       if (!dirty) return;
       dirty = false;
       const model = missionModel({ id: missionId, records: records.filter(Boolean), verdict });
-      chart.data.datasets = datasets(model, colors);
+      chart.data.datasets = [...datasets(model, colors), ...packetMarkerDatasets(holdPackets(verdict), colors)];
       chart.options.plugins.annotation.annotations = annotations(model, colors);
       chart.update();
       root.dataset.records = String(model.rows.length);

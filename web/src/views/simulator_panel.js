@@ -6,7 +6,8 @@
 import { el } from "../format.js";
 import { simApi } from "../sim_api.js";
 import {
-  activeText,
+  drillState,
+  durationText,
   drillConfirmation,
   drillRows,
   faultRequest,
@@ -71,7 +72,8 @@ function buildPanel() {
 export function mountSimulatorPanel(store, layout) {
   let root = null;
   let rowsKey = "";
-  const inputs = new Map(); // kind -> {duration, value, start, end, state}
+  const inputs = new Map(); // kind -> {duration, value, start, end, state, wall}
+  const seen = new Map(); // kind -> {sent, wasActive}: what this page did and saw of each drill
 
   function say(text, ok) {
     const result = root.querySelector("#sim-result");
@@ -83,17 +85,25 @@ export function mountSimulatorPanel(store, layout) {
     try {
       const body = await call();
       if (body?.sim) store.set({ sim: body.sim });
-      say(`${what}: done`, true);
+      say(`${what}: sent`, true); // float-sim took it; the row says when it is active and ended
+      return true;
     } catch (err) {
       say(`${what} failed: ${err.message}`, false);
       store.addLog("error", `simulator: ${what} failed: ${err.message}`);
+      return false;
     }
+  }
+
+  function showWall(input, wall) {
+    const v = Number(input.value);
+    const speed = store.state.sim?.speed ?? 1;
+    wall.textContent = input.value.trim() === "" ? "" : Number.isFinite(v) && v >= 0 ? `= ${durationText(v, speed)}` : "";
   }
 
   function drillRow(row) {
     const id = `sim-${row.kind}`;
     const duration = row.windowed
-      ? el("input", { id: `${id}-duration`, type: "number", min: "0", step: "1", placeholder: "until ended", "aria-label": `${row.label} duration (s)` })
+      ? el("input", { id: `${id}-duration`, type: "number", min: "0", step: "1", placeholder: "s, empty: until ended", "aria-label": `${row.label} duration (s, simulated)` })
       : null;
     const value = row.value
       ? el("input", {
@@ -117,16 +127,23 @@ export function mountSimulatorPanel(store, layout) {
       }
       const confirmation = drillConfirmation(row);
       if (confirmation && !(await confirmWith(document.querySelector("#confirm-dialog"), confirmation))) return;
-      await run(row.label, () => simApi.fault(req.kind, req.durationS, req.value));
+      seen.set(row.kind, { sent: false, wasActive: false });
+      if (await run(row.label, () => simApi.fault(req.kind, req.durationS, req.value))) {
+        seen.set(row.kind, { ...seen.get(row.kind), sent: true });
+        render(store.state);
+      }
     });
+    // The duration in float-sim's seconds, and what that is on the deck's clock at the current pace.
+    const wall = el("span", { class: "hint sim-wall", id: `${id}-wall` });
+    duration?.addEventListener("input", () => showWall(duration, wall));
     end.addEventListener("click", () => run(`end ${row.label}`, () => simApi.endFault(row.kind)));
-    inputs.set(row.kind, { start, end, state });
+    inputs.set(row.kind, { start, end, state, duration, wall });
     return el(
       "div",
       { class: "sim-drill", "data-kind": row.kind },
       el("span", { class: "sim-drill-label", text: row.label }),
       el("span", { class: "hint sim-drill-hint", text: row.hint }),
-      duration ?? el("span", { class: "sim-slot" }), // empty slots keep the columns aligned
+      duration ? el("span", { class: "sim-duration" }, duration, wall) : el("span", { class: "sim-slot" }), // empty slots keep the columns aligned
       value ?? el("span", { class: "sim-slot" }),
       start,
       end,
@@ -174,7 +191,12 @@ export function mountSimulatorPanel(store, layout) {
     for (const row of rows) {
       const ui = inputs.get(row.kind);
       ui.end.hidden = !row.active;
-      ui.state.textContent = activeText(row.active, nowS);
+      const mine = seen.get(row.kind);
+      if (row.active && mine) mine.wasActive = true;
+      const shown = drillState(row, mine, nowS, sim.speed);
+      ui.state.textContent = shown.text;
+      ui.state.dataset.state = shown.state;
+      if (ui.duration) showWall(ui.duration, ui.wall);
       root.querySelector(`.sim-drill[data-kind="${row.kind}"]`).dataset.active = String(!!row.active);
     }
     root.querySelector("#sim-pace").value = PACES.includes(sim.speed) ? String(sim.speed) : root.querySelector("#sim-pace").value;

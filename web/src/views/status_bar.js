@@ -1,6 +1,9 @@
 // Status bar: what the station knows about ESPB, the float and the link, with stale values marked.
 
+import { describeDive, diveElapsed, diveTimeline } from "../dive_timeline.js";
+import { describeFloatJob } from "../float_job.js";
 import { LOW_BATTERY_V, ageText, clockTime, el, volts } from "../format.js";
+import { batteryText } from "../power_model.js";
 import { STALE_AFTER_MS } from "../store.js";
 
 const FIELDS = [
@@ -81,6 +84,11 @@ export class SerialHistory {
 }
 
 export function mountStatusBar(store, root) {
+  function underwaterOverdue(state) {
+    const elapsed = diveElapsed(state, Date.now(), store.clockSkewMs);
+    return elapsed !== null && describeDive(diveTimeline(state.floatValues?.profile), elapsed).overdue;
+  }
+
   const list = root.querySelector("#status-fields");
   const line = root.querySelector("#status-line");
   const warning = root.querySelector("#consistency");
@@ -122,11 +130,16 @@ export function mountStatusBar(store, root) {
     } else {
       show("state", b.state, STATE_TONE[b.state] || "bad");
       show("auto", b.auto_mode ? "ON" : "off", b.auto_mode ? "warn" : "");
-      show("link", b.link, b.link === "CONN_OK" ? "ok" : "bad");
+      if (b.link === "CONN_OK") show("link", b.link, "ok");
+      else if (diveElapsed(state, Date.now(), store.clockSkewMs) !== null && !underwaterOverdue(state))
+        show("link", "silent · under water (expected)", "info", "ESP-NOW does not carry through water: the float reports back at the surface");
+      else if (state.consistency?.consistent && state.consistency.note)
+        show("link", "back in contact · probe pending", "info", state.consistency.note);
+      else show("link", b.link, "bad");
       const v = volts(b.battery_mv);
       if (v === null) show("battery", "—", "");
       else if (v < LOW_BATTERY_V) show("battery", `${v.toFixed(2)} V LOW`, "bad", `below ${LOW_BATTERY_V.toFixed(1)} V`);
-      else show("battery", `${v.toFixed(2)} V`, "ok");
+      else show("battery", batteryText(v, b.current_ma), "ok", b.current_ma == null ? "" : "battery · the float's current draw (INA219)");
       show("rssi", b.rssi_dbm ? `${b.rssi_dbm} dBm` : "—", "");
       if (b.hil) show("hil", "HIL · simulated", "warn", "the float runs in HIL mode (SIM_ON): its depth is simulated");
       else show("hil", "Bar02", "");
@@ -147,7 +160,11 @@ export function mountStatusBar(store, root) {
     }
 
     const cmd = state.command;
-    show("command", cmd ? `${cmd.name} (${cmd.phase.replace("_", " ")})` : "none", cmd ? "busy" : "");
+    const job = state.floatJob;
+    if (cmd) show("command", `${cmd.name} (${cmd.phase.replace("_", " ")})`, "busy");
+    else if (job) show("command", describeFloatJob(job, Date.now() / 1000 - store.clockSkewMs / 1000).text, "busy");
+    else show("command", "none", "");
+    cells.command.dataset.floatJob = job ? job.job : "";
   }
 
   store.subscribe(render);
