@@ -9,7 +9,7 @@ import pytest
 from playwright.sync_api import Browser, Locator, Page, expect
 
 from .conftest import SIM_SPEED, Station, screenshot
-from .test_dashboard import confirm_and_send, wait_for_idle_float
+from .test_dashboard import confirm_and_send, name_the_team, wait_for_idle_float
 from .test_mission import MISSION_MS
 
 pytestmark = pytest.mark.browser
@@ -92,6 +92,7 @@ def test_second_command_refused_while_one_is_in_flight(
     page = context.new_page()
     page.goto(station.url + "/")
     wait_for_idle_float(page)
+    name_the_team(page)  # the station refuses GO with the placeholder EX01
     confirm_and_send(page, "GO")
     expect(page.locator("#command-result")).to_contain_text("GO_RECVD", timeout=5_000)
     expect(page.locator("#status-bar [data-field=command]")).to_contain_text("GO (executing)")
@@ -124,6 +125,7 @@ def test_second_command_refused_while_one_is_in_flight(
     result = page.locator("#command-result")
     expect(result).to_contain_text("STOP_RECVD", timeout=5_000)
     expect(page.locator("#command-panel")).to_have_attribute("data-in-flight", "", timeout=10_000)
+    name_the_team(page)  # the station refuses GO with the placeholder EX01
     confirm_and_send(page, "GO")
     expect(result).to_contain_text("ERR float", timeout=5_000)
     expect(result).to_have_attribute("data-tone", "bad")

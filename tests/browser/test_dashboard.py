@@ -8,6 +8,8 @@ import time
 import pytest
 from playwright.sync_api import Page, expect
 
+from float_station.testing import TEAM_COMPANY
+
 from .conftest import Station, screenshot
 
 pytestmark = pytest.mark.browser
@@ -31,6 +33,18 @@ def wait_for_idle_float(page: Page) -> None:
             break
         time.sleep(0.1)
     expect(page.locator("#command-panel")).to_have_attribute("data-in-flight", "")
+
+
+def name_the_team(page: Page, company: str = TEAM_COMPANY) -> None:
+    """The deck routine's step before GO: the team's company number in the pre-GO checklist (Set sends
+    COMPANY_SET and reads the float back); the station refuses GO with the placeholder EX01."""
+    page.locator("#company-input").fill(company)
+    page.locator("#company-set").click()
+    expect(page.locator("#pre-go-items [data-item=company]")).to_have_attribute(
+        "data-state", "ok", timeout=20_000
+    )
+    expect(page.locator("#pre-go-items [data-item=company]")).to_contain_text(company)
+    expect(page.locator("#command-panel")).to_have_attribute("data-in-flight", "", timeout=10_000)
 
 
 def confirm_and_send(page: Page, name: str) -> None:
@@ -57,6 +71,7 @@ def test_go_click_shows_go_recvd(page: Page, station: Station) -> None:
     screenshot(page, "01-idle")
     go = page.locator("#primary-commands button[data-command=GO]")
     expect(go).to_be_enabled()
+    name_the_team(page)  # the station refuses GO with the placeholder EX01
     confirm_and_send(page, "GO")
     # The acceptance reply in the command result and, as ESPB sent it, in the event log.
     expect(page.locator("#command-result")).to_contain_text("GO_RECVD", timeout=5_000)

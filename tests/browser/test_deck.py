@@ -9,7 +9,7 @@ import pytest
 from playwright.sync_api import Browser, Page, expect
 
 from .conftest import Station, screenshot
-from .test_dashboard import wait_for_idle_float
+from .test_dashboard import name_the_team, wait_for_idle_float
 
 pytestmark = pytest.mark.browser
 
@@ -86,6 +86,9 @@ def test_fits_laptop_and_tablet_screens(
 
 
 def test_go_from_the_keyboard(page: Page, station: Station) -> None:
+    wait_for_idle_float(page)
+    name_the_team(page)  # the station refuses GO with the placeholder EX01
+    page.reload()  # the keyboard walk starts from the top of a fresh page
     wait_for_idle_float(page)
     page.keyboard.press("Tab")
     expect(page.locator(".skip-link")).to_be_focused()

@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 from playwright.sync_api import Page, expect
 
+from float_station.contract_gen import SPEC_COLUMNS
 from float_station.fit import plan, simrun
 
 from .conftest import Station, screenshot
@@ -60,10 +61,15 @@ def test_fit_a_dump_log_and_apply(page: Page, station: Station, tmp_path: Path) 
     expect(page.locator("#fit-apply")).to_contain_text("Applied:", timeout=30_000)
     assert asked and "CASCADE_SET kb_mps2" in asked[0]
     expect(page.locator("#fit-apply")).to_contain_text("kb_mps2 CASCADE_SET_RECVD")
+    # CASCADE_SET persists: the note says the float stored them and the station now expects that profile.
+    expect(page.locator("#fit-apply-note")).to_contain_text("written to the float's stored profile")
+    assert station.api("GET", "/float").json()["matches"] is True
 
 
 def test_a_refused_log_says_what_the_fit_needs(page: Page, tmp_path: Path) -> None:
     thin = tmp_path / "thin.csv"
-    thin.write_text("time_s,depth_top_m,syringe_u\n0,1.0,0.5\n1,1.1,0.6\n")
+    header = ",".join(SPEC_COLUMNS) + ",depth_top_m,syringe_u"
+    rows = ["EX01,1,0,110,1.6,descending,1.1,1.0,0.5", "EX01,1,1,111,1.7,descending,1.2,1.1,0.6"]
+    thin.write_text("\n".join([header, *rows]) + "\n")
     page.locator("#fit-file").set_input_files(str(thin))
     expect(page.locator("#fit-panel .fit-error")).to_contain_text("the fit needs a continuous trace")

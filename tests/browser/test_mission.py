@@ -14,7 +14,7 @@ from playwright.sync_api import Page, expect
 from float_station import contract_gen
 
 from .conftest import SIM_SPEED, Station, screenshot
-from .test_dashboard import confirm_and_send, wait_for_idle_float
+from .test_dashboard import confirm_and_send, name_the_team, wait_for_idle_float
 
 pytestmark = pytest.mark.browser
 
@@ -42,6 +42,12 @@ def fly_mission_from_the_page(page: Page, station: Station) -> tuple[str, dict]:
     """GO, wait for the float to come back idle with data, LISTENING, until the mission view shows the
     stored mission; returns its id and the station's body for it."""
     wait_for_idle_float(page)
+    # This flight downloads by hand (LISTENING); the automatic download is test_guided_run's.
+    switch = page.locator("#auto-download-switch")
+    expect(switch).to_be_checked(timeout=10_000)
+    switch.uncheck()
+    expect(page.locator("#auto-download-text")).to_have_attribute("data-state", "off")
+    name_the_team(page)  # the station refuses GO with the placeholder EX01
     confirm_and_send(page, "GO")
     expect(page.locator("#command-result")).to_contain_text("GO_RECVD", timeout=5_000)
 

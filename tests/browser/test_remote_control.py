@@ -16,7 +16,7 @@ from playwright.sync_api import Browser, Locator, Page, expect
 from float_station.testing import lan_address
 
 from .conftest import SIM_BIN, SIM_SPEED, STATION_BIN, Station, screenshot, started_stations
-from .test_dashboard import confirm_and_send, wait_for_idle_float
+from .test_dashboard import confirm_and_send, name_the_team, wait_for_idle_float
 
 pytestmark = pytest.mark.browser
 
@@ -158,6 +158,7 @@ def test_dashboard_from_another_computer_commands_only_with_the_right_token(
     assert page.evaluate("(k) => sessionStorage.getItem(k)", TOKEN_KEY) == TOKEN
     expect(go_button(page)).to_be_enabled()
 
+    name_the_team(page)  # the station refuses GO with the placeholder EX01
     confirm_and_send(page, "GO")
     expect(page.locator("#command-result")).to_contain_text("GO_RECVD", timeout=10_000)
     assert station.sent_lines().count("GO") == 1  # the refused attempt never reached ESPB
@@ -197,7 +198,8 @@ def test_lan_station_without_a_token_says_how_to_allow_commands(
     expect(page.locator("#access")).to_have_attribute("data-control", "watch-only")
     # No token could help: no field, but the way to fix it.
     expect(page.locator("#token-form")).to_be_hidden()
-    expect(page.locator("#access-detail")).to_contain_text("restart it with --token or FLOAT_STATION_TOKEN")
+    expect(page.locator("#access-detail")).to_contain_text("ask the operator")
+    expect(page.locator("#access-detail")).to_contain_text("with a control token (--token")
     expect(go_button(page)).to_be_disabled()
     refused = post_from_page(page, "/api/v1/commands/GO")
     assert refused["status"] == 403 and "watch but not command" in refused["body"]["detail"]

@@ -11,6 +11,8 @@ import time
 import pytest
 from playwright.sync_api import Browser, Page, expect
 
+from float_station.testing import TEAM_COMPANY
+
 from .conftest import SIM_SPEED, Station, screenshot
 from .test_mission import chart_summary
 
@@ -28,7 +30,14 @@ def fly_mission(station: Station) -> dict:
     ):
         assert time.monotonic() < deadline, "the float never came up"
         time.sleep(0.2)
-    for name, body in (("CONTROLLER_SET", {"params": {"name": "cascade"}}), ("GO", None)):
+    # Downloaded here with LISTENING (the automatic download is test_guided_run's).
+    assert station.api("PUT", "/auto-download", json={"enabled": False}).status_code == 200
+    setup = (
+        ("CONTROLLER_SET", {"params": {"name": "cascade"}}),
+        ("COMPANY_SET", {"params": {"company": TEAM_COMPANY}}),  # GO refuses the placeholder EX01
+        ("GO", None),
+    )
+    for name, body in setup:
         for _ in range(50):  # the station's own TIME_SYNC may be in flight: wait it out
             r = station.api("POST", f"/commands/{name}", json=body)
             if r.status_code != 409:

@@ -39,20 +39,23 @@ def test_radio_drop_from_the_panel_cuts_the_link_until_ended(page: Page, station
     expect(panel).to_be_visible()
     expect(panel.locator(".sim-badge")).to_have_text("float-sim · drills, not a real float")
     kinds = [d["kind"] for d in station.api("GET", "/sim").json()["drills"]]  # float-sim's own list
-    assert len(kinds) == 9
+    assert len(kinds) == 10 and "profile_power_cut" in kinds
     expect(panel.locator(".sim-drill")).to_have_count(len(kinds))
     assert panel.locator(".sim-drill").evaluate_all("(rows) => rows.map((r) => r.dataset.kind)") == kinds
     expect(drill(page, "link_drop").locator(".sim-drill-label")).to_have_text("Radio drop")
 
     drill(page, "link_drop").locator("button", has_text="Inject").click()
     expect(drill(page, "link_drop")).to_have_attribute("data-active", "true")
-    expect(page.locator("#sim-result")).to_have_text("Radio drop: done")
+    expect(page.locator("#sim-result")).to_have_text("Radio drop: sent")
+    state = drill(page, "link_drop").locator(".sim-active")
+    expect(state).to_have_text("active until ended")  # sent, then active as float-sim reports it
     # ESPB stops hearing the float: the status bar says so, as it would on deck.
     expect(page.locator("#status-bar [data-field=link]")).to_have_text("CONN_LOST", timeout=30_000)
     expect(page.locator("#log-list")).to_contain_text("fault link_drop injected")
     screenshot(page.locator("#simulator-panel"), "simulator-panel-radio-drop")
     drill(page, "link_drop").locator("button", has_text="End").click()
     expect(drill(page, "link_drop")).to_have_attribute("data-active", "false")
+    expect(state).to_have_text("ended")
     expect(page.locator("#status-bar [data-field=link]")).to_have_text("CONN_OK", timeout=30_000)
     assert [d["command"] for d in drills(station)] == ["fault link_drop 0", "fault-end link_drop"]
 
@@ -155,6 +158,8 @@ def test_a_watch_only_laptop_sees_the_panel_but_cannot_drill(
                  body: JSON.stringify({kind: 'link_drop'})})).status"""
         )
         assert status in (401, 403)
-        assert httpx.get(station.local_url + "/api/v1/sim/drills", timeout=10).json() == []
+        # The refusal is journaled (who, what, why) and nothing reached float-sim.
+        journal = httpx.get(station.local_url + "/api/v1/sim/drills", timeout=10).json()
+        assert [(d["command"], d["ok"]) for d in journal] == [("POST /api/v1/sim/faults", False)], journal
     finally:
         context.close()

@@ -228,7 +228,12 @@ def test_command_model_groups_confirms_and_prefills(page: Page, station: Station
         };
         """,
     )
-    assert got["groups"] == [["Mission", 7], ["Tuning", 6], ["Bench", 7], ["Maintenance", 3]]
+    assert got["groups"] == [
+        ["Mission", 8],
+        ["Tuning", 7],
+        ["Bench", 8],
+        ["Maintenance", 6],
+    ]  # + CASCADE_TRY, CONFIG_*
     assert got["goIdle"]["warning"] is None and got["goIdle"]["text"].startswith("GO: ")
     assert "not downloaded" in got["goData"]["warning"] and "CONNECTED_W_DATA" in got["goData"]["warning"]
     assert got["goIdleLine"] is True and got["home"] is None

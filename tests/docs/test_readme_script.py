@@ -1,4 +1,5 @@
-"""README's scripting example works as printed: it flies a mission on float-sim and saves the CSV."""
+"""The scripting example (docs/station-api.md) works as printed: it flies a mission on float-sim and
+saves the CSV."""
 
 from __future__ import annotations
 
@@ -13,16 +14,16 @@ sys.path.insert(0, str(ROOT / "tests" / "station"))
 sys.path.insert(0, str(ROOT / "tests" / "integration"))
 
 from harness import run_station  # noqa: E402
-from sim_harness import SIM, sim_settings  # noqa: E402
+from sim_harness import sim_settings  # noqa: E402
 
 
 def readme_script() -> str:
-    text = (ROOT / "README.md").read_text()
-    section = text.split("### Scripting the station", 1)[1]
+    text = (ROOT / "docs" / "station-api.md").read_text()
+    section = text.split("## Example script (plain HTTP)", 1)[1]
     return section.split("```python\n", 1)[1].split("```", 1)[0]
 
 
-@pytest.mark.skipif(not SIM.exists(), reason="needs build/float-sim (make build)")
+@pytest.mark.sim
 def test_readme_script_flies_a_mission_and_saves_a_passing_csv(tmp_path: Path) -> None:
     settings = sim_settings(tmp_path)
     with run_station(settings) as st:

@@ -15,10 +15,8 @@ import uvicorn
 
 from float_station.app import create_app
 from float_station.settings import Settings
-from float_station.testing import FloatSim, flash_seqs, free_port
+from float_station.testing import FloatSim, flash_seqs, free_port, name_the_team
 
-ROOT = Path(__file__).resolve().parents[2]
-SIM = ROOT / "build" / "float-sim"
 SPEED = 40
 # Radio drops of 0.5 s (longer than ESPA's 300 ms packet retry) every 1.5 s of simulated time, from
 # about when the float is back at the surface until long after any download: a whole replay (57
@@ -30,8 +28,6 @@ pytestmark = [pytest.mark.sim, pytest.mark.timeout(120)]
 
 @pytest.fixture
 def rig(tmp_path: Path) -> Iterator[tuple[str, Path]]:
-    if not SIM.exists():
-        pytest.skip("build/float-sim not built (make build)")
     data = tmp_path / "sim"
     faults = [a for d in DROPS for a in ("--fault", d)]
     sim = FloatSim(*faults, speed=SPEED, data_dir=data, exit_with_parent=False)
@@ -40,6 +36,7 @@ def rig(tmp_path: Path) -> Iterator[tuple[str, Path]]:
         db_path=tmp_path / "station.sqlite3",
         http_port=free_port(),
         status_poll_s=0.5,
+        auto_download=False,  # the test asks for the download itself, to count its attempts
     )
     server = uvicorn.Server(
         uvicorn.Config(create_app(settings), host="127.0.0.1", port=settings.http_port, log_level="warning")
@@ -69,6 +66,7 @@ def _wait_state(api: str, prefix: str, timeout_s: float) -> None:
 def test_a_download_cut_by_radio_drops_resumes_until_the_log_is_complete(rig: tuple[str, Path]) -> None:
     api, data = rig
     _wait_state(api, "CONNECTED", 30)
+    name_the_team(api)  # the station refuses GO with the placeholder company number
     go = httpx.post(api + "/commands/GO", timeout=10)
     assert go.status_code == 200, go.text
     _wait_state(api, "CONNECTED_W_DATA", 60)  # the mission is flown, the float back at the surface

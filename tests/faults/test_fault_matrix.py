@@ -2,8 +2,9 @@
 loss, under burst outages and under 0.5 s radio drops every 1.5 s, a mission + download each; headless
 missions with an ESPA reset, the serial line / radio lost during the download, a drop that takes a
 replay's first packet, ESPA's safe states (reset under water, Bar02 stuck / failing, TOF dropout, low
-battery) and resets at random moments; and the rows of bench/faults_serial.py (USB replugs) and
-bench/faults_station.py (station kill -9). Against the real float-sim (ESPA + ESPB firmware)."""
+battery) and resets at random moments; and the rows of bench/faults_serial.py (USB replugs),
+bench/faults_station.py (station kill -9) and bench/faults_profile.py (population floats reset at random
+moments, power cuts while ESPA writes its float profile). Against the real float-sim (ESPA + ESPB)."""
 
 from __future__ import annotations
 
@@ -18,7 +19,6 @@ ROOT = Path(__file__).resolve().parents[2]
 
 pytestmark = [
     pytest.mark.sim,
-    pytest.mark.skipif(not faults.SIM.exists(), reason="build/float-sim not built (make build)"),
     pytest.mark.timeout(240),
 ]
 
@@ -104,6 +104,24 @@ def test_an_espa_reset_at_any_moment_still_passes_the_mission(rows: list[dict[st
     r = next(r for r in rows if r["fault"].startswith("ESPA reset at random moments"))
     assert r["commands"] >= 6
     assert r["mate_pass"] == r["commands"] and r["surface_broken"] == 0 and r["ice_contacts"] == 0, r
+
+
+def test_population_floats_reset_at_random_moments_still_pass(rows: list[dict[str, Any]]) -> None:
+    """Issue 21: floats drawn from bench/control's population (not the default), their team's
+    configuration sent before GO: the persisted profile flies again after the reset."""
+    r = next(r for r in rows if r["fault"].endswith("(population floats)"))
+    assert r["commands"] >= 4 and r.get("bench") == "bench/faults_profile.py"
+    assert r["mate_pass"] == r["commands"] and r["records_lost"] == 0 and r["ice_contacts"] == 0, r
+
+
+def test_a_power_cut_while_writing_the_profile_leaves_the_old_or_the_new_one(
+    rows: list[dict[str, Any]],
+) -> None:
+    r = next(r for r in rows if r["fault"].startswith("power cut while writing the profile"))
+    assert r["profile_other"] == 0, r["notes"]
+    assert r["profile_old"] + r["profile_new"] == r["commands"] >= 4
+    assert r["profile_old"] >= 1 and r["profile_new"] >= 1, "the cuts span the record: some before, one after"
+    assert r["mate_pass"] == r["commands"] and r["records_lost"] == 0, r
 
 
 def test_the_serial_and_station_benches_report_in_the_matrix(rows: list[dict[str, Any]]) -> None:

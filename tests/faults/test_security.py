@@ -24,8 +24,6 @@ from float_station.export import mission_csv
 from float_station.settings import Settings
 from float_station.testing import FloatSim, free_port, lan_address
 
-ROOT = Path(__file__).resolve().parents[2]
-SIM = ROOT / "build" / "float-sim"
 TOKEN = "t0k3n-for-tests"
 
 
@@ -35,8 +33,6 @@ needs_lan = pytest.mark.skipif(LAN is None, reason="no non-loopback IPv4 address
 
 @pytest.fixture(scope="module")
 def sim() -> Iterator[int]:
-    if not SIM.exists():
-        pytest.skip("build/float-sim not built (make build)")
     with FloatSim(speed=20, exit_with_parent=False) as sim:
         yield sim.tcp_port
 
@@ -108,6 +104,7 @@ def test_the_station_binds_loopback_by_default(monkeypatch: pytest.MonkeyPatch) 
 
 
 @needs_lan
+@pytest.mark.sim
 def test_without_a_token_other_computers_watch_but_cannot_command(open_lan: Served) -> None:
     remote = open_lan.url(LAN)
     assert httpx.get(remote + "/status", timeout=5).status_code == 200
@@ -122,6 +119,7 @@ def test_without_a_token_other_computers_watch_but_cannot_command(open_lan: Serv
 
 
 @needs_lan
+@pytest.mark.sim
 def test_the_websocket_is_open_for_watching_from_other_computers(open_lan: Served) -> None:
     # The sync client: other tests (Playwright) may leave an event loop running in this thread.
     with connect(f"ws://{LAN}:{open_lan.port}/api/v1/ws", open_timeout=10) as ws:
@@ -129,6 +127,7 @@ def test_the_websocket_is_open_for_watching_from_other_computers(open_lan: Serve
 
 
 @needs_lan
+@pytest.mark.sim
 def test_with_a_token_other_computers_command_only_when_they_present_it(token_lan: Served) -> None:
     remote = token_lan.url(LAN)
     r = httpx.post(remote + "/commands/DEBUG", timeout=10)
@@ -151,6 +150,7 @@ def _access(url: str, token: str | None = None) -> dict[str, object]:
 
 
 @needs_lan
+@pytest.mark.sim
 def test_access_tells_each_client_whether_it_may_command(token_lan: Served) -> None:
     assert _access(token_lan.url("127.0.0.1"))["control"] == "local"
     remote = token_lan.url(LAN)
@@ -168,6 +168,7 @@ def test_access_tells_each_client_whether_it_may_command(token_lan: Served) -> N
 
 
 @needs_lan
+@pytest.mark.sim
 def test_access_on_a_lan_station_without_a_token_says_how_to_allow_commands(open_lan: Served) -> None:
     assert _access(open_lan.url("127.0.0.1"))["control"] == "local"
     none = _access(open_lan.url(LAN), TOKEN)  # no token can help here
@@ -182,6 +183,7 @@ def _sent(served: Served, text: str) -> int:
 
 
 @needs_lan
+@pytest.mark.sim
 def test_the_websocket_carries_no_commands_even_with_the_token(token_lan: Served) -> None:
     """Browsers cannot set headers on a WebSocket, so a token would have to ride in the URL or a
     message; the station takes commands over REST only and tells a writing client so."""
@@ -203,6 +205,7 @@ def test_the_websocket_carries_no_commands_even_with_the_token(token_lan: Served
 
 
 @needs_lan
+@pytest.mark.sim
 def test_a_flood_of_watchers_never_fails_an_operators_commands(token_lan: Served) -> None:
     """Issue 15: 12 watch-only loops asking for forced refreshes (and plain status) from another
     computer while the operator commands from the station's own: ESPB's queue never sees a watcher's
@@ -215,7 +218,7 @@ def test_a_flood_of_watchers_never_fails_an_operators_commands(token_lan: Served
     def watcher() -> None:
         with httpx.Client(timeout=10) as c:
             while not stop.is_set():
-                refused.append(c.get(remote + "/status", params={"refresh": "true"}).status_code)
+                refused.append(c.post(remote + "/status/refresh").status_code)
                 c.get(remote + "/status")
 
     status_before = _sent(token_lan, "STATUS")
@@ -224,7 +227,10 @@ def test_a_flood_of_watchers_never_fails_an_operators_commands(token_lan: Served
     for t in watchers:
         t.start()
     try:
-        time.sleep(1.0)  # the flood is under way before the first command
+        deadline = time.monotonic() + 30.0
+        while len(refused) < 2 * len(watchers):  # the flood is under way before the first command
+            assert time.monotonic() < deadline, "the watchers never got an answer"
+            time.sleep(0.01)
         results = [httpx.post(local + "/commands/DEBUG", timeout=15) for _ in range(10)]
     finally:
         stop.set()
@@ -238,6 +244,7 @@ def test_a_flood_of_watchers_never_fails_an_operators_commands(token_lan: Served
     assert _sent(token_lan, "STATUS") - status_before <= elapsed / 0.5 + 3
 
 
+@pytest.mark.sim
 def test_cross_origin_commands_are_refused_and_cors_is_closed(open_lan: Served) -> None:
     local = open_lan.url("127.0.0.1")
     evil = {"Origin": "http://evil.example"}

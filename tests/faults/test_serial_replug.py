@@ -23,7 +23,6 @@ from float_station.serial_link import PortFinder, SerialLink
 
 pytestmark = [
     pytest.mark.sim,
-    pytest.mark.skipif(not faults_serial.SIM.exists(), reason="build/float-sim not built (make build)"),
     pytest.mark.timeout(120),
 ]
 

@@ -24,7 +24,7 @@ import faults_station as rig  # noqa: E402
 from fake_espb import Behaviour, FakeEspb  # noqa: E402
 from harness import RunningStation, make_settings, run_station  # noqa: E402
 
-needs_sim = pytest.mark.skipif(not rig.SIM.exists(), reason="build/float-sim not built (make build)")
+needs_sim = pytest.mark.sim
 pytestmark = [pytest.mark.timeout(120)]
 
 

@@ -19,7 +19,7 @@ spec.loader.exec_module(fit_bench)
 
 pytestmark = [
     pytest.mark.sim,
-    pytest.mark.skipif(not fit_bench.POPULATION.is_file(), reason="needs `make build`"),
+    pytest.mark.built(fit_bench.POPULATION),
 ]
 
 
@@ -34,5 +34,11 @@ def test_two_hidden_floats_meet_the_goals() -> None:
         assert abs(r["drag_err_rel"]) <= fit_bench.REL_TOL
         assert r["twin_rms_m"] <= fit_bench.TWIN_RMS_TOL
         assert r["tuned_pass"]
+        # What the docs quote on identifiability comes from these: the fit's C_d-linear drag
+        # correlation and the linear drag's share of the drag at the plan's true speeds.
+        assert -1.0 <= r["corr_cd_linear"] < -0.5
+        assert 0.0 <= r["plan_linear_share"] < 1.0 and 0.05 < r["plan_speed_max_mps"] < 0.6
     summary = fit_bench.summarize(rows)
     assert summary["floats"] == 2 and summary["within_goals"] == 2
+    assert summary["drag_within"] == summary["twin_within"] == 2
+    assert summary["identifiability"]["corr_cd_linear"]["max"] < -0.5

@@ -14,9 +14,7 @@ from float_station.fit import model, report
 from float_station.fit.plant import Plant, PlantParams, library_path
 from float_station.fit.simrun import sim_binary
 
-pytestmark = pytest.mark.skipif(
-    not library_path().is_file(), reason="libfloat_plant.so not built: make build"
-)
+pytestmark = pytest.mark.built(library_path())
 
 HIDDEN = dict(
     length_m=0.60,
@@ -76,9 +74,7 @@ def synthetic_log(
 def test_fit_recovers_the_hidden_float() -> None:
     truth = hidden_float()
     tp = Plant(truth)
-    geo = model.FloatGeometry(
-        length_m=0.60, diameter_m=0.11, volume_l=5.0, syringe_ml=50.0, water_kg_m3=997.0
-    )
+    geo = model.FloatGeometry(length_m=0.60, diameter_m=0.11, volume_l=5.0, stroke_ml=50.0, water_kg_m3=997.0)
     res = model.fit(synthetic_log(truth), geo)
     e = res.estimates
     assert abs(e["neutral_u_1_5m"].value - 0.55) < 0.01
@@ -92,8 +88,24 @@ def test_fit_recovers_the_hidden_float() -> None:
     assert 0.0012 < e["depth_noise_m"].value < 0.003
 
 
+def test_the_report_says_which_parameters_the_log_cannot_tell_apart() -> None:
+    """The report's correlation (the Jacobian's covariance at the optimum) is what docs/physics.md §8
+    quotes: over legs of a few tenths of a metre per second C_d and the linear drag trade off almost
+    one for one, while the neutral point stands apart from the drag."""
+    geo = model.FloatGeometry(length_m=0.60, diameter_m=0.11, volume_l=5.0, stroke_ml=50.0, water_kg_m3=997.0)
+    corr = report.report(model.fit(synthetic_log(hidden_float()), geo))["correlation"]
+    assert list(corr) == list(model.GLOBALS)
+    for a in model.GLOBALS:
+        assert corr[a][a] == pytest.approx(1.0)
+        for b in model.GLOBALS:
+            assert -1.0 <= corr[a][b] <= 1.0 and corr[a][b] == pytest.approx(corr[b][a])
+    assert corr["ln_drag_coefficient"]["linear_drag"] < -0.9
+    assert abs(corr["neutral_u_1_5m"]["ln_drag_coefficient"]) < 0.3
+    json.dumps(corr, allow_nan=False)  # the report is JSON: every entry finite
+
+
 def test_a_different_float_gives_different_numbers() -> None:
-    geo = model.FloatGeometry(length_m=0.60, diameter_m=0.11, volume_l=5.0, syringe_ml=50.0)
+    geo = model.FloatGeometry(length_m=0.60, diameter_m=0.11, volume_l=5.0, stroke_ml=50.0)
     light = model.fit(synthetic_log(hidden_float(0.45)), geo).estimates["neutral_u_1_5m"].value
     heavy = model.fit(synthetic_log(hidden_float(0.58)), geo).estimates["neutral_u_1_5m"].value
     assert abs(light - 0.45) < 0.01 and abs(heavy - 0.58) < 0.01
@@ -162,10 +174,10 @@ def test_the_plant_library_refuses_bad_input() -> None:
         )
 
 
-@pytest.mark.skipif(not sim_binary().is_file(), reason="float-sim not built")
+@pytest.mark.built(sim_binary())
 def test_the_scenario_loads_in_float_sim(tmp_path) -> None:
     truth = hidden_float()
-    res = model.fit(synthetic_log(truth), model.FloatGeometry(diameter_m=0.11, syringe_ml=50.0))
+    res = model.fit(synthetic_log(truth), model.FloatGeometry(diameter_m=0.11, stroke_ml=50.0))
     path = tmp_path / "fitted.json"
     path.write_text(json.dumps(report.scenario(res, "fitted float")))
     out = subprocess.run(

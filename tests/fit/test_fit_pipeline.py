@@ -24,10 +24,7 @@ POPULATION = REPO / "build" / "bench" / "fit" / "fit_population"
 CLI = Path(sys.executable).parent / "float-station"
 pytestmark = [
     pytest.mark.sim,
-    pytest.mark.skipif(
-        not (simrun.sim_binary().is_file() and library_path().is_file() and POPULATION.is_file()),
-        reason="needs `make build` (float-sim, libfloat_plant.so, fit_population)",
-    ),
+    pytest.mark.built(simrun.sim_binary(), library_path(), POPULATION),
 ]
 
 
@@ -45,14 +42,14 @@ def cli(*args: str, timeout: float = 120) -> subprocess.CompletedProcess[str]:
 def test_fit_apply_and_rehearse(tmp_path: Path) -> None:
     f = hidden_float(2)
     truth, config = f["scenario"], f["config"]
-    truth["run"]["go_at_s"] = plan.SOAK_S  # the plan after a soak, as the README says
+    truth["run"]["go_at_s"] = plan.SOAK_S  # the plan after a soak, as docs/fit.md says
     value = {line.split()[1]: line.split()[2] for line in config}
     run = simrun.run(truth, [*config, *plan.PLAN_CASCADE, plan.PLAN_PROFILE], seed=11)
     log = tmp_path / "plan-dump.csv"
     log.write_text(run.flash_csv)
 
     geometry = ["--length", value["float_length_m"], "--diameter", f"{f['drawn']['hull_diameter_m']:.4f}"]
-    geometry += ["--syringe-ml", f"{f['drawn']['syringe_ml']:.2f}", "--water", value["water_kg_m3"]]
+    geometry += ["--stroke-ml", f"{f['drawn']['syringe_ml']:.2f}", "--water", value["water_kg_m3"]]
     fitted = cli("fit", str(log), "-o", str(tmp_path), *geometry)
     assert fitted.returncode == 0, fitted.stderr
     assert "neutral_u_1_5m" in fitted.stdout and "±" in fitted.stdout
@@ -74,7 +71,7 @@ def test_fit_apply_and_rehearse(tmp_path: Path) -> None:
         st.wait_status(
             lambda b: b["bridge"] is not None and b["bridge"].get("state") == "CONNECTED", timeout=60
         )
-        assert st.status()["simulator"] == {"scenario": "plan-dump"}
+        assert st.status()["simulator"]["scenario"] == "plan-dump"
         assert st.http.post("/fit/missions/999").status_code == 404
         job = st.http.post(
             "/fit/csv",
@@ -129,15 +126,51 @@ def test_the_fitting_plan_runs_from_the_station(tmp_path: Path) -> None:
         st.wait_status(
             lambda b: b["bridge"] is not None and b["bridge"].get("state") == "CONNECTED", timeout=60
         )
+        # A team's float: its own cruise speed and a regional pool's shallower deep target.
+        team = {"count": 2, "deep_bottom_m": 2.0, "shallow_top_m": 0.4, "tolerance_m": 0.33, "hold_s": 30}
+        team |= {"descent_timeout_s": 180, "ascent_timeout_s": 120}
+        for name, params in (
+            ("CASCADE_SET", {"name": "v_max_mps", "value": 0.16}),
+            ("PROFILE_SET", team),
+        ):
+            sent = st.http.post(f"/commands/{name}", json={"params": params})
+            assert sent.status_code == 200, sent.text
+            st.wait_status(lambda b: b["command"] is None, timeout=30)  # one command at a time
         r = st.http.post("/fit/plan", timeout=400)
         assert r.status_code == 200, r.text
         body = r.json()
-        assert body["mission"]["record_count"] > 0 and "DUMP_LOG" in body["next"]
-        assert body["profile_restored"]["count"] == 2
-        # The float's own log holds the plan's 1-Hz samples: what DUMP_LOG prints, and what the fit takes.
+        mission = body["mission"]["id"]
+        assert body["mission"]["record_count"] > 0
+        assert f"float-station fit {mission}" in body["next"] and "radio" in body["next"]
+        # Afterwards the float has its own settings back, not the MATE defaults.
+        assert body["profile_restored"]["deep_bottom_m"] == pytest.approx(2.0)
+        after = st.http.post("/float/read").json()["float"]["fields"]
+        assert after["v_max_mps"] == pytest.approx(0.16) and after["deep_bottom_m"] == pytest.approx(2.0)
+        # The plan fetched the float's whole log over the radio: the 1-Hz samples DUMP_LOG would print.
         flash = (tmp_path / "sim" / simrun.FLASH_CSV).read_text()
-        times = [float(row.split(",")[2]) for row in flash.splitlines()[1:] if ",sample," in row]
-        assert len(times) > 60
-        # The stored download alone is too thin, and the refusal says what to bring instead.
-        thin = st.http.post(f"/fit/missions/{body['mission']['id']}")
-        assert thin.status_code == 422 and "DUMP_LOG" in thin.json()["detail"]
+        samples = [row for row in flash.splitlines()[1:] if ",sample," in row]
+        assert len(samples) > 60
+        assert body["flash_log"]["complete"] is True and body["flash_log"]["rows"] > len(samples)
+        # The fit of the stored mission takes that radio log: no cable, no file.
+        job = st.http.post(f"/fit/missions/{mission}", json={})
+        assert job.status_code == 200, job.text
+        deadline = time.monotonic() + 180
+        fit = job.json()
+        while fit["state"] == "running":
+            assert time.monotonic() < deadline, "fit did not finish"
+            time.sleep(0.3)
+            fit = st.http.get(f"/fit/jobs/{fit['id']}").json()
+        assert fit["state"] == "done", fit
+        assert fit["report"]["samples"] > 60
+        # The default float's profile, recorded at the plan's GO, gave the geometry.
+        inputs = fit["report"]["geometry"]["inputs"]
+        assert inputs["diameter_m"] == {"value": 0.1, "unit": "m", "source": "the mission's float profile"}
+        assert inputs["stroke_ml"]["value"] == pytest.approx(38.9)
+        # The twin flies the mission with the settings the float flew (its profile at GO), closed loop
+        # from GO, and its prediction is drawn beside the measured trace.
+        twin = fit["report"]["twin"]
+        assert twin["setup_lines"] > 40 and "error" not in twin, twin
+        # Measured 5.6-8.1 cm RMS on this plan (the embedded float's flights differ run to run); a twin
+        # flying other settings or a wrong plant is off by decimetres to metres.
+        assert twin["rms_m"] < 0.20, twin
+        assert fit["report"]["truth_samples"] > 50  # float-sim's ground truth drawn beside them

@@ -7,7 +7,7 @@ import io
 
 import pytest
 from harness import RunningStation, WsWatcher, of_type
-from sim_harness import needs_sim
+from sim_harness import fly_as_team, needs_sim
 
 pytestmark = [needs_sim, pytest.mark.sim]
 
@@ -22,6 +22,7 @@ def test_go_over_rest_then_go_recvd_and_idle_on_the_websocket(
     sim_station: RunningStation, sim_ws: WsWatcher
 ) -> None:
     sim_station.wait_status(lambda b: b["bridge"]["state"] in ("CONNECTED", "CONNECTED_W_DATA"), timeout=20)
+    fly_as_team(sim_station)
     r = sim_station.http.post("/commands/GO")
     assert r.status_code == 200, r.text
     assert r.json()["ack"] == "GO_RECVD" and r.json()["accepted"] is True
@@ -34,7 +35,7 @@ def test_go_over_rest_then_go_recvd_and_idle_on_the_websocket(
 
 
 def test_status_line_from_the_simulated_bridge(sim_station: RunningStation) -> None:
-    r = sim_station.http.get("/status", params={"refresh": "true"})
+    r = sim_station.http.post("/status/refresh")
     assert r.status_code == 200
     bridge = r.json()["bridge"]
     assert bridge["line"].count(" | ") == 4
@@ -43,6 +44,7 @@ def test_status_line_from_the_simulated_bridge(sim_station: RunningStation) -> N
 
 def test_busy_while_go_executes(sim_station: RunningStation) -> None:
     sim_station.wait_status(lambda b: b["bridge"]["state"] in ("CONNECTED", "CONNECTED_W_DATA"), timeout=20)
+    fly_as_team(sim_station)
     assert sim_station.http.post("/commands/GO").status_code == 200
     r = sim_station.http.post("/commands/BALANCE")
     assert r.status_code == 409 and "GO is executing" in r.json()["detail"]
@@ -57,6 +59,7 @@ def test_mission_go_profiles_recovery_listening_csv_mate_pass(
     r = sim_station.http.post("/commands/CONTROLLER_SET", json={"params": {"name": "cascade"}})
     assert r.status_code == 200 and r.json()["ack"] == "CONTROLLER_SET_RECVD", r.text
     sim_station.wait_status(lambda b: b["command"] is None)
+    fly_as_team(sim_station)
     assert sim_station.http.post("/commands/GO").status_code == 200
     done = sim_ws.wait_for(of_type("command", command="GO", phase="done"), timeout=240)
     assert "FLOAT_IDLE" in done["reason"] or "idle" in done["reason"]
@@ -93,5 +96,6 @@ def test_station_restarts_a_dead_float_sim_and_reconnects(
     assert up["port"] != f"socket://127.0.0.1:{old_port}"
     # The new float boots, homes, then ESPB forwards its first idle heartbeat.
     sim_ws.wait_for(_idle, timeout=60, start=sim_ws.index_of(up))
+    fly_as_team(sim_station)
     r = sim_station.http.post("/commands/GO")
     assert r.status_code == 200 and r.json()["ack"] == "GO_RECVD", r.text

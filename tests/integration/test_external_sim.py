@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 from harness import run_station
-from sim_harness import SIM_SPEED, needs_sim
+from sim_harness import SIM_SPEED, fly_as_team, needs_sim
 
 from float_station.settings import Settings
 from float_station.testing import FloatSim
@@ -35,6 +35,7 @@ def test_go_through_an_external_float_sim(external_sim: dict, tmp_path: Path, vi
             timeout=30,
         )
         assert body["serial"]["port"] == port
+        fly_as_team(st)
         r = st.http.post("/commands/GO")
         assert r.status_code == 200, r.text
         assert r.json()["ack"] == "GO_RECVD"

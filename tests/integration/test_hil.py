@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import csv
 import io
+import re
 import socket
 import time
 from collections.abc import Iterator
@@ -14,7 +15,7 @@ from pathlib import Path
 
 import pytest
 from harness import run_station
-from sim_harness import SIM_SPEED, needs_sim
+from sim_harness import SIM_SPEED, fly_as_team, needs_sim
 
 from float_station.settings import Settings
 from float_station.testing import FloatSim
@@ -71,6 +72,7 @@ def test_a_hil_mission_through_the_station_passes_and_is_marked_hil(
         port=f"socket://127.0.0.1:{dry_bench_sim['tcp_port']}",
         db_path=tmp_path / "station.sqlite3",
         status_poll_s=0.5,
+        auto_download=False,  # the test downloads with LISTENING itself
     )
     espa = EspaConsole(dry_bench_sim["espa_tcp_port"])
     try:
@@ -83,8 +85,11 @@ def test_a_hil_mission_through_the_station_passes_and_is_marked_hil(
             espa.lines_until(lambda line: line.startswith("# HIL on: depth is SIMULATED"))
             # The heartbeat's flag reaches ESPB's STATUS line and the station's status.
             body = st.wait_status(lambda b: (b["bridge"] or {}).get("hil") is True, timeout=30)
-            assert body["bridge"]["line"].endswith(" | HIL")
+            # ... | RSSI: -49 | HIL | CFG 74b041c1: the HIL flag, then the float profile's hash
+            line = body["bridge"]["line"]
+            assert re.search(r" \| HIL( \| CFG [0-9a-f]{8})?( \| CURRENT: -?[0-9]+)?$", line), line
 
+            fly_as_team(st)
             r = st.http.post("/commands/GO")
             assert r.status_code == 200, r.text
             assert r.json()["ack"] == "GO_RECVD"

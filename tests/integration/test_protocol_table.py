@@ -169,3 +169,57 @@ def test_generated_files_are_up_to_date() -> None:
         timeout=60,
     )
     assert gen.returncode == 0, gen.stderr
+
+
+def test_float_profile_agrees_across_cpp_python_and_js() -> None:
+    """The float profile's fields (order, types, ranges, defaults, writers) are the contract's in the
+    firmware's compiled table, the station's and the dashboard's; the station's per-name table of
+    CASCADE_SET is exactly the firmware's cascade parameters."""
+    doc = json.loads(CONTRACT.read_text(encoding="utf-8"))["float_profile"]
+
+    def norm(f: dict[str, Any]) -> dict[str, Any]:
+        choices = f.get("choices", [])
+        return {
+            "name": f["name"],
+            "type": f["type"],
+            "min": float(f["min"]),
+            "max": float(f["max"]),
+            "default": f["default"] if f["type"] == "text" else float(f["default"]),
+            "unit": f.get("unit", ""),
+            "group": f["group"],
+            "set_by": f["set_by"],
+            "choices": choices.split("|") if isinstance(choices, str) and choices else list(choices),
+            "effect": f["effect"],
+        }
+
+    source = [norm(f) for f in doc["fields"]]
+    firmware = _firmware()["float_profile"]
+    dashboard = _dashboard_profile()
+    assert (
+        firmware["version"] == doc["version"] == contract_gen.FLOAT_PROFILE["version"] == dashboard["version"]
+    )
+    assert [norm(f) for f in firmware["fields"]] == source, "C++"
+    assert [norm(f) for f in contract_gen.FLOAT_PROFILE["fields"]] == source, "Python"
+    assert [norm(f) for f in dashboard["fields"]] == source, "JS"
+    assert _firmware()["cfg_suffix"] == contract_gen.STATUS["cfg_suffix"] == " | CFG "
+    from float_station.float_profile import fields_set_by
+
+    cascade = {n: (f.min, f.max) for n, f in fields_set_by("CASCADE_SET").items()}
+    assert "float_length_m" in cascade and "water_kg_m3" in cascade and "hull_diameter_m" not in cascade
+
+
+@cache
+def _dashboard_profile() -> dict[str, Any]:
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("node is not installed")
+    script = "const c = await import(process.argv[1]); process.stdout.write(JSON.stringify(c.FLOAT_PROFILE));"
+    url = (ROOT / "web" / "src" / "contract.js").as_uri()
+    out = subprocess.run(
+        [node, "--input-type=module", "-e", script, url],
+        capture_output=True,
+        text=True,
+        timeout=30,
+        check=True,
+    )
+    return json.loads(out.stdout)

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 from harness import RunningStation, WsWatcher, of_type
-from sim_harness import needs_sim
+from sim_harness import fly_as_team, needs_sim
 
 pytestmark = [needs_sim, pytest.mark.sim]
 
@@ -18,6 +18,7 @@ def test_a_stored_mission_replays_as_its_live_events(sim_station: RunningStation
     r = sim_station.http.post("/commands/CONTROLLER_SET", json={"params": {"name": "cascade"}})
     assert r.status_code == 200, r.text
     sim_station.wait_status(lambda b: b["command"] is None)
+    fly_as_team(sim_station)
     assert sim_station.http.post("/commands/GO").status_code == 200
     assert (
         sim_station.http.post("/sim/faults", json={"kind": "tof_dropout", "duration_s": 5}).status_code == 200

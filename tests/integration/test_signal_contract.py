@@ -15,7 +15,7 @@ from float_station import signals as s
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "build" / "signal_examples"
 
-pytestmark = pytest.mark.skipif(not EXAMPLES.exists(), reason="build/signal_examples not built (make build)")
+pytestmark = pytest.mark.built(EXAMPLES)
 
 
 def _lines() -> list[str]:

@@ -12,8 +12,8 @@ from pathlib import Path
 import httpx
 import pytest
 from harness import RunningStation, WsWatcher, make_settings, of_type, run_station
-from sim_harness import SIM_SPEED, needs_sim, sim_settings
-from test_hardening import LAN  # this machine's non-loopback address: "another computer"
+from hostile import LAN  # this machine's non-loopback address: "another computer"
+from sim_harness import SIM_SPEED, fly_as_team, needs_sim, sim_settings
 
 pytestmark = [needs_sim, pytest.mark.sim]
 
@@ -28,6 +28,7 @@ KINDS = {
     "pressure_invalid",
     "tof_dropout",
     "retrieve",
+    "profile_power_cut",
 }
 
 
@@ -158,10 +159,18 @@ def test_watchers_on_another_computer_cannot_drill(lan_station: RunningStation) 
             ).status_code
             == 401
         )
-        assert lan_station.http.get("/sim/drills").json() == []  # nothing reached float-sim
+        refused = lan_station.http.get("/sim/drills").json()
+        # Every refused drill is journaled (who, what, why) and none reached float-sim.
+        assert len(refused) == 7 and all(not d["ok"] and d["client"] == LAN for d in refused)
+        assert refused[0]["command"] == "POST /api/v1/sim/faults" and refused[0]["reply"]["status"] in (
+            401,
+            403,
+        )
+        assert lan_station.http.get("/sim").json()["loss_rate"] is None  # the scenario's own
         r = watcher.post("/sim/loss", json={"rate": 0.1}, headers={"Authorization": f"Bearer {TOKEN}"})
         assert r.status_code == 200, r.text
-        assert lan_station.http.get("/sim/drills").json()[0]["client"] == LAN
+        accepted = [d for d in lan_station.http.get("/sim/drills").json() if d["ok"]]
+        assert len(accepted) == 1 and accepted[0]["client"] == LAN
 
 
 def test_no_simulator_routes_with_a_real_espb(tmp_path: Path) -> None:
@@ -181,6 +190,7 @@ def test_truth_overlay_of_a_mission_flown_on_the_simulator(
     r = sim_station.http.post("/commands/CONTROLLER_SET", json={"params": {"name": "cascade"}})
     assert r.status_code == 200, r.text
     sim_station.wait_status(lambda b: b["command"] is None)
+    fly_as_team(sim_station)
     assert sim_station.http.post("/commands/GO").status_code == 200
     sim_ws.wait_for(of_type("command", command="GO", phase="done"), timeout=240)
     mission = sim_station.http.post("/missions/download", params={"timeout_s": 120}).json()

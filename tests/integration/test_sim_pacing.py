@@ -5,7 +5,6 @@ machine stays well inside the ±5 % tolerance."""
 
 from __future__ import annotations
 
-import json
 import os
 import select
 import subprocess
@@ -17,6 +16,8 @@ from pathlib import Path
 import pytest
 from sim_harness import SIM, needs_sim
 
+from float_station.testing import FloatSim
+
 pytestmark = [needs_sim, pytest.mark.sim]
 
 BAUD = 115200
@@ -27,14 +28,8 @@ STATUS_REPLY = b" | AUTO_MODE_"  # in ESPB's five-field STATUS line
 @contextmanager
 def sim_pty(tmp_path: Path, *args: str) -> Iterator[int]:
     """float-sim (fast world, paced line unless told otherwise), its pty open raw, boot output read."""
-    proc = subprocess.Popen(
-        [str(SIM), "--tcp-port", "0", "--quiet", "--speed", "20", "--data-dir", str(tmp_path / "sim"), *args],
-        stdout=subprocess.PIPE,
-        text=True,
-    )
-    try:
-        assert proc.stdout is not None
-        ready = json.loads(proc.stdout.readline())
+    with FloatSim("--tcp-port", "0", *args, speed=20, data_dir=tmp_path / "sim") as sim:
+        ready = sim.ready
         assert ready["baud"] == (0 if "--unpaced" in args else BAUD)
         fd = os.open(ready["pty"], os.O_RDWR | os.O_NOCTTY)
         try:
@@ -43,9 +38,6 @@ def sim_pty(tmp_path: Path, *args: str) -> Iterator[int]:
             yield fd
         finally:
             os.close(fd)
-    finally:
-        proc.terminate()
-        proc.wait(timeout=10)
 
 
 def read_until(fd: int, done: Callable[[bytes], bool], timeout: float) -> list[tuple[float, bytes]]:

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 from harness import RunningStation, WsWatcher, of_type, run_station
-from sim_harness import needs_sim, sim_settings
+from sim_harness import fly_as_team, needs_sim, sim_settings
 
 pytestmark = [needs_sim, pytest.mark.sim]
 
@@ -31,6 +31,7 @@ def _fly(st: RunningStation, ws: WsWatcher) -> dict:
     st.wait_status(lambda b: b["command"] is None, timeout=10)
     assert st.http.post("/commands/CONTROLLER_SET", json={"params": {"name": "cascade"}}).status_code == 200
     st.wait_status(lambda b: b["command"] is None, timeout=10)
+    fly_as_team(st)
     r = st.http.post("/commands/GO")
     assert r.status_code == 200, r.text
     return ws.wait_for(of_type("packet", kind="predescent"), timeout=30)["packet"]

@@ -9,28 +9,17 @@ from pathlib import Path
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "station"))
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "integration"))
 
 from harness import RunningStation, run_station  # noqa: E402
-
-from float_station.settings import Settings  # noqa: E402
-
-SIM = Settings().sim_binary
+from sim_harness import sim_settings  # noqa: E402
 
 
 @pytest.fixture(scope="module")
 def sim_station(tmp_path_factory: pytest.TempPathFactory) -> Iterator[RunningStation]:
     """One station per module, wired to a real float-sim over its TCP serial port."""
     tmp = tmp_path_factory.mktemp("station")
-    settings = Settings(
-        port=None,
-        sim_binary=SIM,
-        sim_speed=40.0,
-        sim_data_dir=tmp / "sim",
-        db_path=tmp / "station.sqlite3",
-        status_poll_s=0.5,
-        journal_flush_s=0.05,
-        ack_timeout_s=2.0,
-    )
+    settings = sim_settings(tmp, ack_timeout_s=2.0)
     with run_station(settings) as st:
         st.wait_status(lambda b: b["serial"]["connected"] and b["bridge"] is not None, timeout=30)
         yield st

@@ -27,7 +27,7 @@ from float_station.protocol import COMMANDS
 from float_station.settings import Settings
 
 SIM = Settings().sim_binary
-pytestmark = pytest.mark.skipif(not SIM.is_file(), reason=f"{SIM} not built: run `make build`")
+pytestmark = pytest.mark.sim
 
 # The schema as the station publishes it (building the app does not start anything).
 SCHEMA = schemathesis.openapi.from_dict(create_app(Settings()).openapi())
@@ -43,6 +43,11 @@ WITH_INPUT = sorted(
     if (op.body or any(True for _ in op.iter_parameters()))
     and label != "POST /api/v1/commands/{name}"
     and not label.startswith("POST /api/v1/sim")
+    # GO (its force_profile query) and the float-profile POSTs: a valid case among the negatives would
+    # fly a mission or rewrite the float's profile under the cases after it; their bad input is tested
+    # in tests/station/test_float_profile.py.
+    and label != "POST /api/v1/commands/GO"
+    and not label.startswith("POST /api/v1/float")
 )
 # Positive inputs only where a valid request cannot move the float or wait for minutes.
 SAFE_GET = sorted(label for label in OPERATIONS if label.startswith("GET "))

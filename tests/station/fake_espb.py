@@ -115,6 +115,10 @@ class FakeEspb:
                 ack, lines = "", [*self._total(sent), *sent, "STOP_DATA", *b.lines]
             elif name == "SEND_PACKAGE":
                 ack = LIVE_PACKET
+            elif name == "CONFIG_GET":  # a float with the default profile (profile_float.py keeps one)
+                from profile_float import config_lines  # noqa: PLC0415 - it builds on this module
+
+                ack, lines = spec.ack, lines or config_lines()
             else:
                 ack = spec.ack
         first = [ack] if ack else []

@@ -63,6 +63,7 @@ def make_settings(tmp_path: Path, port: str, **kw: object) -> Settings:
         journal_flush_s=0.05,
         serial_handshake_s=0.6,
         time_sync=False,  # a scripted ESPB answers what each test scripts; clock sync has its own tests
+        auto_download=False,  # likewise: the automatic download has its own (test_auto_download.py)
     )
     for k, v in kw.items():
         setattr(s, k, v)

@@ -49,6 +49,12 @@ def test_cli_send_status_download_missions_export(
     assert r.returncode == 0 and out.read_bytes() == station.http.get("/missions/1.csv").content
     r = _cli(station, "export", "1", "--format", "json")
     assert json.loads(r.stdout)["mission"]["id"] == 1
+    # The spreadsheet exports (docs/judges-and-csv.md), each the station's own bytes.
+    for fmt, suffix in (("sheet", ".sheet.csv"), ("judge", ".judge.csv"), ("meta", ".meta.json")):
+        r = subprocess.run(
+            [*CLI, "export", "1", "--format", fmt, "--url", station.base], capture_output=True, timeout=30
+        )
+        assert r.returncode == 0 and r.stdout == station.http.get(f"/missions/1{suffix}").content, r.stderr
 
 
 def test_cli_marks_a_hil_mission(station: RunningStation, espb: FakeEspb) -> None:

@@ -32,7 +32,9 @@ def test_the_float_found_idle_after_connecting_gets_this_computers_utc(
     assert body["clock_sync"]["needed"] is False
     journal = synced.http.get("/journal", params={"limit": 5000}).json()
     assert any(j["direction"] == "tx" and j["text"] == line for j in journal), "journaled as sent"
-    time.sleep(1.0)  # idle polls go on: one sync per (re)connect, not one per poll
+    # idle polls go on: one sync per (re)connect, not one per poll
+    for _ in range(2):
+        espb.wait_received(lambda x: x == "STATUS", timeout=10, start=len(espb.received))
     assert len(_syncs(espb)) == 1
 
 
@@ -43,7 +45,8 @@ def test_go_is_preceded_by_a_fresh_time_sync(synced: RunningStation, espb: FakeE
     r = synced.http.post("/commands/GO")
     assert r.status_code == 200 and r.json()["ack"] == "GO_RECVD", r.text
     sent = [x.split()[0] for x in espb.received[start:] if x != "STATUS"]
-    assert sent[:2] == ["TIME_SYNC", "GO"]
+    # CONFIG_GET: the station holds no copy of the float's profile yet, so it reads it first.
+    assert sent[:3] == ["CONFIG_GET", "TIME_SYNC", "GO"]
 
 
 def test_a_reconnect_syncs_again(synced: RunningStation, espb: FakeEspb) -> None:
@@ -83,7 +86,7 @@ def test_a_failed_sync_never_blocks_go(synced: RunningStation, espb: FakeEspb, t
 def test_turned_off_it_sends_no_time_sync(station: RunningStation, espb: FakeEspb) -> None:
     assert station.status()["clock_sync"]["enabled"] is False
     assert station.http.post("/commands/GO").status_code == 200
-    time.sleep(0.5)
+    espb.wait_received(lambda x: x == "GO")  # a TIME_SYNC would have gone before it
     assert _syncs(espb) == []
 
 

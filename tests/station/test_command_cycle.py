@@ -186,7 +186,7 @@ def test_float_activity_the_station_did_not_send_is_flagged(
 
 def test_refresh_status_sends_status_and_returns_the_reply(station: RunningStation, espb: FakeEspb) -> None:
     espb.battery_mv = 11800
-    r = station.http.get("/status", params={"refresh": "true"})
+    r = station.http.post("/status/refresh")
     assert r.status_code == 200
     assert r.json()["bridge"]["battery_mv"] == 11800
     assert r.json()["bridge"]["line"] == espb.status_line()
@@ -194,7 +194,7 @@ def test_refresh_status_sends_status_and_returns_the_reply(station: RunningStati
 
 def test_refresh_status_without_reply_is_504(station: RunningStation, espb: FakeEspb) -> None:
     espb.answer_status = False
-    r = station.http.get("/status", params={"refresh": "true"})
+    r = station.http.post("/status/refresh")
     assert r.status_code == 504 and "no STATUS reply" in r.json()["detail"]
 
 

@@ -87,14 +87,20 @@ def test_malformed_json_body_is_422(station: RunningStation) -> None:
 def test_command_table_route(station: RunningStation) -> None:
     table = station.http.get("/commands").json()
     by_name = {c["name"]: c for c in table}
-    assert len(table) == 26 and by_name["GO"]["number"] == 1 and by_name["GO"]["ack"] == "GO_RECVD"
+    assert len(table) == 32 and by_name["GO"]["number"] == 1 and by_name["GO"]["ack"] == "GO_RECVD"
     assert by_name["SYRINGE_SET"]["params"] == [
         {"name": "u", "kind": "f32", "min": 0.0, "max": 1.0, "unit": "", "choices": []},
         {"name": "dur_s", "kind": "f32", "min": 0.5, "max": 300.0, "unit": "s", "choices": []},
     ]
     assert by_name["SYRINGE_SET"]["group"] == "Bench" and by_name["SYRINGE_SET"]["confirm"] == ""
     assert by_name["CONTROLLER_SET"]["params"][0]["choices"] == ["cascade", "pid"]
-    assert {c["name"] for c in table if c["confirm"]} == {"GO", "BALANCE", "CLEAR_SD", "TRY_UPLOAD"}
+    assert {c["name"] for c in table if c["confirm"]} == {
+        "GO",
+        "BALANCE",
+        "CLEAR_SD",
+        "TRY_UPLOAD",
+        "CONFIG_RESET",
+    }
 
 
 def test_openapi_documents_every_command_with_ranges(station: RunningStation) -> None:
@@ -111,7 +117,7 @@ def test_link_down_is_503(station: RunningStation, espb: FakeEspb) -> None:
     station.wait_status(lambda b: not b["serial"]["connected"])
     r = station.http.post("/commands/GO")
     assert r.status_code == 503 and "down" in r.json()["detail"]
-    r = station.http.get("/status", params={"refresh": "true"})
+    r = station.http.post("/status/refresh")
     assert r.status_code == 503
 
 

@@ -45,7 +45,7 @@ def _command(doc: dict[str, Any], name: str) -> dict[str, Any]:
         (lambda d: _command(d, "GO").update(reply="maybe"), "reply 'maybe'"),
         (lambda d: _command(d, "HOME_MOTOR").pop("job"), "a 'job' name"),
         (lambda d: _command(d, "LISTENING").update(ack="LISTEN_RECVD"), "an 'ack' string"),
-        (lambda d: _command(d, "CASCADE_GET").update(number=27), "without gaps"),
+        (lambda d: _command(d, "CASCADE_GET").update(number=len(d["commands"]) + 2), "without gaps"),
         (lambda d: _command(d, "PID_STEP").update(number=1), "used twice"),
     ],
 )
@@ -77,7 +77,7 @@ def test_adding_a_command_is_one_entry_in_every_output() -> None:
     )
     gen.check(doc)
     out = {path.name: text for path, text in gen.outputs(doc).items()}
-    assert "LedTest = 27," in out["contract_gen.h"]
+    assert f"LedTest = {len(doc['commands'])}," in out["contract_gen.h"]
     assert "X(LedTest)" in out["commands_gen.h"]  # its handler InstantCommands::onLedTest is required
     assert "struct LedTest {" in out["commands_gen.h"] and "a.ms = f.payload.u16[0];" in out["commands_gen.h"]
     assert '"LED_TEST_RECVD"' in out["contract_gen.py"] and '"LED_TEST_RECVD"' in out["contract.js"]

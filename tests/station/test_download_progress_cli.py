@@ -4,7 +4,7 @@ ending at the stored mission's count; an older float (no total) shows the count 
 from __future__ import annotations
 
 import io
-import time
+import threading
 from typing import Any
 
 import crafted
@@ -27,16 +27,20 @@ def test_the_bar_ends_at_the_stored_count() -> None:
         [{"download": {"records": 5, "bytes": 1000, "total_records": 57, "total_bytes": 13000, "eta_s": 9}}]
         + [{"download": None}] * 1000
     )
+    polled_twice = threading.Semaphore(0)
+
+    def poll() -> dict[str, Any]:
+        polled_twice.release()
+        return next(polls)
 
     def download() -> str:
-        time.sleep(1.2)
+        # the download lasts until the bar has shown the progress poll and polled once more
+        for _ in range(2):
+            assert polled_twice.acquire(timeout=30)
         return "stored"
 
     out = io.StringIO()
-    assert (
-        run_with_progress(download, lambda: next(polls), lambda _: 57, Console(file=out, width=100))
-        == "stored"
-    )
+    assert run_with_progress(download, poll, lambda _: 57, Console(file=out, width=100)) == "stored"
     assert "57 / 57 records" in out.getvalue() and "13.0/13.0 kB" in out.getvalue()
 
 

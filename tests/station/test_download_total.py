@@ -153,7 +153,15 @@ def test_each_record_event_carries_its_utc_and_a_provisional_verdict(
     for e, r in zip(got, records, strict=True):
         assert e["utc_ms"] == 1_800_000_000_000 + round((r["time_s"] - records[0]["time_s"]) * 1000)
     verdicts = [e for e in events if e["type"] == "verdict"]
-    assert len(verdicts) == len(records) and all(v["provisional"] for v in verdicts)
+    # Judged again as records arrive in amortised O(1) each (every record while there are few, then
+    # each time they grew by 1/16), and once more on the last one.
+    assert 0 < len(verdicts) <= len(records) and all(v["provisional"] for v in verdicts)
     assert verdicts[0]["verdict"]["pass"] is False and verdicts[-1]["verdict"]["pass"] is True
+    stored = station.http.get(f"/missions/{m['id']}/verdict").json()
+
+    def judged(reqs: list[dict]) -> list[dict]:  # REST fills absent optional keys with null
+        return [{k: v for k, v in r.items() if v is not None} for r in reqs]
+
+    assert judged(verdicts[-1]["verdict"]["requirements"]) == judged(stored["requirements"]), "all judged"
     detail = station.http.get(f"/missions/{m['id']}").json()["records"]
     assert [r["utc_ms"] for r in detail] == [e["utc_ms"] for e in got]  # REST agrees with the events

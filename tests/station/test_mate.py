@@ -118,3 +118,24 @@ def test_rules_are_reported_and_configurable() -> None:
     v = _v(crafted.mission(), Rules(min_packets=100))
     assert v["rules"]["min_packets"] == 100 and not _req(v, "min_packets")["pass"]
     assert v["rules"]["deep_target_bottom_m"] == 2.5 and v["rules"]["tolerance_m"] == 0.33
+
+
+def test_the_deep_band_is_judged_both_ways_the_manual_states_it() -> None:
+    # Bottom of the float at 2.20 m for the whole hold: inside 2.5 m +/- 0.33 m (2.17-2.83 m), outside
+    # the band as written (2.27-2.83 m).
+    shallow_bottom = [2.20 - crafted.FLOAT_LENGTH_M] * 7
+    lines = [crafted.record(0, 0.0, 0.10, "deployed")]
+    p1, t = crafted.profile(1, 5.0, deep=shallow_bottom)
+    p2, _ = crafted.profile(2, t, deep=shallow_bottom)
+    lines += p1 + p2
+    deep = _req(_v(lines), "deep_hold", 1)
+    assert deep["pass"] and deep["judged_on"] == "plus_minus"
+    assert {b["name"]: (b["lo_m"], b["hi_m"], b["pass"]) for b in deep["bands"]} == {
+        "plus_minus": (2.17, 2.83, True),
+        "as_written": (2.27, 2.83, False),
+    }
+    assert "within 2.5 m ± 0.33 m (as written 2.27-2.83 m: fail)" in deep["detail"]
+    strict = _v(lines, Rules(deep_band="as_written"))
+    deep = _req(strict, "deep_hold", 1)
+    assert not deep["pass"] and deep["judged_on"] == "as_written" and not strict["pass"]
+    assert "the band as written (2.27-2.83 m)" in deep["detail"] and "2.17-2.83 m: pass)" in deep["detail"]

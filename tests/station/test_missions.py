@@ -36,7 +36,10 @@ def test_listening_download_is_stored_as_a_mission(
     rec = ws.wait_for(of_type("record", seq=1))
     assert rec["packet"]["profile_id"] == 1
     listing = station.http.get("/missions").json()
-    assert [x["id"] for x in listing] == [m["id"]] and listing[0]["verdict"] == {"pass": True}
+    assert [x["id"] for x in listing] == [m["id"]] and listing[0]["verdict"] == {
+        "pass": True,
+        "standard": "MATE 2026",
+    }
 
 
 def test_mission_detail_has_records_and_verdict(station: RunningStation, espb: FakeEspb) -> None:

@@ -10,12 +10,15 @@ from float_station import protocol as p
 
 
 def test_table_matches_the_seed_numbering_and_acks() -> None:
-    assert [c.number for c in p.COMMANDS] == list(range(1, 27))  # 1..18 seed, 19.. appended
+    assert [c.number for c in p.COMMANDS] == list(range(1, 33))  # 1..18 seed, 19.. appended
     assert p.COMMANDS_BY_NAME["GO"].ack == "GO_RECVD"
     assert p.COMMANDS_BY_NAME["PARAMS"].ack == "CHNG_PARMS_RECVD"
     assert p.COMMANDS_BY_NAME["SURFACE_OFFSET"].ack == "SURFACE_OFF_RECVD"
     assert p.COMMANDS_BY_NAME["LISTENING"].ack_is_data and p.COMMANDS_BY_NAME["SEND_PACKAGE"].ack_is_data
-    assert len(p.ACKS) == 23  # every command except the three whose reply is data (replays, live)
+    assert len(p.ACKS) == 28  # every command except the four whose reply is data (replays, log, live)
+    # LOG_FETCH's reply is data too, but it is no mission download: its rows go with a stored mission.
+    assert {"LISTENING", "LISTENING_FROM"} == p.DOWNLOAD_COMMANDS
+    assert {"LISTENING", "LISTENING_FROM", "LOG_FETCH"} == p.DATA_COMMANDS
 
 
 @pytest.mark.parametrize(

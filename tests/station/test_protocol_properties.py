@@ -5,10 +5,11 @@ from __future__ import annotations
 
 import struct
 
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from float_station import protocol as p
+from float_station.float_profile import fields_set_by
 
 
 @given(st.text(max_size=300))
@@ -30,6 +31,13 @@ def _value(spec: p.ParamSpec) -> st.SearchStrategy:
 @st.composite
 def command_and_params(draw: st.DrawFn) -> tuple[p.CommandSpec, dict]:
     spec = draw(st.sampled_from(p.COMMANDS))
+    if spec.name in p.PROFILE_FIELD_COMMANDS:
+        # name=value commands: the value's range is the named float-profile field's own.
+        field = draw(st.sampled_from(list(fields_set_by(spec.name).values())))
+        value = draw(st.floats(field.min, field.max, allow_nan=False, allow_infinity=False))
+        value = int(value) if field.type == "i32" else value
+        assume(field.check(value) is None)  # at a range's end the float32 may fall just outside it
+        return spec, {"name": field.name, "value": value}
     return spec, {q.name: draw(_value(q)) for q in spec.params}
 
 

@@ -1,0 +1,134 @@
+"""The post-recovery transmission without asking (auto_download.py): once the float is back with
+the data of a mission this station started, the station downloads it by itself, journals what it
+did, resumes after a radio or serial drop, and can be switched off and on."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterator
+from pathlib import Path
+
+import crafted
+import pytest
+from fake_espb import Behaviour, FakeEspb
+from harness import RunningStation, WsWatcher, make_settings, of_type, run_station, watching
+
+
+def _numbered(records: list[str]) -> list[str]:
+    return [json.dumps({**json.loads(r), "seq": i}, separators=(",", ":")) for i, r in enumerate(records, 1)]
+
+
+@pytest.fixture
+def auto(tmp_path: Path, espb: FakeEspb) -> Iterator[tuple[RunningStation, WsWatcher]]:
+    espb.records = _numbered(crafted.mission())
+    # The mission ends with the float back at the surface, idle and holding its data.
+    espb.behaviour["GO"] = Behaviour(exec_s=0.3, idle="FLOAT_IDLE_W_DATA")
+    with run_station(make_settings(tmp_path, espb.url, auto_download=True)) as st:
+        st.wait_linked()
+        with watching(st) as ws:
+            yield st, ws
+
+
+def _notes(st: RunningStation) -> list[str]:
+    return [h["text"] for h in st.http.get("/history").json() if h["kind"] == "station"]
+
+
+def test_the_float_back_with_data_is_downloaded_without_asking(
+    auto: tuple[RunningStation, WsWatcher], espb: FakeEspb
+) -> None:
+    st, ws = auto
+    assert st.status()["auto_download"]["enabled"] is True
+    assert st.http.post("/commands/GO").status_code == 200
+    ws.wait_for(of_type("auto_download", state="waiting"))
+    ws.wait_for(of_type("auto_download", state="downloading"), timeout=10)
+    done = ws.wait_for(of_type("auto_download", state="done"), timeout=20)
+    mission = st.http.get(f"/missions/{done['mission_id']}").json()
+    assert mission["complete"] and mission["record_count"] == len(espb.records)
+    assert espb.received.count("LISTENING") == 1  # sent by the station itself, once
+    notes = _notes(st)
+    assert any("GO accepted: its data will be downloaded automatically" in n for n in notes), notes
+    assert any(f"automatic download done: mission {done['mission_id']}" in n for n in notes), notes
+    # the journal holds the LISTENING it sent; the station's log what it decided, both on disk
+    assert "LISTENING" in [h["text"] for h in st.http.get("/history").json() if h["kind"] == "tx"]
+    assert st.status()["auto_download"]["state"] == "done"
+
+
+def test_switched_off_it_waits_for_the_operator_and_switched_on_it_downloads(
+    auto: tuple[RunningStation, WsWatcher], espb: FakeEspb
+) -> None:
+    st, ws = auto
+    r = st.http.put("/auto-download", json={"enabled": False})
+    assert r.status_code == 200 and r.json()["enabled"] is False
+    assert st.http.put("/auto-download", json={"enabled": "no"}).status_code == 422
+    assert st.http.post("/commands/GO").status_code == 200
+    st.wait_status(lambda b: b["bridge"]["state"] == "CONNECTED_W_DATA" and b["command"] is None)
+    # Three STATUS polls with the float ready and holding data: the station sent no LISTENING.
+    seen = len(espb.received)
+    for _ in range(3):
+        espb.wait_received(lambda x: x == "STATUS", start=seen)
+        seen = len(espb.received)
+    assert "LISTENING" not in espb.received
+    assert st.status()["auto_download"] == {
+        "enabled": False,
+        "armed": True,
+        "state": "off",
+        "mission_id": None,
+        "detail": "switched off: download with LISTENING",
+    }
+    st.http.put("/auto-download", json={"enabled": True})
+    done = ws.wait_for(of_type("auto_download", state="done"), timeout=20)
+    assert st.http.get(f"/missions/{done['mission_id']}").json()["complete"]
+    notes = _notes(st)
+    assert any("automatic download switched off by a request from 127.0.0.1" in n for n in notes), notes
+    assert any("automatic download switched on" in n for n in notes), notes
+
+
+def test_a_radio_drop_mid_download_resumes_from_the_last_record_held(
+    auto: tuple[RunningStation, WsWatcher], espb: FakeEspb
+) -> None:
+    st, ws = auto
+    aborted = Behaviour(
+        ack="",
+        lines=[
+            *espb.records[:7],
+            "# LISTENING aborted: packet 7 not delivered; data kept, send LISTENING again",
+        ],
+        idle="FLOAT_IDLE_W_DATA",
+    )
+    espb.next_behaviours["LISTENING"] = [aborted]
+    assert st.http.post("/commands/GO").status_code == 200
+    done = ws.wait_for(of_type("auto_download", state="done"), timeout=30)
+    assert "LISTENING_FROM 8" in espb.received and espb.received.count("LISTENING") == 1
+    m = st.http.get(f"/missions/{done['mission_id']}").json()
+    assert m["complete"] and len({r["packet"]["seq"] for r in m["records"]}) == len(espb.records)
+
+
+def test_a_serial_drop_mid_download_resumes_once_espb_is_back(
+    auto: tuple[RunningStation, WsWatcher], espb: FakeEspb
+) -> None:
+    st, ws = auto
+    # The replay stops after 7 records and the USB cable is pulled.
+    espb.next_behaviours["LISTENING"] = [Behaviour(ack="", lines=espb.records[:7], idle=None)]
+    assert st.http.post("/commands/GO").status_code == 200
+    ws.wait_for(lambda e: e.get("type") == "record" and e.get("seq") == 6, timeout=20)
+    espb.go_away()
+    ws.wait_for(of_type("serial", connected=False))
+    espb.state = "CONNECTED_W_DATA"  # the float kept its data
+    espb.come_back()
+    done = ws.wait_for(of_type("auto_download", state="done"), timeout=40)
+    assert "LISTENING_FROM 8" in espb.received
+    m = st.http.get(f"/missions/{done['mission_id']}").json()
+    assert m["complete"] and m["record_count"] == len(espb.records)
+
+
+def test_stop_calls_the_automatic_download_off(
+    auto: tuple[RunningStation, WsWatcher], espb: FakeEspb
+) -> None:
+    st, ws = auto
+    espb.behaviour["GO"] = Behaviour(exec_s=5.0, idle="FLOAT_IDLE_W_DATA")  # still under way at the STOP
+    assert st.http.post("/commands/GO").status_code == 200
+    ws.wait_for(of_type("auto_download", state="waiting"))
+    st.http.post("/commands/STOP")  # whatever the scripted ESPB answers (it is busy with GO here)
+    off = ws.wait_for(of_type("auto_download", state="idle", detail="called off by STOP"))
+    assert off["armed"] is False
+    assert any("automatic download called off by STOP" in n for n in _notes(st))
