@@ -21,7 +21,6 @@ delivered (both 0 when nothing is lost or doubled).
 from __future__ import annotations
 
 import json
-import os
 import queue
 import re
 import subprocess
@@ -43,10 +42,9 @@ from websockets.sync.client import connect
 from float_station.app import create_app
 from float_station.contract_gen import MATE
 from float_station.settings import Settings
-from float_station.testing import flash_seqs, free_port, rows_main, stop_process
+from float_station.testing import SIM, FloatSim, flash_seqs, free_port, name_the_team, rows_main, stop_process
 
 ROOT = Path(__file__).resolve().parents[1]
-SIM = Path(os.environ.get("FLOAT_SIM", ROOT / "build" / "float-sim"))
 # ESPA's console (float-sim's stderr): FloatApp prints this whenever it commits a command.
 COMMIT_RE = re.compile(r"^\[t=[0-9.]+\] \[espa\] # commit (\w+) seq (\d+)")
 MISSION_SPEED = 40.0  # as fast as the simulated float still flies its mission correctly
@@ -76,15 +74,13 @@ class PluggableSim:
         self.transcript = workdir / "espb-transcript.txt"
         self.data_dir = workdir / "sim"
         self.console = workdir / "float-sim.log"  # the pool's event log and ESPA's console
-        args = [str(SIM), "--speed", f"{speed:g}", "--exit-with-parent", "--control-stdin"]
-        args += ["--data-dir", str(self.data_dir), "--pty-link", str(self.link)]
-        args += ["--serial-transcript", str(self.transcript)]
+        args = ["--control-stdin", "--pty-link", str(self.link), "--serial-transcript", str(self.transcript)]
         with self.console.open("w") as log:
-            self.proc = subprocess.Popen(
-                args, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=log, text=True
+            self.float_sim = FloatSim(
+                *args, speed=speed, data_dir=self.data_dir, quiet=False, stderr=log, stdin=subprocess.PIPE
             )
-        assert self.proc.stdout is not None
-        self.ready = json.loads(self.proc.stdout.readline())
+        self.proc = self.float_sim.proc
+        self.ready = self.float_sim.ready
         self._events: queue.Queue[dict[str, Any]] = queue.Queue()
         threading.Thread(target=self._read_events, daemon=True).start()
 
@@ -241,6 +237,7 @@ class Rig:
             assert r.status_code == 200, r.text
             # its FLOAT_IDLE follows the ACK on the (paced) line: GO only once the float is idle again
             self.wait_status(lambda b: b["command"] is None, timeout=30)
+        name_the_team(str(self.http.base_url).rstrip("/"))  # the station refuses GO with EX01
         r = self.http.post("/commands/GO")
         assert r.status_code == 200, r.text
 
@@ -283,6 +280,7 @@ def rig(workdir: Path, speed: float = MISSION_SPEED, find_by: str = "by-id") -> 
         # station's automatic TIME_SYNC after every reconnect (tests/station/test_clock_sync.py,
         # tests/integration/test_utc_by_default.py) would add commands of its own for replugs to cut.
         time_sync=False,
+        auto_download=False,  # likewise: the bench downloads with LISTENING itself
     )
     server = uvicorn.Server(
         uvicorn.Config(create_app(settings), host="127.0.0.1", port=settings.http_port, log_level="warning")

@@ -27,7 +27,6 @@ station_start_s (last restart -> the station answers HTTP), notes.
 from __future__ import annotations
 
 import contextlib
-import json
 import os
 import shutil
 import signal
@@ -44,10 +43,18 @@ from typing import Any, TypeVar
 
 import httpx
 
-from float_station.testing import FloatSim, flash_seqs, free_port, rows_main, socket_lines, stop_process
+from float_station.testing import (
+    SIM,
+    FloatSim,
+    flash_seqs,
+    free_port,
+    headless_run,
+    rows_main,
+    socket_lines,
+    stop_process,
+)
 
 ROOT = Path(__file__).resolve().parents[1]
-SIM = Path(os.environ.get("FLOAT_SIM", ROOT / "build" / "float-sim"))
 PYTHON = ROOT / ".venv" / "bin" / "python"
 SPEED = 20.0  # the interactive float-sim: boot and homing in a few seconds of wall time
 SEED = 7
@@ -69,14 +76,8 @@ def wait_for(what: str, probe: Callable[[], T | None], timeout_s: float, every_s
 
 def fly_mission(data_dir: Path, seed: int = SEED) -> dict[str, Any]:
     """A full GO mission flown headless; the float keeps its log as unsent (no download)."""
-    out = subprocess.run(
-        [str(SIM), "run", "--go", "--csv", "none", "--seed", str(seed), "--set", "run.download=false"]
-        + ["--data-dir", str(data_dir)],
-        check=True,
-        capture_output=True,
-        text=True,
-    )
-    return json.loads(out.stdout)
+    args = ["--csv", "none", "--seed", str(seed), "--set", "run.download=false", "--data-dir", str(data_dir)]
+    return headless_run(*args)[0]
 
 
 class Relay:

@@ -31,6 +31,8 @@ from typing import Any
 import httpx
 from playwright.sync_api import sync_playwright
 
+from float_station.testing import TEAM_COMPANY
+
 REPO = Path(__file__).resolve().parents[1]
 STATION = REPO / ".venv" / "bin" / "float-station"
 CHROMIUM = os.environ.get("FLOAT_CHROMIUM", "/usr/bin/chromium")
@@ -64,7 +66,12 @@ def fly(base: str, sim_speed: float) -> dict[str, Any]:
             return None
 
     wait(lambda: state() in ("CONNECTED", "CONNECTED_W_DATA"), 120, "the float coming up")
-    for name, body in (("CONTROLLER_SET", {"params": {"name": "cascade"}}), ("GO", None)):
+    setup = (
+        ("CONTROLLER_SET", {"params": {"name": "cascade"}}),
+        ("COMPANY_SET", {"params": {"company": TEAM_COMPANY}}),  # the station refuses GO with EX01
+        ("GO", None),
+    )
+    for name, body in setup:
         r = wait(
             lambda n=name, b=body: (x := api.post(f"/commands/{n}", json=b)).status_code != 409 and x,
             60,

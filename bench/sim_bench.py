@@ -14,22 +14,19 @@ import argparse
 import json
 import shutil
 import statistics
-import subprocess
 import time
 from pathlib import Path
 
+from float_station.testing import SIM, headless_run
+
 REPO = Path(__file__).resolve().parents[1]
-SIM = REPO / "build" / "float-sim"
 
 
 def fly(seed: int) -> dict:
-    cmd = [str(SIM), "run", "--go", "--seed", str(seed), "--csv", "none", "--quiet"]
-    if shutil.which("taskset"):
-        cmd = ["taskset", "-c", "0", *cmd]
+    pin = ["taskset", "-c", "0"] if shutil.which("taskset") else []
     start = time.perf_counter()
-    out = subprocess.run(cmd, check=True, capture_output=True, text=True)
+    report, _ = headless_run("--seed", str(seed), "--csv", "none", "--quiet", prefix=pin)
     wall = time.perf_counter() - start
-    report = json.loads(out.stdout)
     return {
         "seed": seed,
         "sim_time_s": report["sim_time_s"],

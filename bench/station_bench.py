@@ -11,7 +11,7 @@ Over 400 lines: three benchmarks that share one scripted ESPB and one station ri
   build/float-sim is missing.
 - download_line_full: the same replay at --sim-speed (the radio then replays faster than the line:
   ESPB's output waits for it), and for both a STATUS round trip through the station
-  (GET /status?refresh=true every 0.25 s) idle and during the download.
+  (POST /status/refresh every 0.25 s) idle and during the download.
 - reader_lines_per_s: lines from ESPB to the first WebSocket client while 50 clients are connected,
   the scripted ESPB sending as fast as TCP allows.
 
@@ -37,7 +37,7 @@ from typing import Any
 import httpx
 import websockets
 
-from float_station.testing import free_port, socket_lines
+from float_station.testing import free_port, name_the_team, socket_lines
 
 REPO = Path(__file__).resolve().parents[1]
 OUT = REPO / "bench" / "out"
@@ -206,7 +206,7 @@ def _wait_idle(http: httpx.Client, timeout_s: float = 120) -> None:
 
 
 class StatusProbe:
-    """`GET /status?refresh=true` (a STATUS round trip over the serial line) every 0.25 s, from its
+    """`POST /status/refresh` (a STATUS round trip over the serial line) every 0.25 s, from its
     own thread: how long ESPB's answer takes while a download fills the line."""
 
     def __init__(self, base: str) -> None:
@@ -227,7 +227,7 @@ class StatusProbe:
     def _run(self) -> None:
         while not self._stop.is_set():
             t0 = time.perf_counter()
-            r = self._http.get("/status", params={"refresh": "true"})
+            r = self._http.post("/status/refresh")
             if r.status_code == 200:
                 self.latencies_ms.append((time.perf_counter() - t0) * 1000)
             else:
@@ -247,7 +247,7 @@ class StatusProbe:
 def fly_mission(tmp: Path, speed: float) -> Path:
     """GO with the cascade controller at ``speed`` x; returns float-sim's flash directory."""
     data = tmp / "flash"
-    common = ["--sim-binary", str(SIM), "--sim-data-dir", str(data)]
+    common = ["--sim-binary", str(SIM), "--sim-data-dir", str(data), "--no-auto-download"]
     proc, base = start_station([*common, "--sim-speed", f"{speed:g}"], tmp / "fly.sqlite3")
     try:
         http = httpx.Client(base_url=base + "/api/v1", timeout=600)
@@ -256,6 +256,7 @@ def fly_mission(tmp: Path, speed: float) -> Path:
         http.post("/commands/CONTROLLER_SET", json={"params": {"name": "cascade"}}).raise_for_status()
         while http.get("/status").json()["command"] is not None:
             time.sleep(0.1)
+        name_the_team(base + "/api/v1")  # the station refuses GO with the placeholder company number
         http.post("/commands/GO").raise_for_status()
         while http.get("/status").json()["command"] is not None:
             time.sleep(0.5)

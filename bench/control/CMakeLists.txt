@@ -8,9 +8,10 @@ if(TARGET float_sim_world)
   target_link_libraries(control_bench PRIVATE float_sim_world Threads::Threads)
   target_compile_definitions(control_bench PRIVATE
     CONTROL_BENCH_DEFAULT_OUT="${PROJECT_SOURCE_DIR}/bench/out/control.json")
-  # make test's short seeded slice: a few floats, the cascade must pass them all (honest judge).
+  # make test's short seeded slice: a few floats (and two in World Championship water), the cascade
+  # must pass them all (honest judge).
   add_test(NAME control_bench.slice
-    COMMAND control_bench --floats 4 --seed 7 --controllers cascade --min-pass 1.0
+    COMMAND control_bench --floats 4 --wc-floats 2 --seed 7 --controllers cascade --min-pass 1.0
             --out ${CMAKE_BINARY_DIR}/bench-slice/control.json)
 
   # Corner floats (smallest/largest authority, inertia and drag; slowest stroke) under ctest.

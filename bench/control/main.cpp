@@ -4,9 +4,13 @@
 // exactly as `float-sim run --go`), once per controller, with the same truth and seed; the team's
 // configuration reaches the firmware as CASCADE_SET commands before GO. Judged by float-sim's
 // verdict (hold packets on reported and true depth). Prints a table and writes bench/out/control.json.
+// Beside the fresh-water floats, --wc-floats floats fly in World Championship water (salt, SG
+// 1.020-1.030, the team's setting 1.025) with the first controller; both are under "venues".
 //   control_bench [--floats N] [--seed S] [--jobs J] [--out PATH] [--controllers cascade,pid]
-//                 [--min-pass RATE] [--report-float INDEX]
+//                 [--min-pass RATE] [--report-float INDEX] [--scenario-float INDEX] [--wc-floats N]
 // --report-float writes that float's float-sim report and truth CSV (cascade) beside --out and exits.
+// Somewhat over 400 lines: the options, the flights on both cores and the JSON are one program's
+// steps; population.cpp holds the floats.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -175,7 +179,8 @@ int usage(const char* argv0, const std::string& why) {
   std::fprintf(
       stderr,
       "control_bench: %s\nusage: %s [--floats N>=1] [--seed S] [--jobs J>=1] [--out PATH]\n"
-      "       [--controllers cascade,pid] [--min-pass RATE 0..1] [--set NAME=VALUE]... [--report-float I]\n",
+      "       [--controllers cascade,pid] [--min-pass RATE 0..1] [--set NAME=VALUE]... [--report-float I]\n"
+      "       [--scenario-float I]  (float I as a float-sim scenario JSON on stdout) [--wc-floats N>=0]\n",
       why.c_str(), argv0);
   return 2;
 }
@@ -190,6 +195,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> controllers = {"cascade", "pid"};
   double min_pass = -1.0;
   int report_float = -1;
+  int scenario_float = -1;
+  int wc_floats = 100;  // World Championship water: the first controller only  // print float N as a
+                        // float-sim scenario (truth + the team's setup) and exit
   std::vector<std::string> extra;  // --set NAME=VALUE: CASCADE_SET lines after the team's config (sweeps)
   for (int i = 1; i < argc; ++i) {
     const bool has_value = i + 1 < argc;
@@ -219,6 +227,10 @@ int main(int argc, char** argv) {
       extra.push_back("CASCADE_SET " + kv.substr(0, eq) + " " + kv.substr(eq + 1));
     } else if (a == "--report-float" && has_value) {
       report_float = std::atoi(argv[++i]);
+    } else if (a == "--wc-floats" && has_value) {
+      wc_floats = std::atoi(argv[++i]);
+    } else if (a == "--scenario-float" && has_value) {
+      scenario_float = std::atoi(argv[++i]);
     } else if (a == "--min-pass" && has_value) {
       min_pass = std::atof(argv[++i]);
       if (!(min_pass >= 0.0 && min_pass <= 1.0)) return usage(argv[0], "--min-pass must be within 0..1");
@@ -228,6 +240,18 @@ int main(int argc, char** argv) {
   }
   if (floats < 1) return usage(argv[0], "--floats must be >= 1");
   if (jobs < 1) return usage(argv[0], "--jobs must be >= 1");
+  if (wc_floats < 0) return usage(argv[0], "--wc-floats must be >= 0");
+
+  if (scenario_float >= 0) {
+    // For the fault matrix (bench/faults.py): the same float flown by float-sim itself, its team's
+    // configuration as run.setup, so the station-side path (ESPB's serial) carries it.
+    const fs::bench::FloatCase f = fs::bench::drawFloat(seed, static_cast<uint32_t>(scenario_float));
+    fs::sim::Scenario sc = f.scenario;
+    sc.run.setup = fs::bench::setupFor(f, controllers.front());
+    sc.run.setup.insert(sc.run.setup.end(), extra.begin(), extra.end());
+    std::printf("%s\n", fs::sim::scenarioToJson(sc).c_str());
+    return 0;
+  }
 
   if (report_float >= 0) {
     const fs::bench::FloatCase f = fs::bench::drawFloat(seed, static_cast<uint32_t>(report_float));
@@ -266,6 +290,11 @@ int main(int argc, char** argv) {
   }
   std::vector<Summary> nominal_rows = rows;
   for (Summary& s : nominal_rows) s.results.resize(1);
+  std::vector<fs::bench::FloatCase> wc_cases;
+  for (int k = 0; k < wc_floats; ++k)
+    wc_cases.push_back(fs::bench::drawWorldChampionshipFloat(seed, static_cast<uint32_t>(k)));
+  Summary wc = rows.front();
+  wc.results.assign(wc_cases.size(), FloatResult{});
 
   // Work items: (controller, float); float -1 is the nominal float. Both cores, one World each.
   struct Item {
@@ -277,14 +306,18 @@ int main(int argc, char** argv) {
     items.push_back({r, -1});
     for (int k = 0; k < floats; ++k) items.push_back({r, k});
   }
+  for (int k = 0; k < wc_floats; ++k) items.push_back({rows.size(), k});  // row past the end: the venue
   std::atomic<size_t> next{0};
   std::atomic<size_t> done{0};
   std::mutex print_mutex;
   auto worker = [&] {
     for (size_t i; (i = next.fetch_add(1)) < items.size();) {
       const Item it = items[i];
-      const std::string& controller = controllers[it.row];
-      if (it.index < 0) {
+      const std::string& controller = controllers[it.row < rows.size() ? it.row : 0];
+      if (it.row == rows.size()) {
+        wc.results[static_cast<size_t>(it.index)] =
+            fly(wc_cases[static_cast<size_t>(it.index)], controller, false, extra);
+      } else if (it.index < 0) {
         nominal_rows[it.row].results[0] = fly(nominal, controller, true, extra);
       } else {
         rows[it.row].results[static_cast<size_t>(it.index)] =
@@ -316,6 +349,11 @@ int main(int argc, char** argv) {
   printTable(rows);
   std::printf("\nnominal float (float-sim's default scenario, as `float-sim run --go`):\n");
   printTable(nominal_rows);
+  if (wc_floats > 0) {
+    std::printf("\nWorld Championship water (%d floats, true SG 1.020-1.030, set 1.025, trimmed in it):\n",
+                wc_floats);
+    printTable({wc});
+  }
   std::printf("\npopulation (min .. max):\n");
   for (const auto& [name, mm] : ranges)
     std::printf("  %-26s %10.4g .. %-10.4g\n", name.c_str(), mm.first, mm.second);
@@ -363,6 +401,16 @@ int main(int argc, char** argv) {
   std::fprintf(json, "  },\n  \"nominal\": {\n");
   for (size_t i = 0; i < nominal_rows.size(); ++i)
     writeRow(nominal_rows[i], "    ", i + 1 == nominal_rows.size());
+  // The same goals per venue (issue 21): the fresh pool's floats and World Championship water.
+  Summary fresh = rows.front();
+  fresh.name = "fresh_pool";
+  fresh.description = "fresh water 20-30 C, the team's density 995-999 kg/m^3; " + rows.front().name;
+  wc.name = "world_championship";
+  wc.description = "EGADS salt water, true SG 1.020-1.030, the team's setting 1.025, floats trimmed in it; " +
+                   rows.front().name;
+  std::fprintf(json, "  },\n  \"venues\": {\n");
+  writeRow(fresh, "    ", wc_floats == 0);
+  if (wc_floats > 0) writeRow(wc, "    ", true);
   std::fprintf(json, "  }\n}\n");
   std::fclose(json);
   std::printf("\nwrote %s\n", out.c_str());
@@ -393,6 +441,11 @@ int main(int argc, char** argv) {
   if (min_pass >= 0.0 && !rows.empty() && rows.front().passRate() < min_pass) {
     std::fprintf(stderr, "control_bench: %s pass rate %.3f below --min-pass %.3f\n",
                  rows.front().name.c_str(), rows.front().passRate(), min_pass);
+    return 1;
+  }
+  if (min_pass >= 0.0 && wc_floats > 0 && wc.passRate() < min_pass) {
+    std::fprintf(stderr, "control_bench: world_championship pass rate %.3f below --min-pass %.3f\n",
+                 wc.passRate(), min_pass);
     return 1;
   }
   return 0;

@@ -33,7 +33,8 @@ double linearDrag(double diameter_m, double share) {
   return share * 0.3 * (diameter_m / 0.125) * (diameter_m / 0.125);
 }
 
-FloatCase drawFloat(uint32_t seed, uint32_t index) {
+namespace {
+FloatTruth drawTruth(uint32_t seed, uint32_t index) {
   std::mt19937_64 rng((static_cast<uint64_t>(seed) << 32) ^ (index * 0x9E3779B97F4A7C15ull) ^ 0x5EEDull);
   auto uni = [&rng](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
   FloatTruth t;
@@ -67,9 +68,26 @@ FloatCase drawFloat(uint32_t seed, uint32_t index) {
   t.freeboard_m = config::TOP_FREEBOARD_AT_ZERO_M + uni(-0.003, 0.003);
   t.neutral_u = uni(0.40, 0.60);
   t.firmware_rho = uni(995.0, 999.0);  // fresh water 20-30 C, whatever the true temperature
-  FloatCase f = makeFloat(t);
+  return t;
+}
+}  // namespace
+
+FloatCase drawFloat(uint32_t seed, uint32_t index) {
+  FloatCase f = makeFloat(drawTruth(seed, index));
   f.index = index;
   f.scenario.name = "bench_float_" + std::to_string(index);
+  return f;
+}
+
+FloatCase drawWorldChampionshipFloat(uint32_t seed, uint32_t index) {
+  const uint32_t venue_seed = seed ^ 0x5A17u;  // floats of their own, not the fresh pool's
+  FloatTruth t = drawTruth(venue_seed, index);
+  std::mt19937_64 rng((static_cast<uint64_t>(venue_seed) << 32) ^ index ^ 0xC0FFEEull);
+  t.water_density = std::uniform_real_distribution<double>(1020.0, 1030.0)(rng);
+  t.firmware_rho = 1025.0;  // the team's setting: SG 1.025, as the manual states it
+  FloatCase f = makeFloat(t);
+  f.index = index;
+  f.scenario.name = "wc_float_" + std::to_string(index);
   return f;
 }
 
@@ -91,6 +109,7 @@ FloatCase makeFloat(const FloatTruth& t) {
   p.hull.compression_m3_per_m = t.compression;
   p.water.temperature_c = t.water_c;
   p.water.reference_temperature_c = t.water_c;  // drift only from the hull/water difference
+  p.water.density_kg_m3 = t.water_density;
   // Thermal drift of the neutral point: the hull starts off the water temperature (air vs water).
   p.hull.thermal_tau_s = t.thermal_tau_s;
   p.hull.initial_temperature_c = t.water_c - t.thermal_m3 / (p.hull.thermal_alpha_per_k * v);

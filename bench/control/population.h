@@ -41,6 +41,8 @@ struct FloatTruth {
   // The density the team enters for its pool (fresh water at a temperature it guesses), independent
   // of the true water temperature.
   double firmware_rho = 997.0;
+  // The venue's true water density (0: fresh water at water_c). The float is trimmed in it.
+  double water_density = 0.0;
 };
 FloatCase makeFloat(const FloatTruth& truth);
 
@@ -53,6 +55,9 @@ double linearDrag(double diameter_m, double share);
 
 // Float `index` of the population with seed `seed` (index 0 of seed 1 is not special: see nominal).
 FloatCase drawFloat(uint32_t seed, uint32_t index);
+// The same ranges in World Championship water (issue 21): EGADS salt solution of true specific
+// gravity 1.020-1.030, the team's setting 1.025 (water_kg_m3 1025), the float trimmed in that water.
+FloatCase drawWorldChampionshipFloat(uint32_t seed, uint32_t index);
 // float-sim's default scenario as `float-sim run --go` flies it (no setup commands).
 FloatCase nominalFloat();
 // The setup commands that select `controller` ("cascade" or "pid") and enter the team's config.
