@@ -1,6 +1,7 @@
 # The station with its embedded float-sim, for a team laptop that prefers containers (`make docker-check`
 # builds and flies it; not needed for `make run`). Two stages: `build` has the compilers and npm; the
-# runtime image has only Python, the station's venv, build/float-sim and the dashboard's static files.
+# runtime image has only Python, the station's venv, build/float-sim, the fit's plant library and the
+# dashboard's static files.
 #
 # No image registry is needed: BASE is a Debian bookworm made with debootstrap + `docker import`
 # (tools/docker/base-image.sh). No `# syntax=` line either: the builder's own Dockerfile frontend runs.
@@ -28,10 +29,11 @@ RUN --mount=type=secret,id=ca,required=false \
     npm ci --prefix web --omit=dev --no-audit --no-fund --loglevel=error
 COPY CMakeLists.txt ./
 COPY firmware firmware
-COPY bench/control bench/control
-COPY bench/hil bench/hil
+# All of bench/: CMakeLists.txt adds its C++ folders (tests/container checks the copy configures).
+COPY bench bench
 RUN cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DFLOAT_FUZZ=OFF >/dev/null \
-    && cmake --build build --target float-sim -j"$(nproc)" && strip build/float-sim
+    && cmake --build build --target float-sim float_plant -j"$(nproc)" \
+    && strip build/float-sim build/libfloat_plant.so
 
 FROM ${BASE}
 RUN apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends python3 \
@@ -43,8 +45,12 @@ COPY --from=build /app/.venv .venv
 COPY --from=build /app/pyproject.toml ./
 COPY --from=build /app/server server
 COPY --from=build /app/build/float-sim build/float-sim
+# The fit's plant (float-sim's own physics behind a C API, loaded by the station with ctypes).
+COPY --from=build /app/build/libfloat_plant.so build/libfloat_plant.so
+# Every page of web/ (tests/container fetches each page and all it loads from this tree).
 COPY web/index.html web/
 COPY web/judge web/judge
+COPY web/replay web/replay
 COPY web/src web/src
 COPY web/styles web/styles
 COPY --from=build /app/web/node_modules/chart.js/dist/chart.umd.js web/node_modules/chart.js/dist/

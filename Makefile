@@ -15,8 +15,8 @@ JOBS   ?= 2
 CXX_SOURCES = $(shell git ls-files -co --exclude-standard 'firmware/*.h' 'firmware/*.cpp' 'bench/*.h' 'bench/*.cpp' 2>/dev/null)
 PY_PATHS    = server tests tools bench
 
-.PHONY: run serve setup system-deps venv web-deps build test test-cpp test-py lint format \
-        test-web bench bench-control bench-hil bench-station bench-watchers bench-sim bench-fit faults fuzz \
+.PHONY: run serve screenshots setup system-deps venv web-deps build test check test-cpp test-py lint format \
+        test-web bench bench-control bench-hil bench-station bench-watchers bench-stop bench-sim bench-fit faults fuzz \
         chromium clean contract
 
 ## ---- setup ---------------------------------------------------------------------------------
@@ -61,11 +61,24 @@ run: setup
 
 serve: run
 
+# The README's deck routine flown on float-sim in headless Chromium: docs/img/*.png (committed).
+screenshots: setup chromium
+	$(PY) tools/screenshots.py
+
 ## ---- test ------------------------------------------------------------------------------------
 test: setup chromium lint test-cpp test-web test-py
 
 test-cpp: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
+
+# The edit loop (docs/testing.md): lint, the C++ suites (not the layering probes, fuzz passes or the
+# control bench's slice), the dashboard's pure modules, and the Python tests marked `unit` (no
+# float-sim, browser or running station). `make test` runs everything.
+UNIT_PY = tests/station tests/docs tests/fit tests/container
+check: lint build web-deps
+	ctest --test-dir $(BUILD) -j$(JOBS) -E '^(layering|fuzz|control_bench)\.' --output-on-failure
+	npm --prefix web test --silent
+	$(VENV)/bin/pytest -q -m unit $(UNIT_PY)
 
 # The dashboard's pure modules (store, mission model, wire client...) under Node's test runner.
 test-web: web-deps
@@ -84,10 +97,11 @@ lint: venv web-deps
 	npm --prefix web run lint --silent
 	$(VENV)/bin/ruff check $(PY_PATHS)
 	$(VENV)/bin/ruff format --check $(PY_PATHS)
+	$(VENV)/bin/mypy server/float_station
 	$(VENV)/bin/clang-format --dry-run --Werror $(CXX_SOURCES)
-	@# The portable core never includes a board header.
-	@if grep -rlE '#include\s*[<"]Arduino\.h' firmware/lib --include='*.h' --include='*.cpp' | grep -v '^firmware/lib/esp32/'; then \
-	  echo "error: Arduino.h included outside firmware/lib/esp32"; exit 1; fi
+	@# The portable core never includes a board header (the board adapters are firmware/lib/esp32*).
+	@if grep -rlE '#include\s*[<"]Arduino\.h' firmware/lib --include='*.h' --include='*.cpp' | grep -vE '^firmware/lib/esp32(_[a-z]+)?/'; then \
+	  echo "error: Arduino.h included outside firmware/lib/esp32*"; exit 1; fi
 
 format: venv
 	$(VENV)/bin/ruff format $(PY_PATHS)
@@ -95,7 +109,7 @@ format: venv
 	$(VENV)/bin/clang-format -i $(CXX_SOURCES)
 
 ## ---- benchmarks (tables on stdout, JSON in bench/out/) ---------------------------------------
-bench: bench-sim bench-station bench-control bench-hil bench-fit
+bench: bench-sim bench-station bench-control bench-hil bench-fit bench-api bench-stop
 
 bench-control: build
 	mkdir -p bench/out
@@ -114,6 +128,18 @@ bench-station: setup
 bench-watchers: setup
 	mkdir -p bench/out
 	$(PY) bench/watcher_flood.py --json bench/out/watcher_flood.json
+
+# The OpenAPI document against what every route does: schemathesis --checks all, 25 examples per
+# operation, on `float-station serve` with its embedded float-sim (a short seeded run is in make test).
+.PHONY: bench-api
+bench-api: setup
+	mkdir -p bench/out
+	$(PY) bench/api_check.py --examples 25 --json bench/out/api_check.json
+
+# The operator's STOP latency under watchers' replays, fits, a paced download and all three (issue 22).
+bench-stop: setup
+	mkdir -p bench/out
+	$(PY) bench/stop_first.py --json bench/out/stop_first.json
 
 bench-sim: build
 	mkdir -p bench/out
@@ -158,7 +184,8 @@ docker-deps:
 	command -v debootstrap >/dev/null || missing="$$missing debootstrap"; \
 	if [ -n "$$missing" ]; then echo "installing:$$missing"; $(APT) update -qq && $(APT) install -y -qq $$missing; fi
 
-# Base image from Debian packages (once), the image, `docker compose up station`, CONNECTED, GO.
+# Base image from Debian packages (once), the image, `docker compose up station`, then inside the
+# container a whole mission: GO, download, CSV, the replay, judges' and dashboard pages, a fit.
 docker-check: docker-deps
 	DOCKER=$(DOCKER) DOCKER_CA=$(DOCKER_CA) tools/docker/check.sh
 

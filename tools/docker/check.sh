@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # `make docker-check`: build the image (base image made from Debian packages when missing), start
-# `docker compose up station`, wait for the float to report CONNECTED over REST, fly GO, check the
-# ACK, tear down. Prints one result line. Not part of `make test`.
+# `docker compose up station`, reach it through the published port, then inside the container fly a
+# whole mission (GO, the dive, back with data), download it, read its CSV, open its replay, judges'
+# and dashboard pages with all they load, and fit float-sim's plant to the float's flash log
+# (tools/docker/fly_check.py, run by the image's own python3); tear down. Not part of `make test`.
 # Env: DOCKER (client with BuildKit built in; default /usr/bin/docker, Debian's docker.io),
 #      DOCKER_CA (optional CA bundle for pip/npm inside the build, passed as a build secret),
-#      IMAGE (default float-station:latest), BASE_IMAGE (default float-station-base:bookworm).
+#      IMAGE (default float-station:latest), BASE_IMAGE (default float-station-base:bookworm),
+#      SIM_SPEED (the simulated float's pace in the check, default 10).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 DOCKER=${DOCKER:-$(command -v /usr/bin/docker || command -v docker)}
@@ -49,23 +52,39 @@ var=$(mktemp -d /var/tmp/float-station-check.XXXXXX)
 port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 token=$(python3 -c 'import secrets; print(secrets.token_urlsafe(24))')
 export FLOAT_STATION_HTTP_PORT=$port FLOAT_STATION_VAR=$var FLOAT_STATION_TOKEN=$token
+export FLOAT_STATION_SIM_SPEED=${SIM_SPEED:-10}
 down() {
   "${compose[@]}" -p "$project" down -v --remove-orphans >/dev/null 2>&1 || true
   rm -rf "$var"
 }
 trap down EXIT
-t_up=$(date +%s)
-"${compose[@]}" -p "$project" up -d --no-build station >/dev/null 2>&1 || {
+fail() {
   "${compose[@]}" -p "$project" logs station | tail -30
-  say "FAIL: docker compose up station did not start"
+  say "FAIL: $*"
   exit 1
 }
-if result=$(python3 tools/docker/fly_check.py "http://127.0.0.1:$port" "$token"); then
+t_up=$(date +%s)
+"${compose[@]}" -p "$project" up -d --no-build station >/dev/null 2>&1 || fail "docker compose up station did not start"
+
+# From the host: the published port answers (the station sees the host as another computer).
+python3 - "http://127.0.0.1:$port/api/v1/status" <<'PY' || fail "the station did not answer on the published port"
+import sys, time, urllib.request
+for _ in range(240):
+    try:
+        urllib.request.urlopen(sys.argv[1], timeout=5).read()
+        break
+    except OSError:
+        time.sleep(0.5)
+else:
+    sys.exit(1)
+PY
+
+# Inside the container: the whole mission, its download, pages and fit (the image's own python3).
+if result=$("${compose[@]}" -p "$project" exec -T station python3 - http://127.0.0.1:8000 "$token" \
+    /app/var/sim/flash/mission/current_profile.csv <tools/docker/fly_check.py); then
   total_s=$(($(date +%s) - t_up))
   say "PASS: $result"
-  say "PASS: image ${size_mb} MB, build ${build_s} s, up to GO acked in ${total_s} s"
+  say "PASS: image ${size_mb} MB, build ${build_s} s, up to mission downloaded, replayed and fitted in ${total_s} s (float-sim at ${FLOAT_STATION_SIM_SPEED}x)"
 else
-  "${compose[@]}" -p "$project" logs station | tail -30
-  say "FAIL: $result"
-  exit 1
+  fail "$result"
 fi
