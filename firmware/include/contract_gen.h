@@ -10,6 +10,8 @@
 namespace fs {
 
 inline constexpr uint8_t kProtocolVersion = 1;
+// The contract's fingerprint (8 hex digits): ESPA sends it in its heartbeat, ESPB in STATUS.
+inline constexpr const char* kContractHash = "160ae7fa";
 
 // ESPA command numbers (ESP-NOW). 0 is ESPB's link probe: it carries no command.
 enum class Cmd : uint8_t {
@@ -128,6 +130,8 @@ inline constexpr const char* kHilSuffix = " | HIL";
 inline constexpr const char* kCfgSuffix = " | CFG ";
 // Then the float's current draw in whole mA from ESPA's heartbeat (docs/power.md).
 inline constexpr const char* kCurrentSuffix = " | CURRENT: ";
+// Last, always: ESPB's contract hash, then '/' and the float's once a heartbeat carried it.
+inline constexpr const char* kContractSuffix = " | CONTRACT ";
 inline constexpr const char* kAutoModeYes = "AUTO_MODE_YES";
 inline constexpr const char* kAutoModeNo = "AUTO_MODE_NO";
 inline constexpr const char* kConnOk = "CONN_OK";

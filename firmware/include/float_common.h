@@ -104,6 +104,10 @@ inline constexpr size_t kHeartbeatCfgOffset = 32;
 // Heartbeats: at this offset, "MA <integer>" (NUL-terminated): the float's current draw in mA (INA219),
 // when it has a reading. ESPB shows it in STATUS (` | CURRENT: <mA>`); an older ESPB ignores it.
 inline constexpr size_t kHeartbeatCurrentOffset = 48;
+// Heartbeats: at this offset, "CT <8 hex>" (NUL-terminated): the contract hash ESPA was built from
+// (kContractHash). ESPB shows it in STATUS (` | CONTRACT <bridge's>/<float's>`) so the station sees a
+// float, bridge and station of different releases; an older ESPB ignores it.
+inline constexpr size_t kHeartbeatContractOffset = 64;
 
 // ESPA -> ESPB.
 struct __attribute__((packed)) ReplyFrame {

@@ -15,6 +15,12 @@
 namespace fs {
 namespace {
 
+// What every STATUS line of this ESPB ends with: the contract it was built from (no float hash: the
+// heartbeats these tests craft carry none, as an older ESPA's).
+std::string contract() {
+  return std::string(status::kContractSuffix) + kContractHash;
+}
+
 using test::FakeRadio;
 
 class BridgeTest : public test::BridgeRig {
@@ -51,7 +57,7 @@ TEST_F(BridgeTest, BootStatusIsUnknownAndProbeDeliveryGivesConnOk) {
   radio.mode = FakeRadio::Mode::Fail;
   auto lines = send("STATUS\r\n", 150);
   ASSERT_EQ(lines.size(), 1u);
-  EXPECT_EQ(lines[0], "UNKNOWN | AUTO_MODE_NO | CONN_LOST | BATTERY: 0 | RSSI: 0");
+  EXPECT_EQ(lines[0], "UNKNOWN | AUTO_MODE_NO | CONN_LOST | BATTERY: 0 | RSSI: 0" + contract());
   // The probe is command 0 with seq 0, retried within the 100 ms window.
   EXPECT_GT(radio.sent.size(), 1u);
   const CommandFrame probe = lastSent();
@@ -62,7 +68,7 @@ TEST_F(BridgeTest, BootStatusIsUnknownAndProbeDeliveryGivesConnOk) {
   radio.rssi = -63;
   lines = send("STATUS\n");
   ASSERT_EQ(lines.size(), 1u);
-  EXPECT_EQ(lines[0], "UNKNOWN | AUTO_MODE_NO | CONN_OK | BATTERY: 0 | RSSI: -63");
+  EXPECT_EQ(lines[0], "UNKNOWN | AUTO_MODE_NO | CONN_OK | BATTERY: 0 | RSSI: -63" + contract());
 }
 
 TEST_F(BridgeTest, StatusIsAnsweredWithin100msWhenTheRadioNeverReports) {
@@ -73,7 +79,7 @@ TEST_F(BridgeTest, StatusIsAnsweredWithin100msWhenTheRadioNeverReports) {
   run(3);
   const auto lines = usb.takeLines();
   ASSERT_EQ(lines.size(), 1u);
-  EXPECT_EQ(lines[0], "UNKNOWN | AUTO_MODE_NO | CONN_LOST | BATTERY: 0 | RSSI: 0");
+  EXPECT_EQ(lines[0], "UNKNOWN | AUTO_MODE_NO | CONN_LOST | BATTERY: 0 | RSSI: 0" + contract());
 }
 
 TEST_F(BridgeTest, ForwardsCommandsWithIncrementingSeqAndParameters) {
@@ -173,7 +179,7 @@ TEST_F(BridgeTest, CachedStateFollowsOnlyTheFloatsFrames) {
 
   send("GO\n");  // sending a command does not change the cached state
   auto lines = send("STATUS\n");
-  EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0");
+  EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0" + contract());
 
   fromFloat(ReplyKind::Ack, "GO_RECVD", kFlagExecuting, 1);
   fromFloat(ReplyKind::Ack, "GO_RECVD", kFlagExecuting, 1);  // re-acknowledged retry
@@ -186,13 +192,14 @@ TEST_F(BridgeTest, CachedStateFollowsOnlyTheFloatsFrames) {
   EXPECT_EQ(lines[1], "{\"type\":\"pre_descent\"}");
   EXPECT_EQ(lines[2], "# EX01 0:00:12 FLOAT 101.3 kpa 0.00 meters");
   lines = send("STATUS\n");
-  EXPECT_EQ(lines.back(), "EXECUTING_CMD | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0");
+  EXPECT_EQ(lines.back(), "EXECUTING_CMD | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0" + contract());
 
   fromFloat(ReplyKind::Heartbeat, kFloatIdleWithData, kFlagHasData | kFlagAutoMode, 0, 12001);
   run(2);
   EXPECT_EQ(usb.takeLines(), std::vector<std::string>{"FLOAT_IDLE_W_DATA"});
   lines = send("STATUS\n");
-  EXPECT_EQ(lines.back(), "CONNECTED_W_DATA | AUTO_MODE_YES | CONN_OK | BATTERY: 12001 | RSSI: 0");
+  EXPECT_EQ(lines.back(),
+            "CONNECTED_W_DATA | AUTO_MODE_YES | CONN_OK | BATTERY: 12001 | RSSI: 0" + contract());
 
   fromFloat(ReplyKind::Error, "SYRINGE_SET u=1.5 outside [0, 1]", kFlagHasData | kFlagAutoMode);
   run(2);
@@ -221,11 +228,13 @@ TEST_F(BridgeTest, StatusSaysHilWhileTheFloatsDepthIsSimulated) {
   fromFloat(ReplyKind::Heartbeat, kFloatIdle, kFlagSimulated, 0, 12001);
   run(2);
   usb.takeLines();
-  EXPECT_EQ(send("STATUS\n").back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | HIL");
+  EXPECT_EQ(send("STATUS\n").back(),
+            "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | HIL" + contract());
   fromFloat(ReplyKind::Heartbeat, kFloatIdle, 0, 0, 12001);  // SIM_OFF on the float
   run(2);
   usb.takeLines();
-  EXPECT_EQ(send("STATUS\n").back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0");
+  EXPECT_EQ(send("STATUS\n").back(),
+            "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0" + contract());
 }
 
 // The float profile's hash rides behind the heartbeat's idle text; STATUS shows the latest one, after
@@ -234,20 +243,23 @@ TEST_F(BridgeTest, StatusCarriesTheProfileHashFromTheHeartbeat) {
   fromFloat(ReplyKind::Heartbeat, kFloatIdle, 0, 0, 12001);
   run(2);
   usb.takeLines();
-  EXPECT_EQ(send("STATUS\n").back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0");
+  EXPECT_EQ(send("STATUS\n").back(),
+            "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0" + contract());
   ReplyFrame f = protocol::makeReply(ReplyKind::Heartbeat, 0, 12001, kFlagSimulated, kFloatIdle);
   std::snprintf(f.text + kHeartbeatCfgOffset, sizeof f.text - kHeartbeatCfgOffset, "CFG 0a1b2c3d");
   const uint8_t* b = reinterpret_cast<const uint8_t*>(&f);
   radio.inbox.emplace_back(b, b + sizeof f);
   run(2);
   EXPECT_TRUE(usb.takeLines().empty()) << "the heartbeat itself is still not forwarded";
-  EXPECT_EQ(send("STATUS\n").back(),
-            "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | HIL | CFG 0a1b2c3d");
+  EXPECT_EQ(
+      send("STATUS\n").back(),
+      "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | HIL | CFG 0a1b2c3d" + contract());
   std::snprintf(f.text + kHeartbeatCfgOffset, sizeof f.text - kHeartbeatCfgOffset, "CFG 0A1B2C3D");
   radio.inbox.emplace_back(b, b + sizeof f);  // not 8 lowercase hex digits: ignored
   run(2);
-  EXPECT_EQ(send("STATUS\n").back(),
-            "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | HIL | CFG 0a1b2c3d");
+  EXPECT_EQ(
+      send("STATUS\n").back(),
+      "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | HIL | CFG 0a1b2c3d" + contract());
 }
 
 // The float's current (INA219) rides behind the hash at kHeartbeatCurrentOffset; STATUS shows the
@@ -260,19 +272,43 @@ TEST_F(BridgeTest, StatusCarriesTheFloatsCurrentFromTheHeartbeat) {
   run(2);
   usb.takeLines();
   EXPECT_EQ(send("STATUS\n").back(),
-            "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | CFG 0a1b2c3d");
+            "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | CFG 0a1b2c3d" + contract());
   std::snprintf(f.text + kHeartbeatCurrentOffset, sizeof f.text - kHeartbeatCurrentOffset, "MA 243");
   radio.inbox.emplace_back(b, b + sizeof f);
   run(2);
   EXPECT_EQ(send("STATUS\n").back(),
-            "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | CFG 0a1b2c3d | CURRENT: 243");
+            "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | CFG 0a1b2c3d | CURRENT: 243" +
+                contract());
   for (const char* junk : {"MA 2x3", "MA ", "MA 1234567", "ma 5"}) {
     std::memset(f.text + kHeartbeatCurrentOffset, 0, sizeof f.text - kHeartbeatCurrentOffset);
     std::snprintf(f.text + kHeartbeatCurrentOffset, sizeof f.text - kHeartbeatCurrentOffset, "%s", junk);
     radio.inbox.emplace_back(b, b + sizeof f);
     run(2);
     EXPECT_EQ(send("STATUS\n").back(),
-              "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | CFG 0a1b2c3d | CURRENT: 243")
+              "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0 | CFG 0a1b2c3d | CURRENT: 243" +
+                  contract())
+        << "ignored: " << junk;
+  }
+}
+
+// ESPA's contract hash rides at kHeartbeatContractOffset; STATUS shows it behind ESPB's own, so the
+// station sees a float of another release. Anything but 8 lowercase hex digits is ignored.
+TEST_F(BridgeTest, StatusCarriesTheFloatsContractFromTheHeartbeat) {
+  ReplyFrame f = protocol::makeReply(ReplyKind::Heartbeat, 0, 12001, 0, kFloatIdle);
+  std::snprintf(f.text + kHeartbeatContractOffset, sizeof f.text - kHeartbeatContractOffset, "CT 1234abcd");
+  const uint8_t* b = reinterpret_cast<const uint8_t*>(&f);
+  radio.inbox.emplace_back(b, b + sizeof f);
+  run(2);
+  usb.takeLines();
+  EXPECT_EQ(send("STATUS\n").back(),
+            "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0" + contract() + "/1234abcd");
+  for (const char* junk : {"CT 1234ABCD", "CT 1234abc", "ct 1234abcd"}) {
+    std::memset(f.text + kHeartbeatContractOffset, 0, sizeof f.text - kHeartbeatContractOffset);
+    std::snprintf(f.text + kHeartbeatContractOffset, sizeof f.text - kHeartbeatContractOffset, "%s", junk);
+    radio.inbox.emplace_back(b, b + sizeof f);
+    run(2);
+    EXPECT_EQ(send("STATUS\n").back(),
+              "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12001 | RSSI: 0" + contract() + "/1234abcd")
         << "ignored: " << junk;
   }
 }

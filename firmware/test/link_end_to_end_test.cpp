@@ -16,10 +16,12 @@ namespace {
 
 // ESPA's heartbeat carries the hash of the profile it flies (here the defaults); STATUS ends with it.
 // What the float's heartbeat adds to STATUS: its profile's hash and its current (the fake INA219's).
+// Then the contract: ESPB's own, and ESPA's from its heartbeat (the same build, so the same hash).
 std::string cfg() {
-  char hex[48];
-  std::snprintf(hex, sizeof hex, " | CFG %08lx | CURRENT: 65",
-                static_cast<unsigned long>(espa::profileHash(espa::defaultProfileImage())));
+  char hex[80];
+  std::snprintf(hex, sizeof hex, " | CFG %08lx | CURRENT: 65%s%s/%s",
+                static_cast<unsigned long>(espa::profileHash(espa::defaultProfileImage())),
+                status::kContractSuffix, kContractHash, kContractHash);
   return hex;
 }
 

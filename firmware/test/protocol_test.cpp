@@ -336,25 +336,55 @@ TEST(StatusLine, BootLineAndEveryState) {
   char line[128];
   protocol::BridgeStatus s;
   protocol::formatStatusLine(s, line, sizeof line);
-  EXPECT_STREQ(line, "UNKNOWN | AUTO_MODE_NO | CONN_LOST | BATTERY: 0 | RSSI: 0");
+  EXPECT_EQ(std::string(line), "UNKNOWN | AUTO_MODE_NO | CONN_LOST | BATTERY: 0 | RSSI: 0" +
+                                   std::string(status::kContractSuffix) + kContractHash);
   s.state_number = 1;
   s.auto_mode = false;
   s.conn_ok = true;
   s.battery_mv = 12450;
   s.rssi_dbm = -63;
   protocol::formatStatusLine(s, line, sizeof line);
-  EXPECT_STREQ(line, "CONNECTED_W_DATA | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: -63");
+  EXPECT_EQ(std::string(line), "CONNECTED_W_DATA | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: -63" +
+                                   std::string(status::kContractSuffix) + kContractHash);
   s.state_number = 0;
   s.auto_mode = true;
   protocol::formatStatusLine(s, line, sizeof line);
-  EXPECT_STREQ(line, "CONNECTED | AUTO_MODE_YES | CONN_OK | BATTERY: 12450 | RSSI: -63");
+  EXPECT_EQ(std::string(line), "CONNECTED | AUTO_MODE_YES | CONN_OK | BATTERY: 12450 | RSSI: -63" +
+                                   std::string(status::kContractSuffix) + kContractHash);
   s.state_number = 2;
   s.battery_mv = 65535;
   protocol::formatStatusLine(s, line, sizeof line);
-  EXPECT_STREQ(line, "EXECUTING_CMD | AUTO_MODE_YES | CONN_OK | BATTERY: 65535 | RSSI: -63");
+  EXPECT_EQ(std::string(line), "EXECUTING_CMD | AUTO_MODE_YES | CONN_OK | BATTERY: 65535 | RSSI: -63" +
+                                   std::string(status::kContractSuffix) + kContractHash);
   s.state_number = 7;
   protocol::formatStatusLine(s, line, sizeof line);
   EXPECT_EQ(std::string(line).rfind("STATUS_ERROR | ", 0), 0u);
+}
+
+// The contract hashes close every line: ESPB's own always, the float's behind a slash once known;
+// the widest line (every suffix, the widest numbers) fits ESPB's buffer whole.
+TEST(StatusLine, EndsWithTheContractsAndTheWidestLineFits) {
+  protocol::BridgeStatus s;
+  s.state_number = 2;
+  s.auto_mode = true;
+  s.conn_ok = true;
+  s.battery_mv = 65535;
+  s.rssi_dbm = -128;
+  s.hil = true;
+  s.has_cfg = true;
+  s.cfg = 0xdeadbeef;
+  s.has_current = true;
+  s.current_ma = -999999;
+  s.has_float_contract = true;
+  s.float_contract = 0x0badf00d;
+  char line[protocol::kStatusLineMax];
+  const size_t n = protocol::formatStatusLine(s, line, sizeof line);
+  const std::string want =
+      std::string("EXECUTING_CMD | AUTO_MODE_YES | CONN_OK | BATTERY: 65535 | RSSI: -128 | HIL") +
+      " | CFG deadbeef | CURRENT: -999999" + status::kContractSuffix + kContractHash + "/0badf00d";
+  EXPECT_EQ(std::string(line), want);
+  EXPECT_EQ(n, want.size());
+  EXPECT_LT(n + 1, sizeof line);
 }
 
 TEST(LineAssembler, SplitsOnCrOrLfAndFlagsOverflow) {

@@ -7,6 +7,8 @@ The contract as Python data; protocol.py, mate.py and export.py build on it.
 from typing import Any
 
 PROTOCOL_VERSION = 1
+# The contract's fingerprint (tools/contract/contract_model.py); float and bridge report theirs.
+CONTRACT_HASH = "160ae7fa"
 REPLIES: dict[str, Any] = {
     "float_idle": "FLOAT_IDLE",
     "float_idle_w_data": "FLOAT_IDLE_W_DATA",
@@ -39,6 +41,7 @@ STATUS: dict[str, Any] = {
     "hil_suffix": " | HIL",
     "cfg_suffix": " | CFG ",
     "current_suffix": " | CURRENT: ",
+    "contract_suffix": " | CONTRACT ",
 }
 PRECONDITIONS: dict[str, str] = {
     "none": "nothing beyond the parameter ranges",

@@ -27,6 +27,7 @@ from .schemas import (
     LogFetchProgress,
     MissionSummary,
     Packet,
+    Releases,
     Serial,
     Shape,
     Simulator,
@@ -57,6 +58,7 @@ class Snapshot(Event):
     clock_sync: ClockSync
     simulator: Simulator | None
     auto_download: AutoDownloadState
+    releases: Releases
 
 
 class StatusEvent(Event):

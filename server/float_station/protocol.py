@@ -235,7 +235,8 @@ _STATUS_RE = re.compile(
     rf" \| (?P<conn>{'|'.join(_S['conn_states'])})"
     rf" \| BATTERY: (?P<batt>\d+) \| RSSI: (?P<rssi>-?\d+)(?P<hil>{re.escape(_S['hil_suffix'])})?"
     rf"(?:{re.escape(_S['cfg_suffix'])}(?P<cfg>[0-9a-f]{{8}}))?"
-    rf"(?:{re.escape(_S['current_suffix'])}(?P<ma>-?\d{{1,6}}))?$"
+    rf"(?:{re.escape(_S['current_suffix'])}(?P<ma>-?\d{{1,6}}))?"
+    rf"(?:{re.escape(_S['contract_suffix'])}(?P<cb>[0-9a-f]{{8}})(?:/(?P<cf>[0-9a-f]{{8}}))?)?$"
 )
 
 
@@ -244,7 +245,8 @@ class BridgeStatus:
     """ESPB's cached five-field STATUS reply; ``| HIL`` appended while the float runs in HIL mode
     (its depth is simulated: firmware kFlagSimulated), then ``| CFG <8 hex>``: the hash of the float
     profile ESPA flies (float_profile.py), then ``| CURRENT: <mA>``: the float's current draw (INA219,
-    docs/power.md); each None from an ESPB or ESPA that does not send it (an older release)."""
+    docs/power.md), then ``| CONTRACT <bridge>[/<float>]``: the contract hashes ESPB and ESPA were
+    built from (releases.py); each None from an ESPB or ESPA that does not send it (an older release)."""
 
     state: str
     state_number: int | None
@@ -257,6 +259,8 @@ class BridgeStatus:
     hil: bool = False
     config_hash: str | None = None
     current_ma: int | None = None
+    bridge_contract: str | None = None
+    float_contract: str | None = None
 
     @property
     def idle(self) -> bool:
@@ -274,6 +278,8 @@ class BridgeStatus:
             "received_at": self.received_at,
             "hil": self.hil,
             "config_hash": self.config_hash,
+            "bridge_contract": self.bridge_contract,
+            "float_contract": self.float_contract,
             "current_ma": self.current_ma,
         }
 
@@ -427,6 +433,8 @@ def parse_line(text: str, ts: float) -> Line:
             hil=m["hil"] is not None,
             config_hash=m["cfg"],
             current_ma=current,
+            bridge_contract=m["cb"],
+            float_contract=m["cf"],
         )
         return StatusLine(text, ts, status=status)
     return LogLine(text, ts, known=text.startswith(LOG_PREFIX) or text == "#")

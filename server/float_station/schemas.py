@@ -43,6 +43,12 @@ class Bridge(Shape):
         None,
         description="the float's current draw in mA (STATUS ' | CURRENT: <mA>', INA219); None when not sent",
     )
+    bridge_contract: str | None = Field(
+        None, description="the contract hash ESPB was built from (STATUS ' | CONTRACT <8 hex>')"
+    )
+    float_contract: str | None = Field(
+        None, description="the contract hash ESPA was built from (STATUS ' | CONTRACT <b>/<8 hex>')"
+    )
 
 
 class Serial(Shape):
@@ -82,6 +88,16 @@ class Consistency(Shape):
     note: str | None = Field(
         default=None, description="an expected condition worth saying, no alarm (radio silent under water)"
     )
+
+
+class Releases(Shape):
+    """Whether float, bridge and station were built from the same contract (releases.py)."""
+
+    station: str = Field(description="the contract hash this station was built from")
+    bridge: str | None = Field(description="ESPB's (STATUS ' | CONTRACT <8 hex>')")
+    float: str | None = Field(description="ESPA's, from its heartbeat (STATUS '/<8 hex>')")
+    agree: bool | None = Field(description="true: all three the same; false: one differs; null: not known")
+    detail: str
 
 
 class FloatJob(Shape):
@@ -187,6 +203,7 @@ class Status(Shape):
     clock_sync: ClockSync
     simulator: Simulator | None = Field(description="the embedded float-sim's float (null: a real ESPB)")
     auto_download: AutoDownloadState
+    releases: Releases
 
 
 class Access(Shape):

@@ -19,7 +19,7 @@ import threading
 import time
 from typing import Any
 
-from . import consistency, mate, record_shape, station_tasks
+from . import consistency, mate, record_shape, releases, station_tasks
 from .auto_download import AutoDownload
 from .clock_sync import ClockSync
 from .command_result import command_result
@@ -235,6 +235,7 @@ class Station:
             "log_fetch": self.log_fetch.progress(),
             "clock_sync": self.clock.as_dict(),
             "auto_download": self.auto_download.as_dict(),
+            "releases": releases.check(self.bridge),
         }
 
     def _simulator(self) -> dict[str, Any]:

@@ -9,6 +9,8 @@ import pytest
 from harness import RunningStation, WsWatcher, of_type
 from sim_harness import fly_as_team, needs_sim
 
+from float_station.contract_gen import CONTRACT_HASH
+
 pytestmark = [needs_sim, pytest.mark.sim]
 
 SPEC_HEADER = "company_number,profile_id,time_s,pressure_kpa,depth_m,phase,sensor_depth_m"
@@ -38,8 +40,17 @@ def test_status_line_from_the_simulated_bridge(sim_station: RunningStation) -> N
     r = sim_station.http.post("/status/refresh")
     assert r.status_code == 200
     bridge = r.json()["bridge"]
-    assert bridge["line"].count(" | ") == 4
+    assert bridge["line"].split(" | ")[3].startswith("BATTERY: "), bridge["line"]
     assert bridge["state"] in ("UNKNOWN", "CONNECTED", "CONNECTED_W_DATA", "EXECUTING_CMD")
+    assert bridge["bridge_contract"] == CONTRACT_HASH, bridge["line"]
+
+
+def test_float_bridge_and_station_of_one_build_agree(sim_station: RunningStation) -> None:
+    """float-sim's ESPA and ESPB are built from this checkout's contract: once a heartbeat has carried
+    the float's hash, the station says all three agree."""
+    st = sim_station.wait_status(lambda b: (b["bridge"] or {}).get("float_contract") is not None, timeout=30)
+    assert st["bridge"]["line"].endswith(f" | CONTRACT {CONTRACT_HASH}/{CONTRACT_HASH}"), st["bridge"]["line"]
+    assert st["releases"]["agree"] is True, st["releases"]
 
 
 def test_busy_while_go_executes(sim_station: RunningStation) -> None:

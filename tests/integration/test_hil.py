@@ -87,7 +87,9 @@ def test_a_hil_mission_through_the_station_passes_and_is_marked_hil(
             body = st.wait_status(lambda b: (b["bridge"] or {}).get("hil") is True, timeout=30)
             # ... | RSSI: -49 | HIL | CFG 74b041c1: the HIL flag, then the float profile's hash
             line = body["bridge"]["line"]
-            assert re.search(r" \| HIL( \| CFG [0-9a-f]{8})?( \| CURRENT: -?[0-9]+)?$", line), line
+            tail = r" \| HIL( \| CFG [0-9a-f]{8})?( \| CURRENT: -?[0-9]+)?"
+            tail += r"( \| CONTRACT [0-9a-f]{8}(/[0-9a-f]{8})?)?$"
+            assert re.search(tail, line), line
 
             fly_as_team(st)
             r = st.http.post("/commands/GO")

@@ -43,7 +43,7 @@ def _dashboard() -> dict[str, Any]:
         "const c = await import(process.argv[1]);"
         "process.stdout.write(JSON.stringify({commands: c.COMMANDS, mate: c.MATE, phases: c.PHASES,"
         " legacy: c.LEGACY_PHASES, spec: c.SPEC_COLUMNS, flash: c.FLASH_COLUMNS, replies: c.REPLIES,"
-        " status: c.STATUS, version: c.PROTOCOL_VERSION}));"
+        " status: c.STATUS, version: c.PROTOCOL_VERSION, hash: c.CONTRACT_HASH}));"
     )
     url = (ROOT / "web" / "src" / "contract.js").as_uri()
     out = subprocess.run(
@@ -158,6 +158,18 @@ def test_reply_tokens_and_status_grammar_agree() -> None:
     assert firmware["conn_states"] == dashboard["status"]["conn_states"]
     assert firmware["max_line_len"] == dashboard["replies"]["max_line_len"]
     assert firmware["protocol_version"] == contract_gen.PROTOCOL_VERSION == dashboard["version"]
+
+
+def test_the_contract_hash_is_the_same_in_cpp_python_and_js() -> None:
+    """Float, bridge and station compare this hash (releases.py): the compiled firmware, the station and
+    the dashboard must carry the one the generator computes from the JSON."""
+    sys.path.insert(0, str(ROOT / "tools" / "contract"))
+    from contract_model import contract_hash
+
+    want = contract_hash(json.loads(CONTRACT.read_text(encoding="utf-8")))
+    firmware = _firmware()
+    assert firmware["contract_hash"] == contract_gen.CONTRACT_HASH == _dashboard()["hash"] == want
+    assert firmware["contract_suffix"] == contract_gen.STATUS["contract_suffix"] == " | CONTRACT "
 
 
 def test_generated_files_are_up_to_date() -> None:

@@ -38,6 +38,7 @@ class FakeEspb:
         self.conn = "CONN_OK"
         self.battery_mv = 12450
         self.rssi = -63
+        self.contract: str | None = None  # " | CONTRACT <this>" at the end of STATUS (None: an older ESPB)
         self.answer_status = True
         self.behaviour: dict[str, Behaviour] = {}
         self.next_behaviours: dict[str, list[Behaviour]] = {}  # used once each, before ``behaviour``
@@ -85,7 +86,8 @@ class FakeEspb:
 
     def status_line(self) -> str:
         am = "AUTO_MODE_YES" if self.auto_mode else "AUTO_MODE_NO"
-        return f"{self.state} | {am} | {self.conn} | BATTERY: {self.battery_mv} | RSSI: {self.rssi}"
+        line = f"{self.state} | {am} | {self.conn} | BATTERY: {self.battery_mv} | RSSI: {self.rssi}"
+        return line + (f" | CONTRACT {self.contract}" if self.contract else "")
 
     def _on_line(self, line: str) -> None:
         with self._cond:

@@ -3,6 +3,8 @@ is (numbers, slots, kinds, behaviour fields), checked before anything is written
 
 from __future__ import annotations
 
+import hashlib
+import json
 from typing import Any
 
 BANNER = "generated — edit contract/float_contract.json, then `make contract` (tools/contract/gen.py)"
@@ -16,6 +18,24 @@ GROUPS = ("Mission", "Tuning", "Bench", "Maintenance")
 
 class ContractError(ValueError):
     pass
+
+
+def without_comments(v: Any) -> Any:
+    """The contract's facts: every ``$comment`` (at any depth) left out."""
+    if isinstance(v, dict):
+        return {k: without_comments(x) for k, x in v.items() if not k.startswith("$")}
+    if isinstance(v, list):
+        return [without_comments(x) for x in v]
+    return v
+
+
+def contract_hash(doc: dict[str, Any]) -> str:
+    """8 hex digits of SHA-256 over the contract's facts in a canonical JSON form (sorted keys, no
+    whitespace, comments left out): a release's fingerprint, carried in ESPA's heartbeat and ESPB's
+    STATUS so the station sees when float, bridge and station were built from different contracts.
+    Rewording a comment keeps it; any command, range, reply, signal string or column changes it."""
+    canonical = json.dumps(without_comments(doc), sort_keys=True, separators=(",", ":"), ensure_ascii=False)
+    return hashlib.sha256(canonical.encode("utf-8")).hexdigest()[:8]
 
 
 def camel(name: str) -> str:

@@ -6,7 +6,18 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from contract_model import BANNER, REPLIES, RUNS, TYPES, ack_of, camel, jobs, profile_fields, public
+from contract_model import (
+    BANNER,
+    REPLIES,
+    RUNS,
+    TYPES,
+    ack_of,
+    camel,
+    contract_hash,
+    jobs,
+    profile_fields,
+    public,
+)
 
 CPP_KIND = {"f32": "F32", "i32": "I32", "u16": "U16", "u64": "U64", "text": "Text"}
 CPP_TYPE = {"f32": "float", "i32": "int32_t", "u16": "uint16_t", "u64": "uint64_t"}
@@ -109,6 +120,8 @@ def cpp_contract(doc: dict[str, Any]) -> str:
         "namespace fs {",
         "",
         f"inline constexpr uint8_t kProtocolVersion = {doc['protocol_version']};",
+        "// The contract's fingerprint (8 hex digits): ESPA sends it in its heartbeat, ESPB in STATUS.",
+        f'inline constexpr const char* kContractHash = "{contract_hash(doc)}";',
         "",
         "// ESPA command numbers (ESP-NOW). 0 is ESPB's link probe: it carries no command.",
         "enum class Cmd : uint8_t {",
@@ -178,6 +191,8 @@ def cpp_contract(doc: dict[str, Any]) -> str:
         f"inline constexpr const char* kCfgSuffix = {cstr(doc['status']['cfg_suffix'])};",
         "// Then the float's current draw in whole mA from ESPA's heartbeat (docs/power.md).",
         f"inline constexpr const char* kCurrentSuffix = {cstr(doc['status']['current_suffix'])};",
+        "// Last, always: ESPB's contract hash, then '/' and the float's once a heartbeat carried it.",
+        f"inline constexpr const char* kContractSuffix = {cstr(doc['status']['contract_suffix'])};",
         f"inline constexpr const char* kAutoModeYes = {cstr(doc['status']['auto_mode_states'][0])};",
         f"inline constexpr const char* kAutoModeNo = {cstr(doc['status']['auto_mode_states'][1])};",
         f"inline constexpr const char* kConnOk = {cstr(doc['status']['conn_states'][0])};",

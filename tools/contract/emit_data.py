@@ -6,7 +6,7 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from contract_model import BANNER, ack_of, profile_fields, public
+from contract_model import BANNER, ack_of, contract_hash, profile_fields, public
 
 
 def with_defaults(doc: dict[str, Any]) -> list[dict[str, Any]]:
@@ -59,6 +59,8 @@ def python(doc: dict[str, Any]) -> str:
         "from typing import Any",
         "",
         f"PROTOCOL_VERSION = {doc['protocol_version']}",
+        "# The contract's fingerprint (tools/contract/contract_model.py); float and bridge report theirs.",
+        f'CONTRACT_HASH = "{contract_hash(doc)}"',
         f"REPLIES: dict[str, Any] = {py_literal(doc['replies'])}",
         f"STATUS: dict[str, Any] = {py_literal(public(doc['status']))}",
         f"PRECONDITIONS: dict[str, str] = {py_literal(public(doc['preconditions']))}",
@@ -91,6 +93,8 @@ def js(doc: dict[str, Any]) -> str:
         "// The contract's constants for the dashboard (ES module; the station serves the same table).",
         "",
         f"export const PROTOCOL_VERSION = {doc['protocol_version']};",
+        "/** The contract's fingerprint: the station compares the float's and the bridge's with its own. */",
+        f'export const CONTRACT_HASH = "{contract_hash(doc)}";',
         f"export const REPLIES = Object.freeze({lit(doc['replies'])});",
         f"export const STATUS = Object.freeze({lit(public(doc['status']))});",
         f"export const COMMANDS = Object.freeze({lit(commands)});",

@@ -2,6 +2,8 @@
 // The contract's constants for the dashboard (ES module; the station serves the same table).
 
 export const PROTOCOL_VERSION = 1;
+/** The contract's fingerprint: the station compares the float's and the bridge's with its own. */
+export const CONTRACT_HASH = "160ae7fa";
 export const REPLIES = Object.freeze({
   "float_idle": "FLOAT_IDLE",
   "float_idle_w_data": "FLOAT_IDLE_W_DATA",
@@ -33,7 +35,8 @@ export const STATUS = Object.freeze({
   ],
   "hil_suffix": " | HIL",
   "cfg_suffix": " | CFG ",
-  "current_suffix": " | CURRENT: "
+  "current_suffix": " | CURRENT: ",
+  "contract_suffix": " | CONTRACT "
 });
 export const COMMANDS = Object.freeze([
   {

@@ -6,7 +6,7 @@
 // every packet carries it and the judges take only their team's. The other items say what is wrong
 // and what to do; the station's own checks (profile, busy float) still answer GO with a clear error.
 
-import { MATE } from "./contract.js";
+import { CONTRACT_HASH, MATE } from "./contract.js";
 import { LOW_BATTERY_V, volts } from "./format.js";
 
 /** MATE's example number, and what a float leaves the factory with. */
@@ -49,6 +49,10 @@ export function preGoChecklist(s) {
   else if (sync?.last?.ok && !sync.needed) add("utc", "Float clock on UTC", "ok", `set at ${utcClock(sync.last.unix_ms ?? sync.last.at * 1000)}; set again right before GO`);
   else add("utc", "Float clock on UTC", "info", "the station sets it right before GO");
 
+  // Releases: the contract hashes ESPB and the float report against the station's (releases.py).
+  const r = releaseCheck(b);
+  add("releases", "Float, ESPB and station of one release", r.state, r.detail);
+
   // Company number: read from the float's profile (CONFIG_GET).
   const fields = s.floatProfile?.float?.fields ?? null;
   const company = typeof fields?.company === "string" ? fields.company : null;
@@ -84,6 +88,26 @@ export function preGoChecklist(s) {
 
   const blockers = items.filter((i) => i.blocks).map((i) => i.detail);
   return { items, blocked: blockers.length > 0, blockers, company };
+}
+
+/**
+ * Whether ESPB and the float were built from this station's contract (STATUS ` | CONTRACT b/f`):
+ * {state: "ok"|"bad"|"info"|"wait", detail}. A board of another release may read a command number as
+ * another command, so a mismatch is said plainly; an older board that reports nothing is only noted.
+ */
+export function releaseCheck(bridge) {
+  if (!bridge) return { state: "wait", detail: "waiting for ESPB's first STATUS" };
+  const wrong = [
+    ["ESPB", bridge.bridge_contract],
+    ["the float", bridge.float_contract],
+  ].filter(([, h]) => typeof h === "string" && h !== CONTRACT_HASH);
+  if (wrong.length > 0) {
+    const who = wrong.map(([name, h]) => `${name} runs contract ${h}`).join(", ");
+    return { state: "bad", detail: `${who}, this station ${CONTRACT_HASH}: flash the boards from this release (docs/boards.md)` };
+  }
+  if (!bridge.bridge_contract) return { state: "info", detail: "ESPB does not report its contract (an older release)" };
+  if (!bridge.float_contract) return { state: "info", detail: "the float has not reported its contract yet" };
+  return { state: "ok", detail: `contract ${CONTRACT_HASH} on all three` };
 }
 
 /** The targets a profile flies: {text, mate} (mate: MATE's 2.5 m bottom / 0.40 m top, 30 s, ≥ 2). */

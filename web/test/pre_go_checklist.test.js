@@ -2,14 +2,22 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 
-import { goSummary, PLACEHOLDER_COMPANY, preGoChecklist, targets } from "../src/pre_go_checklist.js";
+import { CONTRACT_HASH } from "../src/contract.js";
+import { goSummary, PLACEHOLDER_COMPANY, preGoChecklist, releaseCheck, targets } from "../src/pre_go_checklist.js";
 
 const MATE_FIELDS = { company: "EX42", count: 2, deep_bottom_m: 2.5, shallow_top_m: 0.4, tolerance_m: 0.33, hold_s: 30 };
 
 function ready(overrides = {}) {
   return {
     serial: { connected: true },
-    bridge: { state: "CONNECTED", link: "CONN_OK", battery_mv: 12600, rssi_dbm: -55 },
+    bridge: {
+      state: "CONNECTED",
+      link: "CONN_OK",
+      battery_mv: 12600,
+      rssi_dbm: -55,
+      bridge_contract: CONTRACT_HASH,
+      float_contract: CONTRACT_HASH,
+    },
     floatJob: null,
     clockSync: { enabled: true, needed: false, last: { ok: true, at: 1766390400, unix_ms: 1766390400000 } },
     floatProfile: { float: { hash: "1a2b3c4d", fields: { ...MATE_FIELDS } }, expected: { hash: "1a2b3c4d" }, matches: true },
@@ -93,4 +101,20 @@ test("GO's dialog names the company number and the profile it flies", () => {
   const text = goSummary({ float: { hash: "1a2b3c4d", fields: MATE_FIELDS }, expected: { hash: "1a2b3c4d" }, matches: true });
   assert.equal(text, "Company EX42 · float profile 1a2b3c4d (the team's file) · 2 profiles · deep 2.5 m (bottom) · shallow 0.4 m (top) · ±0.33 m · 30 s holds.");
   assert.match(goSummary(null), /not read yet/);
+});
+
+test("a float or ESPB of another release is said plainly, naming which; an older board is only noted", () => {
+  const bridge = ready().bridge;
+  assert.equal(releaseCheck(bridge).state, "ok");
+  const other = releaseCheck({ ...bridge, float_contract: "0badf00d" });
+  assert.equal(other.state, "bad");
+  assert.match(other.detail, new RegExp(`^the float runs contract 0badf00d, this station ${CONTRACT_HASH}`));
+  const both = releaseCheck({ ...bridge, bridge_contract: "11111111", float_contract: "22222222" });
+  assert.match(both.detail, /^ESPB runs contract 11111111, the float runs contract 22222222/);
+  assert.equal(releaseCheck({ ...bridge, bridge_contract: null, float_contract: null }).state, "info");
+  assert.equal(releaseCheck({ ...bridge, float_contract: null }).state, "info");
+  assert.equal(releaseCheck(null).state, "wait");
+  const item = byId(preGoChecklist(ready({ bridge: { ...bridge, bridge_contract: "11111111" } }))).releases;
+  assert.equal(item.state, "bad");
+  assert.equal(item.blocks, false, "said, not blocking: the station's own checks answer GO");
 });

@@ -18,7 +18,8 @@
 //     FLOAT_IDLE | FLOAT_IDLE_W_DATA
 //                               once each time the cached state changes to idle (completion);
 //                               the 500 ms heartbeats themselves are not forwarded
-//     <STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>[ | HIL][ | CFG <8 hex>]
+//     <STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>[ | HIL][ | CFG <8 hex>][ | CURRENT: <mA>]
+//     | CONTRACT <8 hex>[/<8 hex>]
 //                               the answer to STATUS, after the command-0 probe's delivery result
 //     ERR <reason>              ESPB rejected the line: unknown command, parameter count or
 //                               syntax, line too long; or `ERR link: <NAME> not delivered to the
@@ -222,7 +223,7 @@ struct BridgeApp::Impl {
 
   void printStatus() {
     status.rssi_dbm = hw.radio.lastRssi();
-    char line[128];
+    char line[protocol::kStatusLineMax];
     protocol::formatStatusLine(status, line, sizeof line);
     printLine(line);
   }
@@ -251,19 +252,35 @@ struct BridgeApp::Impl {
     if (result == hal::SendResult::Failed || result == hal::SendResult::Idle) attempt();  // same seq
   }
 
-  // "CFG <8 hex>" behind the heartbeat's idle text (kHeartbeatCfgOffset); an older ESPA sends none.
-  void readConfigHash(const ReplyFrame& f) {
-    const char* p = f.text + kHeartbeatCfgOffset;
-    if (std::strncmp(p, "CFG ", 4) != 0) return;
+  // "<tag><8 lowercase hex>" at `offset` of a heartbeat's text, as a number; false when absent (an
+  // older ESPA) or malformed.
+  static bool readHex8(const ReplyFrame& f, size_t offset, const char* tag, uint32_t& out) {
+    const char* p = f.text + offset;
+    const size_t n = std::strlen(tag);
+    if (std::strncmp(p, tag, n) != 0) return false;
     uint32_t v = 0;
-    for (int i = 0; i < 8; ++i) {
-      const char c = p[4 + i];
+    for (size_t i = 0; i < 8; ++i) {
+      const char c = p[n + i];
       const int d = c >= '0' && c <= '9' ? c - '0' : (c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1);
-      if (d < 0) return;
+      if (d < 0) return false;
       v = v << 4 | static_cast<uint32_t>(d);
     }
-    status.has_cfg = true;
-    status.cfg = v;
+    out = v;
+    return true;
+  }
+
+  // "CFG <8 hex>" behind the heartbeat's idle text (kHeartbeatCfgOffset): the float profile's hash;
+  // "CT <8 hex>" at kHeartbeatContractOffset: the contract ESPA was built from.
+  void readHashes(const ReplyFrame& f) {
+    uint32_t v = 0;
+    if (readHex8(f, kHeartbeatCfgOffset, "CFG ", v)) {
+      status.has_cfg = true;
+      status.cfg = v;
+    }
+    if (readHex8(f, kHeartbeatContractOffset, "CT ", v)) {
+      status.has_float_contract = true;
+      status.float_contract = v;
+    }
   }
 
   // "MA <integer>" at kHeartbeatCurrentOffset: the float's current draw; an older ESPA sends none.
@@ -302,7 +319,7 @@ struct BridgeApp::Impl {
             printLine(sig);
           }
         }
-        readConfigHash(f);
+        readHashes(f);
         readCurrent(f);
         const int idle_state = (f.flags & kFlagHasData) != 0 ? 1 : 0;
         if (status.state_number != idle_state) printLine(idle_state == 1 ? kFloatIdleWithData : kFloatIdle);

@@ -50,6 +50,8 @@ void CommandCycle::sendHeartbeat(bool completion) {
   if (ctx_.battery_ma_valid)
     std::snprintf(f.text + kHeartbeatCurrentOffset, sizeof f.text - kHeartbeatCurrentOffset, "MA %ld",
                   std::lround(ctx_.battery_ma));
+  std::snprintf(f.text + kHeartbeatContractOffset, sizeof f.text - kHeartbeatContractOffset, "CT %s",
+                kContractHash);
   hb_ticket_ = ctx_.link.send(f, 0, false);
 }
 

@@ -168,6 +168,10 @@ void writeProtocolJson(std::ostream& out) {
   writeStrings(out, csv::kFlashColumns);
   out << ",\"cfg_suffix\":";
   writeString(out, status::kCfgSuffix);
+  out << ",\"contract_suffix\":";
+  writeString(out, status::kContractSuffix);
+  out << ",\"contract_hash\":";
+  writeString(out, kContractHash);
   out << ",\"float_profile\":{\"version\":" << profile::kVersion << ",\"fields\":[";
   const char* const types[] = {"f32", "i32", "text"};
   bool first_field = true;

@@ -27,11 +27,17 @@ size_t formatStatusLine(const BridgeStatus& status, char* buf, size_t cap) {
   if (status.has_current)
     std::snprintf(current, sizeof current, "%s%ld", fs::status::kCurrentSuffix,
                   static_cast<long>(status.current_ma));
+  char contract[32];
+  if (status.has_float_contract)
+    std::snprintf(contract, sizeof contract, "%s%s/%08lx", fs::status::kContractSuffix, fs::kContractHash,
+                  static_cast<unsigned long>(status.float_contract));
+  else
+    std::snprintf(contract, sizeof contract, "%s%s", fs::status::kContractSuffix, fs::kContractHash);
   const int n = std::snprintf(
-      buf, cap, "%s | %s | %s | BATTERY: %u | RSSI: %d%s%s%s", stateName(status.state_number),
+      buf, cap, "%s | %s | %s | BATTERY: %u | RSSI: %d%s%s%s%s", stateName(status.state_number),
       status.auto_mode ? fs::status::kAutoModeYes : fs::status::kAutoModeNo,
       status.conn_ok ? fs::status::kConnOk : fs::status::kConnLost, static_cast<unsigned>(status.battery_mv),
-      status.rssi_dbm, status.hil ? fs::status::kHilSuffix : "", cfg, current);
+      status.rssi_dbm, status.hil ? fs::status::kHilSuffix : "", cfg, current, contract);
   if (n < 0) return 0;
   return static_cast<size_t>(n) < cap ? static_cast<size_t>(n) : cap - 1;
 }

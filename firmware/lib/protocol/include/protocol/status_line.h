@@ -1,7 +1,8 @@
 // ESPB's STATUS line: `<STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>` (seed format), with
 // ` | HIL` appended while the float reports HIL mode (kFlagSimulated): its depth is simulated, then
 // ` | CFG <8 hex>` once a heartbeat carried the float profile's hash, then ` | CURRENT: <mA>` once a
-// heartbeat carried the float's current draw (INA219; docs/power.md).
+// heartbeat carried the float's current draw (INA219; docs/power.md), then always ` | CONTRACT <8 hex>`
+// (the contract this ESPB was built from) with `/<8 hex>` (the float's) once a heartbeat carried it.
 #pragma once
 
 #include <cstddef>
@@ -25,10 +26,15 @@ struct BridgeStatus {
   uint32_t cfg = 0;
   bool has_current = false;  // a heartbeat carried the float's current draw
   int32_t current_ma = 0;
+  bool has_float_contract = false;  // a heartbeat carried the contract hash ESPA was built from
+  uint32_t float_contract = 0;
 };
 
+// Room for the longest line: every suffix, the widest numbers and the terminating NUL.
+inline constexpr size_t kStatusLineMax = 160;
+
 // Writes the line without a line ending; returns its length. The boot status formats as
-// `UNKNOWN | AUTO_MODE_NO | CONN_LOST | BATTERY: 0 | RSSI: 0`.
+// `UNKNOWN | AUTO_MODE_NO | CONN_LOST | BATTERY: 0 | RSSI: 0 | CONTRACT <kContractHash>`.
 size_t formatStatusLine(const BridgeStatus& status, char* buf, size_t cap);
 
 }  // namespace fs::protocol
