@@ -95,6 +95,7 @@ lint: venv web-deps
 	@# Every generated copy of the contract is what the JSON says (else: make contract).
 	python3 tools/contract/gen.py --check
 	npm --prefix web run lint --silent
+	npm --prefix web run typecheck --silent
 	$(VENV)/bin/ruff check $(PY_PATHS)
 	$(VENV)/bin/ruff format --check $(PY_PATHS)
 	$(VENV)/bin/mypy server/float_station

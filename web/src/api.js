@@ -141,6 +141,7 @@ export const WATCHDOG_MS = 20000;
  * on each change of the connection: "connecting", "open", "reconnecting".
  */
 export class EventStream {
+  /** @param {{onEvent: (event: any) => void, onState: (state: string, retryMs?: number) => void, url?: string}} handlers */
   constructor({ onEvent, onState, url }) {
     this.onEvent = onEvent;
     this.onState = onState;

@@ -18,7 +18,11 @@ export function clock(seconds) {
 }
 
 export class ReplayTimeline {
-  /** events: [{ts, ...}] (unix seconds); start/end: the session's span (GET /missions/{id}/replay). */
+  /**
+   * events: [{ts, ...}] (unix seconds); start/end: the session's span (GET /missions/{id}/replay).
+   * @param {Array<any>} events
+   * @param {{start?: number, end?: number}} [span]
+   */
   constructor(events, { start, end } = {}) {
     this.events = events.filter((e) => Number.isFinite(e?.ts)).sort((a, b) => a.ts - b.ts);
     const first = this.events.length ? this.events[0].ts : 0;

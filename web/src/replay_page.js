@@ -101,7 +101,7 @@ async function main() {
   const controls = mountReplayControls(document.querySelector("#replay-controls"), timeline, apply);
   apply(timeline.seek(0));
   performance.mark("replay-first-frame");
-  document.querySelector("#replay-play").disabled = false;
+  /** @type {HTMLButtonElement} */ (document.querySelector("#replay-play")).disabled = false;
   setInterval(() => {
     if (!timeline.playing) return;
     apply(timeline.tick(performance.now()));

@@ -76,6 +76,8 @@ export class Store {
     this.listeners = new Set();
     this.clockSkewMs = 0; // local clock minus station clock, from each event's ts
     this.benchParser = new BenchLogParser();
+    /** @type {((missionId: number) => void) | null} the mission view's refresh, once mounted */
+    this.onMissionStored = null;
   }
 
   subscribe(fn) {

@@ -132,7 +132,7 @@ export function mountCommandPanel(store, root) {
       showResult(`${command.name} cancelled`, "info");
       return;
     }
-    const force = confirmation?.canForce && dialog.querySelector("#confirm-force-profile")?.checked;
+    const force = confirmation?.canForce && /** @type {HTMLInputElement | null} */ (dialog.querySelector("#confirm-force-profile"))?.checked;
     if (busy() && !ALWAYS_AVAILABLE.has(command.name)) {
       const other = store.state.command?.name ?? [...sending][0];
       showResult(`${command.name} refused: ${other} is still in flight`, "bad");

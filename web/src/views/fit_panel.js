@@ -14,6 +14,7 @@ const API = "/api/v1";
 const POLL_MS = 500;
 
 async function call(method, path, body, contentType = "application/json") {
+  /** @type {Record<string, string>} */
   const headers = {};
   const token = controlToken.get();
   if (token && method !== "GET") headers.Authorization = `Bearer ${token}`;

@@ -11,6 +11,7 @@ export function mountFloatPanel(store, root, dialog) {
   const table = $("#float-table tbody");
   const status = $("#float-status");
   let fields = [];
+  let profileVersion = null; // the contract's float-profile version (GET /float/fields)
   let teamFile = null; // the team's file as loaded (an object), or the station's expected profile
 
   function say(text, tone = "info") {
@@ -76,7 +77,7 @@ export function mountFloatPanel(store, root, dialog) {
     render();
   });
   $("#float-venue-set").addEventListener("click", async () => {
-    const base = teamFile ?? (store.state.floatProfile?.expected ? { format: "float-station/float-profile", version: fields.version, fields: store.state.floatProfile.expected.fields } : null);
+    const base = teamFile ?? (store.state.floatProfile?.expected ? { format: "float-station/float-profile", version: profileVersion, fields: store.state.floatProfile.expected.fields } : null);
     if (!base) {
       say("load the team's file (or read the float) first", "bad");
       return;
@@ -132,7 +133,7 @@ export function mountFloatPanel(store, root, dialog) {
     .floatFields()
     .then((body) => {
       fields = body.fields;
-      fields.version = body.version;
+      profileVersion = body.version;
       render();
     })
     .catch((err) => say(`float profile fields not available: ${err.message}`, "bad"));
