@@ -78,9 +78,15 @@ def test_the_default_float_measures_what_its_model_draws(sim_station: RunningSta
     body = run_power_test(sim_station)
     rows = check_against_model(body, m)
     assert rows["filling"]["mean_a"] > 2 * rows["waiting"]["mean_a"], "the stepper dominates"
-    # The idle heartbeat carries the current too, and ESPB's STATUS shows it.
-    st = sim_station.wait_status(lambda b: b["bridge"].get("current_ma") is not None, timeout=20)
-    assert within(st["bridge"]["current_ma"] / 1000.0, m["waiting"]["current_a"]), st["bridge"]
+
+    # The idle heartbeat carries the current too, and ESPB's STATUS shows it. ESPB caches the last
+    # heartbeat's reading, so the first STATUS after the run may still be one taken while the stepper
+    # finished its stroke (CI saw 245 mA once): what must come is the float at rest, the waiting draw.
+    def at_rest(b: dict[str, Any]) -> bool:
+        ma = (b["bridge"] or {}).get("current_ma")
+        return ma is not None and within(ma / 1000.0, m["waiting"]["current_a"])
+
+    sim_station.wait_status(at_rest, timeout=20)
     # Exported with the float's profile: the same table.
     assert sim_station.http.post("/float/read").status_code == 200
     exported = json.loads(sim_station.http.get("/float/export").text)
