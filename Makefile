@@ -11,6 +11,10 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 APT    := DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get
 NINJA  := $(shell command -v ninja >/dev/null 2>&1 && echo "-G Ninja")
 JOBS   ?= 2
+# pytest on PYTEST_WORKERS processes (pytest-xdist), whole files each: most tests wait on float-sim,
+# a station or Chromium rather than on the CPU, so three workers on two cores finish in less than half
+# the time of one (docs/testing.md). PYTEST_WORKERS=0 runs them in this process.
+PYTEST_WORKERS ?= 3
 
 CXX_SOURCES = $(shell git ls-files -co --exclude-standard 'firmware/*.h' 'firmware/*.cpp' 'bench/*.h' 'bench/*.cpp' 2>/dev/null)
 PY_PATHS    = server tests tools bench
@@ -78,14 +82,14 @@ UNIT_PY = tests/station tests/docs tests/fit tests/container
 check: lint build web-deps
 	ctest --test-dir $(BUILD) -j$(JOBS) -E '^(layering|fuzz|control_bench)\.' --output-on-failure
 	npm --prefix web test --silent
-	$(VENV)/bin/pytest -q -m unit $(UNIT_PY)
+	$(VENV)/bin/pytest -q -n $(PYTEST_WORKERS) --dist loadfile -m unit $(UNIT_PY)
 
 # The dashboard's pure modules (store, mission model, wire client...) under Node's test runner.
 test-web: web-deps
 	npm --prefix web test --silent
 
 test-py: venv web-deps build chromium
-	$(VENV)/bin/pytest -q
+	$(VENV)/bin/pytest -q -n $(PYTEST_WORKERS) --dist loadfile --no-loadscope-reorder --durations=15
 
 # The contract's generated copies (C++, Python, JS) from contract/float_contract.json.
 contract:

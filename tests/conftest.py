@@ -46,7 +46,24 @@ def pytest_runtest_setup(item: pytest.Item) -> None:
     pytest.skip(f"{names} not built: run `make build`")
 
 
+def pytest_sessionstart(session: pytest.Session) -> None:
+    """Screenshots show this run only (a state not reached leaves no old picture behind). Once, in the
+    process that leads the run: under pytest-xdist the workers write them side by side."""
+    if hasattr(session.config, "workerinput"):
+        return
+    for old in (REPO / "artifacts" / "screenshots").glob("*.png"):
+        old.unlink()
+
+
 def pytest_collection_modifyitems(items: list[pytest.Item]) -> None:
+    # The longest files first (`long_pole(seconds)`, longest first): `make test` hands whole files to
+    # its pytest-xdist workers in this order (--no-loadscope-reorder), so the minutes-long ones start at
+    # once instead of holding up the end of the run.
+    def pole(item: pytest.Item) -> float:
+        mark = item.get_closest_marker("long_pole")
+        return -float(mark.args[0]) if mark is not None else 0.0
+
+    items.sort(key=pole)
     for item in items:
         heavy = any(item.get_closest_marker(m) for m in ("sim", "built", "browser"))
         if not heavy and not RUNNING_FIXTURES & set(getattr(item, "fixturenames", ())):

@@ -15,7 +15,7 @@ from typing import Any
 
 import httpx
 import pytest
-from playwright.sync_api import Browser, Locator, Page, sync_playwright
+from playwright.sync_api import Browser, Locator, Page, expect, sync_playwright
 
 from float_station.testing import free_port, stop_process
 
@@ -24,6 +24,11 @@ STATION_BIN = REPO / ".venv" / "bin" / "float-station"
 SIM_BIN = Path(os.environ.get("FLOAT_SIM") or REPO / "build" / "float-sim")
 CHROMIUM = os.environ.get("FLOAT_CHROMIUM", "/usr/bin/chromium")
 SCREENSHOTS = REPO / "artifacts" / "screenshots"
+# How long an assertion waits for the page before it fails (Playwright's default is 5 s). `make test`
+# runs its files on parallel workers, so the page shares two cores with float-sims, stations and other
+# Chromiums, and a page redrawing a whole mission's plot can take seconds to answer a click. The
+# assertions still wait on the page's state, never a fixed time; those that give their own timeout keep it.
+expect.set_options(timeout=15_000)
 # As fast as the simulated float still flies the mission correctly; a mission is 4-10 min of float time.
 SIM_SPEED = float(os.environ.get("FLOAT_BROWSER_SIM_SPEED", "40"))
 CHROMIUM_ARGS = [
@@ -138,13 +143,6 @@ def start_station(tmp_path: Path) -> Iterator[Callable[..., Station]]:
 @pytest.fixture
 def station(start_station: Callable[..., Station]) -> Station:
     return start_station()
-
-
-@pytest.fixture(scope="session", autouse=True)
-def fresh_screenshots() -> None:
-    """Screenshots show this run only: a state that was not reached leaves no old picture behind."""
-    for old in SCREENSHOTS.glob("*.png"):
-        old.unlink()
 
 
 @pytest.fixture(scope="session")

@@ -12,7 +12,7 @@ from .conftest import SIM_SPEED, Station, screenshot
 from .test_dashboard import confirm_and_send, name_the_team, wait_for_idle_float
 from .test_mission import MISSION_MS
 
-pytestmark = pytest.mark.browser
+pytestmark = [pytest.mark.browser, pytest.mark.long_pole(40)]
 
 
 def form(page: Page, name: str) -> Locator:

@@ -18,9 +18,9 @@ pytestmark = pytest.mark.browser
 FLOAT_READY_MS = 20_000
 
 
-def wait_for_idle_float(page: Page) -> None:
+def wait_for_idle_float(page: Page, timeout_ms: float = FLOAT_READY_MS) -> None:
     expect(page.locator("#status-bar [data-field=state]")).to_have_text(
-        re.compile(r"^CONNECTED(_W_DATA)?$"), timeout=FLOAT_READY_MS
+        re.compile(r"^CONNECTED(_W_DATA)?$"), timeout=timeout_ms
     )
     expect(page.locator("#status-bar [data-field=connection]")).to_have_text("online")
     # The station sets the float's clock to UTC by itself once it finds the float idle: let it finish.

@@ -13,7 +13,7 @@ from playwright.sync_api import Browser, Page, expect
 from .conftest import Station, screenshot
 from .test_dashboard import confirm_and_send, name_the_team, wait_for_idle_float
 
-pytestmark = pytest.mark.browser
+pytestmark = [pytest.mark.browser, pytest.mark.long_pole(60)]
 
 RECORD_BANNER = """() => {
     const banner = document.getElementById("consistency");

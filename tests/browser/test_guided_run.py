@@ -18,7 +18,7 @@ from .conftest import Station, screenshot
 from .test_dashboard import wait_for_idle_float
 from .test_deck_routine import RECORD_BANNER
 
-pytestmark = pytest.mark.browser
+pytestmark = [pytest.mark.browser, pytest.mark.long_pole(50)]
 
 MISSION_SPEED = 20.0  # after the homing (watched at the real pace): the mission in ~15 s of wall time
 
@@ -48,7 +48,9 @@ def test_the_guided_run_from_homing_to_the_automatic_download(
     expect(items.locator("[data-item=homed]")).to_have_attribute("data-state", "wait")
     expect(items.locator("[data-item=homed]")).to_contain_text("homing the syringe after boot")
     expect(go).to_be_disabled()
-    wait_for_idle_float(page)
+    # The whole boot homing at the real pace (~28 s; longer with the cores shared): more than the
+    # usual wait for an idle float, which starts after a homing at speed.
+    wait_for_idle_float(page, timeout_ms=60_000)
     expect(items.locator("[data-item=homed]")).to_have_attribute("data-state", "ok")
     expect(items.locator("[data-item=link]")).to_have_attribute("data-state", "ok")
     expect(items.locator("[data-item=battery]")).to_have_attribute("data-state", "ok")

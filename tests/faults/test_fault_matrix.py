@@ -18,6 +18,7 @@ import faults
 ROOT = Path(__file__).resolve().parents[2]
 
 pytestmark = [
+    pytest.mark.long_pole(100),
     pytest.mark.sim,
     pytest.mark.timeout(240),
 ]

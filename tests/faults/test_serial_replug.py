@@ -22,6 +22,7 @@ import pytest
 from float_station.serial_link import PortFinder, SerialLink
 
 pytestmark = [
+    pytest.mark.long_pole(60),
     pytest.mark.sim,
     pytest.mark.timeout(120),
 ]

@@ -16,7 +16,7 @@ from sim_harness import fly_as_team, needs_sim
 
 from float_station.fit import simrun
 
-pytestmark = [needs_sim, pytest.mark.sim]
+pytestmark = [needs_sim, pytest.mark.sim, pytest.mark.long_pole(45)]
 
 
 def _fly_and_download(st: RunningStation) -> dict[str, Any]:

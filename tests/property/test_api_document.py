@@ -22,6 +22,7 @@ MAX_TIME_S = 150.0
 
 
 @pytest.mark.sim
+@pytest.mark.long_pole(160)
 @pytest.mark.timeout(900)
 def test_a_short_schemathesis_run_finds_no_failure(tmp_path: Path) -> None:
     assert SCHEMATHESIS.is_file(), "schemathesis is a dev dependency: make venv"
