@@ -46,8 +46,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from station_bench import OUT, pct  # noqa: E402
 
 from float_station.protocol import COMMANDS_BY_NAME  # noqa: E402
-from float_station.store import Store  # noqa: E402
-from float_station.testing import free_port, lan_address, socket_lines  # noqa: E402
+from float_station.testing import free_port, lan_address, seed_downloads, socket_lines  # noqa: E402
 
 BYTE_S = 10 / 115200  # one byte on the line, 8N1
 RECORD = (
@@ -161,31 +160,7 @@ def seed(db: Path, missions: int, records: int) -> None:
     """Missions an hour apart, each stored a second after its download ended (as the station stores
     one), so each replay's session is its own 3000 records. (Stored all at seeding time, the first
     mission's session reached to now: a replay of all 8 downloads, 24 000 records.)"""
-    store = Store(db)
-    t0 = time.time() - 86400
-    for m in range(missions):
-        start = t0 + m * 3600
-        rows = [(start + 1 + i * 0.01, record(i)) for i in range(records)]
-        store.journal(start, "tx", "LISTENING")
-        for ts, raw in rows:
-            store.journal(ts, "rx", raw)
-        store.journal(rows[-1][0] + 0.01, "rx", "STOP_DATA")
-        store.flush()
-        store.add_mission(
-            started_at=start,
-            complete=True,
-            records=rows,
-            predescent=None,
-            predescent_live=None,
-            predescent_live_at=None,
-            port="bench",
-        )
-    store.close()
-    with contextlib.closing(sqlite3.connect(db)) as con, con:
-        con.execute(
-            "UPDATE missions SET stored_at = (SELECT max(received_at) + 1 FROM records"
-            " WHERE records.mission_id = missions.id)"
-        )
+    seed_downloads(db, [[record(i) for i in range(records)] for _ in range(missions)], port="bench")
 
 
 def fit_log() -> bytes:

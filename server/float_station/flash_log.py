@@ -10,11 +10,12 @@ station) keeps what came and the next one resumes from the highest seq held.
 from __future__ import annotations
 
 import json
-import sqlite3
 import threading
 import time
 from pathlib import Path
 from typing import Any
+
+from .db_file import open_db
 
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS flash_logs (
@@ -39,11 +40,7 @@ CREATE TABLE IF NOT EXISTS flash_log_rows (
 class FlashLogStore:
     def __init__(self, db_path: Path) -> None:
         self._lock = threading.Lock()
-        db_path.parent.mkdir(parents=True, exist_ok=True)
-        self._db = sqlite3.connect(db_path, check_same_thread=False, isolation_level=None, timeout=10)
-        self._db.row_factory = sqlite3.Row
-        self._db.execute("PRAGMA journal_mode=WAL")
-        self._db.executescript(SCHEMA)
+        self._db = open_db(db_path, SCHEMA)
 
     def close(self) -> None:
         with self._lock:

@@ -9,10 +9,11 @@ samples are buffered and committed in batches like the journal.
 from __future__ import annotations
 
 import json
-import sqlite3
 import threading
 from pathlib import Path
 from typing import Any
+
+from .db_file import open_db
 
 FLUSH_EVERY = 20  # samples: a few seconds of a flight at most are lost to a killed station
 
@@ -47,12 +48,7 @@ CREATE INDEX IF NOT EXISTS truth_samples_run ON truth_samples(run_id, mission_t_
 class SimStore:
     def __init__(self, path: Path) -> None:
         self._lock = threading.Lock()
-        path.parent.mkdir(parents=True, exist_ok=True)
-        self._db = sqlite3.connect(path, check_same_thread=False, isolation_level=None, timeout=10)
-        self._db.row_factory = sqlite3.Row
-        self._db.execute("PRAGMA journal_mode=WAL")
-        self._db.execute("PRAGMA synchronous=NORMAL")
-        self._db.executescript(SCHEMA)
+        self._db = open_db(path, SCHEMA, fast_writes=True)
         self._pending: list[tuple[Any, ...]] = []
 
     def close(self) -> None:

@@ -15,6 +15,8 @@ import threading
 from pathlib import Path
 from typing import Any
 
+from .db_file import open_db
+
 SCHEMA = """
 CREATE TABLE IF NOT EXISTS station_log (
   id INTEGER PRIMARY KEY,
@@ -32,12 +34,7 @@ MAX_TEXT = 2000  # a note is a sentence; a longer one is cut, never refused
 class StationLog:
     def __init__(self, db_path: Path) -> None:
         self._lock = threading.Lock()
-        db_path.parent.mkdir(parents=True, exist_ok=True)
-        self._db = sqlite3.connect(db_path, check_same_thread=False, isolation_level=None, timeout=10)
-        self._db.row_factory = sqlite3.Row
-        self._db.execute("PRAGMA journal_mode=WAL")
-        self._db.execute("PRAGMA synchronous=NORMAL")  # as the journal: no fsync per note on the loop
-        self._db.executescript(SCHEMA)
+        self._db = open_db(db_path, SCHEMA, fast_writes=True)  # as the journal: no fsync per note on the loop
 
     def close(self) -> None:
         with self._lock:

@@ -28,6 +28,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from . import record_shape
+from .db_file import open_db
 from .protocol import current_phase, finite_or_none
 from .utc import record_utc_ms
 
@@ -128,12 +129,7 @@ class Store:
     def __init__(self, path: Path) -> None:
         self.path = path
         self._lock = threading.RLock()
-        path.parent.mkdir(parents=True, exist_ok=True)
-        self._db = sqlite3.connect(path, check_same_thread=False, isolation_level=None)
-        self._db.row_factory = sqlite3.Row
-        self._db.execute("PRAGMA journal_mode=WAL")
-        self._db.execute("PRAGMA synchronous=NORMAL")
-        self._db.executescript(SCHEMA)
+        self._db = open_db(path, SCHEMA, fast_writes=True, timeout_s=5.0)
         columns = {r["name"] for r in self._db.execute("PRAGMA table_info(journal)")}
         if "note" not in columns:  # a database from before notes
             self._db.execute("ALTER TABLE journal ADD COLUMN note TEXT")

@@ -17,9 +17,11 @@ It ships with the station so that `python bench/x.py` imports it like the tests 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import csv
 import json
 import socket
+import sqlite3
 import subprocess
 import sys
 import time
@@ -29,6 +31,7 @@ from types import TracebackType
 from typing import IO, Any
 
 from .settings import Settings
+from .store import Store
 
 SIM = Settings().sim_binary  # build/float-sim, or $FLOAT_SIM
 FLASH_CSV = Path("flash") / "mission" / "current_profile.csv"  # in float-sim's --data-dir
@@ -214,3 +217,35 @@ def headless_run(
         tail = "\n".join(out.stderr.splitlines()[-10:])
         raise RuntimeError(f"float-sim run failed ({out.returncode}): {' '.join(cmd)}\n{tail}")
     return json.loads(out.stdout), out.stderr.splitlines()
+
+
+def seed_downloads(db: Path, missions: Sequence[Sequence[str]], port: str) -> None:
+    """Stores each list of raw records as a downloaded mission, an hour apart from a day ago, with the
+    journal lines the station writes (LISTENING, the records 10 ms apart, STOP_DATA) and stored a second
+    after its last record, as the station stores one: each replay's session is then its own records.
+    (Stored all at seeding time, the first mission's session would reach to now, over every download.)"""
+    store = Store(db)
+    t0 = time.time() - 86400
+    for m, raws in enumerate(missions):
+        start = t0 + m * 3600
+        rows = [(start + 1 + i * 0.01, raw) for i, raw in enumerate(raws)]
+        store.journal(start, "tx", "LISTENING")
+        for ts, raw in rows:
+            store.journal(ts, "rx", raw)
+        store.journal(rows[-1][0] + 0.01, "rx", "STOP_DATA")
+        store.flush()
+        store.add_mission(
+            started_at=start,
+            complete=True,
+            records=rows,
+            predescent=None,
+            predescent_live=None,
+            predescent_live_at=None,
+            port=port,
+        )
+    store.close()
+    with contextlib.closing(sqlite3.connect(db)) as con, con:
+        con.execute(
+            "UPDATE missions SET stored_at = (SELECT max(received_at) + 1 FROM records"
+            " WHERE records.mission_id = missions.id)"
+        )

@@ -9,10 +9,8 @@ from __future__ import annotations
 
 import asyncio
 import concurrent.futures
-import contextlib
 import gzip
 import json
-import sqlite3
 import threading
 import time
 from collections.abc import Coroutine
@@ -30,8 +28,7 @@ from float_station.heavy import Overloaded
 from float_station.replay_cache import Encoded, ReplayCache
 from float_station.send_budget import SendBudget
 from float_station.settings import Settings
-from float_station.store import Store
-from float_station.testing import lan_address
+from float_station.testing import lan_address, seed_downloads
 
 T = TypeVar("T")
 
@@ -42,34 +39,13 @@ needs_lan = pytest.mark.skipif(LAN is None, reason="no non-loopback IPv4 address
 def _seed(db: Path, missions: int) -> None:
     """Missions as a download stores them (the LISTENING, the records' lines, STOP_DATA, the mission)
     a day ago: each stored a second after its download, so no line journaled now is in its session."""
-    store = Store(db)
-    t0 = time.time() - 86400
+    downloads = []
     for m in range(missions):
-        start = t0 + m * 3600
         records = [json.loads(raw) for raw in crafted.mission()]
         for r in records:
             r["time_s"] += 10_000 * m  # each mission's own records (the same ones are stored once)
-        rows = [(start + 1 + i * 0.01, json.dumps(r)) for i, r in enumerate(records)]
-        store.journal(start, "tx", "LISTENING")
-        for ts, raw in rows:
-            store.journal(ts, "rx", raw)
-        store.journal(rows[-1][0] + 0.01, "rx", "STOP_DATA")
-        store.flush()
-        store.add_mission(
-            started_at=start,
-            complete=True,
-            records=rows,
-            predescent=None,
-            predescent_live=None,
-            predescent_live_at=None,
-            port="test",
-        )
-    store.close()
-    with contextlib.closing(sqlite3.connect(db)) as con, con:
-        con.execute(
-            "UPDATE missions SET stored_at = (SELECT max(received_at) + 1 FROM records"
-            " WHERE records.mission_id = missions.id)"
-        )
+        downloads.append([json.dumps(r) for r in records])
+    seed_downloads(db, downloads, port="test")
 
 
 def _seeded(tmp_path: Path, espb: FakeEspb, missions: int, host: str = "127.0.0.1") -> Settings:

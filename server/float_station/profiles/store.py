@@ -13,12 +13,12 @@ from __future__ import annotations
 
 import json
 import os
-import sqlite3
 import threading
 import time
 from pathlib import Path
 from typing import Any
 
+from ..db_file import open_db
 from .document import Profile, dumps, parse
 from .schema import ProfileError
 
@@ -43,11 +43,7 @@ class ProfileStore:
         self.dir = db_path.parent
         self.expected_path = self.dir / EXPECTED_FILE
         self._lock = threading.Lock()
-        self.dir.mkdir(parents=True, exist_ok=True)
-        self._db = sqlite3.connect(db_path, check_same_thread=False, isolation_level=None, timeout=10)
-        self._db.row_factory = sqlite3.Row
-        self._db.execute("PRAGMA journal_mode=WAL")
-        self._db.executescript(SCHEMA)
+        self._db = open_db(db_path, SCHEMA)
 
     def close(self) -> None:
         with self._lock:
