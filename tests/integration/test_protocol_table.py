@@ -43,7 +43,7 @@ def _dashboard() -> dict[str, Any]:
         "const c = await import(process.argv[1]);"
         "process.stdout.write(JSON.stringify({commands: c.COMMANDS, mate: c.MATE, phases: c.PHASES,"
         " legacy: c.LEGACY_PHASES, spec: c.SPEC_COLUMNS, flash: c.FLASH_COLUMNS, replies: c.REPLIES,"
-        " status: c.STATUS, version: c.PROTOCOL_VERSION, hash: c.CONTRACT_HASH}));"
+        " status: c.STATUS, version: c.PROTOCOL_VERSION, hash: c.CONTRACT_HASH, profile: c.FLOAT_PROFILE}));"
     )
     url = (ROOT / "web" / "src" / "contract.js").as_uri()
     out = subprocess.run(
@@ -220,18 +220,5 @@ def test_float_profile_agrees_across_cpp_python_and_js() -> None:
     assert "float_length_m" in cascade and "water_kg_m3" in cascade and "hull_diameter_m" not in cascade
 
 
-@cache
 def _dashboard_profile() -> dict[str, Any]:
-    node = shutil.which("node")
-    if node is None:
-        pytest.skip("node is not installed")
-    script = "const c = await import(process.argv[1]); process.stdout.write(JSON.stringify(c.FLOAT_PROFILE));"
-    url = (ROOT / "web" / "src" / "contract.js").as_uri()
-    out = subprocess.run(
-        [node, "--input-type=module", "-e", script, url],
-        capture_output=True,
-        text=True,
-        timeout=30,
-        check=True,
-    )
-    return json.loads(out.stdout)
+    return _dashboard()["profile"]

@@ -148,6 +148,19 @@ class FakeEspb:
             for line in lines:
                 self.send(line)
 
+    def abort_next_replay_at(self, packet: int) -> None:
+        """The next LISTENING replays the records before ``packet``, then ends as ESPA's does when the
+        radio drops one (the data kept on the float, FLOAT_IDLE_W_DATA)."""
+        aborted = Behaviour(
+            ack="",
+            lines=[
+                *self.records[:packet],
+                f"# LISTENING aborted: packet {packet} not delivered; data kept, send LISTENING again",
+            ],
+            idle="FLOAT_IDLE_W_DATA",
+        )
+        self.next_behaviours["LISTENING"] = [aborted]
+
     def send(self, line: str) -> None:
         c = self._client
         if c is None:

@@ -87,15 +87,7 @@ def test_a_radio_drop_mid_download_resumes_from_the_last_record_held(
     auto: tuple[RunningStation, WsWatcher], espb: FakeEspb
 ) -> None:
     st, ws = auto
-    aborted = Behaviour(
-        ack="",
-        lines=[
-            *espb.records[:7],
-            "# LISTENING aborted: packet 7 not delivered; data kept, send LISTENING again",
-        ],
-        idle="FLOAT_IDLE_W_DATA",
-    )
-    espb.next_behaviours["LISTENING"] = [aborted]
+    espb.abort_next_replay_at(7)
     assert st.http.post("/commands/GO").status_code == 200
     done = ws.wait_for(of_type("auto_download", state="done"), timeout=30)
     assert "LISTENING_FROM 8" in espb.received and espb.received.count("LISTENING") == 1

@@ -5,7 +5,6 @@ that carries the profile it flew with."""
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator
 from pathlib import Path
 
 import crafted
@@ -24,18 +23,6 @@ from float_station.testing import lan_address
 LAN = lan_address()
 TOKEN = "profile-token-1234"
 SETTERS = ("COMPANY_SET", "PROFILE_SET", "SURFACE_OFFSET", "CONTROLLER_SET", "CASCADE_SET", "CONFIG_SET")
-
-
-@pytest.fixture
-def pf(espb: FakeEspb) -> ProfileFloat:
-    return ProfileFloat(espb)
-
-
-@pytest.fixture
-def st(tmp_path: Path, espb: FakeEspb, pf: ProfileFloat) -> Iterator[RunningStation]:
-    with run_station(make_settings(tmp_path, espb.url)) as s:
-        s.wait_linked()
-        yield s
 
 
 def team_file(**changes: object) -> str:

@@ -4,25 +4,9 @@ says how to set it; COMPANY_SET lets it through, and a rehearsal may force it (j
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from pathlib import Path
-
-import pytest
 from fake_espb import FakeEspb
-from harness import RunningStation, make_settings, run_station
+from harness import RunningStation
 from profile_float import ProfileFloat
-
-
-@pytest.fixture
-def pf(espb: FakeEspb) -> ProfileFloat:
-    return ProfileFloat(espb)  # the factory defaults: company EX01
-
-
-@pytest.fixture
-def st(tmp_path: Path, espb: FakeEspb, pf: ProfileFloat) -> Iterator[RunningStation]:
-    with run_station(make_settings(tmp_path, espb.url)) as s:
-        s.wait_linked()
-        yield s
 
 
 def test_go_is_refused_with_the_placeholder_company_and_says_how_to_set_it(

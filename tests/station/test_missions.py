@@ -124,15 +124,7 @@ def test_download_cut_short_is_kept_as_incomplete(station: RunningStation, espb:
 
 def test_download_is_retried_after_an_aborted_replay(station: RunningStation, espb: FakeEspb) -> None:
     espb.records = _numbered(crafted.mission())
-    aborted = Behaviour(
-        ack="",
-        lines=[
-            *espb.records[:7],
-            "# LISTENING aborted: packet 7 not delivered; data kept, send LISTENING again",
-        ],
-        idle="FLOAT_IDLE_W_DATA",
-    )
-    espb.next_behaviours["LISTENING"] = [aborted]
+    espb.abort_next_replay_at(7)
     m = station.http.post("/missions/download", params={"timeout_s": 10}).json()
     assert m["complete"] is True and m["attempts"] == 2 and m["record_count"] == len(espb.records)
     # the second attempt asked only for what was missing, and the mission holds each record once

@@ -10,14 +10,13 @@ import io
 import json
 import subprocess
 import sys
-from collections.abc import Iterator
 from datetime import datetime
 from pathlib import Path
 
 import crafted
 import pytest
 from fake_espb import FakeEspb
-from harness import RunningStation, make_settings, run_station
+from harness import RunningStation
 from profile_float import ProfileFloat
 
 from float_station import contract_gen
@@ -114,18 +113,6 @@ def test_judge_csv_has_exactly_the_judge_packets(station: RunningStation, espb: 
     assert min_packets["detail"].startswith(f"{len(rows)} judge packets")
     everything = read_csv(station, f"/missions/{m['id']}.sheet.csv")
     assert [r for r in everything if int(r["seq"]) in judge_seqs] == rows  # the same rows, same cells
-
-
-@pytest.fixture
-def pf(espb: FakeEspb) -> ProfileFloat:
-    return ProfileFloat(espb)
-
-
-@pytest.fixture
-def st(tmp_path: Path, espb: FakeEspb, pf: ProfileFloat) -> Iterator[RunningStation]:
-    with run_station(make_settings(tmp_path, espb.url)) as s:
-        s.wait_linked()
-        yield s
 
 
 def fly(st: RunningStation, espb: FakeEspb, records: list[str]) -> dict:
