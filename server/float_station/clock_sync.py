@@ -29,16 +29,21 @@ class ClockSync:
         self._emit = emit
         self._clock = clock
         self.needed = True  # no sync since the last (re)connect
+        self._reconnected_at = 0.0  # the last reconnected(): a sync sent before it does not answer it
         self.last: dict[str, Any] | None = None  # the last attempt: at, ok, unix_ms or reason
         self._task: asyncio.Task[bool] | None = None
 
     def reconnected(self) -> None:
         """The serial link or the float link came back, or ESPB restarted: the float may have rebooted."""
         self.needed = True
+        self._reconnected_at = self._clock()
 
-    def synced(self, unix_ms: int) -> None:
-        """A TIME_SYNC was accepted (the station's own or one sent by hand)."""
-        self.needed = False
+    def synced(self, unix_ms: int, sent_at: float) -> None:
+        """A TIME_SYNC sent at ``sent_at`` (this clock) was accepted: the station's own or one sent by
+        hand. If the link dropped and came back while it was in flight, the float may have rebooted
+        after taking it, so the (re)connect still asks for a sync of its own."""
+        if sent_at >= self._reconnected_at:
+            self.needed = False
         self.last = {"at": self._clock(), "ok": True, "unix_ms": unix_ms}
 
     def float_idle(self) -> None:
@@ -71,7 +76,7 @@ class ClockSync:
             self.last = {"at": self._clock(), "ok": False, "reason": exc.detail}
             self._log(f"TIME_SYNC {why} failed: {exc.detail}; packets carry float time until a sync succeeds")
             return False
-        self.synced(unix_ms)
+        self.synced(unix_ms, unix_ms / 1000)
         self._log(f"float clock set to UTC {why} (TIME_SYNC {unix_ms})")
         return True
 

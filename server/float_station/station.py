@@ -545,7 +545,7 @@ class Station:
             self.downloads.close_held("the float's log was cleared")
         result = command_result(inflight)  # raises for a failed command
         if spec.name == "TIME_SYNC":
-            self.clock.synced(int(inflight.line.split()[1]))  # the line as sent: TIME_SYNC <unix_ms>
+            self.clock.synced(int(inflight.line.split()[1]), inflight.sent_at)  # TIME_SYNC <unix_ms>
         return result
 
     async def refresh_status(self) -> BridgeStatus:

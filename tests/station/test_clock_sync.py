@@ -3,13 +3,17 @@
 
 from __future__ import annotations
 
+import asyncio
 import time
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 from fake_espb import Behaviour, FakeEspb
 from harness import RunningStation, WsWatcher, make_settings, run_station
+
+from float_station.clock_sync import ClockSync
 
 
 @pytest.fixture
@@ -56,6 +60,34 @@ def test_a_reconnect_syncs_again(synced: RunningStation, espb: FakeEspb) -> None
     espb.conn = "CONN_OK"
     start = len(espb.received)
     espb.wait_received(lambda x: x.startswith("TIME_SYNC "), timeout=5, start=start)
+
+
+async def test_a_reconnect_while_the_sync_is_in_flight_still_asks_for_its_own() -> None:
+    """CI once saw the second sync never sent: the link dropped and came back while the first was
+    awaiting its ACK, and that first sync's success then cleared what the reconnect had asked for."""
+    now = [1000.0]
+    answered = asyncio.Event()
+    acks: list[int] = []
+
+    async def send(unix_ms: int) -> dict[str, Any]:
+        await answered.wait()
+        acks.append(unix_ms)
+        clock.synced(unix_ms, sent_at=unix_ms / 1000)  # as the station's command path reports it
+        return {}
+
+    clock = ClockSync(True, send, lambda e: None, clock=lambda: now[0])
+    clock.float_idle()  # found idle after connecting: the sync starts
+    await asyncio.sleep(0)
+    now[0] += 1.0
+    clock.reconnected()  # meanwhile the float link dropped and came back (the float may have rebooted)
+    now[0] += 1.0
+    answered.set()
+    await clock.settled()
+    assert acks == [1_000_000] and clock.last is not None and clock.last["ok"] is True
+    assert clock.needed is True, "the sync sent before the reconnect does not answer it"
+    clock.float_idle()  # the float found idle again: the reconnect's own sync
+    await clock.settled()
+    assert acks == [1_000_000, 1_002_000] and clock.needed is False
 
 
 def test_a_command_sent_during_the_stations_own_sync_waits_instead_of_409(

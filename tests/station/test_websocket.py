@@ -31,8 +31,12 @@ def test_every_line_is_pushed_as_typed_events(station: RunningStation, espb: Fak
     assert ws.wait_for(of_type("log", text="# homing:complete pos=0"))["known"] is True
     ws.wait_for(of_type("error", text="ERR line too long"))
     assert ws.wait_for(of_type("log", text="ESPB initialized successfully"))["known"] is False
-    status = ws.wait_for(of_type("status"))
-    assert status["bridge"]["line"] == espb.status_line()
+    # Each STATUS reply is pushed with its line as ESPB sent it. One polled while DEBUG ran says
+    # EXECUTING_CMD; once DEBUG is done the scripted ESPB's line stays the same, and a poll brings it.
+    ws.wait_for(of_type("command", command="DEBUG", phase="done"))
+    now = espb.status_line()
+    status = ws.wait_for(lambda e: e["type"] == "status" and e["bridge"]["line"] == now)
+    assert status["bridge"]["state"] == now.split(" | ")[0] == "CONNECTED"
     assert all("ts" in e for e in ws.events)
 
 
