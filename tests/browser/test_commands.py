@@ -3,6 +3,7 @@ always available, CLEAR_SD confirmed, usable from the keyboard."""
 
 from __future__ import annotations
 
+import time
 from collections.abc import Callable
 
 import pytest
@@ -119,8 +120,14 @@ def test_second_command_refused_while_one_is_in_flight(
     teammate.close()
 
     # STOP at the surface is a latched emergency stop: the float then refuses GO, and the page says
-    # why, until HOME_MOTOR re-homes it.
+    # why, until HOME_MOTOR re-homes it. First the float's data comes home by itself (the automatic
+    # download, on by default): this STOP is for a float idle at the surface, not one replaying.
     expect(page.locator("#status-bar [data-field=link]")).to_have_text("CONN_OK", timeout=20_000)
+    deadline = time.monotonic() + MISSION_MS / 1000
+    while station.api("GET", "/status").json()["auto_download"]["state"] != "done":
+        assert time.monotonic() < deadline, "the automatic download never ended"
+        time.sleep(0.2)
+    expect(page.locator("#command-panel")).to_have_attribute("data-in-flight", "", timeout=10_000)
     button(page, "STOP").click()
     result = page.locator("#command-result")
     expect(result).to_contain_text("STOP_RECVD", timeout=5_000)

@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import asyncio
+import concurrent.futures
 import time
 from collections.abc import Iterator
 from pathlib import Path
@@ -62,9 +63,15 @@ def test_a_reconnect_syncs_again(synced: RunningStation, espb: FakeEspb) -> None
     espb.wait_received(lambda x: x.startswith("TIME_SYNC "), timeout=5, start=start)
 
 
-async def test_a_reconnect_while_the_sync_is_in_flight_still_asks_for_its_own() -> None:
+def test_a_reconnect_while_the_sync_is_in_flight_still_asks_for_its_own() -> None:
     """CI once saw the second sync never sent: the link dropped and came back while the first was
-    awaiting its ACK, and that first sync's success then cleared what the reconnect had asked for."""
+    awaiting its ACK, and that first sync's success then cleared what the reconnect had asked for.
+    On a loop of its own in a thread of its own: a worker's main thread may hold the browser suite's."""
+    with concurrent.futures.ThreadPoolExecutor(1) as pool:
+        pool.submit(asyncio.run, _reconnect_while_in_flight()).result(timeout=30)
+
+
+async def _reconnect_while_in_flight() -> None:
     now = [1000.0]
     answered = asyncio.Event()
     acks: list[int] = []
