@@ -6,6 +6,7 @@ phone (390x844), with nothing scrolling sideways there, on the dashboard or on t
 from __future__ import annotations
 
 import re
+from decimal import ROUND_HALF_UP, Decimal
 
 import pytest
 from playwright.sync_api import Browser, Page, expect
@@ -13,6 +14,13 @@ from playwright.sync_api import Browser, Page, expect
 from .conftest import Station, screenshot
 from .test_dashboard import wait_for_idle_float
 from .test_mission import chart_summary, fly_mission_from_the_page
+
+
+def js_fixed(x: float, digits: int) -> str:
+    """What the page's toFixed writes: the exact binary value, a tie rounded away from zero. Python's
+    format rounds a tie to even (118.25 -> 118.2, the page 118.3: CI met one such pressure)."""
+    return str(Decimal(x).quantize(Decimal(1).scaleb(-digits), rounding=ROUND_HALF_UP))
+
 
 pytestmark = pytest.mark.browser
 
@@ -93,9 +101,9 @@ def test_judges_follow_the_mission_on_a_projector_and_a_phone(
     # The pre-descent packet in the rulebook's form, with the float's UTC time (set by the station).
     pre = stored["predescent_live"]
     line = judge.locator("#judge-predescent")
-    depth = f"{pre['depth_m']:.2f}".replace("-0.00", "0.00")  # the rulebook line has no negative zero
+    depth = js_fixed(pre["depth_m"], 2).replace("-0.00", "0.00")  # the rulebook line has no negative zero
     expect(line).to_have_text(
-        f"{pre['company_number']} {pre['time']} {pre['pressure_kpa']:.1f} kPa {depth} meters"
+        f"{pre['company_number']} {pre['time']} {js_fixed(pre['pressure_kpa'], 1)} kPa {depth} meters"
     )
     assert pre["time"].endswith(" UTC")
     assert pre["company_number"] == "EX42"
@@ -150,7 +158,7 @@ def test_judges_follow_the_mission_on_a_projector_and_a_phone(
             expect(lines).to_have_count(len(r["evidence"]))
             first = records[r["evidence"][0]["seq"]]["packet"]
             expect(lines.first).to_contain_text(
-                f"{first['pressure_kpa']:.1f} kPa {first['depth_m']:.2f} meters"
+                f"{js_fixed(first['pressure_kpa'], 1)} kPa {js_fixed(first['depth_m'], 2)} meters"
             )
             expect(lines.first).to_contain_text(" UTC ")
             expect(hold.locator("h3")).to_contain_text(f"{len(r['evidence'])} / 7")
