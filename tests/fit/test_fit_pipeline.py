@@ -170,7 +170,11 @@ def test_the_fitting_plan_runs_from_the_station(tmp_path: Path) -> None:
         # from GO, and its prediction is drawn beside the measured trace.
         twin = fit["report"]["twin"]
         assert twin["setup_lines"] > 40 and "error" not in twin, twin
-        # Measured 5.6-8.1 cm RMS on this plan (the embedded float's flights differ run to run); a twin
-        # flying other settings or a wrong plant is off by decimetres to metres.
-        assert twin["rms_m"] < 0.20, twin
+        # The bound is the float's own flight-to-flight scatter on this plan, not the twin's best run:
+        # 19 runs of this test gave 4.9-21.6 cm (median 13); the same float flown 29 times with GO at
+        # other moments differs from itself by up to 31 cm (p90 22 cm), because one second more at full
+        # syringe as it leaves the surface is 0.2 m more overshoot (docs/fit.md). So the bound catches a
+        # twin that flies another mission (a second profile: 64 cm) or none, not a plant error: closed
+        # loop, the controller holds both at the same targets (drag x3: 23 cm); bench-fit judges those.
+        assert twin["rms_m"] < 0.40, twin
         assert fit["report"]["truth_samples"] > 50  # float-sim's ground truth drawn beside them
