@@ -11,8 +11,9 @@ missions of 3000 records and their journal. Phases, each ``--seconds`` long:
   of one of the 8 missions in a loop (once more sessions than the cache kept, so each ask rebuilt one;
   now each is built once, and sends are charged against the watcher's budget: 429, Retry-After);
 - fits: 6 concurrent fits from the operator (POST /fit/csv of a float-sim flight's log), again as each ends;
-- download: POST /missions/download of a 10 000-record log, paced as the line carries it (the operator's
-  STOPs interrupt it; the station resumes it with LISTENING_FROM each time);
+- download: POST /missions/download of a 10 000-record log, paced as the line carries it (each of the
+  operator's STOPs ends it with the records kept; the operator asks again and the station resumes
+  with LISTENING_FROM);
 - all: the three at once.
 
 The operator, on 127.0.0.1, sends STOP every 0.5 s and, outside the download (where any other command is
@@ -233,12 +234,20 @@ def fits(load: Load, base: str, log: bytes) -> None:
 
 
 def download(load: Load, base: str) -> None:
+    """The operator's download: STOP ends it with the records kept, so the operator asks again (the
+    station resumes with LISTENING_FROM) until it is complete or the phase ends."""
+
     def run() -> None:
         with httpx.Client(base_url=base, timeout=600) as c:
-            r = c.post("/missions/download", params={"timeout_s": 600})
-            body = r.json() if r.headers.get("content-type", "").startswith("application/json") else {}
-            load.count(f"download {r.status_code}")
-            load.codes["download records"] = int(body.get("record_count") or 0)
+            while not load.stop.is_set():
+                r = c.post("/missions/download", params={"timeout_s": 600})
+                body = r.json() if r.headers.get("content-type", "").startswith("application/json") else {}
+                load.count(f"download {r.status_code}{' stopped' if body.get('stopped') else ''}")
+                load.codes["download records"] = int(body.get("record_count") or 0)
+                if body.get("complete"):
+                    return
+                if r.status_code == 409:  # a STOP still in flight: ask again once it is done
+                    load.stop.wait(0.05)
 
     load.spawn(run)
 

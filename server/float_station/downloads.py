@@ -67,6 +67,7 @@ class Downloads:
         # stored mission (the records themselves are the store's held download).
         self._part_result: dict[str, Any] | None = None
         self._provisional = Provisional(verdicts.rules)  # the verdict on what ``current`` holds
+        self._stops = 0  # STOPs sent: a download loop ends at the first one after it began
 
     # ---- state ------------------------------------------------------------------------------------
 
@@ -121,6 +122,11 @@ class Downloads:
         if self.held() is None:
             return None
         return asyncio.create_task(self._resume_held(), name="download-resume")
+
+    def stop_sent(self) -> None:
+        """The operator's STOP went out. It ends the replay under way (``after_line``) and the download
+        loop with it: the records held are kept, and no LISTENING_FROM of the station's own follows."""
+        self._stops += 1
 
     def stop(self) -> asyncio.Task[dict[str, Any]] | None:
         """Cancels a download under way; returns its task to await."""
@@ -367,7 +373,10 @@ class Downloads:
         if held is not None:
             held.unconfirmed = True  # time has passed: check the float still holds the same log
         attempt = stalls = 0
+        stops = self._stops
         while True:
+            if self._stops != stops:
+                return self._ended_by_stop(held, attempt)
             attempt += 1
             before = len(held.records) if held is not None else 0
             next_seq = held.next_seq() if held is not None else None
@@ -401,6 +410,10 @@ class Downloads:
                 mission = await asyncio.wait_for(asyncio.shield(dl.done), left)
             except TimeoutError as exc:
                 raise NoReply(f"download not finished within {timeout_s:g} s") from exc
+            except NoReply:
+                if self._stops != stops:
+                    return self._ended_by_stop(None, attempt)
+                raise
             except LogChanged:
                 pass  # the held records are kept as an incomplete mission; download the new log whole
             if inflight is not None and inflight.spec.name in DOWNLOAD_COMMANDS:
@@ -410,10 +423,31 @@ class Downloads:
             if mission is None:
                 held, stalls = None, 0
                 continue
+            if self._stops != stops and not mission["complete"]:
+                return self._ended_by_stop(dl, attempt)
             stalls = 0 if len(dl.records) > before else stalls + 1
             if mission["complete"] or stalls >= attempts or time.monotonic() >= deadline:
                 return {**mission, "attempts": attempt}
             held = dl
+
+    def _ended_by_stop(self, held: Download | None, attempt: int) -> dict[str, Any]:
+        """What a download ended by STOP answers: the part stored so far (an incomplete mission, still
+        held so that LISTENING continues it), or 409 when nothing had come yet."""
+        part = None
+        if held is not None and held.done.done() and held.done.exception() is None:
+            part = held.done.result()
+        part = part or self._part_result
+        if part is None:
+            self._log("STOP ended the download before any record came; nothing was stored")
+            raise CommandBusy(
+                "STOP ended the download before any record came; nothing was stored: send LISTENING "
+                "when the float is idle"
+            )
+        self._log(
+            f"STOP ended the download: {part.get('record_count')} records kept as incomplete mission "
+            f"{part['id']}; LISTENING continues from the next record"
+        )
+        return {**part, "attempts": attempt, "stopped": True}
 
     def failed(self, phase: Phase) -> None:
         """The replay command failed (not delivered, timed out, refused): this part ends here."""

@@ -395,6 +395,11 @@ class DownloadResult(MissionSummary):
     duplicate: bool = Field(description="the same records were stored before; that mission is named")
     verified: bool = Field(description="complete, and every record's seq in order, none twice")
     attempts: int = Field(description="replays it took (a cut replay resumes with LISTENING_FROM)")
+    stopped: bool | None = Field(
+        None,
+        description="true when the operator's STOP ended it: the records so far are kept as this "
+        "incomplete mission, and the next LISTENING continues it",
+    )
 
 
 class JournalLine(Shape):

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import crafted
@@ -124,3 +125,53 @@ def test_stop_calls_the_automatic_download_off(
     off = ws.wait_for(of_type("auto_download", state="idle", detail="called off by STOP"))
     assert off["armed"] is False
     assert any("automatic download called off by STOP" in n for n in _notes(st))
+
+
+def test_stop_mid_download_ends_it_with_the_records_kept_and_no_listening_of_its_own(
+    auto: tuple[RunningStation, WsWatcher], espb: FakeEspb
+) -> None:
+    st, ws = auto
+    # The replay brings 7 records, then the radio goes quiet: the operator pulls the float with STOP.
+    espb.next_behaviours["LISTENING"] = [Behaviour(ack="", lines=espb.records[:7], idle=None)]
+    espb.behaviour["STOP"] = Behaviour(idle="FLOAT_IDLE_W_DATA")  # still holding its data
+    assert st.http.post("/commands/GO").status_code == 200
+    ws.wait_for(lambda e: e.get("type") == "record" and e.get("seq") == 6, timeout=20)
+    assert st.http.post("/commands/STOP").status_code == 200
+    ended = ws.wait_for(lambda e: e.get("type") == "log" and "STOP ended the download" in e["text"])
+    assert "7 records kept as incomplete mission" in ended["text"]
+    st.wait_status(lambda b: b["bridge"]["state"] == "CONNECTED_W_DATA" and b["command"] is None)
+    # Three STATUS polls with the float idle, linked and holding data: STOP was the last word.
+    seen = len(espb.received)
+    for _ in range(3):
+        espb.wait_received(lambda x: x == "STATUS", start=seen)
+        seen = len(espb.received)
+    assert not [x for x in espb.received if x.startswith("LISTENING_FROM")], espb.received
+    assert st.status()["auto_download"]["state"] == "idle"
+    kept = st.http.get("/missions").json()
+    assert [(m["complete"], m["record_count"]) for m in kept] == [(False, 7)]
+    # The operator's LISTENING continues where the STOP left it (from the last record held, asked again
+    # to check the float still holds the same log).
+    r = st.http.post("/missions/download", params={"timeout_s": 20})
+    assert r.status_code == 200, r.text
+    assert espb.received[-1] == "LISTENING_FROM 7" and r.json()["complete"] is True
+    assert r.json()["record_count"] == len(espb.records) and "stopped" not in r.json()
+
+
+def test_stop_mid_download_answers_the_operators_download_with_the_part_kept(
+    tmp_path: Path, espb: FakeEspb
+) -> None:
+    espb.records = _numbered(crafted.mission())
+    espb.behaviour["LISTENING"] = Behaviour(ack="", lines=espb.records[:5], idle=None)
+    espb.behaviour["STOP"] = Behaviour(idle="FLOAT_IDLE_W_DATA")
+    espb.state = "CONNECTED_W_DATA"
+    with run_station(make_settings(tmp_path, espb.url)) as st, watching(st) as ws:
+        st.wait_linked()
+        with ThreadPoolExecutor(1) as pool:
+            answer = pool.submit(st.http.post, "/missions/download", params={"timeout_s": 30})
+            ws.wait_for(lambda e: e.get("type") == "record" and e.get("seq") == 4, timeout=20)
+            assert st.http.post("/commands/STOP").status_code == 200
+            r = answer.result(timeout=30)
+        assert r.status_code == 200, r.text
+        body = r.json()
+        assert body["stopped"] is True and body["complete"] is False and body["record_count"] == 5
+        assert not [x for x in espb.received if x.startswith("LISTENING_FROM")], espb.received
