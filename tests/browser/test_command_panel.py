@@ -66,7 +66,7 @@ def test_controller_set_offers_exactly_the_tables_names(page: Page, station: Sta
     assert select.evaluate("(s) => [...s.options].map((o) => o.value)") == ["cascade", "pid"]
     select.select_option("pid")
     send(page, "CONTROLLER_SET")
-    expect(page.locator("#command-result")).to_contain_text("CONTROLLER_SET_RECVD", timeout=5_000)
+    expect(page.locator("#command-result")).to_contain_text("CONTROLLER_SET_RECVD")
     sent = [
         j["text"]
         for j in station.api("GET", "/journal", params={"limit": 5000}).json()
@@ -80,8 +80,8 @@ def test_profile_get_fills_the_mission_fields_with_the_floats_values(page: Page,
     profile = form(page, "PROFILE_SET")
     expect(profile.locator("input[name=deep_bottom_m]")).to_have_value("")  # nothing reported yet
     send(page, "PROFILE_GET")
-    expect(page.locator("#command-result")).to_contain_text("PROFILE_GET_RECVD", timeout=5_000)
-    expect(profile.locator("input[name=count]")).not_to_have_value("", timeout=5_000)
+    expect(page.locator("#command-result")).to_contain_text("PROFILE_GET_RECVD")
+    expect(profile.locator("input[name=count]")).not_to_have_value("")
     packet = reported(station, "profile")[-1]
     for name in ("count", "deep_bottom_m", "shallow_top_m", "tolerance_m", "hold_s", "descent_timeout_s"):
         field = profile.locator(f"input[name={name}]")
@@ -97,7 +97,7 @@ def test_profile_get_fills_the_mission_fields_with_the_floats_values(page: Page,
     profile.locator("input[name=hold_s]").fill("42")
     page.locator("body").click()
     send(page, "PROFILE_GET")
-    expect(page.locator("#command-result")).to_contain_text("PROFILE_GET_RECVD", timeout=5_000)
+    expect(page.locator("#command-result")).to_contain_text("PROFILE_GET_RECVD")
     page.wait_for_timeout(500)
     expect(profile.locator("input[name=hold_s]")).to_have_value("42")
 
@@ -107,7 +107,7 @@ def test_cascade_get_turns_the_parameter_name_into_a_select_with_ranges(page: Pa
     cascade = form(page, "CASCADE_SET")
     expect(cascade.locator("input[name=name]")).to_have_count(1)  # free text until the float lists them
     send(page, "CASCADE_GET")
-    expect(page.locator("#command-result")).to_contain_text("CASCADE_GET_RECVD", timeout=5_000)
+    expect(page.locator("#command-result")).to_contain_text("CASCADE_GET_RECVD")
     select = form(page, "CASCADE_SET").locator("select[name=name]")
     expect(select).to_have_count(1, timeout=10_000)
     # CASCADE_GET's reply spans several packets and the journal is written in batches: poll until the
@@ -150,7 +150,7 @@ def test_values_last_accepted_are_offered_again_after_a_reload(page: Page, stati
     for name, value in (("kp", "0.25"), ("ki", "0.01"), ("kd", "0.5")):
         gains.locator(f"input[name={name}]").fill(value)
     send(page, "PARAMS")
-    expect(page.locator("#command-result")).to_contain_text("CHNG_PARMS_RECVD", timeout=5_000)
+    expect(page.locator("#command-result")).to_contain_text("CHNG_PARMS_RECVD")
     page.reload()
     gains = form(page, "PARAMS")
     expect(gains.locator("input[name=kp]")).to_have_value("0.25", timeout=10_000)

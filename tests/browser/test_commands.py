@@ -65,7 +65,7 @@ def test_parameter_command_from_the_keyboard(page: Page, station: Station) -> No
     offset.focus()
     page.keyboard.type("0.12")
     page.keyboard.press("Enter")
-    expect(page.locator("#command-result")).to_contain_text("SURFACE_OFF_RECVD", timeout=5_000)
+    expect(page.locator("#command-result")).to_contain_text("SURFACE_OFF_RECVD")
     expect(page.locator("#log-list li.log-tx", has_text="SURFACE_OFFSET")).to_have_count(1)
 
 
@@ -81,7 +81,7 @@ def test_clear_sd_asks_for_confirmation(page: Page, station: Station) -> None:
 
     button(page, "CLEAR_SD").click()
     page.locator("#confirm-ok").click()
-    expect(page.locator("#command-result")).to_contain_text("CMD4_RECVD", timeout=5_000)
+    expect(page.locator("#command-result")).to_contain_text("CMD4_RECVD")
 
 
 def test_second_command_refused_while_one_is_in_flight(
@@ -95,14 +95,14 @@ def test_second_command_refused_while_one_is_in_flight(
     wait_for_idle_float(page)
     name_the_team(page)  # the station refuses GO with the placeholder EX01
     confirm_and_send(page, "GO")
-    expect(page.locator("#command-result")).to_contain_text("GO_RECVD", timeout=5_000)
+    expect(page.locator("#command-result")).to_contain_text("GO_RECVD")
     expect(page.locator("#status-bar [data-field=command]")).to_contain_text("GO (executing)")
 
     # Every command but STOP is locked, in this page and in a teammate's page opened now.
     teammate = context.new_page()
     teammate.goto(station.url + "/")
     for p in (page, teammate):
-        expect(p.locator("#command-panel")).to_have_attribute("data-in-flight", "GO", timeout=5_000)
+        expect(p.locator("#command-panel")).to_have_attribute("data-in-flight", "GO")
         for name in ("GO", "LISTENING", "HOME_MOTOR", "PID_STEP", "CLEAR_SD"):
             expect(button(p, name)).to_be_disabled()
         expect(form(p, "PID_STEP").locator("input[name=depth_m]")).to_be_disabled()
@@ -130,11 +130,11 @@ def test_second_command_refused_while_one_is_in_flight(
     expect(page.locator("#command-panel")).to_have_attribute("data-in-flight", "", timeout=10_000)
     button(page, "STOP").click()
     result = page.locator("#command-result")
-    expect(result).to_contain_text("STOP_RECVD", timeout=5_000)
+    expect(result).to_contain_text("STOP_RECVD")
     expect(page.locator("#command-panel")).to_have_attribute("data-in-flight", "", timeout=10_000)
     name_the_team(page)  # the station refuses GO with the placeholder EX01
     confirm_and_send(page, "GO")
-    expect(result).to_contain_text("ERR float", timeout=5_000)
+    expect(result).to_contain_text("ERR float")
     expect(result).to_have_attribute("data-tone", "bad")
     screenshot(page, "04b-refused-by-float")
     context.close()

@@ -74,8 +74,8 @@ def test_go_click_shows_go_recvd(page: Page, station: Station) -> None:
     name_the_team(page)  # the station refuses GO with the placeholder EX01
     confirm_and_send(page, "GO")
     # The acceptance reply in the command result and, as ESPB sent it, in the event log.
-    expect(page.locator("#command-result")).to_contain_text("GO_RECVD", timeout=5_000)
-    expect(page.locator("#log-list li.log-rx", has_text="GO_RECVD")).to_have_count(1, timeout=5_000)
+    expect(page.locator("#command-result")).to_contain_text("GO_RECVD")
+    expect(page.locator("#log-list li.log-rx", has_text="GO_RECVD")).to_have_count(1)
     expect(page.locator("#status-bar [data-field=command]")).to_contain_text("GO")
     screenshot(page, "02-go-executing")
 
@@ -87,7 +87,7 @@ def test_send_package_adds_live_depth_points(page: Page, station: Station) -> No
     for expected in ("1", "2"):
         expect(send).to_be_enabled(timeout=10_000)
         send.click()
-        expect(live).to_have_attribute("data-points", expected, timeout=5_000)
+        expect(live).to_have_attribute("data-points", expected)
     points = page.evaluate(
         "Chart.getChart(document.querySelector('#live-chart')).data.datasets[0].data.map((p) => p.y)"
     )

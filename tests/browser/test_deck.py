@@ -103,7 +103,7 @@ def test_go_from_the_keyboard(page: Page, station: Station) -> None:
     page.keyboard.press("Tab")
     expect(page.locator("#confirm-ok")).to_be_focused()
     page.keyboard.press("Enter")
-    expect(page.locator("#command-result")).to_contain_text("GO_RECVD", timeout=5_000)
+    expect(page.locator("#command-result")).to_contain_text("GO_RECVD")
 
 
 def test_low_battery_and_lost_link_are_shown(browser: Browser, start_station: Callable[..., Station]) -> None:

@@ -20,7 +20,8 @@ pytestmark = pytest.mark.browser
 
 SPEC_COLUMNS = list(contract_gen.SPEC_COLUMNS)  # the spec's seven, in order
 # Two profiles with their holds take 4-10 minutes of float time (phase timeouts); allow a slow machine.
-MISSION_MS = int(600_000 / SIM_SPEED) + 30_000
+# A 10-min mission at SIM_SPEED, with room for a loaded machine (float-sim drops what it cannot keep up).
+MISSION_MS = int(600_000 / SIM_SPEED) + 120_000
 
 
 def chart_summary(page: Page, selector: str) -> dict:
@@ -49,7 +50,7 @@ def fly_mission_from_the_page(page: Page, station: Station) -> tuple[str, dict]:
     expect(page.locator("#auto-download-text")).to_have_attribute("data-state", "off")
     name_the_team(page)  # the station refuses GO with the placeholder EX01
     confirm_and_send(page, "GO")
-    expect(page.locator("#command-result")).to_contain_text("GO_RECVD", timeout=5_000)
+    expect(page.locator("#command-result")).to_contain_text("GO_RECVD")
 
     # The pre-descent packet is shown large for the judges before the float dives.
     pre = page.locator("[data-testid=pre-descent]")
@@ -60,7 +61,7 @@ def fly_mission_from_the_page(page: Page, station: Station) -> tuple[str, dict]:
 
     # The mission ends with GO done, the float back in radio contact, idle and holding data.
     panel = page.locator("#command-panel")
-    expect(panel).to_have_attribute("data-in-flight", "GO", timeout=5_000)
+    expect(panel).to_have_attribute("data-in-flight", "GO")
     screenshot(page, "05b-mission-running")
     expect(panel).to_have_attribute("data-in-flight", "", timeout=MISSION_MS)
     expect(page.locator("#status-bar [data-field=state]")).to_have_text("CONNECTED_W_DATA", timeout=10_000)

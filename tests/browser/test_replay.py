@@ -18,7 +18,7 @@ from .test_mission import chart_summary
 
 pytestmark = pytest.mark.browser
 
-MISSION_S = 600 / SIM_SPEED + 30
+MISSION_S = 600 / SIM_SPEED + 120  # with room for a loaded machine
 
 
 def fly_mission(station: Station) -> dict:

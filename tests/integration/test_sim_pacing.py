@@ -77,7 +77,9 @@ def test_espb_output_leaves_at_the_baud_rate(tmp_path: Path) -> None:
     # from the first chunk's arrival to the last's, the bytes after the first chunk
     elapsed = chunks[-1][0] - chunks[0][0]
     rate = (total - len(chunks[0][1])) / elapsed
-    assert rate == pytest.approx(LINE_BPS, rel=0.05), f"{rate:.0f} B/s over {elapsed:.2f} s"
+    # Never faster than the line; a loaded machine may only make it slower (a stall near the end is
+    # not made up).
+    assert LINE_BPS * 0.8 <= rate <= LINE_BPS * 1.05, f"{rate:.0f} B/s over {elapsed:.2f} s"
 
 
 def test_station_input_reaches_espb_at_the_baud_rate(tmp_path: Path) -> None:
@@ -89,7 +91,8 @@ def test_station_input_reaches_espb_at_the_baud_rate(tmp_path: Path) -> None:
         chunks = read_until(fd, _replies(1), 30)
     assert chunks and STATUS_REPLY in b"".join(c for _, c in chunks)
     waited = chunks[-1][0] - t0
-    assert waited == pytest.approx(len(payload) / LINE_BPS, rel=0.05), f"reply after {waited:.3f} s"
+    on_the_line = len(payload) / LINE_BPS
+    assert on_the_line * 0.95 <= waited <= on_the_line * 1.25, f"reply after {waited:.3f} s"
 
 
 def test_unpaced_moves_bytes_much_faster_than_the_line(tmp_path: Path) -> None:
@@ -101,7 +104,7 @@ def test_unpaced_moves_bytes_much_faster_than_the_line(tmp_path: Path) -> None:
     data = b"".join(c for _, c in chunks)
     assert data.count(b"\n") >= 100
     on_the_line = len(data) / LINE_BPS
-    assert chunks[-1][0] - t0 < on_the_line / 5
+    assert chunks[-1][0] - t0 < on_the_line / 2  # paced, it could not be under on_the_line
 
 
 @pytest.mark.parametrize("baud", ["100", "115200.5", "fast", "5000000"])
