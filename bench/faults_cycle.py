@@ -170,7 +170,7 @@ class CycleDriver:
                 a.outcome, a.reply = "failed", text[:80]
                 if cur.failure == "busy":
                     return a
-                # a late ACK after `ERR link` would mean the float got it after all: keep listening
+                # a late ACK after `ERR not_delivered` would mean the float got it after all: keep listening
                 deadline = self.sim.sim_s() + 2.0
             elif before is Phase.EXECUTING and cur.phase is Phase.FAILED:  # acknowledged, not committed
                 a.outcome, a.reply = "failed", text[:80]

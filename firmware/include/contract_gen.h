@@ -11,7 +11,7 @@ namespace fs {
 
 inline constexpr uint8_t kProtocolVersion = 1;
 // The contract's fingerprint (8 hex digits): ESPA sends it in its heartbeat, ESPB in STATUS.
-inline constexpr const char* kContractHash = "160ae7fa";
+inline constexpr const char* kContractHash = "7cb8b97a";
 
 // ESPA command numbers (ESP-NOW). 0 is ESPB's link probe: it carries no command.
 enum class Cmd : uint8_t {
@@ -106,6 +106,20 @@ inline constexpr const char* kStopData = "STOP_DATA";
 // The first data packet of a replay: "DATA_TOTAL <records> <bytes>".
 inline constexpr const char* kDataTotal = "DATA_TOTAL";
 inline constexpr const char* kErrPrefix = "ERR ";
+// Every error line is "ERR <result> <subject> <detail>" (protocol/error_line.h).
+enum class ErrResult : uint8_t {
+  BadLine,
+  BridgeBusy,
+  NotDelivered,
+  Refused,
+};
+inline constexpr const char* errResultName(ErrResult v) {
+  constexpr const char* kNames[] = {"bad_line", "bridge_busy", "not_delivered", "refused"};
+  return kNames[static_cast<size_t>(v)];
+}
+inline constexpr size_t kErrResultCount = 4;
+// The subject of an error line about no command.
+inline constexpr const char* kErrNoSubject = "-";
 inline constexpr const char* kLogPrefix = "# ";
 // Pseudo-ACKs of the commands whose reply is data (never sent on air).
 inline constexpr const char* kAckIsData = "DATA_OR_STOP_DATA";

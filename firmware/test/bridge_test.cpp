@@ -118,7 +118,7 @@ TEST_F(BridgeTest, RetriesAFailedForwardWithTheSameSeqThenReportsTheLinkError) {
   radio.mode = FakeRadio::Mode::Fail;
   const auto lines = send("GO\n", 150);
   ASSERT_EQ(lines.size(), 1u);
-  EXPECT_EQ(lines[0], "ERR link: GO not delivered to the float");
+  EXPECT_EQ(lines[0], "ERR not_delivered GO not delivered to the float");
   ASSERT_GT(radio.sent.size(), 2u);
   for (const auto& raw : radio.sent) {
     CommandFrame f{};
@@ -136,13 +136,14 @@ TEST_F(BridgeTest, RetriesAFailedForwardWithTheSameSeqThenReportsTheLinkError) {
 TEST_F(BridgeTest, MalformedLinesGetAnErrorLineAndSendNothing) {
   auto lines = send("FOO\n");
   ASSERT_EQ(lines.size(), 1u);
-  EXPECT_EQ(lines[0].rfind("ERR unknown command \"FOO\" (valid: GO, LISTENING, ", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[0].rfind("ERR bad_line - unknown command \"FOO\" (valid: GO, LISTENING, ", 0), 0u)
+      << lines[0];
   lines = send("TEST_FREQ\n");
   ASSERT_EQ(lines.size(), 1u);
-  EXPECT_EQ(lines[0], "ERR TEST_FREQ needs 1 parameter: freq (u16 0..65535)");
+  EXPECT_EQ(lines[0], "ERR bad_line TEST_FREQ needs 1 parameter: freq (u16 0..65535)");
   lines = send(std::string(120, 'A') + "\n");
   ASSERT_EQ(lines.size(), 1u);
-  EXPECT_EQ(lines[0], "ERR line too long (120 characters, max 95)");
+  EXPECT_EQ(lines[0], "ERR bad_line - line too long (120 characters, max 95)");
   EXPECT_TRUE(send("\r\n\r\n").empty());
   EXPECT_TRUE(radio.sent.empty());
 }
@@ -201,9 +202,13 @@ TEST_F(BridgeTest, CachedStateFollowsOnlyTheFloatsFrames) {
   EXPECT_EQ(lines.back(),
             "CONNECTED_W_DATA | AUTO_MODE_YES | CONN_OK | BATTERY: 12001 | RSSI: 0" + contract());
 
-  fromFloat(ReplyKind::Error, "SYRINGE_SET u=1.5 outside [0, 1]", kFlagHasData | kFlagAutoMode);
+  fromFloat(ReplyKind::Error, "refused SYRINGE_SET u=1.5 outside [0, 1]", kFlagHasData | kFlagAutoMode);
   run(2);
-  EXPECT_EQ(usb.takeLines(), std::vector<std::string>{"ERR float: SYRINGE_SET u=1.5 outside [0, 1]"});
+  EXPECT_EQ(usb.takeLines(), std::vector<std::string>{"ERR refused SYRINGE_SET u=1.5 outside [0, 1]"});
+  // A frame outside the grammar names no command: it cannot fail the one in flight by mistake.
+  fromFloat(ReplyKind::Error, "GO went wrong", kFlagHasData | kFlagAutoMode);
+  run(2);
+  EXPECT_EQ(usb.takeLines(), std::vector<std::string>{"ERR refused - GO went wrong"});
   lines = send("STATUS\n");
   EXPECT_EQ(lines.back().rfind("CONNECTED_W_DATA | ", 0), 0u) << "a rejection leaves the state";
 }

@@ -56,7 +56,7 @@ TEST_F(CascadeSetTest, AnOutOfRangeValueIsRefusedWithItsRangeAndNotAcknowledged)
   EXPECT_FALSE(rig.sawText("CASCADE_SET_RECVD"));
   bool refused = false;
   for (const Reply& r : rig.all) {
-    refused |= r.kind == ReplyKind::Error && r.text.find("CASCADE_SET refused") == 0 &&
+    refused |= r.kind == ReplyKind::Error && r.text.find("refused CASCADE_SET ") == 0 &&
                r.text.find("v_max_mps") != std::string::npos && r.text.find("0.01..0.6") != std::string::npos;
   }
   EXPECT_TRUE(refused);
@@ -69,8 +69,8 @@ TEST_F(CascadeSetTest, AnOutOfRangeValueIsRefusedWithItsRangeAndNotAcknowledged)
 TEST_F(CascadeSetTest, AnUnknownNameIsRefused) {
   rig.command("CASCADE_SET warp_factor 9");
   rig.run(600);
-  EXPECT_TRUE(
-      said(ReplyKind::Error, "CASCADE_SET name=\"warp_factor\" unknown (CASCADE_GET lists the names)"));
+  EXPECT_TRUE(said(ReplyKind::Error,
+                   "refused CASCADE_SET name=\"warp_factor\" unknown (CASCADE_GET lists the names)"));
   EXPECT_FALSE(rig.sawText("CASCADE_SET_RECVD"));
 }
 

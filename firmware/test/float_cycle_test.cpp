@@ -174,7 +174,7 @@ TEST_F(CycleTest, StopMidGoAbortsLatchesAndReturnsToIdle) {
   // Latched: GO is refused with a reason until HOME_MOTOR.
   rig.command("GO");
   rig.run(100);
-  EXPECT_TRUE(sawPrefix("GO refused: emergency stop latched (remote stop)"));
+  EXPECT_TRUE(sawPrefix("refused GO emergency stop latched (remote stop)"));
 }
 
 TEST_F(CycleTest, StopWhileAwaitingTheAckCancelsTheCommand) {
@@ -230,7 +230,7 @@ TEST_F(CycleTest, OutOfRangeParametersAreRejectedWithAReason) {
   rig.run(100);
   bool found = false;
   for (const Reply& r : rig.all)
-    found |= r.kind == ReplyKind::Error && r.text == "SYRINGE_SET u=1.5 outside [0, 1]";
+    found |= r.kind == ReplyKind::Error && r.text == "refused SYRINGE_SET u=1.5 outside [0, 1]";
   EXPECT_TRUE(found);
   EXPECT_FALSE(rig.sawText("SYRINGE_SET_RECVD"));
 }

@@ -248,12 +248,12 @@ TEST_F(FloatMissionTest, ProfileSetIsValidatedPersistedAndReadBack) {
   rig.command("PROFILE_SET 2 1.0 0.4 0.33 30 180 120");  // shallow band overlaps the deep band
   rig.run(600);
   EXPECT_TRUE(
-      errorSaid("PROFILE_SET refused: shallow band overlaps the deep band (shallow_top_m + float length + 2 "
+      errorSaid("refused PROFILE_SET shallow band overlaps the deep band (shallow_top_m + float length + 2 "
                 "tolerance must be "
                 "below deep_bottom_m)"));
   rig.command("PROFILE_SET 11 2.5 0.4 0.33 30 180 120");
   rig.run(600);
-  EXPECT_TRUE(errorSaid("PROFILE_SET count=11 outside [1, 10]"));
+  EXPECT_TRUE(errorSaid("refused PROFILE_SET count=11 outside [1, 10]"));
   rig.command("SURFACE_OFFSET 0.2");
   rig.run(600);
   EXPECT_TRUE(rig.sawText("SURFACE_OFF_RECVD"));
@@ -309,9 +309,9 @@ TEST_F(FloatMissionTest, MotionCommandsNeedHomingAndBalanceSaysSo) {
     if (r.kind == ReplyKind::Error) errors.push_back(r.text);
   }
   ASSERT_EQ(errors.size(), 3u);
-  EXPECT_EQ(errors[0], "BALANCE refused: Balance: homing required (send HOME_MOTOR first)");
-  EXPECT_EQ(errors[1], "GO refused: the syringe is not homed; send HOME_MOTOR first");
-  EXPECT_EQ(errors[2], "TEST_STEPS refused: the syringe is not homed; send HOME_MOTOR first");
+  EXPECT_EQ(errors[0], "refused BALANCE Balance: homing required (send HOME_MOTOR first)");
+  EXPECT_EQ(errors[1], "refused GO the syringe is not homed; send HOME_MOTOR first");
+  EXPECT_EQ(errors[2], "refused TEST_STEPS the syringe is not homed; send HOME_MOTOR first");
   // HOME_MOTOR once the TOF works again clears it.
   unhomed.range.valid = true;
   unhomed.command("HOME_MOTOR");
@@ -349,7 +349,7 @@ TEST_F(FloatMissionTest, EspaConsoleTakesBenchCommandsDirectly) {
   bool acked = false, rejected = false, status = false;
   for (const auto& l : lines) {
     acked |= l == "CHNG_PARMS_RECVD";
-    rejected |= l == "ERR SYRINGE_SET u=2 outside [0, 1]";
+    rejected |= l == "ERR refused SYRINGE_SET u=2 outside [0, 1]";
     status |= l.rfind("# ESPA idle | homed yes", 0) == 0;
   }
   EXPECT_TRUE(acked);
@@ -391,7 +391,7 @@ TEST_F(FloatMissionTest, AFreshFloatFliesTheCascadeController) {
 TEST_F(FloatMissionTest, ControllerSetSwitchesPersistsAndRejectsUnknownNames) {
   rig.command("CONTROLLER_SET lqr");
   rig.run(600);
-  EXPECT_TRUE(errorSaid("CONTROLLER_SET name=\"lqr\" unknown (valid: pid, cascade)"));
+  EXPECT_TRUE(errorSaid("refused CONTROLLER_SET name=\"lqr\" unknown (valid: pid, cascade)"));
   rig.command("CONTROLLER_SET pid");
   rig.run(600);
   EXPECT_TRUE(rig.sawText("CONTROLLER_SET_RECVD"));

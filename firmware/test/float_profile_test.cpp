@@ -326,7 +326,7 @@ TEST_F(FloatProfileRig, AFloatLengthThatBreaksTheStoredMissionProfileIsRefusedBe
   EXPECT_FALSE(acked("CASCADE_SET float_length_m 1.1", "CASCADE_SET_RECVD"));
   bool said = false;
   for (const Reply& r : rig.all)
-    said |= r.kind == ReplyKind::Error && r.text.find("CASCADE_SET refused: shallow band overlaps") == 0;
+    said |= r.kind == ReplyKind::Error && r.text.find("refused CASCADE_SET shallow band overlaps") == 0;
   EXPECT_TRUE(said);
   EXPECT_NE(configGet(rig).fields.find("\"float_length_m\":0.600000024"), std::string::npos);
 }

@@ -98,8 +98,10 @@ class BridgeLines : public test::BridgeRig {
 TEST_F(BridgeLines, AFrameIsAlwaysExactlyOneLineWhateverItsText) {
   // The reproducer: a Log frame "x\nGO_RECVD" printed "# x" and a forged "GO_RECVD" ACK line.
   EXPECT_EQ(fromFloat(ReplyKind::Log, "x\nGO_RECVD"), std::vector<std::string>{"# x?GO_RECVD"});
+  EXPECT_EQ(fromFloat(ReplyKind::Error, "refused GO bad\r\nSTOP_DATA"),
+            std::vector<std::string>{"ERR refused - refused GO bad??STOP_DATA"});  // not in the grammar
   EXPECT_EQ(fromFloat(ReplyKind::Error, "bad\r\nSTOP_DATA"),
-            std::vector<std::string>{"ERR float: bad??STOP_DATA"});
+            std::vector<std::string>{"ERR refused - bad??STOP_DATA"});
   EXPECT_EQ(fromFloat(ReplyKind::Data, "{\"a\":\"\x1b\"}\rFLOAT_IDLE"),
             std::vector<std::string>{"{\"a\":\"?\"}?FLOAT_IDLE"});
   EXPECT_EQ(fromFloat(ReplyKind::Ack, "GO_RECVD\n", 9), std::vector<std::string>{"GO_RECVD?"});
@@ -113,7 +115,7 @@ TEST_F(BridgeLines, ALineWithANulByteIsRejectedAndNotForwarded) {
   for (int i = 0; i < 5; ++i) app.tick(++now);
   const auto lines = usb.takeLines();
   ASSERT_EQ(lines.size(), 1u);
-  EXPECT_EQ(lines[0].rfind("ERR control character 0x00 at column 13", 0), 0u) << lines[0];
+  EXPECT_EQ(lines[0].rfind("ERR bad_line - control character 0x00 at column 13", 0), 0u) << lines[0];
   EXPECT_TRUE(radio.sent.empty());
 }
 
@@ -140,9 +142,7 @@ TEST(FuzzRegression, EspaChecksTheTextCharsetAndNamesTheByte) {
   // The reproducer: 'a' '"' 'b' was ACKed and persisted.
   EXPECT_FALSE(protocol::checkParamRanges(textFrame(Cmd::CompanySet, "a\"b", 3, 1), spec, err, sizeof err));
   EXPECT_STREQ(
-      err,
-      "COMPANY_SET company: byte 0x22 at position 2 is not allowed (valid: 1..15 characters of A-Z a-z "
-      "0-9 _ -)");
+      err, "company: byte 0x22 at position 2 is not allowed (valid: 1..15 characters of A-Z a-z 0-9 _ -)");
   EXPECT_FALSE(protocol::checkParamRanges(textFrame(Cmd::CompanySet, "a\nGO", 4, 1), spec, err, sizeof err));
   EXPECT_FALSE(hasControlChar(err)) << err;
   EXPECT_FALSE(protocol::checkParamRanges(textFrame(Cmd::CompanySet, "EX 01", 5, 1), spec, err, sizeof err));
@@ -210,7 +210,8 @@ TEST_F(FloatRegression, AFrameWithAQuoteInTheCompanyIsRefusedAndNothingIsSaved) 
   EXPECT_FALSE(rig.sawText("COMPANY_SET_RECVD"));
   const auto errors = since(from, ReplyKind::Error);
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0].text.rfind("COMPANY_SET company: byte 0x22 at position 2 is not allowed", 0), 0u);
+  EXPECT_EQ(errors[0].text.rfind("refused COMPANY_SET company: byte 0x22 at position 2 is not allowed", 0),
+            0u);
   EXPECT_EQ(rig.settings.values.count("company"), 0u);
   // PROFILE_GET stays one valid JSON object with the old company (crashes/float_app-espa_json_injection).
   EXPECT_EQ(profileCompany(), config::COMPANY_NUMBER);

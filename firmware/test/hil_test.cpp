@@ -103,11 +103,11 @@ TEST_F(HilTest, RefusedUnlessTheRealBar02ReadsSurfacePressure) {
   rig.pressure.setTopDepth(0.5);  // the float is actually in the water
   rig.run(200);
   const auto out = type("SIM_ON");
-  EXPECT_TRUE(has(out, "ERR SIM_ON refused: the real Bar02 reads")) << find(out, "ERR");
+  EXPECT_TRUE(has(out, "ERR refused SIM_ON the real Bar02 reads")) << find(out, "ERR");
   EXPECT_FALSE(has(type("STATUS"), "HIL"));
   rig.pressure.valid = false;
   rig.run(200);
-  EXPECT_TRUE(has(type("SIM_ON"), "ERR SIM_ON refused: the real Bar02 gives no valid reading"));
+  EXPECT_TRUE(has(type("SIM_ON"), "ERR refused SIM_ON the real Bar02 gives no valid reading"));
   rig.pressure.valid = true;
   rig.pressure.setTopDepth(-0.02);
   rig.run(200);
@@ -118,7 +118,7 @@ TEST_F(HilTest, RefusedWhileAMissionRuns) {
   rig.command("GO");
   rig.run(1500);
   const auto out = type("SIM_ON");
-  EXPECT_TRUE(has(out, "ERR SIM_ON refused: ESPA is busy (")) << find(out, "ERR");
+  EXPECT_TRUE(has(out, "ERR refused SIM_ON ESPA is busy (")) << find(out, "ERR");
   EXPECT_FALSE(has(type("STATUS"), "HIL"));
   // and HIL cannot be switched off, nor the pool changed, under a running job
   rig.command("STOP");
@@ -126,8 +126,8 @@ TEST_F(HilTest, RefusedWhileAMissionRuns) {
   ASSERT_TRUE(has(type("SIM_ON"), "HIL on"));
   rig.command("HOME_MOTOR");
   rig.run(50);
-  EXPECT_TRUE(has(type("SIM_OFF", 20), "ERR SIM_OFF refused: ESPA is busy"));
-  EXPECT_TRUE(has(type("SIM_CONFIG pool_depth_m=3", 20), "ERR SIM_CONFIG refused: ESPA is busy"));
+  EXPECT_TRUE(has(type("SIM_OFF", 20), "ERR refused SIM_OFF ESPA is busy"));
+  EXPECT_TRUE(has(type("SIM_CONFIG pool_depth_m=3", 20), "ERR refused SIM_CONFIG ESPA is busy"));
 }
 
 TEST_F(HilTest, WarnsWhenTheRealBar02SaysTheFloatIsWet) {
@@ -169,17 +169,19 @@ TEST_F(HilTest, SimConfigNamedParametersAndClearErrors) {
   EXPECT_TRUE(has(out, "neutral_u=0.48"));
   EXPECT_TRUE(has(out, "pool_depth_m=3.5"));
   out = type("SIM_CONFIG depth=3");
-  EXPECT_TRUE(
-      has(out, "ERR SIM_CONFIG \"depth=3\": unknown key; valid keys: neutral_u [0.05, 0.95], pool_depth_m"))
+  EXPECT_TRUE(has(
+      out,
+      "ERR bad_line SIM_CONFIG \"depth=3\": unknown key; valid keys: neutral_u [0.05, 0.95], pool_depth_m"))
       << find(out, "ERR");
   out = type("SIM_CONFIG pool_depth_m=40");
-  EXPECT_TRUE(has(out, "ERR SIM_CONFIG pool_depth_m=\"40\" is not a number in [1, 10]")) << find(out, "ERR");
+  EXPECT_TRUE(has(out, "ERR bad_line SIM_CONFIG pool_depth_m=\"40\" is not a number in [1, 10]"))
+      << find(out, "ERR");
   out = type("SIM_CONFIG neutral_u=nan");
-  EXPECT_TRUE(has(out, "ERR SIM_CONFIG neutral_u=\"nan\" is not a number")) << find(out, "ERR");
+  EXPECT_TRUE(has(out, "ERR bad_line SIM_CONFIG neutral_u=\"nan\" is not a number")) << find(out, "ERR");
   out = type("SIM_CONFIG neutral_u=0.4 3");
   EXPECT_TRUE(has(out, "expected key=value")) << find(out, "ERR");
-  EXPECT_TRUE(has(type("SIM_CONFIG"), "ERR SIM_CONFIG needs"));
-  EXPECT_TRUE(has(type("SIM_ON now"), "ERR SIM_ON takes no parameters"));
+  EXPECT_TRUE(has(type("SIM_CONFIG"), "ERR bad_line SIM_CONFIG needs"));
+  EXPECT_TRUE(has(type("SIM_ON now"), "ERR bad_line SIM_ON takes no parameters"));
   // A rejected line changes nothing.
   EXPECT_TRUE(has(type("SIM_GET"), "pool_depth_m=3.5"));
 }
@@ -194,8 +196,8 @@ TEST_F(HilTest, ReferencePositionalFormMapsOntoTheModel) {
   EXPECT_TRUE(has(out, "neutral_u=0.35"));
   EXPECT_TRUE(has(out, "pool_depth_m=3 "));
   EXPECT_TRUE(has(type("SIM_CONFIG 0.35 0.05 1.5"), "takes 4 positionals"));
-  EXPECT_TRUE(
-      has(type("SIM_CONFIG 0.35 9 1.5 3"), "ERR SIM_CONFIG accelGain=\"9\" is not a number in [0.005, 0.5]"));
+  EXPECT_TRUE(has(type("SIM_CONFIG 0.35 9 1.5 3"),
+                  "ERR bad_line SIM_CONFIG accelGain=\"9\" is not a number in [0.005, 0.5]"));
 }
 
 TEST_F(HilTest, ReferenceNeutralIsNeutralInThePlant) {
@@ -292,7 +294,7 @@ TEST_F(HilTest, DumpLogPrintsTheFlashLogAsTheExportsCsv) {
   rig.run(500);
   rig.command("GO");
   rig.run(20000);
-  EXPECT_TRUE(has(type("DUMP_LOG"), "ERR DUMP_LOG refused: ESPA is busy (GO)"));
+  EXPECT_TRUE(has(type("DUMP_LOG"), "ERR refused DUMP_LOG ESPA is busy (GO)"));
   rig.command("STOP");
   rig.run(500);
   const uint32_t rows = [&] {
@@ -364,7 +366,8 @@ TEST(HilConfigParse, HostileArgumentsAreRejectedAndChangeNothing) {
     char err[600] = "";
     EXPECT_FALSE(pool.parseConfig(args, cfg, err, sizeof err)) << "accepted: " << args;
     EXPECT_EQ(cfg.pool_depth_m, 7.0f) << args;
-    EXPECT_NE(std::string(err).find("SIM_CONFIG"), std::string::npos) << args;
+    EXPECT_NE(std::string(err).find(" ["), std::string::npos)
+        << "says what is valid: " << args << ": " << err;
     EXPECT_LT(std::strlen(err), sizeof err - 1) << "the reason fits: " << args;
   }
   espa::HilConfig cfg;

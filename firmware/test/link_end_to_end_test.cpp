@@ -71,9 +71,9 @@ TEST_F(LinkTest, TheStationSeesTheDocumentedLines) {
   EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_OK | BATTERY: 12450 | RSSI: 0" + cfg());
 
   send("SYRINGE_SET 1.5 10");
-  EXPECT_EQ(lines.back(), "ERR float: SYRINGE_SET u=1.5 outside [0, 1]");
+  EXPECT_EQ(lines.back(), "ERR refused SYRINGE_SET u=1.5 outside [0, 1]");
   send("FOO");
-  EXPECT_EQ(lines.back().rfind("ERR unknown command \"FOO\"", 0), 0u);
+  EXPECT_EQ(lines.back().rfind("ERR bad_line - unknown command \"FOO\"", 0), 0u);
 
   send("GO");
   EXPECT_EQ(count("GO_RECVD"), 1);
@@ -112,14 +112,14 @@ TEST_F(LinkTest, StopDuringHomingLatchesAndIsReported) {
   EXPECT_EQ(countPrefix("# homing:aborted by STOP"), 1);
   EXPECT_FALSE(rig.stepper.isRunning());
   send("GO");
-  EXPECT_EQ(lines.back(), "ERR float: GO refused: the syringe is not homed; send HOME_MOTOR first");
+  EXPECT_EQ(lines.back(), "ERR refused GO the syringe is not homed; send HOME_MOTOR first");
 }
 
 TEST_F(LinkTest, ALinkFailureIsAnErrorLineAndNothingRuns) {
   rig.radio.mode = test::FakeRadio::Mode::Fail;   // ESPA cannot answer...
   espb_radio.mode = test::FakeRadio::Mode::Fail;  // ...and ESPB cannot reach it
   send("GO", 300);
-  EXPECT_EQ(lines.back(), "ERR link: GO not delivered to the float");
+  EXPECT_EQ(lines.back(), "ERR not_delivered GO not delivered to the float");
   send("STATUS", 300);
   EXPECT_EQ(lines.back(), "CONNECTED | AUTO_MODE_NO | CONN_LOST | BATTERY: 12450 | RSSI: 0" + cfg());
 }

@@ -12,6 +12,7 @@
 
 #include "float_common.h"
 #include "protocol/command_line.h"
+#include "protocol/error_line.h"
 #include "protocol/frames.h"
 #include "protocol/line_assembler.h"
 #include "protocol/params.h"
@@ -192,7 +193,8 @@ TEST(Parser, RejectsMissingAndExtraTokensForEveryCommand) {
     const std::string extra = sampleLine(spec) + " 1";
     const auto r = parse(extra);
     EXPECT_EQ(r.kind, LineKind::Error) << extra;
-    EXPECT_NE(std::string(r.error).find(spec.name), std::string::npos) << r.error;
+    ASSERT_NE(r.subject, nullptr) << extra;
+    EXPECT_STREQ(r.subject, spec.name) << r.error;  // the error line names the command it is about
     if (spec.param_count > 0) {
       const auto m = parse(spec.name);
       EXPECT_EQ(m.kind, LineKind::Error) << spec.name;
@@ -247,7 +249,8 @@ TEST(Parser, StatusTakesNoTokens) {
   EXPECT_EQ(parse(" STATUS ").kind, LineKind::Status);
   const auto r = parse("STATUS now");
   EXPECT_EQ(r.kind, LineKind::Error);
-  EXPECT_STREQ(r.error, "STATUS takes no parameters");
+  EXPECT_STREQ(r.subject, "STATUS");
+  EXPECT_STREQ(r.error, "takes no parameters");
 }
 
 TEST(Parser, UnknownCommandListsTheValidOnes) {
@@ -255,16 +258,18 @@ TEST(Parser, UnknownCommandListsTheValidOnes) {
   ASSERT_EQ(r.kind, LineKind::Error);
   const std::string e = r.error;
   EXPECT_EQ(e.rfind("unknown command \"FOO\" (valid: GO, LISTENING, ", 0), 0u) << e;
+  EXPECT_EQ(r.subject, nullptr);  // about no command of the table
   for (const CommandSpec& spec : kCommands) EXPECT_NE(e.find(spec.name), std::string::npos) << spec.name;
   EXPECT_NE(e.find("STATUS)"), std::string::npos);
   EXPECT_EQ(parse("go").kind, LineKind::Error);  // case-sensitive like the seed
 }
 
 TEST(Parser, ParameterCountErrorNamesTheParameters) {
-  EXPECT_STREQ(parse("TEST_FREQ").error, "TEST_FREQ needs 1 parameter: freq (u16 0..65535)");
+  EXPECT_STREQ(parse("TEST_FREQ").error, "needs 1 parameter: freq (u16 0..65535)");
+  EXPECT_STREQ(parse("TEST_FREQ").subject, "TEST_FREQ");
   EXPECT_STREQ(parse("PARAMS 1 2").error,
-               "PARAMS needs 3 parameters: kp (f32 0..100) ki (f32 0..100) kd (f32 0..100)");
-  EXPECT_STREQ(parse("GO now").error, "GO takes no parameters");
+               "needs 3 parameters: kp (f32 0..100) ki (f32 0..100) kd (f32 0..100)");
+  EXPECT_STREQ(parse("GO now").error, "takes no parameters");
 }
 
 TEST(Parser, NumbersMustBeWholeFiniteAndInTheirTypeRange) {
@@ -298,8 +303,9 @@ TEST(Parser, NumbersMustBeWholeFiniteAndInTheirTypeRange) {
     EXPECT_EQ(r.kind, LineKind::Error) << line;
     EXPECT_NE(r.error[0], '\0') << line;
   }
-  EXPECT_STREQ(parse("TEST_FREQ 70000").error, "TEST_FREQ freq: \"70000\" is not a u16 (0..65535)");
-  EXPECT_STREQ(parse("PARAMS 1 2 nan").error, "PARAMS kd: \"nan\" is not a finite number (f32)");
+  EXPECT_STREQ(parse("TEST_FREQ 70000").error, "freq: \"70000\" is not a u16 (0..65535)");
+  EXPECT_STREQ(parse("PARAMS 1 2 nan").error, "kd: \"nan\" is not a finite number (f32)");
+  EXPECT_STREQ(parse("PARAMS 1 2 nan").subject, "PARAMS");
   // Out of the table's range but well-typed: ESPB forwards it, ESPA rejects it.
   EXPECT_EQ(parse("SYRINGE_SET 1.5 10").kind, LineKind::Command);
   EXPECT_EQ(parse("PARAMS -1 +2 3.").kind, LineKind::Command);
@@ -311,23 +317,50 @@ TEST(Parser, RejectsLinesLongerThan95Characters) {
   const auto r = parse(ok + " ");
   EXPECT_EQ(r.kind, LineKind::Error);
   EXPECT_STREQ(r.error, "line too long (96 characters, max 95)");
+  EXPECT_EQ(r.subject, nullptr);
 }
 
 TEST(Params, RangeCheckNamesValueAndBounds) {
   auto r = parse("SYRINGE_SET 1.5 10");
   char err[128];
   EXPECT_FALSE(protocol::checkParamRanges(r.frame, *r.spec, err, sizeof err));
-  EXPECT_STREQ(err, "SYRINGE_SET u=1.5 outside [0, 1]");
+  EXPECT_STREQ(err, "u=1.5 outside [0, 1]");
   r = parse("SYRINGE_SET 1 10");
   EXPECT_TRUE(protocol::checkParamRanges(r.frame, *r.spec, err, sizeof err));
   r = parse("PARAMS_EXT 10 0.1");
   EXPECT_FALSE(protocol::checkParamRanges(r.frame, *r.spec, err, sizeof err));
-  EXPECT_STREQ(err, "PARAMS_EXT period_ms=10 outside [20, 500]");
+  EXPECT_STREQ(err, "period_ms=10 outside [20, 500]");
   r = parse("PARAMS_EXT 20 0.05");  // bounds are inclusive, compared as floats
   EXPECT_TRUE(protocol::checkParamRanges(r.frame, *r.spec, err, sizeof err)) << err;
   r = parse("PID_HOLD 2.5 0.1");
   EXPECT_FALSE(protocol::checkParamRanges(r.frame, *r.spec, err, sizeof err));
-  EXPECT_STREQ(err, "PID_HOLD dur_s=0.1 outside [1, 600]");
+  EXPECT_STREQ(err, "dur_s=0.1 outside [1, 600]");
+}
+
+// ---- error lines ----
+
+TEST(ErrorLine, ResultSubjectThenDetail) {
+  char line[128];
+  protocol::formatErrorLine(ErrResult::Refused, "SYRINGE_SET", "u=1.5 outside [0, 1]", line, sizeof line);
+  EXPECT_STREQ(line, "ERR refused SYRINGE_SET u=1.5 outside [0, 1]");
+  protocol::formatErrorLine(ErrResult::BadLine, nullptr, "line too long", line, sizeof line);
+  EXPECT_STREQ(line, "ERR bad_line - line too long");
+  protocol::formatErrorLine(ErrResult::BridgeBusy, "STATUS", "a\nb", line, sizeof line);
+  EXPECT_STREQ(line, "ERR bridge_busy STATUS a?b");  // always one line
+  protocol::formatErrorLine(ErrResult::NotDelivered, "GO", "not delivered to the float", line, 12);
+  EXPECT_STREQ(line, "ERR not_del");  // cut, never overrun
+}
+
+TEST(ErrorLine, OnlyTheGrammarPassesAsAFloatError) {
+  char why[64];
+  EXPECT_TRUE(protocol::checkErrorText("refused GO the syringe is not homed", why, sizeof why));
+  EXPECT_TRUE(protocol::checkErrorText("bad_line - unknown command number 99", why, sizeof why));
+  EXPECT_TRUE(protocol::checkErrorText("refused STATUS x", why, sizeof why));
+  EXPECT_FALSE(protocol::checkErrorText("SYRINGE_SET u=1.5 outside [0, 1]", why, sizeof why));
+  EXPECT_STREQ(why, "unknown result");
+  EXPECT_FALSE(protocol::checkErrorText("refused FOO x", why, sizeof why));
+  EXPECT_FALSE(protocol::checkErrorText("refused", why, sizeof why));
+  EXPECT_FALSE(protocol::checkErrorText("refused GO a\x01b", why, sizeof why));
 }
 
 // ---- STATUS line ----

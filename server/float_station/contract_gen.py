@@ -8,7 +8,7 @@ from typing import Any
 
 PROTOCOL_VERSION = 1
 # The contract's fingerprint (tools/contract/contract_model.py); float and bridge report theirs.
-CONTRACT_HASH = "160ae7fa"
+CONTRACT_HASH = "7cb8b97a"
 REPLIES: dict[str, Any] = {
     "float_idle": "FLOAT_IDLE",
     "float_idle_w_data": "FLOAT_IDLE_W_DATA",
@@ -21,6 +21,14 @@ REPLIES: dict[str, Any] = {
     "status_request": "STATUS",
     "max_line_len": 95,
 }
+# ERR lines: ERR <result> <subject> <detail> (RESULTS: what each result means).
+ERROR_RESULTS: dict[str, str] = {
+    "bad_line": "the line could not be read (unknown command, parameter count or syntax, line too long): nothing was sent",
+    "bridge_busy": "ESPB's queue was full: the line was dropped and nothing was sent",
+    "not_delivered": "ESPB's radio retries ran out: the float did not receive it",
+    "refused": "the float refused it: a parameter outside its range, a precondition, a job already running",
+}
+ERROR_NO_SUBJECT = "-"
 STATUS: dict[str, Any] = {
     "format": "<STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>",
     "states": {

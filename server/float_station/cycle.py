@@ -2,7 +2,7 @@
 
 One command at a time: sent -> awaiting its acceptance ACK -> executing -> done on FLOAT_IDLE /
 FLOAT_IDLE_W_DATA. No ACK in time, a wrong ACK or an ``ERR`` line about this command -> failed, not
-committed. An ``ERR`` about another line (``ERR busy: bridge queue full, STATUS dropped``) or about no
+committed. An ``ERR`` about another line (``ERR bridge_busy STATUS ...``) or about no
 command at all is journaled and shown, and the command goes on waiting for its ACK. Only STOP
 may be sent while another command executes (the float polls it even mid-mission); it takes over the
 cycle once STOP_RECVD arrives. STOP also preempts a command still awaiting its ACK (the station's own
@@ -62,8 +62,8 @@ class InFlight:
     accepted_at: float | None = None
     ended_at: float | None = None
     reason: str | None = None
-    # timeout, wrong_ack, busy, link; from ERR lines: refused (ERR float:), not_delivered (ERR link:),
-    # bridge_busy (ERR busy:), error (any other ERR)
+    # timeout, wrong_ack, busy, link; from ERR lines their result (contract errors: bad_line,
+    # bridge_busy, not_delivered, refused), or error for an ERR line outside the grammar
     failure: str | None = None
     # The reply was a packet the station rejected (a NaN, a value out of range): why. The float did
     # answer, so the command is committed all the same.
@@ -194,7 +194,7 @@ class CommandCycle:
             else:
                 self._fail(cur, f"wrong ACK: expected {spec.ack}, got {ev.text}; not committed", "wrong_ack")
         elif isinstance(ev, ErrorLine) and ev.command == spec.name:
-            self._fail(cur, f"ESPB answered {ev.text!r}: not committed", _error_kind(ev.text))
+            self._fail(cur, f"ESPB answered {ev.text!r}: not committed", ev.result or "error")
         elif isinstance(ev, BusySignal) and ev.command == spec.name:
             # ESPA ignores commands while it boots or executes (and says so): fail now, not at timeout.
             self._fail(cur, f"the float is busy ({_busy_text(ev)}): not committed", "busy")
@@ -289,17 +289,6 @@ class CommandCycle:
 def _busy_text(ev: BusySignal) -> str:
     state = "awaiting the ACK of" if ev.state == "awaiting_ack" else ev.state
     return f"{ev.command} ignored while {state}" + (f" {ev.job}" if ev.job else "")
-
-
-def _error_kind(text: str) -> str:
-    for prefix, kind in (
-        ("ERR float:", "refused"),
-        ("ERR link:", "not_delivered"),
-        ("ERR busy:", "bridge_busy"),
-    ):
-        if text.startswith(prefix):
-            return kind
-    return "error"
 
 
 def _expected(spec: CommandSpec) -> str:

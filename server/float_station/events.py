@@ -135,8 +135,14 @@ class MissionEvent(Event):
 
 
 class ErrorEvent(Event):
+    """An ERR line: ``ERR <result> <subject> <detail>`` (contract ``errors``)."""
+
     type: Literal["error"]
     text: str = Field(description="ESPB's ERR line")
+    result: str | None = Field(
+        None,
+        description="bad_line, bridge_busy, not_delivered or refused (None: a line outside the grammar)",
+    )
     command: str | None = Field(description="the command it is about (None: it names none)")
 
 

@@ -347,9 +347,13 @@ class DataTotalLine(Line):
 
 @dataclass(frozen=True)
 class ErrorLine(Line):
-    """An ``ERR`` line; ``command`` is the command it is about, when it names one (see error_subject)."""
+    """An ``ERR <result> <subject> <detail>`` line (contract ``errors``, parse_error): ``result`` one of
+    ERROR_RESULTS (None for a line outside the grammar), ``command`` the command (or STATUS) it is
+    about (None: it names none), ``detail`` the sentence for a person."""
 
+    result: str | None = None
     command: str | None = None
+    detail: str = ""
 
 
 @dataclass(frozen=True)
@@ -380,7 +384,7 @@ def parse_line(text: str, ts: float) -> Line:
     if text in ACKS:
         return AckLine(text, ts, command=ACKS[text].name)
     if text.startswith(ERR_PREFIX) or text == "ERR":
-        return ErrorLine(text, ts, command=error_subject(text))
+        return parse_error(text, ts)
     if text.startswith("SIG"):
         from .signals import is_signal, parse_signal  # signals.py builds on this module's Line types
 
@@ -440,30 +444,23 @@ def parse_line(text: str, ts: float) -> Line:
     return LogLine(text, ts, known=text.startswith(LOG_PREFIX) or text == "#")
 
 
-# ---- which command an ERR line is about ------------------------------------------------------------
-# ESPB's and ESPA's error lines name the command they concern (firmware/lib/bridge/src/bridge_app.cpp,
-# float_app.cpp precondition(), protocol/src/command_line.cpp and params.cpp):
-#   ERR busy: bridge queue full, <NAME> dropped      ESPB's queue had no room for that line
-#   ERR link: <NAME> not delivered to the float      ESPB's radio retries ran out
-#   ERR float: <NAME> ...                            ESPA refused it (range, precondition)
-#   ERR <NAME> ...                                   ESPB could not parse that line
-# Anything else ("ERR line too long", "ERR float: unknown command number 99") names no command.
-_ERR_SUBJECT = (
-    re.compile(r"ERR busy: bridge queue full, (?P<name>[A-Z_]+) dropped"),
-    re.compile(r"ERR link: (?P<name>[A-Z_]+) not delivered to the float"),
-    re.compile(r"ERR float: (?P<name>[A-Z_]+)\b.*"),
-    re.compile(r"ERR (?P<name>[A-Z_]+)\b(?!:).*"),
-)
+# ---- ERR lines ---------------------------------------------------------------------------------------
+# ERR <result> <subject> <detail>, the same from ESPB and ESPA (firmware/lib/protocol/error_line.h):
+# result one of the contract's ERROR_RESULTS, subject a command, STATUS or ERROR_NO_SUBJECT. Only the
+# first three tokens are data; the detail is never parsed.
+ERROR_RESULTS: dict[str, str] = contract.ERROR_RESULTS
+ERROR_NO_SUBJECT: str = contract.ERROR_NO_SUBJECT
 
 
-def error_subject(text: str) -> str | None:
-    """The command (or STATUS) an ERR line is about, or None when it names none."""
-    for pattern in _ERR_SUBJECT:
-        m = pattern.fullmatch(text)
-        if m is not None:
-            name = m["name"]
-            return name if name in COMMANDS_BY_NAME or name == STATUS_REQUEST else None
-    return None
+def parse_error(text: str, ts: float) -> ErrorLine:
+    """An ERR line's result, subject and detail; a line outside the grammar keeps its text, no result."""
+    parts = text.split(" ", 3)
+    result = parts[1] if len(parts) > 2 and parts[1] in ERROR_RESULTS else None
+    if result is None:
+        return ErrorLine(text, ts, detail=text[len(ERR_PREFIX) :])
+    subject = parts[2]
+    command = subject if subject in COMMANDS_BY_NAME or subject == STATUS_REQUEST else None
+    return ErrorLine(text, ts, result=result, command=command, detail=parts[3] if len(parts) > 3 else "")
 
 
 # ---- values a float can send ------------------------------------------------------------------------

@@ -144,7 +144,7 @@ async def _replay(
         elif isinstance(ev, StopDataLine):
             emit({"type": "stop_data", "ts": ts})
         elif isinstance(ev, ErrorLine):
-            emit({"type": "error", "text": ev.text, "command": ev.command, "ts": ts})
+            emit({"type": "error", "text": ev.text, "result": ev.result, "command": ev.command, "ts": ts})
         elif isinstance(ev, RejectedLine):
             emit({"type": "rejected", "text": ev.text, "reason": ev.reason, "ts": ts})
         elif isinstance(ev, LogLine):

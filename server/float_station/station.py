@@ -364,7 +364,9 @@ class Station:
         elif isinstance(ev, ErrorLine):
             # "command": the command the error is about (None: it names none); only an error about the
             # command awaiting its ACK fails it (cycle.py), any other is shown and journaled only.
-            self._emit({"type": "error", "text": ev.text, "command": ev.command, "ts": ev.ts})
+            self._emit(
+                {"type": "error", "text": ev.text, "result": ev.result, "command": ev.command, "ts": ev.ts}
+            )
         elif isinstance(ev, RejectedLine):
             self._emit({"type": "rejected", "text": ev.text, "reason": ev.reason, "ts": ev.ts})
             if ev.packet is not None and self.downloads.current is not None:

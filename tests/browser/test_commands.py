@@ -134,7 +134,7 @@ def test_second_command_refused_while_one_is_in_flight(
     expect(page.locator("#command-panel")).to_have_attribute("data-in-flight", "", timeout=10_000)
     name_the_team(page)  # the station refuses GO with the placeholder EX01
     confirm_and_send(page, "GO")
-    expect(result).to_contain_text("ERR float")
+    expect(result).to_contain_text("ERR refused")
     expect(result).to_have_attribute("data-tone", "bad")
     screenshot(page, "04b-refused-by-float")
     context.close()

@@ -210,7 +210,7 @@ def test_a_flood_of_watchers_never_fails_an_operators_commands(token_lan: Served
     """Issue 15: 12 watch-only loops asking for forced refreshes (and plain status) from another
     computer while the operator commands from the station's own: ESPB's queue never sees a watcher's
     STATUS, so every command is accepted (before, ~5 000 STATUS lines in 15 s filled ESPB's queue and
-    commands failed with 503, or with a false "not committed" on ERR busy ... STATUS dropped)."""
+    commands failed with 503, or with a false "not committed" on ERR bridge_busy STATUS ...)."""
     remote, local = token_lan.url(LAN), token_lan.url("127.0.0.1")
     stop = threading.Event()
     refused: list[int] = []

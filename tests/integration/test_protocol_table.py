@@ -43,7 +43,8 @@ def _dashboard() -> dict[str, Any]:
         "const c = await import(process.argv[1]);"
         "process.stdout.write(JSON.stringify({commands: c.COMMANDS, mate: c.MATE, phases: c.PHASES,"
         " legacy: c.LEGACY_PHASES, spec: c.SPEC_COLUMNS, flash: c.FLASH_COLUMNS, replies: c.REPLIES,"
-        " status: c.STATUS, version: c.PROTOCOL_VERSION, hash: c.CONTRACT_HASH, profile: c.FLOAT_PROFILE}));"
+        " status: c.STATUS, version: c.PROTOCOL_VERSION, hash: c.CONTRACT_HASH, profile: c.FLOAT_PROFILE,"
+        " errors: c.ERROR_RESULTS, no_subject: c.ERROR_NO_SUBJECT}));"
     )
     url = (ROOT / "web" / "src" / "contract.js").as_uri()
     out = subprocess.run(
@@ -158,6 +159,14 @@ def test_reply_tokens_and_status_grammar_agree() -> None:
     assert firmware["conn_states"] == dashboard["status"]["conn_states"]
     assert firmware["max_line_len"] == dashboard["replies"]["max_line_len"]
     assert firmware["protocol_version"] == contract_gen.PROTOCOL_VERSION == dashboard["version"]
+
+
+def test_error_results_agree_across_cpp_python_and_js() -> None:
+    """ERR <result> <subject> <detail>: the results and the no-subject mark, one list in three languages."""
+    firmware, dashboard = _firmware(), _dashboard()
+    assert firmware["error_results"] == list(contract_gen.ERROR_RESULTS) == list(dashboard["errors"])
+    assert firmware["error_no_subject"] == contract_gen.ERROR_NO_SUBJECT == dashboard["no_subject"] == "-"
+    assert dashboard["errors"] == contract_gen.ERROR_RESULTS  # what each means, for the API document
 
 
 def test_the_contract_hash_is_the_same_in_cpp_python_and_js() -> None:

@@ -16,6 +16,7 @@ from pathlib import Path
 import pytest
 from sim_harness import SIM, needs_sim
 
+from float_station import protocol
 from float_station.testing import FloatSim
 
 pytestmark = [needs_sim, pytest.mark.sim]
@@ -65,8 +66,8 @@ def _lines(n: int) -> Callable[[bytes], bool]:
 
 def test_espb_output_leaves_at_the_baud_rate(tmp_path: Path) -> None:
     # 500 STATUS lines (3.5 kB) ask for 500 replies (~30 kB): ESPB's output saturates the line. Each
-    # gets one line: the status, or `ERR busy: bridge queue full, STATUS dropped` when ESPB's queue
-    # is full (a flood like this one).
+    # gets one line: the status, or `ERR bridge_busy STATUS bridge queue full, the line was dropped`
+    # when ESPB's queue is full (a flood like this one).
     with sim_pty(tmp_path) as fd:
         os.write(fd, b"STATUS\n" * 500)
         chunks = read_until(fd, _lines(500), 30)
@@ -111,3 +112,26 @@ def test_unpaced_moves_bytes_much_faster_than_the_line(tmp_path: Path) -> None:
 def test_a_bad_baud_rate_is_refused_with_the_valid_range(baud: str) -> None:
     r = subprocess.run([str(SIM), "--baud", baud], capture_output=True, text=True, timeout=10)
     assert r.returncode == 2 and "--baud" in r.stderr and "4000000" in r.stderr, r.stderr
+
+
+def test_espbs_error_lines_parse_into_their_result_and_subject(tmp_path: Path) -> None:
+    """The C++ that prints ERR lines (ESPB's bridge, ESPA's refusals) and the station's parser agree
+    on the grammar: each line's result and subject come out as the contract names them."""
+    sent = {
+        b"FOO\n": ("bad_line", None),
+        b"TEST_FREQ\n": ("bad_line", "TEST_FREQ"),
+        b"STATUS now\n": ("bad_line", "STATUS"),
+        b"X" * 120 + b"\n": ("bad_line", None),
+        b"SYRINGE_SET 1.5 10\n": ("refused", "SYRINGE_SET"),  # ESPB forwards it; ESPA refuses it
+    }
+    with sim_pty(tmp_path, "--unpaced") as fd:
+        for line, (result, subject) in sent.items():
+            os.write(fd, line)
+            chunks = read_until(fd, lambda buf: b"ERR " in buf and buf.endswith(b"\n"), 20)
+            text = next(
+                x for x in b"".join(c for _, c in chunks).decode().splitlines() if x.startswith("ERR ")
+            )
+            err = protocol.parse_line(text, 0.0)
+            assert isinstance(err, protocol.ErrorLine), text
+            assert (err.result, err.command) == (result, subject), text
+            assert err.detail and err.text == text

@@ -100,7 +100,7 @@ class FakeEspb:
             return
         spec = COMMANDS_BY_NAME.get(name)
         if spec is None:
-            self.send(f"ERR unknown command {name}")
+            self.send(f"ERR bad_line - unknown command {name}")
             return
         queued = self.next_behaviours.get(name)
         b = queued.pop(0) if queued else self.behaviour.get(name, Behaviour())

@@ -32,7 +32,7 @@ class ProfileFloat:
         self.espb = espb
         self.values = dict(defaults().values)  # a float as it leaves the factory (EX01)
         self.sets: list[str] = []  # the setter lines received, in order
-        self.refuse: dict[str, str] = {}  # command name -> ERR float: text
+        self.refuse: dict[str, str] = {}  # command name -> its ERR refused line
         self._orig_on_line = espb._on_line
         espb._on_line = self._on_line  # type: ignore[method-assign]
         self._orig_status = espb.status_line

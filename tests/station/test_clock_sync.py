@@ -111,7 +111,7 @@ def test_a_command_sent_during_the_stations_own_sync_waits_instead_of_409(
 def test_a_failed_sync_never_blocks_go(synced: RunningStation, espb: FakeEspb, tmp_path: Path) -> None:
     espb.wait_received(lambda x: x.startswith("TIME_SYNC "), timeout=5)
     synced.wait_status(lambda b: b["command"] is None and b["clock_sync"]["last"] is not None)
-    espb.behaviour["TIME_SYNC"] = Behaviour(ack="ERR float: TIME_SYNC refused for this test")
+    espb.behaviour["TIME_SYNC"] = Behaviour(ack="ERR refused TIME_SYNC refused for this test")
     ws = WsWatcher(synced.ws_url)
     try:
         r = synced.http.post("/commands/GO")

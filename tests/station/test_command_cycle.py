@@ -96,22 +96,23 @@ def test_wrong_ack_is_502_and_not_committed(station: RunningStation, espb: FakeE
 
 
 def test_err_line_is_502_with_espb_text(station: RunningStation, espb: FakeEspb) -> None:
-    espb.behaviour["GO"] = Behaviour(ack="ERR GO takes no parameters")
+    espb.behaviour["GO"] = Behaviour(ack="ERR bad_line GO takes no parameters")
     r = station.http.post("/commands/GO")
     assert r.status_code == 502
-    assert "ERR GO takes no parameters" in r.json()["detail"]
+    assert "ERR bad_line GO takes no parameters" in r.json()["detail"]
+    assert station.status()["last_command"]["failure"] == "bad_line"
 
 
 @pytest.mark.parametrize(
     ("err", "status", "failure"),
     [
         (
-            "ERR float: GO refused: emergency stop latched (remote stop); send HOME_MOTOR first",
+            "ERR refused GO emergency stop latched (remote stop); send HOME_MOTOR first",
             409,
             "refused",
         ),
-        ("ERR link: GO not delivered to the float", 504, "not_delivered"),
-        ("ERR busy: bridge queue full, GO dropped", 503, "bridge_busy"),
+        ("ERR not_delivered GO not delivered to the float", 504, "not_delivered"),
+        ("ERR bridge_busy GO bridge queue full, the line was dropped", 503, "bridge_busy"),
     ],
 )
 def test_err_kinds_map_to_their_status(

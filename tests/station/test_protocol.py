@@ -108,7 +108,14 @@ def test_each_line_kind() -> None:
     ack = p.parse_line("CMD3_RECVD", 0)
     assert isinstance(ack, p.AckLine) and ack.command == "BALANCE"
     assert isinstance(p.parse_line("STOP_DATA", 0), p.StopDataLine)
-    assert isinstance(p.parse_line("ERR busy: GO executing", 0), p.ErrorLine)
+    assert isinstance(p.parse_line("ERR busy: GO executing", 0), p.ErrorLine)  # outside the grammar: kept
+    err = p.parse_line("ERR refused SYRINGE_SET u=1.5 outside [0, 1]", 0)
+    assert isinstance(err, p.ErrorLine)
+    assert (err.result, err.command, err.detail) == ("refused", "SYRINGE_SET", "u=1.5 outside [0, 1]")
+    err = p.parse_line("ERR bad_line - line too long (120 characters, max 95)", 0)
+    assert isinstance(err, p.ErrorLine) and (err.result, err.command) == ("bad_line", None)
+    err = p.parse_line("ERR busy: GO executing", 0)
+    assert isinstance(err, p.ErrorLine) and (err.result, err.command) == (None, None)
     log = p.parse_line("# homing:complete pos=0", 0)
     assert isinstance(log, p.LogLine) and log.known
     pkt = p.parse_line('{"profile_id":1,"phase":"hold_deep","time_s":35.00}', 0)

@@ -26,10 +26,10 @@ def test_every_line_is_pushed_as_typed_events(station: RunningStation, espb: Fak
     ws.wait_for(of_type("command", command="DEBUG", phase="awaiting_ack"))
     ws.wait_for(of_type("command", command="DEBUG", phase="executing"))
     espb.send("# homing:complete pos=0")
-    espb.send("ERR line too long")
+    espb.send("ERR bad_line - line too long")
     espb.send("ESPB initialized successfully")
     assert ws.wait_for(of_type("log", text="# homing:complete pos=0"))["known"] is True
-    ws.wait_for(of_type("error", text="ERR line too long"))
+    ws.wait_for(of_type("error", text="ERR bad_line - line too long", result="bad_line"))
     assert ws.wait_for(of_type("log", text="ESPB initialized successfully"))["known"] is False
     # Each STATUS reply is pushed with its line as ESPB sent it. One polled while DEBUG ran says
     # EXECUTING_CMD; once DEBUG is done the scripted ESPB's line stays the same, and a poll brings it.

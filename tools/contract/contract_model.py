@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import re
 from typing import Any
 
 BANNER = "generated — edit contract/float_contract.json, then `make contract` (tools/contract/gen.py)"
@@ -92,10 +93,26 @@ def check(doc: dict[str, Any]) -> None:
                 raise ContractError(f"{where}: text parameter {p['name']} holds at most 15 characters")
     if sorted(seen) != list(range(1, len(seen) + 1)):
         raise ContractError("command numbers must run 1..N without gaps (append-only)")
+    check_errors(doc)
     check_profile(doc)
 
 
 PROFILE_TYPES = ("f32", "i32", "text")
+
+
+def check_errors(doc: dict[str, Any]) -> None:
+    """ERR lines' grammar: results are lowercase words (the wire's second token), the no-subject mark
+    is no command's name, and none of them contains a space."""
+    errors = doc["errors"]
+    results = public(errors["results"])
+    if not results:
+        raise ContractError("errors.results: at least one result")
+    for name in results:
+        if re.fullmatch(r"[a-z][a-z_]*", name) is None:
+            raise ContractError(f"errors.results {name!r}: lowercase letters and _ only (one wire token)")
+    mark = errors["no_subject"]
+    if not mark or " " in mark or mark in {c["name"] for c in doc["commands"]}:
+        raise ContractError(f"errors.no_subject {mark!r}: one token that names no command")
 
 
 def check_profile(doc: dict[str, Any]) -> None:

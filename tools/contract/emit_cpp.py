@@ -107,6 +107,7 @@ def cpp_profile(doc: dict[str, Any]) -> list[str]:
 
 def cpp_contract(doc: dict[str, Any]) -> str:
     r, mate, phases, csv = doc["replies"], public(doc["mate"]), public(doc["phases"]), public(doc["csv"])
+    results = list(public(doc["errors"]["results"]))
     out = [
         f"// {BANNER}",
         "// The contract's constants: reply strings, the STATUS grammar, MATE rules, phase labels, CSV",
@@ -167,6 +168,17 @@ def cpp_contract(doc: dict[str, Any]) -> str:
         '// The first data packet of a replay: "DATA_TOTAL <records> <bytes>".',
         f"inline constexpr const char* kDataTotal = {cstr(r['data_total'])};",
         f"inline constexpr const char* kErrPrefix = {cstr(r['err_prefix'])};",
+        '// Every error line is "ERR <result> <subject> <detail>" (protocol/error_line.h).',
+        "enum class ErrResult : uint8_t {",
+        *[f"  {camel(n)}," for n in results],
+        "};",
+        "inline constexpr const char* errResultName(ErrResult v) {",
+        f"  constexpr const char* kNames[] = {{{', '.join(cstr(n) for n in results)}}};",
+        "  return kNames[static_cast<size_t>(v)];",
+        "}",
+        f"inline constexpr size_t kErrResultCount = {len(results)};",
+        "// The subject of an error line about no command.",
+        f"inline constexpr const char* kErrNoSubject = {cstr(doc['errors']['no_subject'])};",
         f"inline constexpr const char* kLogPrefix = {cstr(r['log_prefix'])};",
         "// Pseudo-ACKs of the commands whose reply is data (never sent on air).",
         f"inline constexpr const char* kAckIsData = {cstr(r['ack_is_data'])};",

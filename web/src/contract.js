@@ -3,7 +3,7 @@
 
 export const PROTOCOL_VERSION = 1;
 /** The contract's fingerprint: the station compares the float's and the bridge's with its own. */
-export const CONTRACT_HASH = "160ae7fa";
+export const CONTRACT_HASH = "7cb8b97a";
 export const REPLIES = Object.freeze({
   "float_idle": "FLOAT_IDLE",
   "float_idle_w_data": "FLOAT_IDLE_W_DATA",
@@ -16,6 +16,14 @@ export const REPLIES = Object.freeze({
   "status_request": "STATUS",
   "max_line_len": 95
 });
+/** ERR lines: `ERR <result> <subject> <detail>`; what each result means. */
+export const ERROR_RESULTS = Object.freeze({
+  "bad_line": "the line could not be read (unknown command, parameter count or syntax, line too long): nothing was sent",
+  "bridge_busy": "ESPB's queue was full: the line was dropped and nothing was sent",
+  "not_delivered": "ESPB's radio retries ran out: the float did not receive it",
+  "refused": "the float refused it: a parameter outside its range, a precondition, a job already running"
+});
+export const ERROR_NO_SUBJECT = "-";
 export const STATUS = Object.freeze({
   "format": "<STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>",
   "states": {

@@ -21,7 +21,7 @@ void setup() {
   s_led.begin();
   if (!s_radio.begin()) {
     // The app still starts: it reports CONN_LOST and answers the station with error lines.
-    const char* msg = "ERR esp-now failed to start; the float is unreachable\r\n";
+    const char* msg = "ERR not_delivered - esp-now failed to start; the float is unreachable\r\n";
     s_usb.write(msg, std::strlen(msg));
   }
   static fs::espb::BridgeHardware hw{s_radio, s_usb, s_led};

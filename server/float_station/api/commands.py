@@ -47,15 +47,15 @@ ERRORS = answers(
     why={
         409: "a command is awaiting its ACK or executing (the message names it; GO and the other jobs "
         "run for minutes, so a script sending while one runs gets this), a download is running, or the "
-        "float refused it in its current state (ERR float: ..., e.g. emergency stop latched); GO: the "
+        "float refused it in its current state (ERR refused NAME ..., e.g. emergency stop latched); GO: the "
         "float's profile is not the one the station expects (the fields that differ; force_profile=true "
         "flies it); GO: the float's company number is still the placeholder EX01 (COMPANY_SET first; "
         "force_company=true flies it)",
-        502: "ESPB rejected the line (ERR ...) or a wrong ACK came back: not committed",
+        502: "ESPB rejected the line (ERR bad_line NAME ...) or a wrong ACK came back: not committed",
         503: "the serial link to ESPB is down (e.g. a drill holds ESPB unplugged: nothing was sent), "
-        "or ESPB's queue is full (ERR busy: ...)",
+        "or ESPB's queue is full (ERR bridge_busy NAME ...)",
         504: "no acceptance reply within the timeout, or ESPB could not deliver it to the float "
-        "(ERR link: ...): failed and not committed",
+        "(ERR not_delivered NAME ...): failed and not committed",
     },
 )
 

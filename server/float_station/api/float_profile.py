@@ -44,7 +44,8 @@ TALKS_TO_FLOAT = answers(
     503,
     504,
     why={
-        409: "a command is in flight or the float refused a setter (ERR float: ...); nothing more was sent",
+        409: "a command is in flight or the float refused a setter (ERR refused NAME ...); nothing more "
+        "was sent",
         502: "ESPB rejected a line or a wrong ACK came back",
         503: "the serial link to ESPB is down (nothing was sent)",
         504: "the float did not answer in time (e.g. under water)",

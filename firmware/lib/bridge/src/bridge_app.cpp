@@ -21,11 +21,13 @@
 //     <STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>[ | HIL][ | CFG <8 hex>][ | CURRENT: <mA>]
 //     | CONTRACT <8 hex>[/<8 hex>]
 //                               the answer to STATUS, after the command-0 probe's delivery result
-//     ERR <reason>              ESPB rejected the line: unknown command, parameter count or
-//                               syntax, line too long; or `ERR link: <NAME> not delivered to the
-//                               float` after 100 ms of retries; or `ERR busy: ...` (queue full)
-//     ERR float: <reason>       ESPA rejected a command, e.g. `ERR float: SYRINGE_SET u=1.5
-//                               outside [0, 1]` or `ERR float: TRY_UPLOAD not available ...`
+//     ERR <result> <subject> <detail>
+//                               an error (protocol/error_line.h): `bad_line` ESPB could not read
+//                               the line (unknown command, parameter count or syntax, too long);
+//                               `bridge_busy` its queue was full, the line dropped; `not_delivered`
+//                               100 ms of radio retries ran out; ESPA's Error frames verbatim, e.g.
+//                               `ERR refused SYRINGE_SET u=1.5 outside [0, 1]`. subject: the command
+//                               (or STATUS) it is about, `-` for none
 //     # <text>                  a log line (ESPA's log frames, ESPB's own notes); never a reply
 //     SIG <type> key=value ...  a machine signal (protocol/signals.h): ESPA's signal frames verbatim
 //                               when grammatical (else as a `# ` log line), and ESPB's own
@@ -45,6 +47,7 @@
 #include "config.h"
 #include "float_common.h"
 #include "protocol/command_line.h"
+#include "protocol/error_line.h"
 #include "protocol/frames.h"
 #include "protocol/line_assembler.h"
 #include "protocol/safe_text.h"
@@ -130,6 +133,23 @@ struct BridgeApp::Impl {
     printLine(b);
   }
 
+  void printError(ErrResult result, const char* subject, const char* detail) {
+    char line[protocol::kErrorLen + 40];
+    protocol::formatErrorLine(result, subject, detail, line, sizeof line);
+    printLine(line);
+  }
+
+  // ESPA's Error frame verbatim after "ERR " when it is in the grammar; anything else is printed as
+  // a refusal about no command, so a broken frame can never name (and fail) the wrong command.
+  void printFloatError(const char* text) {
+    char why[64];
+    if (protocol::checkErrorText(text, why, sizeof why)) {
+      printf2(kErrPrefix, text);
+    } else {
+      printError(ErrResult::Refused, nullptr, text);
+    }
+  }
+
   // A signal frame's text verbatim when it is a whole signal line; anything else from the air is
   // only a log line, so a broken frame can never pass for a signal.
   void printSignal(const char* text) {
@@ -145,7 +165,8 @@ struct BridgeApp::Impl {
   void enqueue(const Outgoing& out) {
     if (queue_count >= kQueueCap) {
       char msg[96];
-      std::snprintf(msg, sizeof msg, "ERR busy: bridge queue full, %s dropped", out.name);
+      protocol::formatErrorLine(ErrResult::BridgeBusy, out.name, "bridge queue full, the line was dropped",
+                                msg, sizeof msg);
       printLine(msg);
       return;
     }
@@ -164,7 +185,7 @@ struct BridgeApp::Impl {
       case protocol::LineKind::Empty:
         return;
       case protocol::LineKind::Error:
-        printf2(kErrPrefix, parsed.error);
+        printError(ErrResult::BadLine, parsed.subject, parsed.error);
         return;
       case protocol::LineKind::Status: {
         Outgoing out{};
@@ -216,7 +237,8 @@ struct BridgeApp::Impl {
       printStatus();
     } else if (!delivered) {
       char msg[96];
-      std::snprintf(msg, sizeof msg, "ERR link: %s not delivered to the float", current.name);
+      protocol::formatErrorLine(ErrResult::NotDelivered, current.name, "not delivered to the float", msg,
+                                sizeof msg);
       printLine(msg);
     }
   }
@@ -353,7 +375,7 @@ struct BridgeApp::Impl {
         printf2("# ", f.text);
         return;
       case ReplyKind::Error:
-        printf2("ERR float: ", f.text);
+        printFloatError(f.text);
         return;
       case ReplyKind::Signal:
         if ((f.flags & kFlagExecuting) != 0) status.state_number = 2;

@@ -7,6 +7,7 @@
 #include "config.h"
 #include "preconditions.h"
 #include "protocol/command_line.h"
+#include "protocol/error_line.h"
 #include "protocol/params.h"
 #include "protocol/safe_text.h"
 
@@ -31,12 +32,13 @@ void CommandCycle::sendAck(const char* text, uint16_t seq, uint8_t flags_overrid
   ack_ticket_ = ctx_.link.send(f, config::ACK_DELIVERY_TIMEOUT_MS, true);
 }
 
-void CommandCycle::sendError(const char* text, bool from_console) {
-  char line[protocol::kErrorLen + 8];
-  std::snprintf(line, sizeof line, "ERR %s", text);
-  protocol::replaceControlChars(line);
+void CommandCycle::sendError(ErrResult result, const char* subject, const char* detail, bool from_console) {
+  char line[protocol::kErrorLen + 40];
+  protocol::formatErrorLine(result, subject, detail, line, sizeof line);
   ctx_.consoleLine(line);
-  if (!from_console) ctx_.link.send(ctx_.frame(ReplyKind::Error, 0, text), 300, true);
+  // The frame carries the line without "ERR " (cut to a frame's text by ctx_.frame).
+  if (!from_console)
+    ctx_.link.send(ctx_.frame(ReplyKind::Error, 0, line + std::strlen(kErrPrefix)), 300, true);
 }
 
 // The periodic heartbeat yields to a busy queue; the one that announces completion does not.
@@ -145,7 +147,7 @@ void CommandCycle::handle(const CommandFrame& f, uint32_t now_ms, bool from_cons
   if (spec == nullptr) {
     char msg[64];
     std::snprintf(msg, sizeof msg, "unknown command number %u", static_cast<unsigned>(f.command));
-    sendError(msg, from_console);
+    sendError(ErrResult::BadLine, nullptr, msg, from_console);
     return;
   }
   if (spec->runs == CommandRun::Stop) {
@@ -188,7 +190,7 @@ void CommandCycle::handle(const CommandFrame& f, uint32_t now_ms, bool from_cons
   char err[200];
   if (!protocol::checkParamRanges(f, *spec, err, sizeof err) ||
       !preconditionHolds(ctx_, *spec, f, err, sizeof err)) {
-    sendError(err, from_console);
+    sendError(ErrResult::Refused, spec->name, err, from_console);
     return;
   }
   active_ = f;

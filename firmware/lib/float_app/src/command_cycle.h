@@ -1,7 +1,7 @@
 // ESPA's command cycle (seed "command cycle", without the reference's blocking loops):
 //
 //   Booting (BootJob) ------------------------------------------------> Idle
-//   Idle --command--> validate --bad--> Error frame ("ERR float: ..." at the station), stay Idle
+//   Idle --command--> validate --bad--> Error frame ("ERR refused NAME ..." at the station), stay Idle
 //                        |ok (parameter ranges, then the table's precondition)
 //                        v
 //   AwaitingAck: ACK sent, commit only when the radio reports it Delivered within 1000 ms
@@ -53,8 +53,9 @@ class CommandCycle {
   void handle(const CommandFrame& f, uint32_t now_ms, bool from_console);
   // The current state's work: the boot, heartbeats and Auto Mode, the ACK's delivery, the job.
   void tick(uint32_t now_ms);
-  // "ERR <text>" on the console and, for a command from ESPB, an Error frame to the station.
-  void sendError(const char* text, bool from_console);
+  // "ERR <result> <subject> <detail>" on the console (protocol/error_line.h) and, for a command from
+  // ESPB, an Error frame to the station carrying the same without "ERR ".
+  void sendError(ErrResult result, const char* subject, const char* detail, bool from_console);
   // ESPB reached us: the link is up (Auto Mode's watch).
   void linkDelivered() { auto_.link_watch.delivered(); }
 

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "config.h"
+#include "protocol/error_line.h"
 
 namespace fs::espa {
 namespace {
@@ -25,14 +26,14 @@ const ConsoleCommand* consoleCommands(size_t& count) {
   return kCommands;
 }
 
-void ConsoleCommands::error(const char* fmt, ...) {
+void ConsoleCommands::error(ErrResult result, const char* subject, const char* fmt, ...) {
   char text[320];
   va_list args;
   va_start(args, fmt);
   std::vsnprintf(text, sizeof text, fmt, args);
   va_end(args);
-  char line[sizeof text + 8];
-  std::snprintf(line, sizeof line, "ERR %s", text);
+  char line[sizeof text + 40];
+  protocol::formatErrorLine(result, subject, text, line, sizeof line);
   ctx_.consoleLine(line);
 }
 
@@ -50,7 +51,7 @@ bool ConsoleCommands::handle(const char* line, size_t len, uint32_t now_ms, cons
   char args[128];
   const size_t alen = len - word;
   if (alen >= sizeof args) {
-    error("%s: line too long", cmd->name);
+    error(ErrResult::BadLine, cmd->name, "line too long");
     return true;
   }
   std::memcpy(args, line + word, alen);
@@ -58,7 +59,7 @@ bool ConsoleCommands::handle(const char* line, size_t len, uint32_t now_ms, cons
   bool blank = true;
   for (size_t i = 0; i < alen; ++i) blank = blank && (args[i] == ' ' || args[i] == '\t' || args[i] == '\r');
   if (std::strcmp(cmd->name, "SIM_CONFIG") != 0 && !blank) {
-    error("%s takes no parameters (usage: %s)", cmd->name, cmd->usage);
+    error(ErrResult::BadLine, cmd->name, "takes no parameters (usage: %s)", cmd->usage);
     return true;
   }
   if (std::strcmp(cmd->name, "SIM_ON") == 0) {
@@ -70,9 +71,9 @@ bool ConsoleCommands::handle(const char* line, size_t len, uint32_t now_ms, cons
   } else if (std::strcmp(cmd->name, "SIM_CONFIG") == 0) {
     simConfig(args, busy);
   } else if (busy != nullptr) {
-    error("DUMP_LOG refused: ESPA is busy (%s); try again when it is idle", busy);
+    error(ErrResult::Refused, "DUMP_LOG", "ESPA is busy (%s); try again when it is idle", busy);
   } else if (dump_.active()) {
-    error("DUMP_LOG refused: a dump is already running");
+    error(ErrResult::Refused, "DUMP_LOG", "a dump is already running");
   } else {
     ctx_.consoleLine("# DUMP_LOG: the flash log as CSV follows (the station's export columns)");
     dump_.start(now_ms);
@@ -100,24 +101,27 @@ void ConsoleCommands::simOn(uint32_t now_ms, const char* busy) {
     return;
   }
   if (busy != nullptr) {
-    error("SIM_ON refused: ESPA is busy (%s); HIL starts only when idle, no mission running", busy);
+    error(ErrResult::Refused, "SIM_ON", "ESPA is busy (%s); HIL starts only when idle, no mission running",
+          busy);
     return;
   }
   if (ctx_.depth.zeroFromDefault()) {
-    error("SIM_ON refused: no surface zero was measured at boot (Bar02 missing?); HIL needs the real Bar02");
+    error(ErrResult::Refused, "SIM_ON",
+          "no surface zero was measured at boot (Bar02 missing?); HIL needs the real Bar02");
     return;
   }
   if (!ctx_.hil_pressure.realValid()) {
-    error("SIM_ON refused: the real Bar02 gives no valid reading; HIL needs it at surface pressure");
+    error(ErrResult::Refused, "SIM_ON",
+          "the real Bar02 gives no valid reading; HIL needs it at surface pressure");
     return;
   }
   const float excess = ctx_.hil_pressure.realMbar() - ctx_.depth.zeroMbar();
   if (std::fabs(excess) > kSurfaceMbar) {
-    error(
-        "SIM_ON refused: the real Bar02 reads %.1f mbar, %+.1f mbar from the surface zero %.1f (limit %.0f): "
-        "HIL runs only with the float dry at surface pressure",
-        static_cast<double>(ctx_.hil_pressure.realMbar()), static_cast<double>(excess),
-        static_cast<double>(ctx_.depth.zeroMbar()), static_cast<double>(kSurfaceMbar));
+    error(ErrResult::Refused, "SIM_ON",
+          "the real Bar02 reads %.1f mbar, %+.1f mbar from the surface zero %.1f (limit %.0f): "
+          "HIL runs only with the float dry at surface pressure",
+          static_cast<double>(ctx_.hil_pressure.realMbar()), static_cast<double>(excess),
+          static_cast<double>(ctx_.depth.zeroMbar()), static_cast<double>(kSurfaceMbar));
     return;
   }
   ctx_.hil.start(now_ms, ctx_.depth.zeroMbar());
@@ -132,7 +136,7 @@ void ConsoleCommands::simOff(const char* busy) {
     return;
   }
   if (busy != nullptr) {
-    error("SIM_OFF refused: ESPA is busy (%s); STOP it first or wait for it to end", busy);
+    error(ErrResult::Refused, "SIM_OFF", "ESPA is busy (%s); STOP it first or wait for it to end", busy);
     return;
   }
   ctx_.hil.stop();
@@ -169,13 +173,13 @@ void ConsoleCommands::simGet() {
 
 void ConsoleCommands::simConfig(const char* args, const char* busy) {
   if (busy != nullptr) {
-    error("SIM_CONFIG refused: ESPA is busy (%s); the pool changes only while idle", busy);
+    error(ErrResult::Refused, "SIM_CONFIG", "ESPA is busy (%s); the pool changes only while idle", busy);
     return;
   }
   HilConfig next;
   char err[600];
   if (!ctx_.hil.parseConfig(args, next, err, sizeof err)) {
-    error("%s", err);
+    error(ErrResult::BadLine, "SIM_CONFIG", "%s", err);
     return;
   }
   ctx_.hil.configure(next);

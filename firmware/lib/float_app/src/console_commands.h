@@ -44,7 +44,9 @@ class ConsoleCommands {
   void simOff(const char* busy);
   void simGet();
   void simConfig(const char* args, const char* busy);
-  void error(const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+  // "ERR <result> <subject> <detail>" (protocol/error_line.h) on ESPA's console.
+  void error(ErrResult result, const char* subject, const char* fmt, ...)
+      __attribute__((format(printf, 4, 5)));
 
   Context& ctx_;
   LogDump dump_;

@@ -90,7 +90,7 @@ struct FloatApp::Impl {
         const protocol::ParsedLine p =
             protocol::parseCommandLine(console_lines.line(), console_lines.length());
         if (p.kind == protocol::LineKind::Error) {
-          cycle.sendError(p.error, true);
+          cycle.sendError(ErrResult::BadLine, p.subject, p.error, true);
         } else if (p.kind == protocol::LineKind::Status) {
           char line[200];
           formatConsoleStatus(ctx, cycle.stateText(), cycle.activeSpec(), line, sizeof line);

@@ -182,27 +182,25 @@ bool HilPool::parseConfig(const char* args, HilConfig& cfg, char* err, size_t ca
   char keys[400];
   listKeys(keys, sizeof keys);
   if (n == 0 || n > 12) {
-    std::snprintf(
-        err, cap,
-        "SIM_CONFIG needs <uNeutral> <accelGain> <dragQuad> <poolDepth> or key=value pairs; keys: %s", keys);
+    std::snprintf(err, cap,
+                  "needs <uNeutral> <accelGain> <dragQuad> <poolDepth> or key=value pairs; keys: %s", keys);
     return false;
   }
   HilConfig next = cfg_;
   const bool named = std::memchr(tok[0].p, '=', tok[0].len) != nullptr;
   if (!named) {
     if (n != 4) {
-      std::snprintf(
-          err, cap,
-          "SIM_CONFIG takes 4 positionals <uNeutral> <accelGain> <dragQuad> <poolDepth> (got %zu) or "
-          "key=value pairs; keys: %s",
-          n, keys);
+      std::snprintf(err, cap,
+                    "takes 4 positionals <uNeutral> <accelGain> <dragQuad> <poolDepth> (got %zu) or "
+                    "key=value pairs; keys: %s",
+                    n, keys);
       return false;
     }
     float v[4];
     for (size_t i = 0; i < 4; ++i) {
       if (std::memchr(tok[i].p, '=', tok[i].len) != nullptr || !parseNumber(tok[i].p, tok[i].len, v[i]) ||
           v[i] < kRefLimits[i].min || v[i] > kRefLimits[i].max) {
-        std::snprintf(err, cap, "SIM_CONFIG %s=\"%.*s\" is not a number in [%g, %g]", kRefLimits[i].name,
+        std::snprintf(err, cap, "%s=\"%.*s\" is not a number in [%g, %g]", kRefLimits[i].name,
                       static_cast<int>(tok[i].len < 20 ? tok[i].len : 20), tok[i].p,
                       static_cast<double>(kRefLimits[i].min), static_cast<double>(kRefLimits[i].max));
         return false;
@@ -226,7 +224,7 @@ bool HilPool::parseConfig(const char* args, HilConfig& cfg, char* err, size_t ca
     for (const HilKey* k : {&kKeys[2], &kKeys[3]}) {
       const float x = next.*(k->field);
       if (x < k->min || x > k->max) {
-        std::snprintf(err, cap, "SIM_CONFIG: accelGain %g and dragQuad %g give %s=%g, outside [%g, %g]",
+        std::snprintf(err, cap, "accelGain %g and dragQuad %g give %s=%g, outside [%g, %g]",
                       static_cast<double>(v[1]), static_cast<double>(v[2]), k->name, static_cast<double>(x),
                       static_cast<double>(k->min), static_cast<double>(k->max));
         return false;
@@ -242,7 +240,7 @@ bool HilPool::parseConfig(const char* args, HilConfig& cfg, char* err, size_t ca
     for (const HilKey& k : kKeys)
       if (std::strlen(k.name) == klen && std::strncmp(k.name, tok[i].p, klen) == 0) key = &k;
     if (eq == nullptr || key == nullptr) {
-      std::snprintf(err, cap, "SIM_CONFIG \"%.*s\": %s; valid keys: %s",
+      std::snprintf(err, cap, "\"%.*s\": %s; valid keys: %s",
                     static_cast<int>(tok[i].len < 32 ? tok[i].len : 32), tok[i].p,
                     eq == nullptr ? "expected key=value" : "unknown key", keys);
       return false;
@@ -250,7 +248,7 @@ bool HilPool::parseConfig(const char* args, HilConfig& cfg, char* err, size_t ca
     float v = 0;
     const size_t vlen = tok[i].len - klen - 1;
     if (!parseNumber(eq + 1, vlen, v) || v < key->min || v > key->max) {
-      std::snprintf(err, cap, "SIM_CONFIG %s=\"%.*s\" is not a number in [%g, %g] (%s)", key->name,
+      std::snprintf(err, cap, "%s=\"%.*s\" is not a number in [%g, %g] (%s)", key->name,
                     static_cast<int>(vlen < 20 ? vlen : 20), eq + 1, static_cast<double>(key->min),
                     static_cast<double>(key->max), key->what);
       return false;

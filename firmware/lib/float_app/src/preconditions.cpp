@@ -18,11 +18,11 @@ bool preconditionHolds(const Context& ctx, const CommandSpec& spec, const Comman
       return true;
     case Precondition::MotionAllowed:
       if (!ctx.motion.homed()) {
-        std::snprintf(err, cap, "%s refused: the syringe is not homed; send HOME_MOTOR first", spec.name);
+        std::snprintf(err, cap, "the syringe is not homed; send HOME_MOTOR first");
         return false;
       }
       if (ctx.motion.latched()) {
-        std::snprintf(err, cap, "%s refused: emergency stop latched (%s); send HOME_MOTOR first", spec.name,
+        std::snprintf(err, cap, "emergency stop latched (%s); send HOME_MOTOR first",
                       ctx.motion.latchReason());
         return false;
       }
@@ -30,20 +30,20 @@ bool preconditionHolds(const Context& ctx, const CommandSpec& spec, const Comman
     case Precondition::Homed:
       // BALANCE clears a latched stop itself, so only homing is required (the seed's wording).
       if (!ctx.motion.homed()) {
-        std::snprintf(err, cap, "%s refused: Balance: homing required (send HOME_MOTOR first)", spec.name);
+        std::snprintf(err, cap, "Balance: homing required (send HOME_MOTOR first)");
         return false;
       }
       return true;
     case Precondition::OtaPortal:
       if (ctx.hw.ota == nullptr) {
-        std::snprintf(err, cap, "%s not available: this build has no OTA portal", spec.name);
+        std::snprintf(err, cap, "not available: this build has no OTA portal");
         return false;
       }
       return true;
     case Precondition::ControllerName: {
       const args::ControllerSet a = args::ControllerSet::of(f);
       if (std::strcmp(a.name, "pid") != 0 && std::strcmp(a.name, "cascade") != 0) {
-        std::snprintf(err, cap, "%s name=\"%s\" unknown (valid: pid, cascade)", spec.name, a.name);
+        std::snprintf(err, cap, "name=\"%s\" unknown (valid: pid, cascade)", a.name);
         return false;
       }
       return true;
@@ -52,7 +52,7 @@ bool preconditionHolds(const Context& ctx, const CommandSpec& spec, const Comman
       const args::CascadeSet a = args::CascadeSet::of(f);
       const control::CascadeParamSpec* p = control::findCascadeParam(a.name);
       if (p == nullptr) {
-        std::snprintf(err, cap, "%s name=\"%s\" unknown (CASCADE_GET lists the names)", spec.name, a.name);
+        std::snprintf(err, cap, "name=\"%s\" unknown (CASCADE_GET lists the names)", a.name);
         return false;
       }
       control::CascadeParams next = ctx.cascade.params();
@@ -60,7 +60,7 @@ bool preconditionHolds(const Context& ctx, const CommandSpec& spec, const Comman
       char why[kReplyTextLen];
       if (!control::validateCascadeParams(next, why, sizeof why)) {
         // Bounded: an -O3 build (-Werror) proves the reply text cannot hold the longest reason.
-        std::snprintf(err, cap, "%s refused: %.160s", spec.name, why);
+        std::snprintf(err, cap, "%.160s", why);
         return false;
       }
       // The whole profile must still hold with it (a longer float_length_m can make the mission's
@@ -68,7 +68,7 @@ bool preconditionHolds(const Context& ctx, const CommandSpec& spec, const Comman
       ProfileImage img = ctx.liveProfile();
       img.setF32(static_cast<size_t>(findProfileField(a.name)), a.value);
       if (!checkProfileImage(img, why, sizeof why)) {
-        std::snprintf(err, cap, "%s refused: %.160s", spec.name, why);
+        std::snprintf(err, cap, "%.160s", why);
         return false;
       }
       return true;
@@ -79,17 +79,17 @@ bool preconditionHolds(const Context& ctx, const CommandSpec& spec, const Comman
       if (field < 0 || !configSettable(static_cast<size_t>(field))) {
         std::snprintf(
             err, cap,
-            "%s name=\"%s\" is not a field CONFIG_SET writes (numeric profile fields, not PROFILE_SET's; "
+            "name=\"%s\" is not a field CONFIG_SET writes (numeric profile fields, not PROFILE_SET's; "
             "CONFIG_GET lists them)",
-            spec.name, a.name);
+            a.name);
         return false;
       }
       const profile::Field& pf = profile::kFields[field];
       const double v = static_cast<double>(a.value);
       if (!(v >= pf.min && v <= pf.max) ||
           (pf.type == profile::FieldType::I32 && v != static_cast<double>(static_cast<int32_t>(v)))) {
-        std::snprintf(err, cap, "%s %s=%g out of range: valid %g..%g%s", spec.name, pf.name, v, pf.min,
-                      pf.max, pf.type == profile::FieldType::I32 ? " (whole numbers)" : "");
+        std::snprintf(err, cap, "%s=%g out of range: valid %g..%g%s", pf.name, v, pf.min, pf.max,
+                      pf.type == profile::FieldType::I32 ? " (whole numbers)" : "");
         return false;
       }
       ProfileImage next = ctx.liveProfile();
@@ -100,7 +100,7 @@ bool preconditionHolds(const Context& ctx, const CommandSpec& spec, const Comman
       }
       char why[kReplyTextLen];
       if (!checkProfileImage(next, why, sizeof why)) {
-        std::snprintf(err, cap, "%s refused: %.160s", spec.name, why);
+        std::snprintf(err, cap, "%.160s", why);
         return false;
       }
       return true;
@@ -108,7 +108,7 @@ bool preconditionHolds(const Context& ctx, const CommandSpec& spec, const Comman
     case Precondition::ValidProfile: {
       char why[160];
       if (!checkProfile(profileFrom(f), why, sizeof why, ctx.cascade.params().float_length_m)) {
-        std::snprintf(err, cap, "%s refused: %s", spec.name, why);
+        std::snprintf(err, cap, "%s", why);
         return false;
       }
       return true;

@@ -110,8 +110,7 @@ bool findControlChar(const char* line, size_t len, size_t& at) {
 }
 
 // Parses one parameter token into the frame; on failure writes the reason into `err`.
-bool parseParam(const CommandSpec& spec, const ParamSpec& param, const Token& t, CommandFrame& frame,
-                char* err, size_t cap) {
+bool parseParam(const ParamSpec& param, const Token& t, CommandFrame& frame, char* err, size_t cap) {
   char tok[kMaxLineLen + 1];
   const size_t n = t.n < kMaxLineLen ? t.n : kMaxLineLen;
   std::memcpy(tok, t.p, n);
@@ -123,8 +122,8 @@ bool parseParam(const CommandSpec& spec, const ParamSpec& param, const Token& t,
       char lo[32], hi[32];
       formatNumber(param.min, lo, sizeof lo);
       formatNumber(param.max, hi, sizeof hi);
-      std::snprintf(err, cap, "%s %s: \"%s\" must be %s..%s characters of %s", spec.name, param.name, tok, lo,
-                    hi, kTextCharsetText);
+      std::snprintf(err, cap, "%s: \"%s\" must be %s..%s characters of %s", param.name, tok, lo, hi,
+                    kTextCharsetText);
       return false;
     }
     setTextParam(frame, param, t.p, t.n);
@@ -138,7 +137,7 @@ bool parseParam(const CommandSpec& spec, const ParamSpec& param, const Token& t,
     const bool ok =
         end != nullptr && *end == '\0' && std::isfinite(v) && std::fabs(v) <= 3.4028234663852886e38;
     if (!ok) {
-      std::snprintf(err, cap, "%s %s: \"%s\" is not a finite number (f32)", spec.name, param.name, tok);
+      std::snprintf(err, cap, "%s: \"%s\" is not a finite number (f32)", param.name, tok);
       return false;
     }
     setParam(frame, param, v);
@@ -174,8 +173,7 @@ bool parseParam(const CommandSpec& spec, const ParamSpec& param, const Token& t,
     char a[32], b[32];
     formatNumber(lo, a, sizeof a);
     formatNumber(hi, b, sizeof b);
-    std::snprintf(err, cap, "%s %s: \"%s\" is not a %s (%s..%s)", spec.name, param.name, tok,
-                  kindName(param.kind), a, b);
+    std::snprintf(err, cap, "%s: \"%s\" is not a %s (%s..%s)", param.name, tok, kindName(param.kind), a, b);
     return false;
   }
   setParam(frame, param, value);
@@ -213,7 +211,8 @@ ParsedLine parseCommandLine(const char* line, size_t len) {
   const int given = count - 1;
   if (name.n == std::strlen(kStatusCommand) && std::memcmp(name.p, kStatusCommand, name.n) == 0) {
     if (given != 0) {
-      std::snprintf(r.error, sizeof r.error, "STATUS takes no parameters");
+      r.subject = kStatusCommand;
+      std::snprintf(r.error, sizeof r.error, "takes no parameters");
       return error(r);
     }
     r.kind = LineKind::Status;
@@ -230,12 +229,14 @@ ParsedLine parseCommandLine(const char* line, size_t len) {
     return error(r);
   }
 
+  r.subject = spec->name;  // every error from here on is about this command
   if (given != spec->param_count) {
     if (spec->param_count == 0) {
-      std::snprintf(r.error, sizeof r.error, "%s takes no parameters", spec->name);
+      std::snprintf(r.error, sizeof r.error, "takes no parameters");
     } else {
-      std::snprintf(r.error, sizeof r.error, "%s needs %u parameter%s: ", spec->name,
-                    static_cast<unsigned>(spec->param_count), spec->param_count == 1 ? "" : "s");
+      std::snprintf(r.error, sizeof r.error,
+                    "needs %u parameter%s: ", static_cast<unsigned>(spec->param_count),
+                    spec->param_count == 1 ? "" : "s");
       for (uint8_t i = 0; i < spec->param_count; ++i) {
         if (i > 0) append(r.error, sizeof r.error, " ");
         describeParam(spec->params[i], r.error, sizeof r.error);
@@ -249,9 +250,10 @@ ParsedLine parseCommandLine(const char* line, size_t len) {
   frame.command = static_cast<uint8_t>(spec->number);
   frame.seq = 0;
   for (uint8_t i = 0; i < spec->param_count; ++i) {
-    if (!parseParam(*spec, spec->params[i], tokens[i + 1], frame, r.error, sizeof r.error)) return error(r);
+    if (!parseParam(spec->params[i], tokens[i + 1], frame, r.error, sizeof r.error)) return error(r);
   }
   r.kind = LineKind::Command;
+  r.subject = nullptr;
   r.spec = spec;
   r.frame = frame;
   return r;

@@ -139,18 +139,16 @@ namespace {
 
 // ESPB's parser only sends A-Z a-z 0-9 _ -, but a frame need not come from ESPB: anything else would
 // be persisted, then echoed into log lines and JSON. The offending byte is named, never echoed.
-bool checkTextChars(const CommandFrame& frame, const CommandSpec& spec, const ParamSpec& param, char* err,
-                    size_t cap) {
+bool checkTextChars(const CommandFrame& frame, const ParamSpec& param, char* err, size_t cap) {
   const char* text = frame.payload.text;
   for (size_t i = 0; i < kTextCap && text[i] != '\0'; ++i) {
     if (isTextParamChar(text[i])) continue;
     char lo[32], hi[32];
     formatNumber(param.min, lo, sizeof lo);
     formatNumber(param.max, hi, sizeof hi);
-    std::snprintf(err, cap,
-                  "%s %s: byte 0x%02X at position %zu is not allowed (valid: %s..%s characters of %s)",
-                  spec.name, param.name, static_cast<unsigned>(static_cast<unsigned char>(text[i])), i + 1,
-                  lo, hi, kTextCharsetText);
+    std::snprintf(err, cap, "%s: byte 0x%02X at position %zu is not allowed (valid: %s..%s characters of %s)",
+                  param.name, static_cast<unsigned>(static_cast<unsigned char>(text[i])), i + 1, lo, hi,
+                  kTextCharsetText);
     return false;
   }
   return true;
@@ -166,7 +164,7 @@ bool checkParamRanges(const CommandFrame& frame, const CommandSpec& spec, char* 
     const bool is_float = param.kind == ParamKind::F32;
     const double lo = is_float ? static_cast<double>(static_cast<float>(param.min)) : param.min;
     const double hi = is_float ? static_cast<double>(static_cast<float>(param.max)) : param.max;
-    if (param.kind == ParamKind::Text && !checkTextChars(frame, spec, param, err, cap)) return false;
+    if (param.kind == ParamKind::Text && !checkTextChars(frame, param, err, cap)) return false;
     if (std::isfinite(value) && value >= lo && value <= hi) continue;
     char v[32], a[32], b[32];
     if (is_float) {
@@ -177,9 +175,9 @@ bool checkParamRanges(const CommandFrame& frame, const CommandSpec& spec, char* 
     formatNumber(param.min, a, sizeof a);
     formatNumber(param.max, b, sizeof b);
     if (param.kind == ParamKind::Text) {
-      std::snprintf(err, cap, "%s %s has %s characters, valid %s..%s", spec.name, param.name, v, a, b);
+      std::snprintf(err, cap, "%s has %s characters, valid %s..%s", param.name, v, a, b);
     } else {
-      std::snprintf(err, cap, "%s %s=%s outside [%s, %s]", spec.name, param.name, v, a, b);
+      std::snprintf(err, cap, "%s=%s outside [%s, %s]", param.name, v, a, b);
     }
     return false;
   }

@@ -154,6 +154,13 @@ void writeProtocolJson(std::ostream& out) {
   writeString(out, status::kFormat);
   out << ",\"err_prefix\":";
   writeString(out, kErrPrefix);
+  out << ",\"error_results\":[";
+  for (size_t i = 0; i < kErrResultCount; ++i) {
+    if (i > 0) out << ',';
+    writeString(out, errResultName(static_cast<ErrResult>(i)));
+  }
+  out << "],\"error_no_subject\":";
+  writeString(out, kErrNoSubject);
   out << ",\"log_prefix\":";
   writeString(out, kLogPrefix);
   out << ",\"max_line_len\":" << kMaxLineLen << ",\"mate\":";

@@ -48,10 +48,11 @@ TEST(BenchSession, AJobWhoseDoneWasLostEndsOnItsDuration) {
   ASSERT_EQ(r.setup_replies.size(), 2u) << (r.setup_replies.empty() ? "" : r.setup_replies[0]);
   EXPECT_EQ(firstLineAt(r, "# done"), -1.0);
   // The next line went out after the job's 20 s (and, the float being under water, was not delivered).
-  EXPECT_EQ(r.setup_replies[1].rfind("PROFILE_GET -> ERR link", 0), 0u) << r.setup_replies[1];
+  EXPECT_EQ(r.setup_replies[1].rfind("PROFILE_GET -> ERR not_delivered PROFILE_GET", 0), 0u)
+      << r.setup_replies[1];
   double err_at = -1.0;
   for (const StationLine& l : r.lines)
-    if (l.text.rfind("ERR link: PROFILE_GET", 0) == 0) err_at = l.t_s;
+    if (l.text.rfind("ERR not_delivered PROFILE_GET", 0) == 0) err_at = l.t_s;
   EXPECT_GT(err_at - firstLineAt(r, "SYRINGE_SET_RECVD"), 20.0);
   EXPECT_TRUE(r.gave_up.empty()) << r.gave_up;
 }

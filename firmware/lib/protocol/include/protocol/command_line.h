@@ -20,7 +20,8 @@ struct ParsedLine {
   LineKind kind = LineKind::Empty;
   const CommandSpec* spec = nullptr;  // Command only
   CommandFrame frame{};               // Command only: version, command and payload set, seq = 0
-  char error[kErrorLen] = {};         // Error only: the reason, without the "ERR " prefix
+  char error[kErrorLen] = {};         // Error only: the detail (error_line.h), without the command
+  const char* subject = nullptr;      // Error only: the command (or STATUS) it is about, if one
 };
 
 // Rules: trim surrounding whitespace; an empty line is ignored; tokens are separated by runs of
