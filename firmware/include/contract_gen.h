@@ -11,7 +11,7 @@ namespace fs {
 
 inline constexpr uint8_t kProtocolVersion = 1;
 // The contract's fingerprint (8 hex digits): ESPA sends it in its heartbeat, ESPB in STATUS.
-inline constexpr const char* kContractHash = "7cb8b97a";
+inline constexpr const char* kContractHash = "3728119e";
 
 // ESPA command numbers (ESP-NOW). 0 is ESPB's link probe: it carries no command.
 enum class Cmd : uint8_t {
@@ -163,6 +163,54 @@ inline constexpr State kStates[] = {
     {"STATUS_ERROR", 0, false},
 };
 }  // namespace status
+
+// Machine signals: SIG <type> key=value ... (protocol/signals.h).
+namespace sig {
+inline constexpr const char* kPrefix = "SIG ";
+inline constexpr size_t kMaxLen = 199;  // characters, without the NUL
+inline constexpr size_t kValueLen = 32;
+inline constexpr const char* kBusy = "busy";
+inline constexpr const char* kNotCommitted = "not_committed";
+inline constexpr const char* kSafeAction = "safe_action";
+inline constexpr const char* kBenchBegin = "bench_begin";
+inline constexpr const char* kBenchSample = "bench_sample";
+inline constexpr const char* kBenchEnd = "bench_end";
+inline constexpr const char* kPowerBegin = "power_begin";
+inline constexpr const char* kPower = "power";
+inline constexpr const char* kPowerEnd = "power_end";
+inline constexpr const char* kJob = "job";
+inline constexpr const char* kTypes[] = {kBusy, kNotCommitted, kSafeAction, kBenchBegin, kBenchSample, kBenchEnd, kPowerBegin, kPower, kPowerEnd, kJob};
+enum class BusyState : uint8_t { Booting, AwaitingAck, Executing };
+inline constexpr const char* name(BusyState v) {
+  constexpr const char* kNames[] = {"booting", "awaiting_ack", "executing"};
+  return kNames[static_cast<size_t>(v)];
+}
+enum class NotCommittedWhy : uint8_t { AckUndelivered, NoDeliveryReport, Superseded };
+inline constexpr const char* name(NotCommittedWhy v) {
+  constexpr const char* kNames[] = {"ack_undelivered", "no_delivery_report", "superseded"};
+  return kNames[static_cast<size_t>(v)];
+}
+enum class SafeAction : uint8_t { SlowSink, Park, Surface, MotionBlocked };
+inline constexpr const char* name(SafeAction v) {
+  constexpr const char* kNames[] = {"slow_sink", "park", "surface", "motion_blocked"};
+  return kNames[static_cast<size_t>(v)];
+}
+enum class PowerMode : uint8_t { Waiting, Filling, Emptying };
+inline constexpr const char* name(PowerMode v) {
+  constexpr const char* kNames[] = {"waiting", "filling", "emptying"};
+  return kNames[static_cast<size_t>(v)];
+}
+enum class JobCause : uint8_t { Boot, Command };
+inline constexpr const char* name(JobCause v) {
+  constexpr const char* kNames[] = {"boot", "command"};
+  return kNames[static_cast<size_t>(v)];
+}
+enum class JobResult : uint8_t { Done, Failed, Aborted };
+inline constexpr const char* name(JobResult v) {
+  constexpr const char* kNames[] = {"done", "failed", "aborted"};
+  return kNames[static_cast<size_t>(v)];
+}
+}  // namespace sig
 
 // MATE ROV 2026 Task 4.1.
 namespace mate {

@@ -8,7 +8,7 @@ from typing import Any
 
 PROTOCOL_VERSION = 1
 # The contract's fingerprint (tools/contract/contract_model.py); float and bridge report theirs.
-CONTRACT_HASH = "7cb8b97a"
+CONTRACT_HASH = "3728119e"
 REPLIES: dict[str, Any] = {
     "float_idle": "FLOAT_IDLE",
     "float_idle_w_data": "FLOAT_IDLE_W_DATA",
@@ -29,6 +29,354 @@ ERROR_RESULTS: dict[str, str] = {
     "refused": "the float refused it: a parameter outside its range, a precondition, a job already running",
 }
 ERROR_NO_SUBJECT = "-"
+# Machine signals: SIG <type> key=value ... (signals.py builds its readers from these fields).
+SIGNALS: dict[str, Any] = {
+    "prefix": "SIG ",
+    "max_len": 199,
+    "value_len": 32,
+    "types": {
+        "busy": {
+            "doc": "ESPA ignored command cmd: it runs one at a time; job is what it is busy with",
+            "fields": [
+                {
+                    "name": "command",
+                    "key": "cmd",
+                    "kind": "command",
+                },
+                {
+                    "name": "state",
+                    "kind": "choice",
+                    "choices": [
+                        "booting",
+                        "awaiting_ack",
+                        "executing",
+                    ],
+                    "enum": "BusyState",
+                },
+                {
+                    "name": "job",
+                    "kind": "token",
+                    "optional": True,
+                },
+            ],
+        },
+        "not_committed": {
+            "doc": "command cmd (frame seq) was not run although its ACK may have been printed",
+            "fields": [
+                {
+                    "name": "command",
+                    "key": "cmd",
+                    "kind": "command",
+                },
+                {
+                    "name": "seq",
+                    "kind": "integer",
+                    "min": 0,
+                    "max": 65535,
+                },
+                {
+                    "name": "why",
+                    "kind": "choice",
+                    "choices": [
+                        "ack_undelivered",
+                        "no_delivery_report",
+                        "superseded",
+                    ],
+                    "enum": "NotCommittedWhy",
+                },
+            ],
+        },
+        "safe_action": {
+            "doc": "ESPA moved the syringe (or could not) on its own to keep the float safe",
+            "fields": [
+                {
+                    "name": "action",
+                    "kind": "choice",
+                    "choices": [
+                        "slow_sink",
+                        "park",
+                        "surface",
+                        "motion_blocked",
+                    ],
+                    "enum": "SafeAction",
+                },
+                {
+                    "name": "cause",
+                    "kind": "token",
+                },
+                {
+                    "name": "u",
+                    "kind": "number",
+                    "min": 0.0,
+                    "max": 1.0,
+                    "optional": True,
+                },
+                {
+                    "name": "moved",
+                    "kind": "flag",
+                },
+            ],
+        },
+        "bench_begin": {
+            "doc": "a bench test began (SYRINGE_SET, PID_HOLD, PID_STEP)",
+            "fields": [
+                {
+                    "name": "test",
+                    "kind": "choice",
+                    "choices": [
+                        "SYRINGE_SET",
+                        "PID_HOLD",
+                        "PID_STEP",
+                    ],
+                },
+                {
+                    "name": "dur_s",
+                    "kind": "number",
+                    "min": 0.0,
+                    "max": 86400.0,
+                },
+                {
+                    "name": "u",
+                    "kind": "number",
+                    "min": 0.0,
+                    "max": 1.0,
+                    "optional": True,
+                },
+                {
+                    "name": "target_m",
+                    "kind": "number",
+                    "min": -100.0,
+                    "max": 1000.0,
+                    "optional": True,
+                },
+                {
+                    "name": "controller",
+                    "kind": "token",
+                    "optional": True,
+                },
+            ],
+        },
+        "bench_sample": {
+            "doc": "one bench sample every 100 or 200 ms (the target is bench_begin's)",
+            "fields": [
+                {
+                    "name": "t_ms",
+                    "kind": "integer",
+                    "min": 0,
+                    "max": 4294967295,
+                },
+                {
+                    "name": "depth_m",
+                    "kind": "number",
+                    "min": -100.0,
+                    "max": 1000.0,
+                    "optional": True,
+                },
+                {
+                    "name": "u",
+                    "kind": "number",
+                    "min": 0.0,
+                    "max": 1.0,
+                    "optional": True,
+                },
+                {
+                    "name": "motor_pos",
+                    "kind": "integer",
+                    "min": -2147483648,
+                    "max": 2147483647,
+                },
+            ],
+        },
+        "bench_end": {
+            "doc": "a bench test ended",
+            "fields": [
+                {
+                    "name": "test",
+                    "kind": "choice",
+                    "choices": [
+                        "SYRINGE_SET",
+                        "PID_HOLD",
+                        "PID_STEP",
+                    ],
+                },
+                {
+                    "name": "result",
+                    "kind": "choice",
+                    "choices": [
+                        "done",
+                        "aborted",
+                    ],
+                },
+                {
+                    "name": "cause",
+                    "kind": "choice",
+                    "choices": [
+                        "stop",
+                        "tof_guard",
+                    ],
+                    "optional": True,
+                },
+            ],
+        },
+        "power_begin": {
+            "doc": "POWER_TEST began: waiting wait_s, then the syringe over stroke_u and back at speed_hz, from and back to u",
+            "fields": [
+                {
+                    "name": "wait_s",
+                    "kind": "number",
+                    "min": 0.0,
+                    "max": 3600.0,
+                },
+                {
+                    "name": "stroke_u",
+                    "kind": "number",
+                    "min": 0.0,
+                    "max": 1.0,
+                },
+                {
+                    "name": "speed_hz",
+                    "kind": "integer",
+                    "min": 0,
+                    "max": 100000,
+                },
+                {
+                    "name": "u",
+                    "kind": "number",
+                    "min": 0.0,
+                    "max": 1.0,
+                },
+            ],
+        },
+        "power": {
+            "doc": "one POWER_TEST mode's figures (DOC-004) from n INA219 samples over dur_s",
+            "fields": [
+                {
+                    "name": "mode",
+                    "kind": "choice",
+                    "choices": [
+                        "waiting",
+                        "filling",
+                        "emptying",
+                    ],
+                    "enum": "PowerMode",
+                },
+                {
+                    "name": "mean_ma",
+                    "kind": "number",
+                    "min": -10000.0,
+                    "max": 10000.0,
+                },
+                {
+                    "name": "peak_ma",
+                    "kind": "number",
+                    "min": -10000.0,
+                    "max": 10000.0,
+                },
+                {
+                    "name": "mean_mv",
+                    "kind": "integer",
+                    "min": 0,
+                    "max": 65535,
+                },
+                {
+                    "name": "min_mv",
+                    "kind": "integer",
+                    "min": 0,
+                    "max": 65535,
+                },
+                {
+                    "name": "n",
+                    "kind": "integer",
+                    "min": 1,
+                    "max": 4294967295,
+                },
+                {
+                    "name": "dur_s",
+                    "kind": "number",
+                    "min": 0.0,
+                    "max": 3600.0,
+                },
+            ],
+        },
+        "power_end": {
+            "doc": "POWER_TEST ended",
+            "fields": [
+                {
+                    "name": "result",
+                    "kind": "choice",
+                    "choices": [
+                        "done",
+                        "aborted",
+                    ],
+                },
+                {
+                    "name": "cause",
+                    "kind": "choice",
+                    "choices": [
+                        "stop",
+                        "tof_guard",
+                        "timeout",
+                        "no_reading",
+                    ],
+                    "optional": True,
+                },
+            ],
+        },
+        "job": {
+            "doc": "a job ESPA runs on its own (the boot homing) or for a command: begin, running every second, end",
+            "fields": [
+                {
+                    "name": "job",
+                    "kind": "token",
+                },
+                {
+                    "name": "phase",
+                    "kind": "choice",
+                    "choices": [
+                        "begin",
+                        "running",
+                        "end",
+                    ],
+                },
+                {
+                    "name": "cause",
+                    "kind": "choice",
+                    "choices": [
+                        "boot",
+                        "command",
+                    ],
+                    "optional": True,
+                    "enum": "JobCause",
+                },
+                {
+                    "name": "elapsed_s",
+                    "kind": "number",
+                    "min": 0.0,
+                    "max": 86400.0,
+                    "optional": True,
+                },
+                {
+                    "name": "expect_s",
+                    "kind": "number",
+                    "min": 0.0,
+                    "max": 3600.0,
+                    "optional": True,
+                },
+                {
+                    "name": "result",
+                    "kind": "choice",
+                    "choices": [
+                        "done",
+                        "failed",
+                        "aborted",
+                    ],
+                    "optional": True,
+                    "enum": "JobResult",
+                },
+            ],
+        },
+    },
+}
 STATUS: dict[str, Any] = {
     "format": "<STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>",
     "states": {

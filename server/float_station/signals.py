@@ -1,7 +1,8 @@
 """Machine signals: ``SIG <type> key=value ...`` lines -> typed events.
 
-The grammar and the types are firmware/lib/protocol/include/protocol/signals.h (ESPA emits them,
-ESPB prints them verbatim); docs/architecture.md describes them for the station's readers::
+The types and their fields are the contract's (``signals`` in contract/float_contract.json: the
+firmware's emitters in firmware/lib/protocol/include/protocol/signals.h and the readers here are built
+from it); docs/architecture.md describes them for the station's readers::
 
     line  := "SIG" SP type *(SP key "=" value)     at most 199 characters
     type  := [a-z][a-z0-9_]*
@@ -24,20 +25,18 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+from .contract_gen import SIGNALS as CONTRACT_SIGNALS
 from .protocol import COMMANDS_BY_NAME, Line, RejectedLine
 
-SIGNAL_PREFIX = "SIG "
-SIGNAL_MAX = 199
+SIGNAL_PREFIX: str = CONTRACT_SIGNALS["prefix"]
+SIGNAL_MAX: int = CONTRACT_SIGNALS["max_len"]
 _NAME = r"[a-z][a-z0-9_]*"
-_VALUE = r"[A-Za-z0-9_.+-]{1,32}"
+_VALUE = rf"[A-Za-z0-9_.+-]{{1,{CONTRACT_SIGNALS['value_len']}}}"
 _LINE_RE = re.compile(rf"SIG (?P<type>{_NAME})(?P<fields>(?: {_NAME}={_VALUE})*)")
 _FIELD_RE = re.compile(rf" (?P<key>{_NAME})=(?P<value>{_VALUE})")
 _DECIMAL_RE = re.compile(r"[+-]?[0-9]{1,12}(?:\.[0-9]{1,9})?")
 _INTEGER_RE = re.compile(r"[+-]?[0-9]{1,12}")
 _COMMAND_RE = re.compile(r"[A-Z][A-Z0-9_]{0,31}")
-
-I32 = (-2147483648, 2147483647)
-BENCH_TESTS = ("SYRINGE_SET", "PID_HOLD", "PID_STEP")
 
 
 class SignalError(ValueError):
@@ -172,10 +171,6 @@ class PowerEndSignal(SignalLine):
     cause: str | None = None  # stop | tof_guard | timeout | no_reading (aborted only)
 
 
-POWER_MODES = ("waiting", "filling", "emptying")
-_CURRENT_MA = (-10000.0, 10000.0)  # protocol.CURRENT_MA_MAX
-
-
 # ---- field readers: each takes (key, fields) and returns the typed value or raises SignalError -----
 
 Reader = Callable[[str, dict[str, str]], Any]
@@ -243,8 +238,8 @@ def number(lo: float, hi: float, optional: bool = False) -> Reader:
     return _bounded(lo, hi, _DECIMAL_RE, float, "a finite decimal number", optional)
 
 
-def integer(lo: int, hi: int) -> Reader:
-    return _bounded(lo, hi, _INTEGER_RE, int, "an integer", False)
+def integer(lo: int, hi: int, optional: bool = False) -> Reader:
+    return _bounded(lo, hi, _INTEGER_RE, int, "an integer", optional)
 
 
 def flag() -> Reader:
@@ -254,104 +249,58 @@ def flag() -> Reader:
     return read
 
 
-# The depth and syringe ranges of a packet's judge columns (protocol.PACKET_LIMITS) and of u (0..1).
-_DEPTH = (-100.0, 1000.0)
-_U = (0.0, 1.0)
+def _reader(f: dict[str, Any]) -> Reader:
+    """The reader of one contract field (kind, choices, range, optional)."""
+    optional = bool(f.get("optional", False))
+    kind = f["kind"]
+    if kind == "command":
+        return command()
+    if kind == "choice":
+        return choice(*f["choices"], optional=optional)
+    if kind == "token":
+        return token(optional=optional)
+    if kind == "number":
+        return number(float(f["min"]), float(f["max"]), optional=optional)
+    if kind == "integer":
+        return integer(int(f["min"]), int(f["max"]), optional=optional)
+    if kind == "flag":
+        return flag()
+    raise ValueError(f"contract signal field {f['name']}: unknown kind {kind!r}")
 
-# type -> (event class, {field of the class: (wire key, reader)})
-SIGNALS: dict[str, tuple[type[SignalLine], dict[str, tuple[str, Reader]]]] = {
-    "busy": (
-        BusySignal,
-        {
-            "command": ("cmd", command()),
-            "state": ("state", choice("booting", "awaiting_ack", "executing")),
-            "job": ("job", token(optional=True)),
-        },
-    ),
-    "not_committed": (
-        NotCommittedSignal,
-        {
-            "command": ("cmd", command()),
-            "seq": ("seq", integer(0, 65535)),
-            "why": ("why", choice("ack_undelivered", "no_delivery_report", "superseded")),
-        },
-    ),
-    "safe_action": (
-        SafeActionSignal,
-        {
-            "action": ("action", choice("slow_sink", "park", "surface", "motion_blocked")),
-            "cause": ("cause", token()),
-            "u": ("u", number(*_U, optional=True)),
-            "moved": ("moved", flag()),
-        },
-    ),
-    "bench_begin": (
-        BenchBeginSignal,
-        {
-            "test": ("test", choice(*BENCH_TESTS)),
-            "dur_s": ("dur_s", number(0.0, 86400.0)),
-            "u": ("u", number(*_U, optional=True)),
-            "target_m": ("target_m", number(*_DEPTH, optional=True)),
-            "controller": ("controller", token(optional=True)),
-        },
-    ),
-    "bench_sample": (
-        BenchSampleSignal,
-        {
-            "t_ms": ("t_ms", integer(0, 2**32 - 1)),
-            "depth_m": ("depth_m", number(*_DEPTH, optional=True)),
-            "u": ("u", number(*_U, optional=True)),
-            "motor_pos": ("motor_pos", integer(*I32)),
-        },
-    ),
-    "bench_end": (
-        BenchEndSignal,
-        {
-            "test": ("test", choice(*BENCH_TESTS)),
-            "result": ("result", choice("done", "aborted")),
-            "cause": ("cause", choice("stop", "tof_guard", optional=True)),
-        },
-    ),
-    "power_begin": (
-        PowerBeginSignal,
-        {
-            "wait_s": ("wait_s", number(0.0, 3600.0)),
-            "stroke_u": ("stroke_u", number(*_U)),
-            "speed_hz": ("speed_hz", integer(0, 100000)),
-            "u": ("u", number(*_U)),
-        },
-    ),
-    "power": (
-        PowerSignal,
-        {
-            "mode": ("mode", choice(*POWER_MODES)),
-            "mean_ma": ("mean_ma", number(*_CURRENT_MA)),
-            "peak_ma": ("peak_ma", number(*_CURRENT_MA)),
-            "mean_mv": ("mean_mv", integer(0, 65535)),
-            "min_mv": ("min_mv", integer(0, 65535)),
-            "n": ("n", integer(1, 2**32 - 1)),
-            "dur_s": ("dur_s", number(0.0, 3600.0)),
-        },
-    ),
-    "power_end": (
-        PowerEndSignal,
-        {
-            "result": ("result", choice("done", "aborted")),
-            "cause": ("cause", choice("stop", "tof_guard", "timeout", "no_reading", optional=True)),
-        },
-    ),
-    "job": (
-        JobSignal,
-        {
-            "job": ("job", token()),
-            "phase": ("phase", choice("begin", "running", "end")),
-            "cause": ("cause", choice("boot", "command", optional=True)),
-            "elapsed_s": ("elapsed_s", number(0.0, 86400.0, optional=True)),
-            "expect_s": ("expect_s", number(0.0, 3600.0, optional=True)),
-            "result": ("result", choice("done", "failed", "aborted", optional=True)),
-        },
-    ),
+
+# The event class of each type the contract lists; its fields are the contract's, in its names.
+_EVENTS: dict[str, type[SignalLine]] = {
+    "busy": BusySignal,
+    "not_committed": NotCommittedSignal,
+    "safe_action": SafeActionSignal,
+    "bench_begin": BenchBeginSignal,
+    "bench_sample": BenchSampleSignal,
+    "bench_end": BenchEndSignal,
+    "power_begin": PowerBeginSignal,
+    "power": PowerSignal,
+    "power_end": PowerEndSignal,
+    "job": JobSignal,
 }
+
+
+def _build() -> dict[str, tuple[type[SignalLine], dict[str, tuple[str, Reader]]]]:
+    """type -> (event class, {field of the class: (wire key, reader)}), from the contract; a type
+    without its class or a class whose fields are not the contract's fails at import, not on the deck."""
+    out: dict[str, tuple[type[SignalLine], dict[str, tuple[str, Reader]]]] = {}
+    types: dict[str, Any] = CONTRACT_SIGNALS["types"]
+    if set(types) != set(_EVENTS):
+        raise RuntimeError(f"signal types: the contract has {sorted(types)}, signals.py {sorted(_EVENTS)}")
+    for sig, t in types.items():
+        cls = _EVENTS[sig]
+        names = [f["name"] for f in t["fields"]]
+        typed = [f.name for f in dataclasses.fields(cls) if f.name not in _BASE_FIELDS]
+        if names != typed:
+            raise RuntimeError(f"signal {sig}: the contract's fields {names}, {cls.__name__}'s {typed}")
+        out[sig] = (cls, {f["name"]: (f.get("key", f["name"]), _reader(f)) for f in t["fields"]})
+    return out
+
+
+SIGNALS = _build()
 
 
 def is_signal(text: str) -> bool:

@@ -44,7 +44,7 @@ def _dashboard() -> dict[str, Any]:
         "process.stdout.write(JSON.stringify({commands: c.COMMANDS, mate: c.MATE, phases: c.PHASES,"
         " legacy: c.LEGACY_PHASES, spec: c.SPEC_COLUMNS, flash: c.FLASH_COLUMNS, replies: c.REPLIES,"
         " status: c.STATUS, version: c.PROTOCOL_VERSION, hash: c.CONTRACT_HASH, profile: c.FLOAT_PROFILE,"
-        " errors: c.ERROR_RESULTS, no_subject: c.ERROR_NO_SUBJECT}));"
+        " errors: c.ERROR_RESULTS, no_subject: c.ERROR_NO_SUBJECT, signals: c.SIGNALS}));"
     )
     url = (ROOT / "web" / "src" / "contract.js").as_uri()
     out = subprocess.run(
@@ -167,6 +167,17 @@ def test_error_results_agree_across_cpp_python_and_js() -> None:
     assert firmware["error_results"] == list(contract_gen.ERROR_RESULTS) == list(dashboard["errors"])
     assert firmware["error_no_subject"] == contract_gen.ERROR_NO_SUBJECT == dashboard["no_subject"] == "-"
     assert dashboard["errors"] == contract_gen.ERROR_RESULTS  # what each means, for the API document
+
+
+def test_signal_types_agree_across_cpp_python_and_js() -> None:
+    """The firmware's signal types, the station's readers and the dashboard's table are the contract's
+    (each emitter's lines parse into their typed events: test_signal_contract.py)."""
+    from float_station import signals
+
+    firmware, dashboard = _firmware(), _dashboard()
+    types = list(contract_gen.SIGNALS["types"])
+    assert firmware["signal_types"] == types == list(signals.SIGNALS) == list(dashboard["signals"]["types"])
+    assert dashboard["signals"] == contract_gen.SIGNALS
 
 
 def test_the_contract_hash_is_the_same_in_cpp_python_and_js() -> None:

@@ -4,6 +4,8 @@ acted on, and the old prose stays a log line."""
 
 from __future__ import annotations
 
+import copy
+
 import pytest
 
 from float_station import protocol as p
@@ -139,3 +141,20 @@ def test_a_newer_floats_signal_is_shown_but_not_acted_on() -> None:
 )
 def test_prose_and_look_alikes_stay_log_lines(line: str) -> None:
     assert isinstance(parse(line), p.LogLine)
+
+
+def test_the_readers_are_the_contracts_fields(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A signal's range is one edit to the contract: the readers are built from it, and a type whose
+    event class does not have the contract's fields fails at import, not on the deck."""
+    changed = copy.deepcopy(s.CONTRACT_SIGNALS)
+    mean = next(f for f in changed["types"]["power"]["fields"] if f["name"] == "mean_ma")
+    mean["max"] = 500.0
+    monkeypatch.setattr(s, "CONTRACT_SIGNALS", changed)
+    _, fields = s._build()["power"]
+    key, read = fields["mean_ma"]
+    assert key == "mean_ma" and read(key, {"mean_ma": "499.5"}) == 499.5
+    with pytest.raises(s.SignalError, match=r"mean_ma=600 is outside \[-10000, 500\]"):
+        read(key, {"mean_ma": "600"})
+    changed["types"]["busy"]["fields"].append({"name": "extra", "kind": "token"})
+    with pytest.raises(RuntimeError, match="signal busy: the contract's fields"):
+        s._build()

@@ -94,10 +94,43 @@ def check(doc: dict[str, Any]) -> None:
     if sorted(seen) != list(range(1, len(seen) + 1)):
         raise ContractError("command numbers must run 1..N without gaps (append-only)")
     check_errors(doc)
+    check_signals(doc)
     check_profile(doc)
 
 
 PROFILE_TYPES = ("f32", "i32", "text")
+
+
+SIGNAL_KINDS = ("command", "choice", "token", "number", "integer", "flag")
+_SIGNAL_NAME = r"[a-z][a-z0-9_]*"
+
+
+def check_signals(doc: dict[str, Any]) -> None:
+    """Signal types and fields: names and keys of the grammar, each once; known kinds; choices for a
+    choice, a range for a number; a C++ enum only on a choice, each enum name once."""
+    enums: set[str] = set()
+    for sig, t in doc["signals"]["types"].items():
+        if re.fullmatch(_SIGNAL_NAME, sig) is None:
+            raise ContractError(f"signal {sig!r}: a type is [a-z][a-z0-9_]*")
+        names: set[str] = set()
+        keys: set[str] = set()
+        for f in t["fields"]:
+            where = f"signal {sig} field {f['name']}"
+            key = f.get("key", f["name"])
+            if f["name"] in names or key in keys or re.fullmatch(_SIGNAL_NAME, key) is None:
+                raise ContractError(f"{where}: name or key {key!r} used twice or not [a-z][a-z0-9_]*")
+            names.add(f["name"])
+            keys.add(key)
+            if f["kind"] not in SIGNAL_KINDS:
+                raise ContractError(f"{where}: kind {f['kind']!r} is not one of {', '.join(SIGNAL_KINDS)}")
+            if f["kind"] == "choice" and not f.get("choices"):
+                raise ContractError(f"{where}: a choice lists its choices")
+            if f["kind"] in ("number", "integer") and not f["min"] <= f["max"]:
+                raise ContractError(f"{where}: min > max")
+            if "enum" in f:
+                if f["kind"] != "choice" or f["enum"] in enums:
+                    raise ContractError(f"{where}: enum {f['enum']!r} only on a choice, each name once")
+                enums.add(f["enum"])
 
 
 def check_errors(doc: dict[str, Any]) -> None:

@@ -105,6 +105,33 @@ def cpp_profile(doc: dict[str, Any]) -> list[str]:
     return out
 
 
+def cpp_signals(doc: dict[str, Any]) -> list[str]:
+    """Machine signals: the line's limits, each type's name and the enums of the choices the firmware
+    passes around (protocol/signals.h aliases them), with their wire names."""
+    sg = doc["signals"]
+    out = [
+        "// Machine signals: SIG <type> key=value ... (protocol/signals.h).",
+        "namespace sig {",
+        f"inline constexpr const char* kPrefix = {cstr(sg['prefix'])};",
+        f"inline constexpr size_t kMaxLen = {sg['max_len']};  // characters, without the NUL",
+        f"inline constexpr size_t kValueLen = {sg['value_len']};",
+    ]
+    out += [f"inline constexpr const char* k{camel(t)} = {cstr(t)};" for t in sg["types"]]
+    names = ", ".join(f"k{camel(t)}" for t in sg["types"])
+    out.append(f"inline constexpr const char* kTypes[] = {{{names}}};")
+    for t in sg["types"].values():
+        for f in t["fields"]:
+            if "enum" not in f:
+                continue
+            out.append(f"enum class {f['enum']} : uint8_t {{ {', '.join(camel(c) for c in f['choices'])} }};")
+            out.append(f"inline constexpr const char* name({f['enum']} v) {{")
+            out.append(f"  constexpr const char* kNames[] = {{{', '.join(cstr(c) for c in f['choices'])}}};")
+            out.append("  return kNames[static_cast<size_t>(v)];")
+            out.append("}")
+    out += ["}  // namespace sig"]
+    return out
+
+
 def cpp_contract(doc: dict[str, Any]) -> str:
     r, mate, phases, csv = doc["replies"], public(doc["mate"]), public(doc["phases"]), public(doc["csv"])
     results = list(public(doc["errors"]["results"]))
@@ -224,6 +251,8 @@ def cpp_contract(doc: dict[str, Any]) -> str:
     out += [
         "};",
         "}  // namespace status",
+        "",
+        *cpp_signals(doc),
         "",
         "// MATE ROV 2026 Task 4.1.",
         "namespace mate {",

@@ -3,7 +3,7 @@
 
 export const PROTOCOL_VERSION = 1;
 /** The contract's fingerprint: the station compares the float's and the bridge's with its own. */
-export const CONTRACT_HASH = "7cb8b97a";
+export const CONTRACT_HASH = "3728119e";
 export const REPLIES = Object.freeze({
   "float_idle": "FLOAT_IDLE",
   "float_idle_w_data": "FLOAT_IDLE_W_DATA",
@@ -24,6 +24,354 @@ export const ERROR_RESULTS = Object.freeze({
   "refused": "the float refused it: a parameter outside its range, a precondition, a job already running"
 });
 export const ERROR_NO_SUBJECT = "-";
+/** Machine signals: `SIG <type> key=value ...`, each type's fields (the station parses them). */
+export const SIGNALS = Object.freeze({
+  "prefix": "SIG ",
+  "max_len": 199,
+  "value_len": 32,
+  "types": {
+    "busy": {
+      "doc": "ESPA ignored command cmd: it runs one at a time; job is what it is busy with",
+      "fields": [
+        {
+          "name": "command",
+          "key": "cmd",
+          "kind": "command"
+        },
+        {
+          "name": "state",
+          "kind": "choice",
+          "choices": [
+            "booting",
+            "awaiting_ack",
+            "executing"
+          ],
+          "enum": "BusyState"
+        },
+        {
+          "name": "job",
+          "kind": "token",
+          "optional": true
+        }
+      ]
+    },
+    "not_committed": {
+      "doc": "command cmd (frame seq) was not run although its ACK may have been printed",
+      "fields": [
+        {
+          "name": "command",
+          "key": "cmd",
+          "kind": "command"
+        },
+        {
+          "name": "seq",
+          "kind": "integer",
+          "min": 0,
+          "max": 65535
+        },
+        {
+          "name": "why",
+          "kind": "choice",
+          "choices": [
+            "ack_undelivered",
+            "no_delivery_report",
+            "superseded"
+          ],
+          "enum": "NotCommittedWhy"
+        }
+      ]
+    },
+    "safe_action": {
+      "doc": "ESPA moved the syringe (or could not) on its own to keep the float safe",
+      "fields": [
+        {
+          "name": "action",
+          "kind": "choice",
+          "choices": [
+            "slow_sink",
+            "park",
+            "surface",
+            "motion_blocked"
+          ],
+          "enum": "SafeAction"
+        },
+        {
+          "name": "cause",
+          "kind": "token"
+        },
+        {
+          "name": "u",
+          "kind": "number",
+          "min": 0.0,
+          "max": 1.0,
+          "optional": true
+        },
+        {
+          "name": "moved",
+          "kind": "flag"
+        }
+      ]
+    },
+    "bench_begin": {
+      "doc": "a bench test began (SYRINGE_SET, PID_HOLD, PID_STEP)",
+      "fields": [
+        {
+          "name": "test",
+          "kind": "choice",
+          "choices": [
+            "SYRINGE_SET",
+            "PID_HOLD",
+            "PID_STEP"
+          ]
+        },
+        {
+          "name": "dur_s",
+          "kind": "number",
+          "min": 0.0,
+          "max": 86400.0
+        },
+        {
+          "name": "u",
+          "kind": "number",
+          "min": 0.0,
+          "max": 1.0,
+          "optional": true
+        },
+        {
+          "name": "target_m",
+          "kind": "number",
+          "min": -100.0,
+          "max": 1000.0,
+          "optional": true
+        },
+        {
+          "name": "controller",
+          "kind": "token",
+          "optional": true
+        }
+      ]
+    },
+    "bench_sample": {
+      "doc": "one bench sample every 100 or 200 ms (the target is bench_begin's)",
+      "fields": [
+        {
+          "name": "t_ms",
+          "kind": "integer",
+          "min": 0,
+          "max": 4294967295
+        },
+        {
+          "name": "depth_m",
+          "kind": "number",
+          "min": -100.0,
+          "max": 1000.0,
+          "optional": true
+        },
+        {
+          "name": "u",
+          "kind": "number",
+          "min": 0.0,
+          "max": 1.0,
+          "optional": true
+        },
+        {
+          "name": "motor_pos",
+          "kind": "integer",
+          "min": -2147483648,
+          "max": 2147483647
+        }
+      ]
+    },
+    "bench_end": {
+      "doc": "a bench test ended",
+      "fields": [
+        {
+          "name": "test",
+          "kind": "choice",
+          "choices": [
+            "SYRINGE_SET",
+            "PID_HOLD",
+            "PID_STEP"
+          ]
+        },
+        {
+          "name": "result",
+          "kind": "choice",
+          "choices": [
+            "done",
+            "aborted"
+          ]
+        },
+        {
+          "name": "cause",
+          "kind": "choice",
+          "choices": [
+            "stop",
+            "tof_guard"
+          ],
+          "optional": true
+        }
+      ]
+    },
+    "power_begin": {
+      "doc": "POWER_TEST began: waiting wait_s, then the syringe over stroke_u and back at speed_hz, from and back to u",
+      "fields": [
+        {
+          "name": "wait_s",
+          "kind": "number",
+          "min": 0.0,
+          "max": 3600.0
+        },
+        {
+          "name": "stroke_u",
+          "kind": "number",
+          "min": 0.0,
+          "max": 1.0
+        },
+        {
+          "name": "speed_hz",
+          "kind": "integer",
+          "min": 0,
+          "max": 100000
+        },
+        {
+          "name": "u",
+          "kind": "number",
+          "min": 0.0,
+          "max": 1.0
+        }
+      ]
+    },
+    "power": {
+      "doc": "one POWER_TEST mode's figures (DOC-004) from n INA219 samples over dur_s",
+      "fields": [
+        {
+          "name": "mode",
+          "kind": "choice",
+          "choices": [
+            "waiting",
+            "filling",
+            "emptying"
+          ],
+          "enum": "PowerMode"
+        },
+        {
+          "name": "mean_ma",
+          "kind": "number",
+          "min": -10000.0,
+          "max": 10000.0
+        },
+        {
+          "name": "peak_ma",
+          "kind": "number",
+          "min": -10000.0,
+          "max": 10000.0
+        },
+        {
+          "name": "mean_mv",
+          "kind": "integer",
+          "min": 0,
+          "max": 65535
+        },
+        {
+          "name": "min_mv",
+          "kind": "integer",
+          "min": 0,
+          "max": 65535
+        },
+        {
+          "name": "n",
+          "kind": "integer",
+          "min": 1,
+          "max": 4294967295
+        },
+        {
+          "name": "dur_s",
+          "kind": "number",
+          "min": 0.0,
+          "max": 3600.0
+        }
+      ]
+    },
+    "power_end": {
+      "doc": "POWER_TEST ended",
+      "fields": [
+        {
+          "name": "result",
+          "kind": "choice",
+          "choices": [
+            "done",
+            "aborted"
+          ]
+        },
+        {
+          "name": "cause",
+          "kind": "choice",
+          "choices": [
+            "stop",
+            "tof_guard",
+            "timeout",
+            "no_reading"
+          ],
+          "optional": true
+        }
+      ]
+    },
+    "job": {
+      "doc": "a job ESPA runs on its own (the boot homing) or for a command: begin, running every second, end",
+      "fields": [
+        {
+          "name": "job",
+          "kind": "token"
+        },
+        {
+          "name": "phase",
+          "kind": "choice",
+          "choices": [
+            "begin",
+            "running",
+            "end"
+          ]
+        },
+        {
+          "name": "cause",
+          "kind": "choice",
+          "choices": [
+            "boot",
+            "command"
+          ],
+          "optional": true,
+          "enum": "JobCause"
+        },
+        {
+          "name": "elapsed_s",
+          "kind": "number",
+          "min": 0.0,
+          "max": 86400.0,
+          "optional": true
+        },
+        {
+          "name": "expect_s",
+          "kind": "number",
+          "min": 0.0,
+          "max": 3600.0,
+          "optional": true
+        },
+        {
+          "name": "result",
+          "kind": "choice",
+          "choices": [
+            "done",
+            "failed",
+            "aborted"
+          ],
+          "optional": true,
+          "enum": "JobResult"
+        }
+      ]
+    }
+  }
+});
 export const STATUS = Object.freeze({
   "format": "<STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>",
   "states": {

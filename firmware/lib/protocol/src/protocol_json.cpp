@@ -161,6 +161,8 @@ void writeProtocolJson(std::ostream& out) {
   }
   out << "],\"error_no_subject\":";
   writeString(out, kErrNoSubject);
+  out << ",\"signal_types\":";
+  writeStrings(out, sig::kTypes);
   out << ",\"log_prefix\":";
   writeString(out, kLogPrefix);
   out << ",\"max_line_len\":" << kMaxLineLen << ",\"mate\":";

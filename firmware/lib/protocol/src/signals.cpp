@@ -107,47 +107,33 @@ bool checkSignal(const char* text, char* err, size_t cap) {
   return true;
 }
 
-namespace {
-
-// Names by enum value (the enums in signals.h count from 0 without gaps).
-template <typename E, size_t N>
-const char* nameOf(E value, const char* const (&names)[N]) {
-  const size_t i = static_cast<size_t>(value);
-  return i < N ? names[i] : names[0];
-}
-
-}  // namespace
-
 const char* busyStateName(BusyState s) {
-  static constexpr const char* kNames[] = {"booting", "awaiting_ack", "executing"};
-  return nameOf(s, kNames);
+  return sig::name(s);
 }
 
 const char* notCommittedWhyName(NotCommittedWhy w) {
-  static constexpr const char* kNames[] = {"ack_undelivered", "no_delivery_report", "superseded"};
-  return nameOf(w, kNames);
+  return sig::name(w);
 }
 
 const char* safeActionName(SafeAction a) {
-  static constexpr const char* kNames[] = {"slow_sink", "park", "surface", "motion_blocked"};
-  return nameOf(a, kNames);
+  return sig::name(a);
 }
 
 void formatBusy(char* out, size_t cap, const char* cmd, BusyState state, const char* job) {
-  SignalWriter w(out, cap, "busy");
+  SignalWriter w(out, cap, sig::kBusy);
   w.token("cmd", cmd).token("state", busyStateName(state));
   if (job != nullptr && job[0] != '\0') w.token("job", job);
 }
 
 void formatNotCommitted(char* out, size_t cap, const char* cmd, uint16_t seq, NotCommittedWhy why) {
-  SignalWriter(out, cap, "not_committed")
+  SignalWriter(out, cap, sig::kNotCommitted)
       .token("cmd", cmd)
       .integer("seq", seq)
       .token("why", notCommittedWhyName(why));
 }
 
 void formatSafeAction(char* out, size_t cap, SafeAction action, const char* cause, float u, bool moved) {
-  SignalWriter w(out, cap, "safe_action");
+  SignalWriter w(out, cap, sig::kSafeAction);
   w.token("action", safeActionName(action))
       .token("cause", cause != nullptr && cause[0] != '\0' ? cause : "none");
   if (u >= 0.0f) w.number("u", u, 3);
@@ -155,7 +141,7 @@ void formatSafeAction(char* out, size_t cap, SafeAction action, const char* caus
 }
 
 void formatBenchBegin(char* out, size_t cap, const BenchBegin& b) {
-  SignalWriter w(out, cap, "bench_begin");
+  SignalWriter w(out, cap, sig::kBenchBegin);
   w.token("test", b.test).number("dur_s", b.dur_s, 1);
   if (b.u >= 0.0f) w.number("u", b.u, 4);
   if (b.target_m >= 0.0f) w.number("target_m", b.target_m, 3);
@@ -163,34 +149,33 @@ void formatBenchBegin(char* out, size_t cap, const BenchBegin& b) {
 }
 
 void formatBenchSample(char* out, size_t cap, const BenchSample& s) {
-  SignalWriter w(out, cap, "bench_sample");
+  SignalWriter w(out, cap, sig::kBenchSample);
   w.integer("t_ms", s.t_ms).number("depth_m", s.depth_m, 3);
   if (s.u >= 0.0f) w.number("u", s.u, 4);
   w.integer("motor_pos", s.motor_pos);
 }
 
 void formatBenchEnd(char* out, size_t cap, const char* test, BenchResult result) {
-  SignalWriter w(out, cap, "bench_end");
+  SignalWriter w(out, cap, sig::kBenchEnd);
   w.token("test", test).token("result", result == BenchResult::Done ? "done" : "aborted");
   if (result == BenchResult::AbortedByStop) w.token("cause", "stop");
   if (result == BenchResult::AbortedByTofGuard) w.token("cause", "tof_guard");
 }
 
 void formatJobBegin(char* out, size_t cap, const char* job, JobCause cause, float elapsed_s, float expect_s) {
-  SignalWriter w(out, cap, "job");
+  SignalWriter w(out, cap, sig::kJob);
   w.token("job", job).token("phase", elapsed_s >= 0.0f ? "running" : "begin");
-  w.token("cause", cause == JobCause::Boot ? "boot" : "command");
+  w.token("cause", sig::name(cause));
   if (elapsed_s >= 0.0f) w.number("elapsed_s", elapsed_s, 1);
   if (expect_s >= 0.0f) w.number("expect_s", expect_s, 1);
 }
 
 const char* powerModeName(PowerMode m) {
-  static constexpr const char* kNames[] = {"waiting", "filling", "emptying"};
-  return nameOf(m, kNames);
+  return sig::name(m);
 }
 
 void formatPowerBegin(char* out, size_t cap, float wait_s, float stroke_u, uint32_t speed_hz, float u) {
-  SignalWriter(out, cap, "power_begin")
+  SignalWriter(out, cap, sig::kPowerBegin)
       .number("wait_s", wait_s, 1)
       .number("stroke_u", stroke_u, 3)
       .integer("speed_hz", speed_hz)
@@ -198,7 +183,7 @@ void formatPowerBegin(char* out, size_t cap, float wait_s, float stroke_u, uint3
 }
 
 void formatPowerMode(char* out, size_t cap, const PowerFigures& f) {
-  SignalWriter(out, cap, "power")
+  SignalWriter(out, cap, sig::kPower)
       .token("mode", powerModeName(f.mode))
       .number("mean_ma", f.mean_ma, 1)
       .number("peak_ma", f.peak_ma, 1)
@@ -210,17 +195,16 @@ void formatPowerMode(char* out, size_t cap, const PowerFigures& f) {
 
 void formatPowerEnd(char* out, size_t cap, PowerEnd end) {
   static constexpr const char* kCauses[] = {"", "stop", "tof_guard", "timeout", "no_reading"};
-  SignalWriter w(out, cap, "power_end");
+  SignalWriter w(out, cap, sig::kPowerEnd);
   w.token("result", end == PowerEnd::Done ? "done" : "aborted");
   if (end != PowerEnd::Done) w.token("cause", kCauses[static_cast<int>(end)]);
 }
 
 void formatJobEnd(char* out, size_t cap, const char* job, JobResult result) {
-  static constexpr const char* kNames[] = {"done", "failed", "aborted"};
-  SignalWriter(out, cap, "job")
+  SignalWriter(out, cap, sig::kJob)
       .token("job", job)
       .token("phase", "end")
-      .token("result", kNames[static_cast<int>(result)]);
+      .token("result", sig::name(result));
 }
 
 }  // namespace fs::protocol

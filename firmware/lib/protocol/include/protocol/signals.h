@@ -37,11 +37,14 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "contract_gen.h"
+
 namespace fs::protocol {
 
-inline constexpr const char* kSignalPrefix = "SIG ";
-inline constexpr size_t kSignalLen = 200;      // buffer size, with the NUL
-inline constexpr size_t kSignalValueLen = 32;  // characters of one value
+// The grammar's limits and the choices below are the contract's ('signals', contract_gen.h).
+inline constexpr const char* kSignalPrefix = sig::kPrefix;
+inline constexpr size_t kSignalLen = sig::kMaxLen + 1;     // buffer size, with the NUL
+inline constexpr size_t kSignalValueLen = sig::kValueLen;  // characters of one value
 
 // Builds one signal line in a caller's buffer. A value character outside the grammar becomes '_';
 // a non-finite number is left out (missing, never "nan"); a field that does not fit is left out and
@@ -67,12 +70,14 @@ class SignalWriter {
 // is a whole signal line; otherwise false and `err` says what is wrong.
 bool checkSignal(const char* text, char* err, size_t cap);
 
-enum class BusyState : uint8_t { Booting, AwaitingAck, Executing };
-enum class NotCommittedWhy : uint8_t { AckUndelivered, NoDeliveryReport, Superseded };
-enum class SafeAction : uint8_t { SlowSink, Park, Surface, MotionBlocked };
+using sig::BusyState;
+using sig::JobCause;
+using sig::JobResult;
+using sig::NotCommittedWhy;
+using sig::PowerMode;
+using sig::SafeAction;
+// bench_end's and power_end's result with its cause (one value: a cause goes only with "aborted").
 enum class BenchResult : uint8_t { Done, AbortedByStop, AbortedByTofGuard };
-enum class JobCause : uint8_t { Boot, Command };
-enum class JobResult : uint8_t { Done, Failed, Aborted };
 
 const char* busyStateName(BusyState s);
 const char* notCommittedWhyName(NotCommittedWhy w);
@@ -106,7 +111,6 @@ void formatBenchEnd(char* out, size_t cap, const char* test, BenchResult result)
 void formatJobBegin(char* out, size_t cap, const char* job, JobCause cause, float elapsed_s, float expect_s);
 void formatJobEnd(char* out, size_t cap, const char* job, JobResult result);
 
-enum class PowerMode : uint8_t { Waiting, Filling, Emptying };
 enum class PowerEnd : uint8_t { Done, AbortedByStop, AbortedByTofGuard, AbortedByTimeout, AbortedNoReading };
 const char* powerModeName(PowerMode m);
 
