@@ -62,10 +62,11 @@ class Snapshot(Event):
 
 
 class StatusEvent(Event):
-    """ESPB answered STATUS."""
+    """ESPB answered STATUS; ``releases``: the station's check of the contract hashes it carried."""
 
     type: Literal["status"]
     bridge: Bridge
+    releases: Releases
 
 
 class LineEvent(Event):

@@ -20,7 +20,7 @@ import sqlite3
 from collections.abc import Callable, Coroutine
 from typing import Any
 
-from . import mate, record_shape
+from . import mate, record_shape, releases
 from .cycle import CommandCycle
 from .protocol import (
     COMMANDS_BY_NAME,
@@ -117,7 +117,14 @@ async def _replay(
         except Exception:  # noqa: BLE001 - a line the parser cannot take is shown as a line only
             continue
         if isinstance(ev, StatusLine):
-            emit({"type": "status", "bridge": ev.status.as_dict(), "ts": ts})
+            emit(
+                {
+                    "type": "status",
+                    "bridge": ev.status.as_dict(),
+                    "releases": releases.check(ev.status),
+                    "ts": ts,
+                }
+            )
         elif isinstance(ev, IdleLine):
             emit({"type": "idle", "text": ev.text, "has_data": ev.has_data, "ts": ts})
         elif isinstance(ev, PacketLine):

@@ -338,7 +338,14 @@ class Station:
         if isinstance(ev, StatusLine):
             self.bridge = ev.status
             self.float_job.on_status(ev.status.state == "EXECUTING_CMD", time.monotonic())
-            self._emit({"type": "status", "bridge": ev.status.as_dict(), "ts": ev.ts})
+            self._emit(
+                {
+                    "type": "status",
+                    "bridge": ev.status.as_dict(),
+                    "releases": releases.check(ev.status),
+                    "ts": ev.ts,
+                }
+            )
             waiters, self._status_waiters = self._status_waiters, []
             for w in waiters:
                 if not w.done():

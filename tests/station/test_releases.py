@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 from fake_espb import FakeEspb
-from harness import RunningStation
+from harness import RunningStation, watching
 
 from float_station import protocol as p
 from float_station import releases
@@ -70,3 +70,12 @@ def test_the_station_reports_a_float_of_another_release(espb: FakeEspb, station:
     espb.contract = f"{CONTRACT_HASH}/{CONTRACT_HASH}"
     station.http.post("/status/refresh")
     assert station.wait_status(lambda b: b["releases"]["agree"] is True)["releases"]["float"] == CONTRACT_HASH
+
+
+def test_every_status_event_carries_the_stations_verdict(espb: FakeEspb, station: RunningStation) -> None:
+    """The dashboard's checklist shows the station's verdict from the WebSocket, never judges it again."""
+    with watching(station) as ws:
+        espb.contract = f"{CONTRACT_HASH}/0badf00d"
+        station.http.post("/status/refresh")
+        ev = ws.wait_for(lambda e: e.get("type") == "status" and e["releases"]["agree"] is False)
+        assert ev["releases"]["float"] == "0badf00d" and "0badf00d" in ev["releases"]["detail"]

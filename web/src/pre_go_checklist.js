@@ -6,7 +6,7 @@
 // every packet carries it and the judges take only their team's. The other items say what is wrong
 // and what to do; the station's own checks (profile, busy float) still answer GO with a clear error.
 
-import { CONTRACT_HASH, MATE } from "./contract.js";
+import { MATE } from "./contract.js";
 import { LOW_BATTERY_V, volts } from "./format.js";
 
 /** MATE's example number, and what a float leaves the factory with. */
@@ -22,7 +22,7 @@ export const ASKED = [
 
 /**
  * The checklist for the state given:
- *   {serial, bridge, floatJob, clockSync, floatProfile, unsentData, command, asked: {id: true}}
+ *   {serial, bridge, floatJob, clockSync, floatProfile, releases, unsentData, command, asked: {id: true}}
  * Returns {items: [{id, label, state: "ok"|"bad"|"wait"|"ask"|"info", detail, blocks}], blocked,
  * blockers: [detail], company}. `company`: the float's number, or null when not read yet.
  */
@@ -50,7 +50,7 @@ export function preGoChecklist(s) {
   else add("utc", "Float clock on UTC", "info", "the station sets it right before GO");
 
   // Releases: the contract hashes ESPB and the float report against the station's (releases.py).
-  const r = releaseCheck(b);
+  const r = releaseCheck(s.releases);
   add("releases", "Float, ESPB and station of one release", r.state, r.detail);
 
   // Company number: read from the float's profile (CONFIG_GET).
@@ -91,23 +91,16 @@ export function preGoChecklist(s) {
 }
 
 /**
- * Whether ESPB and the float were built from this station's contract (STATUS ` | CONTRACT b/f`):
- * {state: "ok"|"bad"|"info"|"wait", detail}. A board of another release may read a command number as
- * another command, so a mismatch is said plainly; an older board that reports nothing is only noted.
+ * Whether ESPB and the float were built from this station's contract (STATUS ` | CONTRACT b/f`), from
+ * the station's `releases` {agree, detail}: {state: "ok"|"bad"|"info"|"wait", detail}. A board of
+ * another release may read a command number as another command, so a mismatch is said plainly; an
+ * older board that reports nothing is only noted.
  */
-export function releaseCheck(bridge) {
-  if (!bridge) return { state: "wait", detail: "waiting for ESPB's first STATUS" };
-  const wrong = [
-    ["ESPB", bridge.bridge_contract],
-    ["the float", bridge.float_contract],
-  ].filter(([, h]) => typeof h === "string" && h !== CONTRACT_HASH);
-  if (wrong.length > 0) {
-    const who = wrong.map(([name, h]) => `${name} runs contract ${h}`).join(", ");
-    return { state: "bad", detail: `${who}, this station ${CONTRACT_HASH}: flash the boards from this release (docs/boards.md)` };
-  }
-  if (!bridge.bridge_contract) return { state: "info", detail: "ESPB does not report its contract (an older release)" };
-  if (!bridge.float_contract) return { state: "info", detail: "the float has not reported its contract yet" };
-  return { state: "ok", detail: `contract ${CONTRACT_HASH} on all three` };
+export function releaseCheck(releases) {
+  // The station's verdict (releases.py, on /status and every status event): said here, judged there.
+  if (!releases) return { state: "wait", detail: "waiting for ESPB's first STATUS" };
+  const state = releases.agree === true ? "ok" : releases.agree === false ? "bad" : "info";
+  return { state, detail: releases.detail };
 }
 
 /** The targets a profile flies: {text, mate} (mate: MATE's 2.5 m bottom / 0.40 m top, 30 s, ≥ 2). */

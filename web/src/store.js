@@ -36,6 +36,7 @@ function initialState() {
     floatProfile: null, // GET /api/v1/float: the float's profile, the expected one and their differences
     consistency: null, // {consistent, reason, auto_mode_risk}: whether ESPB's cached state can be trusted
     floatJob: null, // {job, cause, since, expect_s}: what the float runs on its own (the boot homing)
+    releases: null, // the station's check of the contract hashes float and ESPB report (releases.py)
     missions: [],
     mission: null, // the selected stored mission (full body)
     sim: null, // GET /api/v1/sim (embedded float-sim only): pace, loss rate, active faults, drills
@@ -147,10 +148,12 @@ export class Store {
           clockSync: event.clock_sync ?? this.state.clockSync,
           autoDownload: event.auto_download ?? this.state.autoDownload,
           download: event.download ? downloadState(event.download) : this.state.download,
+          releases: event.releases ?? null,
         });
         break;
       case "status":
         this.setBridge(event.bridge, ts);
+        if (event.releases) this.set({ releases: event.releases });
         break;
       case "line":
         // Heartbeats and STATUS polls arrive several times a second; the status bar shows them, and

@@ -21,6 +21,7 @@ function ready(overrides = {}) {
     floatJob: null,
     clockSync: { enabled: true, needed: false, last: { ok: true, at: 1766390400, unix_ms: 1766390400000 } },
     floatProfile: { float: { hash: "1a2b3c4d", fields: { ...MATE_FIELDS } }, expected: { hash: "1a2b3c4d" }, matches: true },
+    releases: { station: CONTRACT_HASH, bridge: CONTRACT_HASH, float: CONTRACT_HASH, agree: true, detail: "all three" },
     unsentData: false,
     asked: { deck: true, offset: true },
     ...overrides,
@@ -103,18 +104,15 @@ test("GO's dialog names the company number and the profile it flies", () => {
   assert.match(goSummary(null), /not read yet/);
 });
 
-test("a float or ESPB of another release is said plainly, naming which; an older board is only noted", () => {
-  const bridge = ready().bridge;
-  assert.equal(releaseCheck(bridge).state, "ok");
-  const other = releaseCheck({ ...bridge, float_contract: "0badf00d" });
+test("a float or ESPB of another release is said plainly, as the station judged it; an older board is only noted", () => {
+  const station = (agree, detail) => ({ station: CONTRACT_HASH, bridge: null, float: null, agree, detail });
+  assert.deepEqual(releaseCheck(station(true, "all run it")), { state: "ok", detail: "all run it" });
+  const other = releaseCheck(station(false, `the float (ESPA) runs contract 0badf00d, this station ${CONTRACT_HASH}: flash`));
   assert.equal(other.state, "bad");
-  assert.match(other.detail, new RegExp(`^the float runs contract 0badf00d, this station ${CONTRACT_HASH}`));
-  const both = releaseCheck({ ...bridge, bridge_contract: "11111111", float_contract: "22222222" });
-  assert.match(both.detail, /^ESPB runs contract 11111111, the float runs contract 22222222/);
-  assert.equal(releaseCheck({ ...bridge, bridge_contract: null, float_contract: null }).state, "info");
-  assert.equal(releaseCheck({ ...bridge, float_contract: null }).state, "info");
+  assert.match(other.detail, /^the float \(ESPA\) runs contract 0badf00d/);
+  assert.equal(releaseCheck(station(null, "ESPB does not report its contract (an older release)")).state, "info");
   assert.equal(releaseCheck(null).state, "wait");
-  const item = byId(preGoChecklist(ready({ bridge: { ...bridge, bridge_contract: "11111111" } }))).releases;
+  const item = byId(preGoChecklist(ready({ releases: station(false, "ESPB runs contract 11111111") }))).releases;
   assert.equal(item.state, "bad");
   assert.equal(item.blocks, false, "said, not blocking: the station's own checks answer GO");
 });

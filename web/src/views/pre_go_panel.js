@@ -96,6 +96,7 @@ export function mountPreGoPanel(store, root) {
       floatJob: state.floatJob,
       clockSync: state.clockSync,
       floatProfile: state.floatProfile,
+      releases: state.releases,
       unsentData: hasUnsentData(state),
       asked,
     });
