@@ -11,7 +11,7 @@ namespace fs {
 
 inline constexpr uint8_t kProtocolVersion = 1;
 // The contract's fingerprint (8 hex digits): ESPA sends it in its heartbeat, ESPB in STATUS.
-inline constexpr const char* kContractHash = "3728119e";
+inline constexpr const char* kContractHash = "2326af0e";
 
 // ESPA command numbers (ESP-NOW). 0 is ESPB's link probe: it carries no command.
 enum class Cmd : uint8_t {
@@ -211,6 +211,20 @@ inline constexpr const char* name(JobResult v) {
   return kNames[static_cast<size_t>(v)];
 }
 }  // namespace sig
+
+// The flash log's record kinds (its kind column; mission_log/record.h).
+namespace record {
+enum class Kind : uint8_t { PreDescent, Judge, Sample, Event };
+inline constexpr const char* name(Kind v) {
+  constexpr const char* kNames[] = {"pre_descent", "judge", "sample", "event"};
+  return kNames[static_cast<size_t>(v)];
+}
+inline constexpr Kind kAll[] = {Kind::PreDescent, Kind::Judge, Kind::Sample, Kind::Event};
+// LISTENING replays these; LOG_FETCH every kind.
+inline constexpr bool replayed(Kind v) {
+  return v == Kind::PreDescent || v == Kind::Judge || v == Kind::Event;
+}
+}  // namespace record
 
 // MATE ROV 2026 Task 4.1.
 namespace mate {

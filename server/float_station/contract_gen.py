@@ -8,7 +8,7 @@ from typing import Any
 
 PROTOCOL_VERSION = 1
 # The contract's fingerprint (tools/contract/contract_model.py); float and bridge report theirs.
-CONTRACT_HASH = "3728119e"
+CONTRACT_HASH = "2326af0e"
 REPLIES: dict[str, Any] = {
     "float_idle": "FLOAT_IDLE",
     "float_idle_w_data": "FLOAT_IDLE_W_DATA",
@@ -377,6 +377,18 @@ SIGNALS: dict[str, Any] = {
         },
     },
 }
+# The flash log's record kinds (what each is) and the ones LISTENING replays.
+RECORD_KINDS: dict[str, str] = {
+    "pre_descent": "the packet at GO, at the surface before the first descent",
+    "judge": "a 5-s judge packet: what MATE scores",
+    "sample": "a 1-Hz sample between judge packets (the fit's data; LOG_FETCH only)",
+    "event": "a phase change or a fault noted in the log",
+}
+REPLAYED_KINDS: tuple[str, ...] = tuple([
+    "pre_descent",
+    "judge",
+    "event",
+])
 STATUS: dict[str, Any] = {
     "format": "<STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>",
     "states": {

@@ -23,6 +23,7 @@ from dataclasses import asdict, dataclass
 from typing import Any
 
 from .contract_gen import MATE
+from .protocol import JUDGE_KIND
 
 # Phases that are not part of a vertical profile (events, live snapshots, surfacing for recovery).
 _NON_PROFILE_WORDS = ("deployed", "live", "surface", "recover", "rest", ":")
@@ -89,7 +90,7 @@ def to_sample(seq: int, packet: dict[str, Any], rules: Rules) -> Sample | None:
     if profile is None or t is None or profile < 1:
         return None
     if "kind" in packet:  # the firmware labels its rows: only the 5-s judge packets count
-        if packet["kind"] != "judge":
+        if packet["kind"] != JUDGE_KIND:
             return None
     elif any(w in phase for w in _NON_PROFILE_WORDS):
         return None

@@ -33,6 +33,11 @@ STOP_DATA: str = _R["stop_data"]
 DATA_TOTAL: str = _R["data_total"]
 _DATA_TOTAL_RE = re.compile(rf"^{DATA_TOTAL} (\d{{1,10}}) (\d{{1,10}})$")
 ERR_PREFIX: str = _R["err_prefix"]
+# The record kinds the station acts on (contract "records"): MATE judges only the judge packets.
+RECORD_KINDS: dict[str, str] = contract.RECORD_KINDS
+JUDGE_KIND, PRE_DESCENT_KIND = "judge", "pre_descent"
+if not {JUDGE_KIND, PRE_DESCENT_KIND} <= RECORD_KINDS.keys():  # a renamed kind fails here, at import
+    raise RuntimeError(f"the contract's record kinds {sorted(RECORD_KINDS)} lack judge or pre_descent")
 LOG_PREFIX: str = _R["log_prefix"]
 STATUS_REQUEST: str = _R["status_request"]
 MAX_LINE: int = _R["max_line_len"]  # ESPB's USB line limit (characters, without the newline)
@@ -329,7 +334,9 @@ class PacketLine(Line):
 def is_predescent(p: dict[str, Any]) -> bool:
     """The pre-descent packet: sent live at GO ("type"), replayed from the log ("kind"), or the seed's
     ("phase": "deployed")."""
-    return p.get("type") == "pre_descent" or p.get("kind") == "pre_descent" or p.get("phase") == "deployed"
+    return (
+        p.get("type") == PRE_DESCENT_KIND or p.get("kind") == PRE_DESCENT_KIND or p.get("phase") == "deployed"
+    )
 
 
 @dataclass(frozen=True)

@@ -30,12 +30,13 @@ from pathlib import Path
 from types import TracebackType
 from typing import IO, Any
 
+from . import contract_gen
 from .settings import Settings
 from .store import Store
 
 SIM = Settings().sim_binary  # build/float-sim, or $FLOAT_SIM
 FLASH_CSV = Path("flash") / "mission" / "current_profile.csv"  # in float-sim's --data-dir
-REPLAYED_KINDS = frozenset({"pre_descent", "judge", "event"})  # the rows LISTENING replays
+REPLAYED_KINDS = frozenset(contract_gen.REPLAYED_KINDS)  # the rows LISTENING replays
 TEAM_COMPANY = "EX42"  # the company number tests and benches fly (a float leaves the factory with EX01)
 
 

@@ -44,7 +44,8 @@ def _dashboard() -> dict[str, Any]:
         "process.stdout.write(JSON.stringify({commands: c.COMMANDS, mate: c.MATE, phases: c.PHASES,"
         " legacy: c.LEGACY_PHASES, spec: c.SPEC_COLUMNS, flash: c.FLASH_COLUMNS, replies: c.REPLIES,"
         " status: c.STATUS, version: c.PROTOCOL_VERSION, hash: c.CONTRACT_HASH, profile: c.FLOAT_PROFILE,"
-        " errors: c.ERROR_RESULTS, no_subject: c.ERROR_NO_SUBJECT, signals: c.SIGNALS}));"
+        " errors: c.ERROR_RESULTS, no_subject: c.ERROR_NO_SUBJECT, signals: c.SIGNALS,"
+        " kinds: c.RECORD_KINDS, replayed: c.REPLAYED_KINDS}));"
     )
     url = (ROOT / "web" / "src" / "contract.js").as_uri()
     out = subprocess.run(
@@ -178,6 +179,19 @@ def test_signal_types_agree_across_cpp_python_and_js() -> None:
     types = list(contract_gen.SIGNALS["types"])
     assert firmware["signal_types"] == types == list(signals.SIGNALS) == list(dashboard["signals"]["types"])
     assert dashboard["signals"] == contract_gen.SIGNALS
+
+
+def test_record_kinds_agree_across_cpp_python_and_js() -> None:
+    """The flash log's kind column and what LISTENING replays: one list in the firmware (the record
+    writer and the replay job), the station (testing.REPLAYED_KINDS, mate's judge kind) and the page."""
+    from float_station import testing
+
+    firmware, dashboard = _firmware(), _dashboard()
+    assert firmware["record_kinds"] == list(contract_gen.RECORD_KINDS) == list(dashboard["kinds"])
+    assert firmware["replayed_kinds"] == list(contract_gen.REPLAYED_KINDS) == dashboard["replayed"]
+    assert (
+        set(firmware["replayed_kinds"]) == testing.REPLAYED_KINDS and "sample" not in testing.REPLAYED_KINDS
+    )
 
 
 def test_the_contract_hash_is_the_same_in_cpp_python_and_js() -> None:

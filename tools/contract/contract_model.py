@@ -95,6 +95,7 @@ def check(doc: dict[str, Any]) -> None:
         raise ContractError("command numbers must run 1..N without gaps (append-only)")
     check_errors(doc)
     check_signals(doc)
+    check_records(doc)
     check_profile(doc)
 
 
@@ -131,6 +132,20 @@ def check_signals(doc: dict[str, Any]) -> None:
                 if f["kind"] != "choice" or f["enum"] in enums:
                     raise ContractError(f"{where}: enum {f['enum']!r} only on a choice, each name once")
                 enums.add(f["enum"])
+
+
+def check_records(doc: dict[str, Any]) -> None:
+    """Record kinds: one CSV token each; LISTENING replays only kinds there are; the flash CSV has the
+    kind column."""
+    kinds = public(doc["records"]["kinds"])
+    for k in kinds:
+        if re.fullmatch(r"[a-z][a-z_]*", k) is None:
+            raise ContractError(f"records.kinds {k!r}: lowercase letters and _ only")
+    unknown = [k for k in doc["records"]["replayed"] if k not in kinds]
+    if unknown:
+        raise ContractError(f"records.replayed: {unknown} are not record kinds")
+    if "kind" not in doc["csv"]["flash_columns"]:
+        raise ContractError("csv.flash_columns: the record's kind column is missing")
 
 
 def check_errors(doc: dict[str, Any]) -> None:

@@ -132,6 +132,27 @@ def cpp_signals(doc: dict[str, Any]) -> list[str]:
     return out
 
 
+def cpp_records(doc: dict[str, Any]) -> list[str]:
+    """The flash log's record kinds, their CSV names and which LISTENING replays."""
+    kinds = list(public(doc["records"]["kinds"]))
+    replayed = doc["records"]["replayed"]
+    return [
+        "// The flash log's record kinds (its kind column; mission_log/record.h).",
+        "namespace record {",
+        f"enum class Kind : uint8_t {{ {', '.join(camel(k) for k in kinds)} }};",
+        "inline constexpr const char* name(Kind v) {",
+        f"  constexpr const char* kNames[] = {{{', '.join(cstr(k) for k in kinds)}}};",
+        "  return kNames[static_cast<size_t>(v)];",
+        "}",
+        f"inline constexpr Kind kAll[] = {{{', '.join(f'Kind::{camel(k)}' for k in kinds)}}};",
+        "// LISTENING replays these; LOG_FETCH every kind.",
+        "inline constexpr bool replayed(Kind v) {",
+        f"  return {' || '.join(f'v == Kind::{camel(k)}' for k in replayed)};",
+        "}",
+        "}  // namespace record",
+    ]
+
+
 def cpp_contract(doc: dict[str, Any]) -> str:
     r, mate, phases, csv = doc["replies"], public(doc["mate"]), public(doc["phases"]), public(doc["csv"])
     results = list(public(doc["errors"]["results"]))
@@ -253,6 +274,8 @@ def cpp_contract(doc: dict[str, Any]) -> str:
         "}  // namespace status",
         "",
         *cpp_signals(doc),
+        "",
+        *cpp_records(doc),
         "",
         "// MATE ROV 2026 Task 4.1.",
         "namespace mate {",

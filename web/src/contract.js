@@ -3,7 +3,7 @@
 
 export const PROTOCOL_VERSION = 1;
 /** The contract's fingerprint: the station compares the float's and the bridge's with its own. */
-export const CONTRACT_HASH = "3728119e";
+export const CONTRACT_HASH = "2326af0e";
 export const REPLIES = Object.freeze({
   "float_idle": "FLOAT_IDLE",
   "float_idle_w_data": "FLOAT_IDLE_W_DATA",
@@ -372,6 +372,18 @@ export const SIGNALS = Object.freeze({
     }
   }
 });
+/** The flash log's record kinds (what each is) and the ones LISTENING replays. */
+export const RECORD_KINDS = Object.freeze({
+  "pre_descent": "the packet at GO, at the surface before the first descent",
+  "judge": "a 5-s judge packet: what MATE scores",
+  "sample": "a 1-Hz sample between judge packets (the fit's data; LOG_FETCH only)",
+  "event": "a phase change or a fault noted in the log"
+});
+export const REPLAYED_KINDS = Object.freeze([
+  "pre_descent",
+  "judge",
+  "event"
+]);
 export const STATUS = Object.freeze({
   "format": "<STATE> | <AM> | <CONN> | BATTERY: <mV> | RSSI: <dBm>",
   "states": {

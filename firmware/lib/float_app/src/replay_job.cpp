@@ -27,7 +27,7 @@ void ReplayJob::start(const CommandFrame& cmd, uint32_t now_ms) {
 
 bool ReplayJob::sends(const mission_log::Record& r) const {
   if (r.seq < from_seq_) return false;
-  return rows_ == Rows::FullLog || r.kind != mission_log::RecordKind::Sample;
+  return rows_ == Rows::FullLog || record::replayed(r.kind);  // LISTENING: the contract's replayed kinds
 }
 
 size_t ReplayJob::packetFor(const mission_log::Record& r) {

@@ -66,17 +66,7 @@ bool parseUnsigned(const char* s, uint64_t max, uint64_t& out) {
 }  // namespace
 
 const char* kindName(RecordKind kind) {
-  switch (kind) {
-    case RecordKind::PreDescent:
-      return "pre_descent";
-    case RecordKind::Judge:
-      return "judge";
-    case RecordKind::Sample:
-      return "sample";
-    case RecordKind::Event:
-      return "event";
-  }
-  return "sample";
+  return record::name(kind);
 }
 
 void setPhase(Record& r, const char* text) {
@@ -165,7 +155,7 @@ bool parseCsvRow(const char* line, size_t len, Record& out) {
   if (!parseUnsigned(fields[9], 65535, u)) return false;
   r.mission = static_cast<uint16_t>(u);
   bool kind_ok = false;
-  for (RecordKind k : {RecordKind::PreDescent, RecordKind::Judge, RecordKind::Sample, RecordKind::Event}) {
+  for (RecordKind k : record::kAll) {
     if (std::strcmp(fields[10], kindName(k)) == 0) {
       r.kind = k;
       kind_ok = true;

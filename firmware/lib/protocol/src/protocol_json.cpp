@@ -163,6 +163,22 @@ void writeProtocolJson(std::ostream& out) {
   writeString(out, kErrNoSubject);
   out << ",\"signal_types\":";
   writeStrings(out, sig::kTypes);
+  out << ",\"record_kinds\":[";
+  bool first_kind = true;
+  for (record::Kind k : record::kAll) {
+    if (!first_kind) out << ',';
+    first_kind = false;
+    writeString(out, record::name(k));
+  }
+  out << "],\"replayed_kinds\":[";
+  first_kind = true;
+  for (record::Kind k : record::kAll) {
+    if (!record::replayed(k)) continue;
+    if (!first_kind) out << ',';
+    first_kind = false;
+    writeString(out, record::name(k));
+  }
+  out << ']';
   out << ",\"log_prefix\":";
   writeString(out, kLogPrefix);
   out << ",\"max_line_len\":" << kMaxLineLen << ",\"mate\":";

@@ -28,7 +28,8 @@
 
 namespace fs::mission_log {
 
-enum class RecordKind : uint8_t { PreDescent, Judge, Sample, Event };
+// The contract's record kinds ('records'): pre_descent, judge, sample, event.
+using RecordKind = record::Kind;
 
 struct Record {
   char company[16] = {};
