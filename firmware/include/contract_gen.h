@@ -115,7 +115,7 @@ enum class ErrResult : uint8_t {
 };
 inline constexpr const char* errResultName(ErrResult v) {
   constexpr const char* kNames[] = {"bad_line", "bridge_busy", "not_delivered", "refused"};
-  return kNames[static_cast<size_t>(v)];
+  return static_cast<size_t>(v) < sizeof kNames / sizeof *kNames ? kNames[static_cast<size_t>(v)] : "?";
 }
 inline constexpr size_t kErrResultCount = 4;
 // The subject of an error line about no command.
@@ -183,32 +183,32 @@ inline constexpr const char* kTypes[] = {kBusy, kNotCommitted, kSafeAction, kBen
 enum class BusyState : uint8_t { Booting, AwaitingAck, Executing };
 inline constexpr const char* name(BusyState v) {
   constexpr const char* kNames[] = {"booting", "awaiting_ack", "executing"};
-  return kNames[static_cast<size_t>(v)];
+  return static_cast<size_t>(v) < sizeof kNames / sizeof *kNames ? kNames[static_cast<size_t>(v)] : "?";
 }
 enum class NotCommittedWhy : uint8_t { AckUndelivered, NoDeliveryReport, Superseded };
 inline constexpr const char* name(NotCommittedWhy v) {
   constexpr const char* kNames[] = {"ack_undelivered", "no_delivery_report", "superseded"};
-  return kNames[static_cast<size_t>(v)];
+  return static_cast<size_t>(v) < sizeof kNames / sizeof *kNames ? kNames[static_cast<size_t>(v)] : "?";
 }
 enum class SafeAction : uint8_t { SlowSink, Park, Surface, MotionBlocked };
 inline constexpr const char* name(SafeAction v) {
   constexpr const char* kNames[] = {"slow_sink", "park", "surface", "motion_blocked"};
-  return kNames[static_cast<size_t>(v)];
+  return static_cast<size_t>(v) < sizeof kNames / sizeof *kNames ? kNames[static_cast<size_t>(v)] : "?";
 }
 enum class PowerMode : uint8_t { Waiting, Filling, Emptying };
 inline constexpr const char* name(PowerMode v) {
   constexpr const char* kNames[] = {"waiting", "filling", "emptying"};
-  return kNames[static_cast<size_t>(v)];
+  return static_cast<size_t>(v) < sizeof kNames / sizeof *kNames ? kNames[static_cast<size_t>(v)] : "?";
 }
 enum class JobCause : uint8_t { Boot, Command };
 inline constexpr const char* name(JobCause v) {
   constexpr const char* kNames[] = {"boot", "command"};
-  return kNames[static_cast<size_t>(v)];
+  return static_cast<size_t>(v) < sizeof kNames / sizeof *kNames ? kNames[static_cast<size_t>(v)] : "?";
 }
 enum class JobResult : uint8_t { Done, Failed, Aborted };
 inline constexpr const char* name(JobResult v) {
   constexpr const char* kNames[] = {"done", "failed", "aborted"};
-  return kNames[static_cast<size_t>(v)];
+  return static_cast<size_t>(v) < sizeof kNames / sizeof *kNames ? kNames[static_cast<size_t>(v)] : "?";
 }
 }  // namespace sig
 
@@ -217,7 +217,7 @@ namespace record {
 enum class Kind : uint8_t { PreDescent, Judge, Sample, Event };
 inline constexpr const char* name(Kind v) {
   constexpr const char* kNames[] = {"pre_descent", "judge", "sample", "event"};
-  return kNames[static_cast<size_t>(v)];
+  return static_cast<size_t>(v) < sizeof kNames / sizeof *kNames ? kNames[static_cast<size_t>(v)] : "?";
 }
 inline constexpr Kind kAll[] = {Kind::PreDescent, Kind::Judge, Kind::Sample, Kind::Event};
 // LISTENING replays these; LOG_FETCH every kind.

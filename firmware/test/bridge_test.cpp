@@ -209,6 +209,10 @@ TEST_F(BridgeTest, CachedStateFollowsOnlyTheFloatsFrames) {
   fromFloat(ReplyKind::Error, "GO went wrong", kFlagHasData | kFlagAutoMode);
   run(2);
   EXPECT_EQ(usb.takeLines(), std::vector<std::string>{"ERR refused - GO went wrong"});
+  // Nor can it claim a result that is the bridge's to give (a 503 or 504 at the station).
+  fromFloat(ReplyKind::Error, "not_delivered GO radio", kFlagHasData | kFlagAutoMode);
+  run(2);
+  EXPECT_EQ(usb.takeLines(), std::vector<std::string>{"ERR refused - not_delivered GO radio"});
   lines = send("STATUS\n");
   EXPECT_EQ(lines.back().rfind("CONNECTED_W_DATA | ", 0), 0u) << "a rejection leaves the state";
 }

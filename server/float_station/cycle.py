@@ -104,6 +104,7 @@ class CommandCycle:
         self._interrupted: InFlight | None = None  # the command a pending STOP would end
         self.last: InFlight | None = None
         self._unanswered: list[tuple[str, float]] = []  # (command, sent_at) whose ACK never came
+        self.stops_accepted = 0  # STOPs the float acknowledged: a download under way ends at one
 
     # ---- sending ----------------------------------------------------------------------------------
 
@@ -240,6 +241,8 @@ class CommandCycle:
     # ---- transitions ------------------------------------------------------------------------------
 
     def _accept(self, cur: InFlight, ack: str, ts: float, rejected: str | None = None) -> None:
+        if cur.spec.name == STOP:
+            self.stops_accepted += 1  # before the interrupted command is resolved: its waiters see it
         cur.phase = Phase.EXECUTING
         cur.ack = ack
         cur.accepted_at = ts

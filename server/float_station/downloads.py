@@ -67,7 +67,6 @@ class Downloads:
         # stored mission (the records themselves are the store's held download).
         self._part_result: dict[str, Any] | None = None
         self._provisional = Provisional(verdicts.rules)  # the verdict on what ``current`` holds
-        self._stops = 0  # STOPs sent: a download loop ends at the first one after it began
 
     # ---- state ------------------------------------------------------------------------------------
 
@@ -123,10 +122,12 @@ class Downloads:
             return None
         return asyncio.create_task(self._resume_held(), name="download-resume")
 
-    def stop_sent(self) -> None:
-        """The operator's STOP went out. It ends the replay under way (``after_line``) and the download
-        loop with it: the records held are kept, and no LISTENING_FROM of the station's own follows."""
-        self._stops += 1
+    def _stopped_since(self, stops: int) -> bool:
+        """The float acknowledged a STOP since ``stops`` (cycle.stops_accepted). A STOP ends the replay
+        under way (``after_line``) and the download loop with it: the records held are kept, and no
+        LISTENING_FROM of the station's own follows. A STOP that failed (not delivered, no ACK) ends
+        nothing: the loop resumes as after any cut replay."""
+        return self.cycle.stops_accepted != stops
 
     def stop(self) -> asyncio.Task[dict[str, Any]] | None:
         """Cancels a download under way; returns its task to await."""
@@ -335,7 +336,11 @@ class Downloads:
         """A download the station was killed in the middle of finishes by itself: the team started it
         and expects it done. It waits until ESPB shows the float idle with the radio up and no command
         in flight (never commanding a float that is busy, under water or out of range)."""
+        stops = self.cycle.stops_accepted
         while (held := self.held()) is not None:
+            if self._stopped_since(stops):  # the operator's STOP is the last word here too
+                self._log("STOP: the unfinished download is not resumed by itself; LISTENING continues it")
+                return
             if self._float_ready():
                 self._log(f"resuming the unfinished download ({len(held.records)} records held)")
                 try:
@@ -373,9 +378,9 @@ class Downloads:
         if held is not None:
             held.unconfirmed = True  # time has passed: check the float still holds the same log
         attempt = stalls = 0
-        stops = self._stops
+        stops = self.cycle.stops_accepted
         while True:
-            if self._stops != stops:
+            if self._stopped_since(stops):
                 return self._ended_by_stop(held, attempt)
             attempt += 1
             before = len(held.records) if held is not None else 0
@@ -411,7 +416,7 @@ class Downloads:
             except TimeoutError as exc:
                 raise NoReply(f"download not finished within {timeout_s:g} s") from exc
             except NoReply:
-                if self._stops != stops:
+                if self._stopped_since(stops):
                     return self._ended_by_stop(None, attempt)
                 raise
             except LogChanged:
@@ -423,7 +428,7 @@ class Downloads:
             if mission is None:
                 held, stalls = None, 0
                 continue
-            if self._stops != stops and not mission["complete"]:
+            if self._stopped_since(stops) and not mission["complete"]:
                 return self._ended_by_stop(dl, attempt)
             stalls = 0 if len(dl.records) > before else stalls + 1
             if mission["complete"] or stalls >= attempts or time.monotonic() >= deadline:
@@ -438,10 +443,10 @@ class Downloads:
             part = held.done.result()
         part = part or self._part_result
         if part is None:
-            self._log("STOP ended the download before any record came; nothing was stored")
+            self._log("STOP ended the download before any record of this replay came")
             raise CommandBusy(
-                "STOP ended the download before any record came; nothing was stored: send LISTENING "
-                "when the float is idle"
+                "STOP ended the download before any record of this replay came (records held before "
+                "stay kept): send LISTENING when the float is idle"
             )
         self._log(
             f"STOP ended the download: {part.get('record_count')} records kept as incomplete mission "

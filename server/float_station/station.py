@@ -532,7 +532,6 @@ class Station:
         self.log_fetch.begin(spec.name)
         if spec.name == "STOP":
             self.stops_sent += 1
-            self.downloads.stop_sent()
         priority = Priority.STOP if name == "STOP" else Priority.AUTO if auto else Priority.OPERATOR
         try:
             written_at = await link.write_line(line, priority)

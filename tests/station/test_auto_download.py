@@ -5,6 +5,7 @@ did, resumes after a radio or serial drop, and can be switched off and on."""
 from __future__ import annotations
 
 import json
+import time
 from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
@@ -13,6 +14,8 @@ import crafted
 import pytest
 from fake_espb import Behaviour, FakeEspb
 from harness import RunningStation, WsWatcher, make_settings, of_type, run_station, watching
+
+from float_station.store import Store
 
 
 def _numbered(records: list[str]) -> list[str]:
@@ -175,3 +178,54 @@ def test_stop_mid_download_answers_the_operators_download_with_the_part_kept(
         body = r.json()
         assert body["stopped"] is True and body["complete"] is False and body["record_count"] == 5
         assert not [x for x in espb.received if x.startswith("LISTENING_FROM")], espb.received
+
+
+def test_a_stop_the_float_never_acknowledged_leaves_the_download_to_resume(
+    tmp_path: Path, espb: FakeEspb
+) -> None:
+    """Only a STOP the float took ends a download: one that timed out (the radio lost it) changed
+    nothing on the float, so the station resumes the replay as after any cut."""
+    espb.records = _numbered(crafted.mission())
+    espb.behaviour["LISTENING"] = Behaviour(ack="", lines=espb.records[:5], idle=None)
+    # No STOP_RECVD (the station's ACK timeout fails the STOP); the cut replay then ends idle with data.
+    espb.behaviour["STOP"] = Behaviour(ack="", exec_s=1.5, idle="FLOAT_IDLE_W_DATA")
+    espb.state = "CONNECTED_W_DATA"
+    with run_station(make_settings(tmp_path, espb.url)) as st, watching(st) as ws:
+        st.wait_linked()
+        with ThreadPoolExecutor(1) as pool:
+            answer = pool.submit(st.http.post, "/missions/download", params={"timeout_s": 30})
+            ws.wait_for(lambda e: e.get("type") == "record" and e.get("seq") == 4, timeout=20)
+            assert st.http.post("/commands/STOP").status_code == 504  # no ACK: failed, not committed
+            r = answer.result(timeout=40)
+        assert r.status_code == 200, r.text
+        body = r.json()
+        assert body["complete"] is True and "stopped" not in body, body
+        assert any(x.startswith("LISTENING_FROM") for x in espb.received), espb.received
+
+
+def test_a_stop_before_the_station_resumes_a_held_download_leaves_it_to_the_operator(
+    tmp_path: Path, espb: FakeEspb
+) -> None:
+    """A station restarted mid-download resumes it by itself once the float is free, unless the
+    operator sent STOP meanwhile: the records stay held and the operator's LISTENING continues them."""
+    espb.records = _numbered(crafted.mission())
+    settings = make_settings(tmp_path, espb.url)
+    store = Store(settings.db_path)  # what a station killed mid-download left behind
+    store.hold_begin(time.time())
+    for record in espb.records[:5]:
+        store.hold_record(time.time(), record)
+    store.close()
+    espb.state = "EXECUTING_CMD"  # the float is busy: the station waits before it resumes
+    espb.behaviour["STOP"] = Behaviour(idle="FLOAT_IDLE_W_DATA")
+    with run_station(settings) as st, watching(st) as ws:
+        st.wait_linked()
+        assert st.status()["held_download"]["records"] == 5
+        assert st.http.post("/commands/STOP").status_code == 200
+        ws.wait_for(lambda e: e.get("type") == "log" and "not resumed by itself" in e["text"])
+        st.wait_status(lambda b: b["bridge"]["state"] == "CONNECTED_W_DATA" and b["command"] is None)
+        seen = len(espb.received)
+        for _ in range(3):  # three polls with the float free: the station sends nothing of its own
+            espb.wait_received(lambda x: x == "STATUS", start=seen)
+            seen = len(espb.received)
+        assert not [x for x in espb.received if x.startswith("LISTENING")], espb.received
+        assert st.status()["held_download"]["records"] == 5

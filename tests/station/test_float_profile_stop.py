@@ -135,6 +135,16 @@ def test_stop_between_an_applys_setters_ends_it_saying_what_reached_the_float(
         st.wait_linked()
         t, result = _apply_in_background(st, team_file())
         espb.wait_received(lambda line: line.startswith("CASCADE_SET"))
+        # STOP between two setters: once the first CASCADE_SET is acknowledged and running (a STOP
+        # before its ACK preempts it instead, a loaded machine's timing, tested elsewhere).
+        cycle = st.station.cycle
+        _until(
+            lambda: (
+                (c := cycle.current) is not None
+                and c.spec.name == "CASCADE_SET"
+                and c.phase is Phase.EXECUTING
+            )
+        )
         assert st.http.post("/commands/STOP").status_code == 200
         t.join(20)
         at_stop = espb.received.index("STOP")

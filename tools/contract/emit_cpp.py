@@ -105,6 +105,12 @@ def cpp_profile(doc: dict[str, Any]) -> list[str]:
     return out
 
 
+# An enum's name by value; a value outside the enum (a corrupted byte) reads as "?", never past the table.
+_BOUNDED_NAME = (
+    'static_cast<size_t>(v) < sizeof kNames / sizeof *kNames ? kNames[static_cast<size_t>(v)] : "?";'
+)
+
+
 def cpp_signals(doc: dict[str, Any]) -> list[str]:
     """Machine signals: the line's limits, each type's name and the enums of the choices the firmware
     passes around (protocol/signals.h aliases them), with their wire names."""
@@ -126,7 +132,7 @@ def cpp_signals(doc: dict[str, Any]) -> list[str]:
             out.append(f"enum class {f['enum']} : uint8_t {{ {', '.join(camel(c) for c in f['choices'])} }};")
             out.append(f"inline constexpr const char* name({f['enum']} v) {{")
             out.append(f"  constexpr const char* kNames[] = {{{', '.join(cstr(c) for c in f['choices'])}}};")
-            out.append("  return kNames[static_cast<size_t>(v)];")
+            out.append(f"  return {_BOUNDED_NAME}")
             out.append("}")
     out += ["}  // namespace sig"]
     return out
@@ -142,7 +148,7 @@ def cpp_records(doc: dict[str, Any]) -> list[str]:
         f"enum class Kind : uint8_t {{ {', '.join(camel(k) for k in kinds)} }};",
         "inline constexpr const char* name(Kind v) {",
         f"  constexpr const char* kNames[] = {{{', '.join(cstr(k) for k in kinds)}}};",
-        "  return kNames[static_cast<size_t>(v)];",
+        f"  return {_BOUNDED_NAME}",
         "}",
         f"inline constexpr Kind kAll[] = {{{', '.join(f'Kind::{camel(k)}' for k in kinds)}}};",
         "// LISTENING replays these; LOG_FETCH every kind.",
@@ -222,7 +228,7 @@ def cpp_contract(doc: dict[str, Any]) -> str:
         "};",
         "inline constexpr const char* errResultName(ErrResult v) {",
         f"  constexpr const char* kNames[] = {{{', '.join(cstr(n) for n in results)}}};",
-        "  return kNames[static_cast<size_t>(v)];",
+        f"  return {_BOUNDED_NAME}",
         "}",
         f"inline constexpr size_t kErrResultCount = {len(results)};",
         "// The subject of an error line about no command.",

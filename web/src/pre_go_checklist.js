@@ -50,7 +50,7 @@ export function preGoChecklist(s) {
   else add("utc", "Float clock on UTC", "info", "the station sets it right before GO");
 
   // Releases: the contract hashes ESPB and the float report against the station's (releases.py).
-  const r = releaseCheck(s.releases);
+  const r = releaseCheck(b ? s.releases : null); // before ESPB's first STATUS: waiting, not "unknown"
   add("releases", "Float, ESPB and station of one release", r.state, r.detail);
 
   // Company number: read from the float's profile (CONFIG_GET).

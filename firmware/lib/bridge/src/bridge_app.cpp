@@ -133,17 +133,26 @@ struct BridgeApp::Impl {
     printLine(b);
   }
 
+  static bool startsWithResult(const char* text, ErrResult result) {
+    const char* name = errResultName(result);
+    const size_t n = std::strlen(name);
+    return std::strncmp(text, name, n) == 0 && text[n] == ' ';
+  }
+
   void printError(ErrResult result, const char* subject, const char* detail) {
     char line[protocol::kErrorLen + 40];
     protocol::formatErrorLine(result, subject, detail, line, sizeof line);
     printLine(line);
   }
 
-  // ESPA's Error frame verbatim after "ERR " when it is in the grammar; anything else is printed as
-  // a refusal about no command, so a broken frame can never name (and fail) the wrong command.
+  // ESPA's Error frame verbatim after "ERR " when it is in the grammar and a result the float can give
+  // (refused, bad_line: the bridge's own results are ESPB's to say); anything else is printed as a
+  // refusal about no command, so a broken frame can never name (and fail) the wrong command.
   void printFloatError(const char* text) {
     char why[64];
-    if (protocol::checkErrorText(text, why, sizeof why)) {
+    const bool floats =
+        startsWithResult(text, ErrResult::Refused) || startsWithResult(text, ErrResult::BadLine);
+    if (floats && protocol::checkErrorText(text, why, sizeof why)) {
       printf2(kErrPrefix, text);
     } else {
       printError(ErrResult::Refused, nullptr, text);
