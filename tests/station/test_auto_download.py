@@ -11,6 +11,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import crafted
+import httpx
 import pytest
 from fake_espb import Behaviour, FakeEspb
 from harness import RunningStation, WsWatcher, make_settings, of_type, run_station, watching
@@ -163,21 +164,27 @@ def test_stop_mid_download_ends_it_with_the_records_kept_and_no_listening_of_its
 def test_stop_mid_download_answers_the_operators_download_with_the_part_kept(
     tmp_path: Path, espb: FakeEspb
 ) -> None:
+    espb.behaviour["STOP"] = Behaviour(idle="FLOAT_IDLE_W_DATA")
+    stop, r = _stop_the_operators_download(tmp_path, espb)
+    assert stop == 200 and r.status_code == 200, r.text
+    body = r.json()
+    assert body["stopped"] is True and body["complete"] is False and body["record_count"] == 5
+    assert not [x for x in espb.received if x.startswith("LISTENING_FROM")], espb.received
+
+
+def _stop_the_operators_download(tmp_path: Path, espb: FakeEspb) -> tuple[int, httpx.Response]:
+    """The operator's download of a float whose replay goes quiet after 5 records, and a STOP sent
+    once 5 have come (ESPB's answer to STOP is the test's): the STOP's status and the download's answer."""
     espb.records = _numbered(crafted.mission())
     espb.behaviour["LISTENING"] = Behaviour(ack="", lines=espb.records[:5], idle=None)
-    espb.behaviour["STOP"] = Behaviour(idle="FLOAT_IDLE_W_DATA")
     espb.state = "CONNECTED_W_DATA"
     with run_station(make_settings(tmp_path, espb.url)) as st, watching(st) as ws:
         st.wait_linked()
         with ThreadPoolExecutor(1) as pool:
             answer = pool.submit(st.http.post, "/missions/download", params={"timeout_s": 30})
             ws.wait_for(lambda e: e.get("type") == "record" and e.get("seq") == 4, timeout=20)
-            assert st.http.post("/commands/STOP").status_code == 200
-            r = answer.result(timeout=30)
-        assert r.status_code == 200, r.text
-        body = r.json()
-        assert body["stopped"] is True and body["complete"] is False and body["record_count"] == 5
-        assert not [x for x in espb.received if x.startswith("LISTENING_FROM")], espb.received
+            stop = st.http.post("/commands/STOP").status_code
+            return stop, answer.result(timeout=40)
 
 
 def test_a_stop_the_float_never_acknowledged_leaves_the_download_to_resume(
@@ -185,22 +192,14 @@ def test_a_stop_the_float_never_acknowledged_leaves_the_download_to_resume(
 ) -> None:
     """Only a STOP the float took ends a download: one that timed out (the radio lost it) changed
     nothing on the float, so the station resumes the replay as after any cut."""
-    espb.records = _numbered(crafted.mission())
-    espb.behaviour["LISTENING"] = Behaviour(ack="", lines=espb.records[:5], idle=None)
     # No STOP_RECVD (the station's ACK timeout fails the STOP); the cut replay then ends idle with data.
     espb.behaviour["STOP"] = Behaviour(ack="", exec_s=1.5, idle="FLOAT_IDLE_W_DATA")
-    espb.state = "CONNECTED_W_DATA"
-    with run_station(make_settings(tmp_path, espb.url)) as st, watching(st) as ws:
-        st.wait_linked()
-        with ThreadPoolExecutor(1) as pool:
-            answer = pool.submit(st.http.post, "/missions/download", params={"timeout_s": 30})
-            ws.wait_for(lambda e: e.get("type") == "record" and e.get("seq") == 4, timeout=20)
-            assert st.http.post("/commands/STOP").status_code == 504  # no ACK: failed, not committed
-            r = answer.result(timeout=40)
-        assert r.status_code == 200, r.text
-        body = r.json()
-        assert body["complete"] is True and "stopped" not in body, body
-        assert any(x.startswith("LISTENING_FROM") for x in espb.received), espb.received
+    stop, r = _stop_the_operators_download(tmp_path, espb)
+    assert stop == 504, "no ACK: the STOP failed, not committed"
+    assert r.status_code == 200, r.text
+    body = r.json()
+    assert body["complete"] is True and "stopped" not in body, body
+    assert any(x.startswith("LISTENING_FROM") for x in espb.received), espb.received
 
 
 def test_a_stop_before_the_station_resumes_a_held_download_leaves_it_to_the_operator(
