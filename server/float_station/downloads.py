@@ -399,10 +399,9 @@ class Downloads:
                 # and the next attempt asks again from the same seq.
                 stalls += 1
                 if stalls >= attempts or time.monotonic() >= deadline:
-                    if held is not None and held.done.done() and held.done.exception() is None:
-                        return {**held.done.result(), "attempts": attempt}  # the part held, stored
-                    if held is not None and self._part_result is not None:
-                        return {**self._part_result, "attempts": attempt}
+                    part = self._stored_part(held)
+                    if part is not None:
+                        return {**part, "attempts": attempt}  # the part held, stored
                     raise
                 pause = retry_pause(self.settings.download_retry_s)
                 await asyncio.sleep(min(pause, max(0.0, deadline - time.monotonic())))
@@ -435,13 +434,18 @@ class Downloads:
                 return {**mission, "attempts": attempt}
             held = dl
 
+    def _stored_part(self, held: Download | None) -> dict[str, Any] | None:
+        """The incomplete mission the part ``held`` was stored as (None: none, or not stored yet)."""
+        if held is None:
+            return None
+        if held.done.done() and held.done.exception() is None:
+            return dict(held.done.result())
+        return self._part_result
+
     def _ended_by_stop(self, held: Download | None, attempt: int) -> dict[str, Any]:
         """What a download ended by STOP answers: the part stored so far (an incomplete mission, still
         held so that LISTENING continues it), or 409 when nothing had come yet."""
-        part = None
-        if held is not None and held.done.done() and held.done.exception() is None:
-            part = held.done.result()
-        part = part or self._part_result
+        part = self._stored_part(held) or self._part_result
         if part is None:
             self._log("STOP ended the download before any record of this replay came")
             raise CommandBusy(
